@@ -1,0 +1,5 @@
+file(GLOB TRIAX_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+if(TRIAX_BENCH_SOURCES)
+  add_executable(triax_bench ${TRIAX_BENCH_SOURCES})
+  target_link_libraries(triax_bench PRIVATE triax_core benchmark::benchmark)
+endif()

@@ -1,0 +1,63 @@
+// The bodies of a scene: spheres, stored as a structure of arrays.
+//
+// Every per-body quantity is one contiguous array indexed by body id, so the
+// hot loops (forces, integration) stream over plain memory.
+#pragma once
+
+#include <vector>
+
+#include "../core_types.hpp"
+
+namespace triax {
+
+struct SphereStore {
+  // State.
+  std::vector<Vec3> position;          // m
+  std::vector<Vec3> velocity;          // m/s, at the half step t - dt/2
+  std::vector<Vec3> angular_velocity;  // rad/s, global frame, half step
+  // Properties.
+  std::vector<double> radius;        // m
+  std::vector<double> mass;          // kg
+  std::vector<double> inverse_mass;  // 1/kg
+  std::vector<double> inertia;       // kg m^2 (2/5 m R^2, isotropic)
+  std::vector<double> inverse_inertia;
+  // Resultants of the current step.
+  std::vector<Vec3> force;   // N
+  std::vector<Vec3> torque;  // N m
+
+  std::size_t size() const { return radius.size(); }
+
+  BodyId add(const Vec3& x, double radius_m, double density_kg_m3) {
+    const double m = density_kg_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
+    const double i = 0.4 * m * radius_m * radius_m;
+    position.push_back(x);
+    velocity.push_back(Vec3::Zero());
+    angular_velocity.push_back(Vec3::Zero());
+    radius.push_back(radius_m);
+    mass.push_back(m);
+    inverse_mass.push_back(1.0 / m);
+    inertia.push_back(i);
+    inverse_inertia.push_back(1.0 / i);
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    return static_cast<BodyId>(radius.size() - 1);
+  }
+
+  double max_radius() const {
+    double r = 0;
+    for (double ri : radius) r = ri > r ? ri : r;
+    return r;
+  }
+  double min_radius() const {
+    double r = radius.empty() ? 0.0 : radius[0];
+    for (double ri : radius) r = ri < r ? ri : r;
+    return r;
+  }
+  double solid_volume() const {
+    double v = 0;
+    for (double r : radius) v += 4.0 / 3.0 * kPi * r * r * r;
+    return v;
+  }
+};
+
+}  // namespace triax

@@ -1,0 +1,146 @@
+// The paper's contact law (spec section 1): linear normal spring without
+// tension, incremental tangential spring with a Coulomb cap, and an optional
+// contact moment (rolling resistance) with its own cap.
+//
+// One function evaluates one contact; it is templated on the features so the
+// contact loop carries no per-contact branch on them.
+#pragma once
+
+#include <cmath>
+
+#include "../core_types.hpp"
+
+namespace triax {
+
+// Material of the grains (one material per scene).
+struct GrainMaterial {
+  double contact_modulus_Pa = 3.0e8;          // Ec
+  double stiffness_ratio = 0.3;               // nu_c = Ks / Kn
+  double friction_angle_deg = 18.0;           // mu (inter-particle)
+  double rolling_stiffness_coefficient = 0;   // beta: Kr = beta Ks Ra Rb
+  double rolling_limit_coefficient = 0;       // eta: |M| <= eta (Ra+Rb)/2 |Fn|
+  double density_kg_m3 = 2600.0;              // rho
+
+  bool has_rolling_resistance() const { return rolling_stiffness_coefficient > 0; }
+};
+
+// Stiffnesses of one contact between radii ra and rb.
+struct ContactStiffness {
+  double normal;   // Kn, N/m
+  double shear;    // Ks, N/m
+  double rolling;  // Kr, N m/rad
+};
+
+// Sphere-sphere: Kn = Ec 2 Ra Rb / (Ra + Rb) (paper eq. 3).
+inline ContactStiffness pair_stiffness(const GrainMaterial& m, double ra, double rb) {
+  const double kn = m.contact_modulus_Pa * 2.0 * ra * rb / (ra + rb);
+  const double ks = m.stiffness_ratio * kn;
+  return {kn, ks, m.rolling_stiffness_coefficient * ks * ra * rb};
+}
+
+// Sphere-wall: the wall acts as a virtual sphere of the same radius, as in
+// YADE, so Kn = Ec R (not the Rb -> infinity limit 2 Ec R).
+inline ContactStiffness wall_stiffness(const GrainMaterial& m, double r) { return pair_stiffness(m, r, r); }
+
+// Persistent state of one contact (kept while the contact lasts).
+struct ContactHistory {
+  Vec3 shear_force = Vec3::Zero();  // Fs on body b, tangent to the normal, N
+  Vec3 moment = Vec3::Zero();       // contact moment on body b, N m
+  Vec3 normal = Vec3::Zero();       // unit normal a -> b at the previous step
+  double normal_force = 0.0;        // |Fn|, N (0 when not touching)
+};
+
+// Inputs of one evaluation, in the global frame. Offsets are from each body
+// centre to the contact point (the middle of the overlap).
+struct ContactKinematics {
+  Vec3 normal;            // unit, from a to b
+  double overlap;         // U > 0
+  Vec3 offset_a, offset_b;
+  Vec3 velocity_a, velocity_b;
+  Vec3 angular_velocity_a, angular_velocity_b;
+};
+
+struct ContactResult {
+  Vec3 force_on_b;        // -force_on_a
+  Vec3 moment_on_b;       // -moment_on_a (the contact moment only)
+  double plastic_slide;   // J dissipated by Coulomb slip in this step
+  double plastic_roll;    // J dissipated by rolling beyond the cap in this step
+};
+
+// Scales a trial force (or moment) back onto the cone |F| <= limit.
+// The dissipation of the step is the work done on the spring minus the
+// change of its elastic energy, with the work by the trapezoidal rule
+// 1/2 (F_old + F_new) . du: the same rule the leapfrog kinetic energy obeys,
+// so that the energy balance closes to second order in the time step (a
+// plain F_new . du is first order).
+template <bool TrackEnergy>
+inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double stiffness, double& dissipated) {
+  const double n2 = trial.squaredNorm();
+  if (n2 <= limit * limit) return trial;
+  const double norm = std::sqrt(n2);
+  const Vec3 capped = norm > 0 ? Vec3(trial * (limit / norm)) : Vec3(Vec3::Zero());
+  if constexpr (TrackEnergy)
+    dissipated += (0.5 * (old + capped).dot(trial - old) - 0.5 * (capped.squaredNorm() - old.squaredNorm())) / stiffness;
+  return capped;
+}
+
+// Evaluate one touching contact and update its history.
+//  tan_friction: tan(mu) of this contact (grain or wall friction)
+//  rolling_limit: eta (Ra+Rb)/2, the lever of the rolling cap (m)
+template <bool Rolling, bool TrackEnergy>
+inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s, double tan_friction,
+                                      double rolling_limit, double dt, bool is_new, ContactHistory& h) {
+  ContactResult r{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
+  const Vec3& n = k.normal;
+  if (is_new) {
+    h.shear_force.setZero();
+    h.moment.setZero();
+    h.normal = n;
+  }
+  // Keep the stored shear force (and moment) attached to the contact frame:
+  // rotate by the tilt of the normal and by the mean spin about it.
+  const Vec3 tilt = h.normal.cross(n);
+  const double spin = 0.5 * dt * (k.angular_velocity_a + k.angular_velocity_b).dot(n);
+  const Vec3 frame_rotation = tilt + spin * n;
+  {
+    const double magnitude = h.shear_force.norm();
+    Vec3 fs = h.shear_force - h.shear_force.cross(frame_rotation);
+    fs -= fs.dot(n) * n;  // exactly tangent
+    const double rotated = fs.norm();
+    h.shear_force = rotated > 0 ? Vec3(fs * (magnitude / rotated)) : Vec3(Vec3::Zero());
+  }
+  if constexpr (Rolling) h.moment -= h.moment.cross(frame_rotation);
+  h.normal = n;
+
+  // Normal force, no tension (U > 0 here).
+  h.normal_force = s.normal * k.overlap;
+
+  // Incremental tangential displacement of b relative to a at the contact point.
+  const Vec3 va = k.velocity_a + k.angular_velocity_a.cross(k.offset_a);
+  const Vec3 vb = k.velocity_b + k.angular_velocity_b.cross(k.offset_b);
+  const Vec3 v_rel = vb - va;
+  const Vec3 v_tangent = v_rel - v_rel.dot(n) * n;
+  const Vec3 trial_shear = h.shear_force - s.shear * dt * v_tangent;
+  h.shear_force = cap_to_cone<TrackEnergy>(h.shear_force, trial_shear, tan_friction * h.normal_force, s.shear, r.plastic_slide);
+  r.force_on_b = h.normal_force * n + h.shear_force;
+
+  if constexpr (Rolling) {
+    // Contact moment from the incremental relative rotation (paper eq. 5).
+    const Vec3 relative_rotation = dt * (k.angular_velocity_b - k.angular_velocity_a);
+    const Vec3 trial_moment = h.moment - s.rolling * relative_rotation;
+    h.moment = cap_to_cone<TrackEnergy>(h.moment, trial_moment, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
+    r.moment_on_b = h.moment;
+  }
+  return r;
+}
+
+// Elastic energy stored in one contact (paper eq. 10), split in parts.
+struct ContactElasticEnergy {
+  double normal, shear, rolling;
+};
+inline ContactElasticEnergy contact_elastic_energy(const ContactHistory& h, const ContactStiffness& s) {
+  return {0.5 * h.normal_force * h.normal_force / s.normal, 0.5 * h.shear_force.squaredNorm() / s.shear,
+          s.rolling > 0 ? 0.5 * h.moment.squaredNorm() / s.rolling : 0.0};
+}
+
+}  // namespace triax

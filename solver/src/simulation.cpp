@@ -1,0 +1,435 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "integration/time_step.hpp"
+#include "measurements/deterministic_sum.hpp"
+
+namespace triax {
+
+namespace {
+inline double sign(double x) { return (x > 0) - (x < 0); }
+
+class StageClock {
+ public:
+  explicit StageClock(std::array<double, kStageCount>& acc) : acc_(acc), t_(std::chrono::steady_clock::now()) {}
+  void lap(Stage s) {
+    const auto now = std::chrono::steady_clock::now();
+    acc_[s] += std::chrono::duration<double>(now - t_).count();
+    t_ = now;
+  }
+
+ private:
+  std::array<double, kStageCount>& acc_;
+  std::chrono::steady_clock::time_point t_;
+};
+}  // namespace
+
+void Simulation::initialise() {
+  if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
+  dt_ = settings.time_step_s > 0
+            ? settings.time_step_s
+            : settings.time_step_safety_factor * critical_time_step(spheres, material, settings.coordination_bound);
+  neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : 0.5 * spheres.min_radius());
+  set_friction_angle(material.friction_angle_deg);
+  for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);
+  body_damping_work_.assign(spheres.size(), 0.0);
+  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  initialised_ = true;
+  // Energy the scene starts with: kinetic plus the elastic energy of any
+  // initial overlaps (no contact has been evaluated yet).
+  double elastic = 0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
+    const double u = ra + rb - (spheres.position[pairs_.b[p]] - spheres.position[pairs_.a[p]]).norm();
+    if (u > 0) elastic += 0.5 * pair_stiffness(material, ra, rb).normal * u * u;
+  }
+  energy_supplied_floor_ = elastic + kinetic_energy();
+}
+
+void Simulation::set_friction_angle(double degrees) {
+  material.friction_angle_deg = degrees;
+  tan_friction_ = std::tan(degrees_to_radians(degrees));
+}
+
+void Simulation::set_wall_friction(int w, double degrees) {
+  walls.wall[w].friction_angle_deg = degrees;
+  walls.wall[w].tan_friction = std::tan(degrees_to_radians(degrees));
+}
+
+void Simulation::step() {
+  if (!initialised_) initialise();
+  const bool rolling = material.has_rolling_resistance();
+  if (rolling) {
+    settings.track_energy ? step_impl<true, true>() : step_impl<true, false>();
+  } else {
+    settings.track_energy ? step_impl<false, true>() : step_impl<false, false>();
+  }
+  if (settings.stability_check_interval > 0 && step_ % settings.stability_check_interval == 0) check_stability();
+}
+
+template <bool Rolling, bool Energy>
+void Simulation::step_impl() {
+  StageClock clock(stage_seconds_);
+  if (neighbors_.needs_rebuild(neighbors_.max_displacement(spheres), walls))
+    neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  clock.lap(kNeighbors);
+  evaluate_pair_contacts<Rolling, Energy>();
+  evaluate_wall_contacts<Energy>();
+  clock.lap(kContacts);
+  assemble_forces<Energy>();
+  clock.lap(kAssemble);
+  update_walls<Energy>();
+  clock.lap(kWalls);
+  integrate<Energy>();
+  move_walls();
+  clock.lap(kIntegrate);
+  time_ += dt_;
+  ++step_;
+}
+
+template <bool Rolling, bool Energy>
+void Simulation::evaluate_pair_contacts() {
+  const std::size_t np = pairs_.size();
+  const auto& x = spheres.position;
+  const auto& v = spheres.velocity;
+  const auto& w = spheres.angular_velocity;
+  const auto& rad = spheres.radius;
+  const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
+#pragma omp parallel for schedule(static)
+  for (std::size_t p = 0; p < np; ++p) {
+    const BodyId a = pairs_.a[p], b = pairs_.b[p];
+    const Vec3 d = x[b] - x[a];
+    const double reach = rad[a] + rad[b];
+    const double dist2 = d.squaredNorm();
+    ContactHistory& h = pairs_.history[p];
+    if (dist2 >= reach * reach) {
+      pairs_.active[p] = 0;
+      h.normal_force = 0;
+      if constexpr (Energy) pairs_.dissipation_slide[p] = pairs_.dissipation_roll[p] = 0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    ContactKinematics k;
+    k.normal = d / dist;
+    k.overlap = reach - dist;
+    k.offset_a = (rad[a] - 0.5 * k.overlap) * k.normal;
+    k.offset_b = -(rad[b] - 0.5 * k.overlap) * k.normal;
+    k.velocity_a = v[a];
+    k.velocity_b = v[b];
+    k.angular_velocity_a = w[a];
+    k.angular_velocity_b = w[b];
+    const bool is_new = !pairs_.active[p];
+    pairs_.active[p] = 1;
+    const ContactResult r = evaluate_contact<Rolling, Energy>(k, pair_stiffness(material, rad[a], rad[b]), tan_mu,
+                                                              eta * 0.5 * reach, dt, is_new, h);
+    pairs_.force_on_b[p] = r.force_on_b;
+    pairs_.torque_on_b[p] = k.offset_b.cross(r.force_on_b) + r.moment_on_b;
+    pairs_.torque_on_a[p] = -k.offset_a.cross(r.force_on_b) - r.moment_on_b;
+    if constexpr (Energy) {
+      pairs_.dissipation_slide[p] = r.plastic_slide;
+      pairs_.dissipation_roll[p] = r.plastic_roll;
+    }
+  }
+}
+
+template <bool Energy>
+void Simulation::evaluate_wall_contacts() {
+  const std::size_t nw = wall_contacts_.size();
+  const double dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < nw; ++q) {
+    const BodyId i = wall_contacts_.sphere[q];
+    const int wi = wall_contacts_.wall[q];
+    const Wall& wall = walls.wall[wi];
+    const int axis = wall_axis(wi);
+    const double inward = WallBox::inward_sign(wi);
+    const double r = spheres.radius[i];
+    const double overlap = r - inward * (spheres.position[i][axis] - wall.position_m);
+    ContactHistory& h = wall_contacts_.history[q];
+    if (overlap <= 0) {
+      wall_contacts_.active[q] = 0;
+      h.normal_force = 0;
+      if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
+      continue;
+    }
+    ContactKinematics k;
+    k.normal = Vec3::Zero();
+    k.normal[axis] = -inward;  // from the sphere toward the wall
+    k.overlap = overlap;
+    k.offset_a = (r - 0.5 * overlap) * k.normal;
+    k.offset_b = Vec3::Zero();
+    k.velocity_a = spheres.velocity[i];
+    k.velocity_b = Vec3::Zero();
+    k.velocity_b[axis] = wall.velocity_m_s;
+    k.angular_velocity_a = spheres.angular_velocity[i];
+    k.angular_velocity_b = Vec3::Zero();
+    const bool is_new = !wall_contacts_.active[q];
+    wall_contacts_.active[q] = 1;
+    // No contact moment at walls: the walls are flat platens, not grains.
+    const ContactResult res =
+        evaluate_contact<false, Energy>(k, wall_stiffness(material, r), wall.tan_friction, 0.0, dt, is_new, h);
+    wall_contacts_.force_on_sphere[q] = -res.force_on_b;
+    wall_contacts_.torque_on_sphere[q] = k.offset_a.cross(-res.force_on_b);
+    if constexpr (Energy) wall_contacts_.dissipation_slide[q] = res.plastic_slide;
+  }
+}
+
+template <bool Energy>
+void Simulation::assemble_forces() {
+  const std::size_t n = spheres.size();
+  const auto& off = neighbors_.body_pair_offset;
+  const auto& entry = neighbors_.body_pair_entry;
+  const auto& woff = neighbors_.body_wall_offset;
+  std::vector<double> slide, roll;
+  if constexpr (Energy) {
+    slide.assign(n, 0.0);
+    roll.assign(n, 0.0);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    double ds = 0, dr = 0;
+    for (std::int32_t e = off[i]; e < off[i + 1]; ++e) {
+      const std::int32_t code = entry[e];
+      const std::size_t p = static_cast<std::size_t>(code >> 1);
+      if (!pairs_.active[p]) continue;
+      if (code & 1) {
+        f += pairs_.force_on_b[p];
+        t += pairs_.torque_on_b[p];
+      } else {
+        f -= pairs_.force_on_b[p];
+        t += pairs_.torque_on_a[p];
+      }
+      if constexpr (Energy) {
+        ds += 0.5 * pairs_.dissipation_slide[p];
+        dr += 0.5 * pairs_.dissipation_roll[p];
+      }
+    }
+    for (std::int32_t q = woff[i]; q < woff[i + 1]; ++q) {
+      if (!wall_contacts_.active[q]) continue;
+      f += wall_contacts_.force_on_sphere[q];
+      t += wall_contacts_.torque_on_sphere[q];
+      if constexpr (Energy) ds += wall_contacts_.dissipation_slide[q];
+    }
+    spheres.force[i] = f;
+    spheres.torque[i] = t;
+    if constexpr (Energy) {
+      slide[i] = ds;
+      roll[i] = dr;
+    }
+  }
+  if constexpr (Energy) {
+    ledger_.plastic_slide += deterministic_sum(n, [&](std::size_t i) { return slide[i]; });
+    ledger_.plastic_roll += deterministic_sum(n, [&](std::size_t i) { return roll[i]; });
+  }
+}
+
+template <bool Energy>
+void Simulation::update_walls() {
+  for (auto& w : walls.wall) {
+    w.force_N.setZero();
+    w.contact_stiffness_N_m = 0;
+  }
+  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
+    if (!wall_contacts_.active[q]) continue;
+    Wall& w = walls.wall[wall_contacts_.wall[q]];
+    w.force_N -= wall_contacts_.force_on_sphere[q];
+    w.contact_stiffness_N_m += wall_stiffness(material, spheres.radius[wall_contacts_.sphere[q]]).normal;
+  }
+  const ServoSettings& servo = walls.servo;
+  for (int wi = 0; wi < kWallCount; ++wi) {
+    Wall& w = walls.wall[wi];
+    switch (w.control) {
+      case WallControl::fixed:
+        w.velocity_m_s = 0;
+        break;
+      case WallControl::velocity:
+        break;  // set by the test driver
+      case WallControl::stress: {
+        // Move by the fraction `gain` of the displacement that would cancel
+        // the force error through the wall's current contact stiffness.
+        const double error_N = walls.normal_push(wi) - w.target_stress_Pa * walls.area(wi);
+        double outward = w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt_
+                                                     : -servo.max_speed_m_s;
+        outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+        w.velocity_m_s = wall_is_min(wi) ? -outward : outward;
+        break;
+      }
+    }
+    // Work of the wall on the grains over this step (force at t, mean of the
+    // velocities before and after t, as the leapfrog kinetic energy counts it).
+    const double mean_velocity = 0.5 * (w.previous_velocity_m_s + w.velocity_m_s);
+    ledger_.boundary_work += -w.force_N[wall_axis(wi)] * mean_velocity * dt_;
+  }
+}
+
+template <bool Energy>
+void Simulation::integrate() {
+  const std::size_t n = spheres.size();
+  const double dt = dt_, alpha = settings.damping;
+  auto& x = spheres.position;
+  auto& v = spheres.velocity;
+  auto& w = spheres.angular_velocity;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double im = spheres.inverse_mass[i], ii = spheres.inverse_inertia[i];
+    const Vec3 f = spheres.force[i], t = spheres.torque[i];
+    Vec3 fd, td;
+    // Local non-viscous damping, per component, against the sign of the
+    // velocity at time t (estimated from the half-step velocity).
+    for (int k = 0; k < 3; ++k) {
+      fd[k] = f[k] - alpha * sign(v[i][k] + 0.5 * dt * im * f[k]) * std::abs(f[k]);
+      td[k] = t[k] - alpha * sign(w[i][k] + 0.5 * dt * ii * t[k]) * std::abs(t[k]);
+    }
+    const Vec3 v_new = v[i] + dt * im * fd;
+    const Vec3 w_new = w[i] + dt * ii * td;
+    if constexpr (Energy)
+      body_damping_work_[i] = -0.5 * dt * ((fd - f).dot(v[i] + v_new) + (td - t).dot(w[i] + w_new));
+    v[i] = v_new;
+    w[i] = w_new;
+    x[i] += dt * v_new;
+    // Keep the damped resultants: they give the velocities before the kick,
+    // which the kinetic energy at time t needs.
+    spheres.force[i] = fd;
+    spheres.torque[i] = td;
+  }
+  if constexpr (Energy) ledger_.damping += deterministic_sum(n, [&](std::size_t i) { return body_damping_work_[i]; });
+}
+
+void Simulation::move_walls() {
+  for (auto& w : walls.wall) {
+    w.position_m += dt_ * w.velocity_m_s;
+    w.previous_velocity_m_s = w.velocity_m_s;
+  }
+}
+
+EnergySnapshot Simulation::energy_state() const {
+  const std::size_t n = spheres.size();
+  const auto& off = neighbors_.body_pair_offset;
+  const auto& entry = neighbors_.body_pair_entry;
+  const auto& woff = neighbors_.body_wall_offset;
+  // Per body: half of each of its contacts' energy, in the fixed incidence
+  // order, then a deterministic sum over bodies.
+  std::vector<std::array<double, 5>> per_body(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, 5> e{};
+    for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::size_t p = static_cast<std::size_t>(entry[k] >> 1);
+      if (!pairs_.active[p]) continue;
+      const auto c = contact_elastic_energy(pairs_.history[p],
+                                            pair_stiffness(material, spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]));
+      e[0] += 0.5 * c.normal;
+      e[1] += 0.5 * c.shear;
+      e[2] += 0.5 * c.rolling;
+    }
+    for (std::int32_t q = woff[i]; q < woff[i + 1]; ++q) {
+      if (!wall_contacts_.active[q]) continue;
+      auto s = wall_stiffness(material, spheres.radius[i]);
+      s.rolling = 0;
+      const auto c = contact_elastic_energy(wall_contacts_.history[q], s);
+      e[0] += c.normal;
+      e[1] += c.shear;
+    }
+    const auto k = kinetic_energy_of(i);
+    e[3] = k[0];
+    e[4] = k[1];
+    per_body[i] = e;
+  }
+  EnergySnapshot s;
+  s.elastic_normal = deterministic_sum(n, [&](std::size_t i) { return per_body[i][0]; });
+  s.elastic_shear = deterministic_sum(n, [&](std::size_t i) { return per_body[i][1]; });
+  s.elastic_roll = deterministic_sum(n, [&](std::size_t i) { return per_body[i][2]; });
+  s.kinetic_trans = deterministic_sum(n, [&](std::size_t i) { return per_body[i][3]; });
+  s.kinetic_rot = deterministic_sum(n, [&](std::size_t i) { return per_body[i][4]; });
+  return s;
+}
+
+// Kinetic energy at the time t of the last force evaluation, as the product
+// of the half-step velocities, 1/2 m v(t - dt/2) . v(t + dt/2): with it the
+// elastic energy at t and the work done up to t balance exactly for linear
+// springs (the plain 1/2 m v(t + dt/2)^2 is off by half a step of work).
+std::array<double, 2> Simulation::kinetic_energy_of(std::size_t i) const {
+  const Vec3& v = spheres.velocity[i];
+  const Vec3& w = spheres.angular_velocity[i];
+  if (step_ == 0) return {0.5 * spheres.mass[i] * v.squaredNorm(), 0.5 * spheres.inertia[i] * w.squaredNorm()};
+  const Vec3 v_before = v - dt_ * spheres.inverse_mass[i] * spheres.force[i];
+  const Vec3 w_before = w - dt_ * spheres.inverse_inertia[i] * spheres.torque[i];
+  return {0.5 * spheres.mass[i] * v.dot(v_before), 0.5 * spheres.inertia[i] * w.dot(w_before)};
+}
+
+double Simulation::kinetic_energy() const {
+  return deterministic_sum(spheres.size(), [&](std::size_t i) {
+    const auto k = kinetic_energy_of(i);
+    return k[0] + k[1];
+  });
+}
+
+std::size_t Simulation::contact_count() const {
+  std::size_t c = 0;
+  for (auto a : pairs_.active) c += a;
+  return c;
+}
+
+std::size_t Simulation::wall_contact_count() const {
+  std::size_t c = 0;
+  for (auto a : wall_contacts_.active) c += a;
+  return c;
+}
+
+std::vector<int> Simulation::contacts_per_sphere() const {
+  std::vector<int> z(spheres.size(), 0);
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    if (pairs_.active[p]) {
+      ++z[pairs_.a[p]];
+      ++z[pairs_.b[p]];
+    }
+  return z;
+}
+
+void Simulation::check_stability() const {
+  auto fail = [&](const std::string& what) {
+    std::ostringstream m;
+    m << "unstable at step " << step_ << " (t = " << time_ << " s, dt = " << dt_ << " s): " << what
+      << "; lower time_step.safety_factor or check the stiffness";
+    throw SimulationError(m.str());
+  };
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    if (!spheres.position[i].allFinite() || !spheres.velocity[i].allFinite() ||
+        !spheres.angular_velocity[i].allFinite())
+      fail("body " + std::to_string(i) + " has a non-finite position or velocity");
+  }
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    if (!pairs_.active[p]) continue;
+    const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
+    const double overlap = pairs_.history[p].normal_force / pair_stiffness(material, ra, rb).normal;
+    if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
+      std::ostringstream m;
+      m << "bodies " << pairs_.a[p] << " and " << pairs_.b[p] << " overlap by "
+        << 100.0 * overlap / std::min(ra, rb) << " % of the smaller radius (limit "
+        << 100.0 * settings.max_overlap_fraction << " %)";
+      fail(m.str());
+    }
+  }
+  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
+    if (!wall_contacts_.active[q]) continue;
+    const double r = spheres.radius[wall_contacts_.sphere[q]];
+    if (wall_contacts_.history[q].normal_force / wall_stiffness(material, r).normal > settings.max_overlap_fraction * r)
+      fail("body " + std::to_string(wall_contacts_.sphere[q]) + " penetrates wall " +
+           wall_name(wall_contacts_.wall[q]) + " beyond the overlap limit");
+  }
+  // Energy cannot appear from nothing: kinetic energy beyond twice what the
+  // scene started with plus the work the walls have done means blow-up.
+  const double supplied = energy_supplied_floor_ + std::max(0.0, ledger_.boundary_work);
+  const double ek = kinetic_energy();
+  if (ek > 2.0 * supplied + 1e-12) {
+    std::ostringstream m;
+    m << "kinetic energy " << ek << " J exceeds twice the energy supplied (" << supplied << " J)";
+    fail(m.str());
+  }
+}
+
+}  // namespace triax

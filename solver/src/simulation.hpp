@@ -1,0 +1,117 @@
+// One DEM scene and its time step.
+//
+// A step is a fixed sequence of stages (see ARCHITECTURE.md):
+//   1. neighbours  rebuild the Verlet lists if the skin is used up
+//   2. contacts    evaluate every candidate pair and sphere-wall contact
+//   3. assemble    sum contact forces onto each body, in a fixed order
+//   4. walls       measure wall forces, servo the walls, account their work
+//   5. integrate   local damping, kick (velocities), drift (positions)
+//   6. move walls
+// The features a scene uses (rolling resistance, energy bookkeeping) are
+// chosen once, by instantiating the step for them; no stage tests them per
+// contact.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+
+#include "bodies/sphere_store.hpp"
+#include "boundaries/wall_box.hpp"
+#include "contacts/contact_store.hpp"
+#include "contacts/neighbor_list.hpp"
+#include "laws/linear_contact_law.hpp"
+#include "measurements/energy_ledger.hpp"
+
+namespace triax {
+
+struct SimulationSettings {
+  double time_step_s = 0;          // 0: safety_factor x the critical estimate
+  double time_step_safety_factor = 0.3;
+  double coordination_bound = 12;  // z in the critical-step estimate
+  double damping = 0;              // alpha, local non-viscous damping
+  double skin_m = 0;               // 0: half the smallest radius
+  bool track_energy = true;        // plastic/damping dissipation every step
+  double max_overlap_fraction = 0.5;  // of the smaller radius, else unstable
+  int stability_check_interval = 200;  // steps between instability checks
+};
+
+enum Stage { kNeighbors, kContacts, kAssemble, kWalls, kIntegrate, kStageCount };
+inline const char* stage_name(int s) {
+  static const char* n[] = {"neighbours", "contacts", "assemble", "walls", "integrate"};
+  return n[s];
+}
+
+class Simulation {
+ public:
+  SphereStore spheres;
+  WallBox walls;
+  GrainMaterial material;
+  SimulationSettings settings;
+
+  // Fix the time step and skin; call after bodies, walls and material are set.
+  void initialise();
+
+  void step();
+  void run_steps(std::int64_t n) {
+    for (std::int64_t i = 0; i < n; ++i) step();
+  }
+
+  double time_step() const { return dt_; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+
+  // Change the grain friction (preparation uses a different one).
+  void set_friction_angle(double degrees);
+  void set_wall_friction(int w, double degrees);
+
+  const EnergyLedger& ledger() const { return ledger_; }
+  EnergySnapshot energy_state() const;  // elastic + kinetic, now
+  double kinetic_energy() const;  // at the time of the last force evaluation
+  std::array<double, 2> kinetic_energy_of(std::size_t body) const;  // translation, rotation
+
+  std::size_t contact_count() const;       // sphere-sphere contacts touching
+  std::size_t wall_contact_count() const;  // sphere-wall contacts touching
+  // Number of contacts of each sphere (sphere-sphere only).
+  std::vector<int> contacts_per_sphere() const;
+
+  const PairContacts& pair_contacts() const { return pairs_; }
+  const WallContacts& wall_contacts() const { return wall_contacts_; }
+  const NeighborList& neighbor_list() const { return neighbors_; }
+  const std::array<double, kStageCount>& stage_seconds() const { return stage_seconds_; }
+
+  // Throws SimulationError naming the step and body if the state is unusable.
+  void check_stability() const;
+
+ private:
+  template <bool Rolling, bool Energy>
+  void step_impl();
+  template <bool Rolling, bool Energy>
+  void evaluate_pair_contacts();
+  template <bool Energy>
+  void evaluate_wall_contacts();
+  template <bool Energy>
+  void assemble_forces();
+  template <bool Energy>
+  void update_walls();
+  template <bool Energy>
+  void integrate();
+  void move_walls();
+
+  double dt_ = 0;
+  double time_ = 0;
+  std::int64_t step_ = 0;
+  double tan_friction_ = 0;
+  double energy_supplied_floor_ = 0;  // initial elastic + kinetic energy
+  bool initialised_ = false;
+  double last_displacement_ = 1e300;
+
+  NeighborList neighbors_;
+  PairContacts pairs_;
+  WallContacts wall_contacts_;
+  EnergyLedger ledger_;
+  std::vector<double> body_damping_work_;
+  std::array<double, kStageCount> stage_seconds_{};
+};
+
+}  // namespace triax

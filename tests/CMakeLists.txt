@@ -1,0 +1,5 @@
+file(GLOB TRIAX_TEST_SOURCES CONFIGURE_DEPENDS cpp/*.cpp)
+add_executable(triax_tests ${TRIAX_TEST_SOURCES})
+target_link_libraries(triax_tests PRIVATE triax_core GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")

@@ -1,0 +1,80 @@
+// Small scenes shared by the tests.
+#pragma once
+
+#include <gsl/gsl_rng.h>
+
+#include "simulation.hpp"
+#include "specimen/grid_generator.hpp"
+
+namespace triax::testing {
+
+inline void walls_far_away(Simulation& sim) {
+  for (int w = 0; w < kWallCount; ++w) {
+    sim.walls.wall[w].position_m = wall_is_min(w) ? -10.0 : 10.0;
+    sim.walls.wall[w].control = WallControl::fixed;
+  }
+}
+
+inline GrainMaterial sand_with_moments() {
+  GrainMaterial m;
+  m.contact_modulus_Pa = 3e8;
+  m.stiffness_ratio = 0.3;
+  m.friction_angle_deg = 18;
+  m.rolling_stiffness_coefficient = 0.7;
+  m.rolling_limit_coefficient = 0.4;
+  m.density_kg_m3 = 2600;
+  return m;
+}
+
+// About 270 grains of 2.5-7.5 mm on an 8 mm grid, walls on the grid box.
+inline Simulation grid_packing(std::uint64_t seed = 7, double damping = 0.08) {
+  Simulation sim;
+  sim.material = sand_with_moments();
+  sim.settings.damping = damping;
+  generate_grid_specimen(sim, Grading{}, 270 * 8.18e-8, 0.008, seed);
+  return sim;
+}
+
+// Move all six walls inward at `speed` for `steps` steps.
+inline void compress(Simulation& sim, double speed, std::int64_t steps) {
+  for (int w = 0; w < kWallCount; ++w) {
+    sim.walls.wall[w].control = WallControl::velocity;
+    sim.walls.wall[w].velocity_m_s = WallBox::inward_sign(w) * speed;
+  }
+  sim.run_steps(steps);
+}
+
+// Servo all six walls to an isotropic stress for `steps` steps.
+inline void compress_to_stress(Simulation& sim, double stress_Pa, std::int64_t steps) {
+  sim.walls.servo.max_speed_m_s = 0.5;
+  for (auto& w : sim.walls.wall) {
+    w.control = WallControl::stress;
+    w.target_stress_Pa = stress_Pa;
+  }
+  sim.run_steps(steps);
+}
+
+inline void stop_walls(Simulation& sim) {
+  for (auto& w : sim.walls.wall) {
+    w.control = WallControl::fixed;
+    w.velocity_m_s = 0;
+  }
+}
+
+inline void random_velocities(Simulation& sim, double speed, unsigned long seed) {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  for (std::size_t i = 0; i < sim.spheres.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      sim.spheres.velocity[i][k] = speed * (2 * gsl_rng_uniform(rng) - 1);
+      sim.spheres.angular_velocity[i][k] = speed / sim.spheres.radius[i] * (2 * gsl_rng_uniform(rng) - 1);
+    }
+  gsl_rng_free(rng);
+}
+
+inline double energy_total(const Simulation& sim) {
+  const EnergySnapshot e = sim.energy_state();
+  return e.elastic() + e.kinetic() + sim.ledger().plastic() + sim.ledger().damping;
+}
+
+}  // namespace triax::testing

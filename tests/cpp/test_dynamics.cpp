@@ -1,0 +1,179 @@
+// Whole-simulation physics: two-body collisions, energy balance, damping,
+// momentum, and the determinism the solver promises.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "scenes.hpp"
+
+using namespace triax;
+using namespace triax::testing;
+
+TEST(Collision, HeadOnDurationAndRestitutionMatchTheLinearSpring) {
+  Simulation sim;
+  sim.material = sand_with_moments();
+  sim.material.contact_modulus_Pa = 1e8;
+  walls_far_away(sim);
+  const double r = 1e-3, v0 = 0.05;
+  sim.spheres.add(Vec3(-r - 1e-6, 0, 0), r, 2600);
+  sim.spheres.add(Vec3(r + 1e-6, 0, 0), r, 2600);
+  sim.spheres.velocity[0] = Vec3(v0, 0, 0);
+  sim.spheres.velocity[1] = Vec3(-v0, 0, 0);
+  const double m_eff = 0.5 * sim.spheres.mass[0];
+  const double kn = pair_stiffness(sim.material, r, r).normal;
+  const double duration = kPi * std::sqrt(m_eff / kn);
+  sim.settings.time_step_s = duration / 2000;
+  sim.initialise();
+  const double e0 = sim.kinetic_energy();
+  int contact_steps = 0;
+  double worst_energy_error = 0;
+  for (int i = 0; i < 8000; ++i) {
+    sim.step();
+    contact_steps += static_cast<int>(sim.contact_count());
+    worst_energy_error = std::max(worst_energy_error, std::abs(energy_total(sim) - e0) / e0);
+  }
+  EXPECT_NEAR(contact_steps * sim.time_step(), duration, 0.01 * duration);
+  const double restitution = (sim.spheres.velocity[1].x() - sim.spheres.velocity[0].x()) / (2 * v0);
+  EXPECT_NEAR(restitution, 1.0, 1e-3);
+  EXPECT_LT(worst_energy_error, 1e-3);
+  EXPECT_EQ(sim.ledger().plastic(), 0.0);
+}
+
+TEST(Collision, TangentialImpactSlidesAndDissipatesFrictionWork) {
+  // An oblique impact with a large tangential speed slides over the whole
+  // contact: the energy lost equals the friction work, kept in D_plastic.
+  Simulation sim;
+  sim.material = sand_with_moments();
+  sim.material.rolling_stiffness_coefficient = 0;
+  walls_far_away(sim);
+  const double r = 1e-3;
+  sim.spheres.add(Vec3(-r, -0.2 * r, 0), r, 2600);
+  sim.spheres.add(Vec3(r, 0.2 * r, 0), r, 2600);
+  sim.spheres.velocity[0] = Vec3(0.05, 0.2, 0);
+  sim.spheres.velocity[1] = Vec3(-0.05, -0.2, 0);
+  sim.settings.time_step_safety_factor = 0.05;
+  sim.initialise();
+  const double e0 = sim.kinetic_energy();
+  sim.run_steps(20000);
+  ASSERT_EQ(sim.contact_count(), 0u);
+  const double lost = e0 - sim.kinetic_energy();
+  EXPECT_GT(sim.ledger().plastic_slide, 0.01 * e0);
+  EXPECT_NEAR(lost, sim.ledger().plastic_slide, 2e-3 * e0);
+}
+
+TEST(EnergyBalance, CompressedPackingClosesWithinOnePerMille) {
+  Simulation sim = grid_packing();
+  sim.initialise();
+  compress_to_stress(sim, 2e5, 60000);  // dynamic compaction to 200 kPa
+  // Jammed under the servo: a contact network carries the confining stress.
+  ASSERT_GT(sim.contact_count(), sim.spheres.size() / 2);
+  for (int w = 0; w < kWallCount; ++w) ASSERT_NEAR(sim.walls.normal_stress(w), 2e5, 0.05 * 2e5) << wall_name(w);
+  const double w_servo = sim.ledger().boundary_work;
+  compress(sim, 0.05, 20000);  // then squeezed at constant speed
+  const EnergyLedger& l = sim.ledger();
+  ASSERT_GT(l.boundary_work, 1.2 * w_servo);
+  const EnergySnapshot e = sim.energy_state();
+  const double closure = std::abs(l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping));
+  EXPECT_LT(closure, 1e-3 * l.boundary_work) << "W = " << l.boundary_work;
+  EXPECT_GT(l.plastic_slide, 0.0);
+  EXPECT_GT(l.plastic_roll, 0.0);
+  EXPECT_GT(l.damping, 0.0);
+}
+
+TEST(Damping, RemovedEnergyEqualsDampingDissipation) {
+  Simulation sim = grid_packing(11, 0.0);
+  sim.material.friction_angle_deg = 0;  // elastic grains: only damping can dissipate
+  sim.material.rolling_stiffness_coefficient = 0;
+  sim.initialise();
+  compress_to_stress(sim, 2e5, 60000);
+  stop_walls(sim);
+  random_velocities(sim, 0.05, 3);
+  const double start = energy_total(sim);
+  const double damping_before = sim.ledger().damping;
+  ASSERT_EQ(damping_before, 0.0);  // alpha = 0 so far
+  // alpha = 0: a dense packing under fixed walls keeps its energy.
+  sim.run_steps(5000);
+  EXPECT_NEAR(energy_total(sim), start, 1e-3 * start);
+  EXPECT_EQ(sim.ledger().damping, 0.0);
+  EXPECT_EQ(sim.ledger().plastic(), 0.0);
+  // alpha = 0.2: what leaves the mechanical energy is D_damping.
+  sim.settings.damping = 0.2;
+  const double mechanical_before = sim.energy_state().elastic() + sim.energy_state().kinetic();
+  sim.run_steps(5000);
+  const double mechanical_after = sim.energy_state().elastic() + sim.energy_state().kinetic();
+  const double removed = mechanical_before - mechanical_after;
+  EXPECT_GT(removed, 0.1 * mechanical_before);
+  EXPECT_NEAR(sim.ledger().damping, removed, 2e-3 * mechanical_before);
+}
+
+TEST(Momentum, WallFreeCloudConservesLinearMomentum) {
+  Simulation sim = grid_packing(5, 0.0);
+  walls_far_away(sim);
+  // Squeeze the grid so that grains collide soon: spacing 10 mm -> 8 mm.
+  for (auto& x : sim.spheres.position) x *= 0.8;
+  random_velocities(sim, 0.3, 9);
+  sim.initialise();
+  auto momentum = [&] {
+    Vec3 p = Vec3::Zero();
+    for (std::size_t i = 0; i < sim.spheres.size(); ++i) p += sim.spheres.mass[i] * sim.spheres.velocity[i];
+    return p;
+  };
+  double scale = 0;
+  for (std::size_t i = 0; i < sim.spheres.size(); ++i) scale += sim.spheres.mass[i] * sim.spheres.velocity[i].norm();
+  const Vec3 p0 = momentum();
+  sim.run_steps(20000);
+  ASSERT_GT(sim.ledger().plastic(), 0.0);  // collisions did happen
+  EXPECT_LT((momentum() - p0).norm(), 1e-12 * scale);
+}
+
+namespace {
+Simulation loaded_packing(double skin_fraction, int threads) {
+  omp_set_num_threads(threads);
+  Simulation sim = grid_packing(21);
+  sim.settings.skin_m = skin_fraction * sim.spheres.min_radius();
+  sim.initialise();
+  compress(sim, 0.5, 15000);
+  omp_set_num_threads(2);
+  return sim;
+}
+void expect_bitwise_equal(const Simulation& a, const Simulation& b) {
+  ASSERT_EQ(a.spheres.size(), b.spheres.size());
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(a.spheres.position[i][k], b.spheres.position[i][k]) << "body " << i;
+      ASSERT_EQ(a.spheres.angular_velocity[i][k], b.spheres.angular_velocity[i][k]) << "body " << i;
+    }
+  }
+  EXPECT_EQ(a.ledger().boundary_work, b.ledger().boundary_work);
+  EXPECT_EQ(a.ledger().plastic_slide, b.ledger().plastic_slide);
+  EXPECT_EQ(a.ledger().damping, b.ledger().damping);
+  EXPECT_EQ(a.energy_state().elastic_shear, b.energy_state().elastic_shear);
+}
+}  // namespace
+
+TEST(Determinism, ResultsDoNotDependOnTheSkin) {
+  const Simulation thin = loaded_packing(0.05, 2);
+  const Simulation thick = loaded_packing(1.0, 2);
+  EXPECT_GT(thin.neighbor_list().build_count(), 3 * thick.neighbor_list().build_count());
+  expect_bitwise_equal(thin, thick);
+}
+
+TEST(Determinism, ResultsDoNotDependOnTheThreadCount) {
+  expect_bitwise_equal(loaded_packing(0.5, 1), loaded_packing(0.5, 2));
+}
+
+TEST(Stability, TooLargeATimeStepStopsWithAMessageNamingStepAndBody) {
+  Simulation sim = grid_packing();
+  sim.settings.time_step_safety_factor = 5.0;  // far beyond the critical step
+  sim.settings.stability_check_interval = 50;
+  sim.initialise();
+  try {
+    compress(sim, 0.5, 200000);
+    FAIL() << "an unstable run went on";
+  } catch (const SimulationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("unstable at step"), std::string::npos) << m;
+    EXPECT_TRUE(m.find("bod") != std::string::npos || m.find("kinetic energy") != std::string::npos) << m;
+  }
+}
