@@ -306,6 +306,46 @@ void Simulation::move_walls() {
   }
 }
 
+SimulationState Simulation::save_state() const {
+  SimulationState st;
+  st.position = spheres.position;
+  st.velocity = spheres.velocity;
+  st.angular_velocity = spheres.angular_velocity;
+  st.force = spheres.force;
+  st.torque = spheres.torque;
+  st.radius = spheres.radius;
+  st.pairs = pairs_;
+  st.wall_contacts = wall_contacts_;
+  st.walls = walls.wall;
+  st.ledger = ledger_;
+  st.time = time_;
+  st.time_step = dt_;
+  st.friction_angle_deg = material.friction_angle_deg;
+  st.energy_supplied_floor = energy_supplied_floor_;
+  st.step = step_;
+  return st;
+}
+
+void Simulation::restore_state(const SimulationState& st) {
+  spheres = SphereStore{};
+  for (std::size_t i = 0; i < st.radius.size(); ++i) spheres.add(st.position[i], st.radius[i], material.density_kg_m3);
+  spheres.velocity = st.velocity;
+  spheres.angular_velocity = st.angular_velocity;
+  spheres.force = st.force;
+  spheres.torque = st.torque;
+  walls.wall = st.walls;
+  initialise();
+  dt_ = st.time_step;
+  time_ = st.time;
+  step_ = st.step;
+  ledger_ = st.ledger;
+  energy_supplied_floor_ = st.energy_supplied_floor;
+  set_friction_angle(st.friction_angle_deg);
+  pairs_ = st.pairs;
+  wall_contacts_ = st.wall_contacts;
+  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+}
+
 EnergySnapshot Simulation::energy_state() const {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;

@@ -42,6 +42,19 @@ inline const char* stage_name(int s) {
   return n[s];
 }
 
+// Everything needed to continue a run bit for bit (checkpoints, prepared
+// specimens): bodies, contact histories, walls, clocks and the ledger.
+struct SimulationState {
+  std::vector<Vec3> position, velocity, angular_velocity, force, torque;
+  std::vector<double> radius;
+  PairContacts pairs;
+  WallContacts wall_contacts;
+  std::array<Wall, kWallCount> walls;
+  EnergyLedger ledger;
+  double time = 0, time_step = 0, friction_angle_deg = 0, energy_supplied_floor = 0;
+  std::int64_t step = 0;
+};
+
 class Simulation {
  public:
   SphereStore spheres;
@@ -79,6 +92,11 @@ class Simulation {
   const WallContacts& wall_contacts() const { return wall_contacts_; }
   const NeighborList& neighbor_list() const { return neighbors_; }
   const std::array<double, kStageCount>& stage_seconds() const { return stage_seconds_; }
+
+  SimulationState save_state() const;
+  // Restore onto a Simulation with the same material and settings; the
+  // neighbour lists are rebuilt (which never changes results).
+  void restore_state(const SimulationState& state);
 
   // Throws SimulationError naming the step and body if the state is unusable.
   void check_stability() const;

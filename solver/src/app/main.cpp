@@ -1,1 +1,233 @@
-int main() { return 0; }
+// triax: the command-line front end.
+//   triax run SCENE.yaml -o OUT.h5 [--specimen PREPARED.h5]
+//   triax prepare SCENE.yaml -o PREPARED.h5
+//   triax check SCENE.yaml
+//   triax schema
+// Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
+// (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
+#include <omp.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "io/result_file.hpp"
+#include "io/scene.hpp"
+#include "version.hpp"
+
+using namespace triax;
+
+namespace {
+
+std::atomic<int> g_signal{0};
+void on_signal(int s) { g_signal = s; }
+
+std::string duration_text(double s) {
+  char b[64];
+  if (s < 120)
+    std::snprintf(b, sizeof b, "%.0fs", s);
+  else if (s < 7200)
+    std::snprintf(b, sizeof b, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+  else
+    std::snprintf(b, sizeof b, "%.0fh%02.0fm", std::floor(s / 3600), std::fmod(s / 60, 60));
+  return b;
+}
+
+// One progress line on stderr: strain reached, speed, time left.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO)), start_(now()), last_(start_) {}
+  void update(const TriaxialTest& t, bool force = false) {
+    if (quiet_) return;
+    const double wall = seconds(now() - start_);
+    if (!force && seconds(now() - last_) < (tty_ ? 1.0 : 30.0)) return;
+    const Simulation& s = t.simulation();
+    const double steps_per_s = (s.step_count() - last_step_) / std::max(1e-9, seconds(now() - last_));
+    last_ = now();
+    last_step_ = s.step_count();
+    char line[256];
+    if (t.stage() == TestStage::loading || t.stage() == TestStage::done) {
+      const double p = t.progress();
+      if (p > 0 && loading_start_wall_ < 0) loading_start_wall_ = wall;
+      const double eta = p > 0.001 ? (wall - loading_start_wall_) * (1 - p) / p : 0;
+      std::snprintf(line, sizeof line, "loading: eps1 %5.2f %% of %.0f %% | %8.3g steps/s | %8.3g particle-steps/s | ETA %s",
+                    100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.spheres.size(),
+                    p > 0.001 ? duration_text(eta).c_str() : "?");
+    } else {
+      const EnergySnapshot e = s.energy_state();
+      std::snprintf(line, sizeof line, "%s: t %.4f s | e %.3f | sigma_z %.3g Pa | Ek/Ee %.2e | %8.3g steps/s",
+                    test_stage_name(t.stage()), s.time(), t.void_ratio(), s.walls.normal_stress(4),
+                    e.kinetic() / std::max(e.elastic(), 1e-300), steps_per_s);
+    }
+    if (tty_)
+      std::fprintf(stderr, "\r\033[K%s", line);
+    else
+      std::fprintf(stderr, "%s\n", line);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (!quiet_ && tty_) std::fprintf(stderr, "\n");
+  }
+  double elapsed() const { return seconds(now() - start_); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  static clock::time_point now() { return clock::now(); }
+  static double seconds(clock::duration d) { return std::chrono::duration<double>(d).count(); }
+  bool quiet_, tty_;
+  clock::time_point start_, last_;
+  std::int64_t last_step_ = 0;
+  double loading_start_wall_ = -1;
+};
+
+struct RunOptions {
+  std::string scene, output, specimen;
+  int threads = 0;
+  bool no_resume = false, quiet = false, prepare_only = false;
+};
+
+int run(const RunOptions& o, const std::string& command) {
+  const TriaxialScene scene = load_scene(o.scene);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  TriaxialTest test(scene);
+  if (o.threads <= 0 && scene.threads > 0) omp_set_num_threads(scene.threads);
+  const std::string checkpoint = o.output + ".checkpoint";
+  bool resumed = false;
+  if (!o.no_resume && std::filesystem::exists(checkpoint)) {
+    LoadedState st = read_state_file(checkpoint);
+    if (st.scene_yaml != scene.yaml_text)
+      throw SceneError(checkpoint + ": checkpoint of another scene; delete it or pass --no-resume");
+    test.restore(st.simulation, st.driver, st.series, st.snapshots);
+    std::fprintf(stderr, "triax: resuming from %s at step %lld (%s)\n", checkpoint.c_str(),
+                 static_cast<long long>(test.simulation().step_count()), test_stage_name(test.stage()));
+    resumed = true;
+  }
+  if (!resumed) {
+    if (!o.specimen.empty()) {
+      LoadedState st = read_state_file(o.specimen);
+      if (st.kind != "specimen") throw SceneError(o.specimen + ": not a prepared specimen (kind " + st.kind + ")");
+      if (st.specimen_key != specimen_key(scene)) {
+        // Name the first key that differs.
+        std::istringstream a(st.specimen_key), b(specimen_key(scene));
+        std::string la, lb;
+        while (std::getline(a, la) && std::getline(b, lb))
+          if (la != lb) break;
+        throw SceneError(o.specimen + ": prepared with " + la + ", but the scene has " + lb);
+      }
+      test.restore_prepared(st.simulation, st.driver);
+    } else {
+      test.generate();
+    }
+  }
+  if (o.prepare_only) test.stop_after_preparation();
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  Progress progress(o.quiet);
+  if (!o.quiet)
+    std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads, inertial number %.2g\n",
+                 test.simulation().spheres.size(), test.simulation().time_step(), omp_get_max_threads(),
+                 test.inertial_number());
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  while (test.advance(500)) {
+    progress.update(test);
+    const bool interrupted = g_signal != 0;
+    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count();
+    if (test.checkpoint_safe() &&
+        (interrupted || (scene.checkpoint_interval_s > 0 && since > scene.checkpoint_interval_s))) {
+      write_state_file(checkpoint, test, "checkpoint");
+      last_checkpoint = std::chrono::steady_clock::now();
+      if (interrupted) {
+        progress.finish();
+        std::fprintf(stderr, "triax: interrupted; checkpoint written to %s (run the same command to resume)\n",
+                     checkpoint.c_str());
+        return 128 + g_signal;
+      }
+    } else if (interrupted && !test.checkpoint_safe()) {
+      continue;  // a few more steps to finish the pending measurement
+    }
+  }
+  progress.update(test, true);
+  progress.finish();
+  RunInfo info;
+  info.wall_time_s = progress.elapsed();
+  info.threads = omp_get_max_threads();
+  info.command = command;
+  if (o.prepare_only)
+    write_state_file(o.output, test, "specimen");
+  else
+    write_result_file(o.output, test, info);
+  std::error_code ignored;
+  std::filesystem::remove(checkpoint, ignored);
+  if (!o.quiet) {
+    const auto& st = test.simulation().stage_seconds();
+    double total = 0;
+    for (double s : st) total += s;
+    std::fprintf(stderr, "triax: wrote %s (%lld steps, %.1f s", o.output.c_str(),
+                 static_cast<long long>(test.simulation().step_count()), info.wall_time_s);
+    for (int s = 0; s < kStageCount; ++s) std::fprintf(stderr, "; %s %.0f %%", stage_name(s), 100 * st[s] / total);
+    std::fprintf(stderr, ")\n");
+    std::fprintf(stderr, "triax: prepared e = %.4f (interior %.4f)\n", test.prepared_void_ratio(),
+                 test.prepared_void_ratio_interior());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"triax: DEM triaxial tests (Kozicki, Tejchman & Muehlhaus 2014)"};
+  app.set_version_flag("--version", std::string("triax ") + kVersion + " (" + kGitCommit + ")");
+  app.require_subcommand(1);
+  RunOptions o;
+  auto* run_cmd = app.add_subcommand("run", "run a scene and write its result file");
+  run_cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
+  run_cmd->add_option("-o,--output", o.output, "result file (HDF5)")->required();
+  run_cmd->add_option("--specimen", o.specimen, "start from a prepared specimen (from `triax prepare`)");
+  run_cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
+  run_cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint");
+  run_cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+  auto* prep_cmd = app.add_subcommand("prepare", "generate and prepare a specimen, write its state file");
+  prep_cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
+  prep_cmd->add_option("-o,--output", o.output, "specimen state file (HDF5)")->required();
+  prep_cmd->add_option("--threads", o.threads, "OpenMP threads");
+  prep_cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint");
+  prep_cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+  auto* check_cmd = app.add_subcommand("check", "validate a scene file, write nothing");
+  std::string check_scene;
+  check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
+  app.add_subcommand("schema", "print the scene keys as a Markdown table");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  std::string command;
+  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  try {
+    if (app.got_subcommand("schema")) {
+      std::cout << scene_schema_markdown();
+      return 0;
+    }
+    if (app.got_subcommand("check")) {
+      const TriaxialScene s = load_scene(check_scene);
+      std::cout << s.file << ": ok\n";
+      return 0;
+    }
+    o.prepare_only = app.got_subcommand("prepare");
+    return run(o, command);
+  } catch (const SceneError& e) {
+    std::cerr << "triax: error: " << e.what() << "\n";
+    return 2;
+  } catch (const SimulationError& e) {
+    std::cerr << "\ntriax: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "triax: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,328 @@
+#include "result_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "hdf5_file.hpp"
+#include "version.hpp"
+
+namespace triax {
+
+namespace {
+
+template <class Write>
+void write_atomically(const std::string& path, Write&& write) {
+  const std::string tmp = path + ".tmp";
+  try {
+    {
+      h5::Handle f = h5::create_file(tmp);
+      write(f.id());
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
+  }
+}
+
+void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
+  h5::Handle g = h5::create_group(parent, name);
+  h5::write_attribute(g.id(), "eps1", s.eps1);
+  h5::write_attribute(g.id(), "time", s.time);
+  h5::write_attribute(g.id(), "step", s.step);
+  h5::write_attribute(g.id(), "box_min", std::vector<double>{s.box_min[0], s.box_min[1], s.box_min[2]});
+  h5::write_attribute(g.id(), "box_max", std::vector<double>{s.box_max[0], s.box_max[1], s.box_max[2]});
+  h5::write_vectors(g.id(), "position", s.position, "m");
+  h5::write_series(g.id(), "radius", s.radius, "m");
+  h5::write_vectors(g.id(), "velocity", s.velocity, "m/s");
+  h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
+  h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
+  h5::write_vectors(g.id(), "contact_normal_force", s.contact_normal_force, "N");
+  h5::write_vectors(g.id(), "contact_shear_force", s.contact_shear_force, "N");
+  h5::write_vectors(g.id(), "contact_point", s.contact_point, "m");
+  if (!s.displacement_fluctuation.empty()) {
+    h5::write_vectors(g.id(), "displacement_fluctuation", s.displacement_fluctuation, "m");
+    h5::write_attribute(g.id(), "fluctuation_steps", static_cast<std::int64_t>(s.fluctuation_steps));
+  }
+}
+
+Snapshot read_snapshot(hid_t parent, const std::string& name) {
+  h5::Handle g = h5::open_group(parent, name);
+  Snapshot s;
+  s.eps1 = h5::read_double_attribute(g.id(), "eps1");
+  s.time = h5::read_double_attribute(g.id(), "time");
+  s.step = h5::read_int_attribute(g.id(), "step");
+  s.position = h5::read_vectors(g.id(), "position");
+  s.radius = h5::read_doubles(g.id(), "radius");
+  s.velocity = h5::read_vectors(g.id(), "velocity");
+  s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
+  s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");
+  s.contact_normal_force = h5::read_vectors(g.id(), "contact_normal_force");
+  s.contact_shear_force = h5::read_vectors(g.id(), "contact_shear_force");
+  s.contact_point = h5::read_vectors(g.id(), "contact_point");
+  if (h5::exists(g.id(), "displacement_fluctuation")) {
+    s.displacement_fluctuation = h5::read_vectors(g.id(), "displacement_fluctuation");
+    s.fluctuation_steps = static_cast<int>(h5::read_int_attribute(g.id(), "fluctuation_steps"));
+  }
+  // box attributes are recomputed from the stored vectors
+  h5::Handle a(H5Aopen(g.id(), "box_min", H5P_DEFAULT), H5Aclose);
+  double v[3];
+  H5Aread(a.id(), H5T_NATIVE_DOUBLE, v);
+  s.box_min = Vec3(v[0], v[1], v[2]);
+  h5::Handle b(H5Aopen(g.id(), "box_max", H5P_DEFAULT), H5Aclose);
+  H5Aread(b.id(), H5T_NATIVE_DOUBLE, v);
+  s.box_max = Vec3(v[0], v[1], v[2]);
+  return s;
+}
+
+void write_series_group(hid_t file, const SeriesRecorder& series) {
+  h5::Handle g = h5::create_group(file, "series");
+  for (const auto& c : series.columns()) h5::write_series(g.id(), c.name, c.values, c.unit);
+}
+
+}  // namespace
+
+std::string specimen_key(const TriaxialScene& s) {
+  std::ostringstream o;
+  o.precision(17);
+  const GrainMaterial& m = s.material;
+  o << "seed=" << s.seed << "\nmaterial.contact_modulus_Pa=" << m.contact_modulus_Pa
+    << "\nmaterial.stiffness_ratio=" << m.stiffness_ratio
+    << "\nmaterial.rolling_stiffness_coefficient=" << m.rolling_stiffness_coefficient
+    << "\nmaterial.rolling_limit_coefficient=" << m.rolling_limit_coefficient
+    << "\nmaterial.density_kg_m3=" << m.density_kg_m3 << "\nnumerics.local_damping=" << s.local_damping
+    << "\nnumerics.time_step_safety_factor=" << s.time_step_safety_factor
+    << "\nnumerics.coordination_bound=" << s.coordination_bound << "\nnumerics.time_step_s=" << s.time_step_s
+    << "\nnumerics.energy=" << s.track_energy << "\nspecimen.grains=" << s.grains << "\nspecimen.side_m=" << s.side_m
+    << "\nspecimen.d_min_m=" << s.d_min_m << "\nspecimen.d_max_m=" << s.d_max_m
+    << "\nspecimen.grid_spacing_m=" << s.grid_spacing_m << "\nspecimen.void_ratio=" << s.void_ratio
+    << "\npreparation.friction_angle_deg=" << s.preparation_friction_deg
+    << "\npreparation.wall_speed_m_s=" << s.preparation_wall_speed_m_s << "\npreparation.servo_gain=" << s.servo_gain
+    << "\npreparation.settle_kinetic_ratio=" << s.settle_kinetic_ratio
+    << "\npreparation.settle_stress_tolerance=" << s.settle_stress_tolerance
+    << "\ntest.confining_pressure_Pa=" << s.confining_pressure_Pa << "\n";
+  return o.str();
+}
+
+void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info) {
+  write_atomically(path, [&](hid_t f) {
+    const Simulation& sim = test.simulation();
+    h5::write_attribute(f, "solver_version", std::string(kVersion));
+    h5::write_attribute(f, "git_commit", std::string(kGitCommit));
+    h5::write_attribute(f, "scene_yaml", test.scene().yaml_text);
+    h5::write_attribute(f, "scene_file", test.scene().file);
+    h5::write_attribute(f, "command", info.command);
+    h5::write_attribute(f, "test", std::string("triaxial"));
+    h5::write_attribute(f, "seed", static_cast<std::int64_t>(test.scene().seed));
+    h5::write_attribute(f, "threads", static_cast<std::int64_t>(info.threads));
+    h5::write_attribute(f, "wall_time_s", info.wall_time_s);
+    h5::write_attribute(f, "steps", sim.step_count());
+    h5::write_attribute(f, "time_step_s", sim.time_step());
+    h5::write_attribute(f, "status", std::string("complete"));
+    h5::write_attribute(f, "grain_count", static_cast<std::int64_t>(sim.spheres.size()));
+    h5::write_attribute(f, "void_ratio_prepared", test.prepared_void_ratio());
+    h5::write_attribute(f, "void_ratio_interior_prepared", test.prepared_void_ratio_interior());
+    h5::write_attribute(f, "void_ratio_loading_start", test.loading_start_void_ratio());
+    h5::write_attribute(f, "loading_start_row", test.loading_start_row());
+    h5::write_attribute(f, "inertial_number", test.inertial_number());
+    h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
+    write_series_group(f, test.series());
+    h5::Handle snaps = h5::create_group(f, "snapshots");
+    for (std::size_t k = 0; k < test.snapshots().size(); ++k)
+      write_snapshot(snaps.id(), std::to_string(k), test.snapshots()[k]);
+  });
+}
+
+void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind) {
+  write_atomically(path, [&](hid_t f) {
+    const SimulationState st = test.simulation().save_state();
+    const TriaxialTest::DriverState d = test.driver_state();
+    h5::write_attribute(f, "kind", kind);
+    h5::write_attribute(f, "solver_version", std::string(kVersion));
+    h5::write_attribute(f, "scene_yaml", test.scene().yaml_text);
+    h5::write_attribute(f, "specimen_key", specimen_key(test.scene()));
+    h5::Handle g = h5::create_group(f, "state");
+    h5::write_vectors(g.id(), "position", st.position, "m");
+    h5::write_vectors(g.id(), "velocity", st.velocity, "m/s");
+    h5::write_vectors(g.id(), "angular_velocity", st.angular_velocity, "rad/s");
+    h5::write_vectors(g.id(), "force", st.force, "N");
+    h5::write_vectors(g.id(), "torque", st.torque, "N m");
+    h5::write_series(g.id(), "radius", st.radius, "m");
+    // contacts
+    std::vector<std::int64_t> ab, flags;
+    std::vector<Vec3> fs, mo, nn;
+    std::vector<double> fn;
+    for (std::size_t p = 0; p < st.pairs.size(); ++p) {
+      if (!st.pairs.active[p]) continue;  // inactive candidates carry no history
+      ab.push_back(st.pairs.a[p]);
+      ab.push_back(st.pairs.b[p]);
+      fs.push_back(st.pairs.history[p].shear_force);
+      mo.push_back(st.pairs.history[p].moment);
+      nn.push_back(st.pairs.history[p].normal);
+      fn.push_back(st.pairs.history[p].normal_force);
+    }
+    h5::write_matrix(g.id(), "pair_bodies", ab, 2);
+    h5::write_vectors(g.id(), "pair_shear_force", fs, "N");
+    h5::write_vectors(g.id(), "pair_moment", mo, "N m");
+    h5::write_vectors(g.id(), "pair_normal", nn, "1");
+    h5::write_series(g.id(), "pair_normal_force", fn, "N");
+    ab.clear();
+    fs.clear();
+    nn.clear();
+    fn.clear();
+    for (std::size_t q = 0; q < st.wall_contacts.size(); ++q) {
+      if (!st.wall_contacts.active[q]) continue;
+      ab.push_back(st.wall_contacts.sphere[q]);
+      ab.push_back(st.wall_contacts.wall[q]);
+      fs.push_back(st.wall_contacts.history[q].shear_force);
+      nn.push_back(st.wall_contacts.history[q].normal);
+      fn.push_back(st.wall_contacts.history[q].normal_force);
+    }
+    h5::write_matrix(g.id(), "wall_contact_bodies", ab, 2);
+    h5::write_vectors(g.id(), "wall_contact_shear_force", fs, "N");
+    h5::write_vectors(g.id(), "wall_contact_normal", nn, "1");
+    h5::write_series(g.id(), "wall_contact_normal_force", fn, "N");
+    // walls: position, velocity, previous velocity, control, target, friction
+    std::vector<double> walls;
+    for (const Wall& w : st.walls)
+      walls.insert(walls.end(), {w.position_m, w.velocity_m_s, w.previous_velocity_m_s,
+                                 static_cast<double>(static_cast<int>(w.control)), w.target_stress_Pa,
+                                 w.friction_angle_deg});
+    h5::write_matrix(g.id(), "walls", walls, 6, "");
+    h5::write_attribute(g.id(), "ledger", std::vector<double>{st.ledger.boundary_work, st.ledger.plastic_slide,
+                                                               st.ledger.plastic_roll, st.ledger.damping});
+    h5::write_attribute(g.id(), "time", st.time);
+    h5::write_attribute(g.id(), "time_step", st.time_step);
+    h5::write_attribute(g.id(), "friction_angle_deg", st.friction_angle_deg);
+    h5::write_attribute(g.id(), "energy_supplied_floor", st.energy_supplied_floor);
+    h5::write_attribute(g.id(), "step", st.step);
+    // driver
+    h5::Handle dg = h5::create_group(f, "driver");
+    h5::write_attribute(dg.id(), "reals",
+                        std::vector<double>{static_cast<double>(d.stage), d.height0, d.volume0, d.next_output,
+                                            d.strain_path, d.last_eps1, d.prepared_void_ratio,
+                                            d.prepared_void_ratio_interior, d.loading_void_ratio,
+                                            static_cast<double>(d.loading_start_row),
+                                            static_cast<double>(d.next_snapshot),
+                                            static_cast<double>(d.settle_since_step),
+                                            static_cast<double>(d.unload_phase), static_cast<double>(d.grain_count),
+                                            static_cast<double>(d.grid_cells), d.grid_spacing});
+    write_series_group(f, test.series());
+    h5::Handle snaps = h5::create_group(f, "snapshots");
+    for (std::size_t k = 0; k < test.snapshots().size(); ++k)
+      write_snapshot(snaps.id(), std::to_string(k), test.snapshots()[k]);
+  });
+}
+
+LoadedState read_state_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
+  LoadedState out;
+  h5::Handle f = h5::open_file(path);
+  out.kind = h5::read_string_attribute(f.id(), "kind");
+  out.scene_yaml = h5::read_string_attribute(f.id(), "scene_yaml");
+  out.specimen_key = h5::read_string_attribute(f.id(), "specimen_key");
+  h5::Handle g = h5::open_group(f.id(), "state");
+  SimulationState& st = out.simulation;
+  st.position = h5::read_vectors(g.id(), "position");
+  st.velocity = h5::read_vectors(g.id(), "velocity");
+  st.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
+  st.force = h5::read_vectors(g.id(), "force");
+  st.torque = h5::read_vectors(g.id(), "torque");
+  st.radius = h5::read_doubles(g.id(), "radius");
+  {
+    const auto ab = h5::read_ints(g.id(), "pair_bodies");
+    const auto fs = h5::read_vectors(g.id(), "pair_shear_force");
+    const auto mo = h5::read_vectors(g.id(), "pair_moment");
+    const auto nn = h5::read_vectors(g.id(), "pair_normal");
+    const auto fn = h5::read_doubles(g.id(), "pair_normal_force");
+    st.pairs.resize(fn.size());
+    for (std::size_t p = 0; p < fn.size(); ++p) {
+      st.pairs.a[p] = static_cast<BodyId>(ab[2 * p]);
+      st.pairs.b[p] = static_cast<BodyId>(ab[2 * p + 1]);
+      st.pairs.history[p] = ContactHistory{fs[p], mo[p], nn[p], fn[p]};
+      st.pairs.active[p] = 1;
+    }
+  }
+  {
+    const auto ab = h5::read_ints(g.id(), "wall_contact_bodies");
+    const auto fs = h5::read_vectors(g.id(), "wall_contact_shear_force");
+    const auto nn = h5::read_vectors(g.id(), "wall_contact_normal");
+    const auto fn = h5::read_doubles(g.id(), "wall_contact_normal_force");
+    st.wall_contacts.resize(fn.size());
+    for (std::size_t q = 0; q < fn.size(); ++q) {
+      st.wall_contacts.sphere[q] = static_cast<BodyId>(ab[2 * q]);
+      st.wall_contacts.wall[q] = static_cast<std::int8_t>(ab[2 * q + 1]);
+      st.wall_contacts.history[q] = ContactHistory{fs[q], Vec3::Zero(), nn[q], fn[q]};
+      st.wall_contacts.active[q] = 1;
+    }
+  }
+  const auto walls = h5::read_doubles(g.id(), "walls");
+  for (int w = 0; w < kWallCount; ++w) {
+    Wall& x = st.walls[w];
+    x.position_m = walls[6 * w];
+    x.velocity_m_s = walls[6 * w + 1];
+    x.previous_velocity_m_s = walls[6 * w + 2];
+    x.control = static_cast<WallControl>(static_cast<int>(walls[6 * w + 3]));
+    x.target_stress_Pa = walls[6 * w + 4];
+    x.friction_angle_deg = walls[6 * w + 5];
+  }
+  {
+    h5::Handle a(H5Aopen(g.id(), "ledger", H5P_DEFAULT), H5Aclose);
+    double l[4];
+    H5Aread(a.id(), H5T_NATIVE_DOUBLE, l);
+    st.ledger = EnergyLedger{l[0], l[1], l[2], l[3]};
+  }
+  st.time = h5::read_double_attribute(g.id(), "time");
+  st.time_step = h5::read_double_attribute(g.id(), "time_step");
+  st.friction_angle_deg = h5::read_double_attribute(g.id(), "friction_angle_deg");
+  st.energy_supplied_floor = h5::read_double_attribute(g.id(), "energy_supplied_floor");
+  st.step = h5::read_int_attribute(g.id(), "step");
+  {
+    h5::Handle dg = h5::open_group(f.id(), "driver");
+    h5::Handle a(H5Aopen(dg.id(), "reals", H5P_DEFAULT), H5Aclose);
+    double r[16];
+    H5Aread(a.id(), H5T_NATIVE_DOUBLE, r);
+    TriaxialTest::DriverState& d = out.driver;
+    d.stage = static_cast<int>(r[0]);
+    d.height0 = r[1];
+    d.volume0 = r[2];
+    d.next_output = r[3];
+    d.strain_path = r[4];
+    d.last_eps1 = r[5];
+    d.prepared_void_ratio = r[6];
+    d.prepared_void_ratio_interior = r[7];
+    d.loading_void_ratio = r[8];
+    d.loading_start_row = static_cast<std::int64_t>(r[9]);
+    d.next_snapshot = static_cast<std::int64_t>(r[10]);
+    d.settle_since_step = static_cast<std::int64_t>(r[11]);
+    d.unload_phase = static_cast<int>(r[12]);
+    d.grain_count = static_cast<std::int64_t>(r[13]);
+    d.grid_cells = static_cast<std::int64_t>(r[14]);
+    d.grid_spacing = r[15];
+  }
+  {
+    h5::Handle sg = h5::open_group(f.id(), "series");
+    hsize_t n = 0;
+    H5Gget_num_objs(sg.id(), &n);
+    // Columns are re-read in the solver's declaration order by the caller's
+    // recorder: read every dataset by name.
+    for (hsize_t i = 0; i < n; ++i) {
+      char name[256];
+      H5Gget_objname_by_idx(sg.id(), i, name, sizeof name);
+      h5::Handle d(H5Dopen2(sg.id(), name, H5P_DEFAULT), H5Dclose);
+      out.series.declare(name, h5::read_string_attribute(d.id(), "unit"));
+      out.series.columns().back().values = h5::read_doubles(sg.id(), name);
+    }
+  }
+  {
+    h5::Handle sn = h5::open_group(f.id(), "snapshots");
+    hsize_t n = 0;
+    H5Gget_num_objs(sn.id(), &n);
+    for (hsize_t k = 0; k < n; ++k) out.snapshots.push_back(read_snapshot(sn.id(), std::to_string(k)));
+  }
+  return out;
+}
+
+}  // namespace triax

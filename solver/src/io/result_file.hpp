@@ -1,0 +1,38 @@
+// The files the solver writes (contract in solver/README.md):
+//  - results: root attributes, /series, /snapshots/<k>
+//  - states: everything to continue a run (checkpoints, prepared specimens)
+// Every file is written to "<path>.tmp" and renamed, so a reader never sees
+// half a file.
+#pragma once
+
+#include <string>
+
+#include "../specimen/triaxial_test.hpp"
+
+namespace triax {
+
+struct RunInfo {
+  double wall_time_s = 0;
+  int threads = 1;
+  std::string command;
+};
+
+void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info);
+
+// State files: `kind` is "checkpoint" or "specimen".
+void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind);
+
+struct LoadedState {
+  std::string kind, scene_yaml, specimen_key;
+  SimulationState simulation;
+  TriaxialTest::DriverState driver;
+  SeriesRecorder series;
+  std::vector<Snapshot> snapshots;
+};
+LoadedState read_state_file(const std::string& path);
+
+// The scene keys a prepared specimen depends on, as "key=value" lines; two
+// scenes may share a specimen when these agree.
+std::string specimen_key(const TriaxialScene& scene);
+
+}  // namespace triax
