@@ -52,12 +52,15 @@ class Progress {
     last_step_ = s.step_count();
     char line[256];
     if (t.stage() == TestStage::loading || t.stage() == TestStage::done) {
+      // Time left from the progress made since the previous line.
       const double p = t.progress();
-      if (p > 0 && loading_start_wall_ < 0) loading_start_wall_ = wall;
-      const double eta = p > 0.001 ? (wall - loading_start_wall_) * (1 - p) / p : 0;
+      const double rate = (p - last_progress_) / std::max(1e-9, wall - last_wall_);
+      last_progress_ = p;
+      last_wall_ = wall;
+      const double eta = rate > 0 ? (1 - p) / rate : 0;
       std::snprintf(line, sizeof line, "loading: eps1 %5.2f %% of %.0f %% | %8.3g steps/s | %8.3g particle-steps/s | ETA %s",
                     100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.spheres.size(),
-                    p > 0.001 ? duration_text(eta).c_str() : "?");
+                    rate > 0 ? duration_text(eta).c_str() : "?");
     } else {
       const EnergySnapshot e = s.energy_state();
       std::snprintf(line, sizeof line, "%s: t %.4f s | e %.3f | sigma_z %.3g Pa | Ek/Ee %.2e | %8.3g steps/s",
@@ -82,7 +85,7 @@ class Progress {
   bool quiet_, tty_;
   clock::time_point start_, last_;
   std::int64_t last_step_ = 0;
-  double loading_start_wall_ = -1;
+  double last_progress_ = 0, last_wall_ = 0;
 };
 
 struct RunOptions {

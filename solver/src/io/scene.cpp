@@ -44,7 +44,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("specimen.void_ratio", "1", "0.53", 0.2, 3, "target initial void ratio e0; sets the grain count (solid volume = side^3/(1+e0))"),
       real("preparation.friction_angle_deg", "deg", "0", 0, 89, "inter-particle friction during isotropic compression (controls e0)"),
       real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100, "largest wall speed of the servo during compression", true),
-      real("preparation.servo_gain", "1", "0.05", 0, 1, "fraction of the stiffness-estimated correction applied per step", true),
+      real("preparation.servo_gain", "1", "0.2", 0, 1, "fraction of the stiffness-estimated correction applied per step", true),
       real("preparation.settle_kinetic_ratio", "1", "1e-4", 0, 1, "settled when E_kin < ratio x E_el (and stresses within tolerance)", true),
       real("preparation.settle_stress_tolerance", "1", "0.01", 0, 1, "settled when every wall stress is within this fraction of the confining pressure", true),
       real("preparation.max_time_s", "s", "10", 0, 1e6, "simulated time allowed to settle, else error", true),
@@ -52,6 +52,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100, "rate of shortening of the specimen height (each platen moves at half)", true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
       real("loading.lateral_max_speed_m_s", "m/s", "0.1", 1e-7, 100, "largest lateral wall speed of the servo during loading", true),
+      real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
       real("loading.unload_at_strain", "1", "0", 0, 0.8, "eps1 where an unload-reload cycle starts; 0 = none"),
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),
       real("walls.top_bottom_friction_deg", "deg", "0", 0, 89, "friction angle of the loading platens (0 = smooth)"),
@@ -257,6 +258,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.loading_speed_m_s = r.real("loading.speed_m_s", s.loading_speed_m_s);
   s.target_strain = r.real("loading.target_strain", s.target_strain);
   s.lateral_max_speed_m_s = r.real("loading.lateral_max_speed_m_s", s.lateral_max_speed_m_s);
+  s.loading_servo_gain = r.real("loading.servo_gain", s.loading_servo_gain);
   s.unload_at_strain = r.real("loading.unload_at_strain", s.unload_at_strain);
   s.unload_by_strain = r.real("loading.unload_by_strain", s.unload_by_strain);
   s.top_bottom_friction_deg = r.real("walls.top_bottom_friction_deg", s.top_bottom_friction_deg);

@@ -49,7 +49,7 @@ struct TriaxialScene {
   // preparation
   double preparation_friction_deg = 0;
   double preparation_wall_speed_m_s = 0.5;
-  double servo_gain = 0.05;
+  double servo_gain = 0.2;
   double settle_kinetic_ratio = 1e-4;
   double settle_stress_tolerance = 0.01;
   double preparation_max_time_s = 10;
@@ -58,6 +58,7 @@ struct TriaxialScene {
   double loading_speed_m_s = 0.01;
   double target_strain = 0.3;
   double lateral_max_speed_m_s = 0.1;
+  double loading_servo_gain = 0.5;
   double unload_at_strain = 0;     // 0: no unload-reload cycle
   double unload_by_strain = 0.001;
   double top_bottom_friction_deg = 0;

@@ -151,6 +151,7 @@ void TriaxialTest::begin_loading() {
   }
   for (int w = 0; w < 4; ++w) sim_.set_wall_friction(w, scene_.lateral_friction_deg);
   sim_.walls.servo.max_speed_m_s = scene_.lateral_max_speed_m_s;
+  sim_.walls.servo.gain = scene_.loading_servo_gain;
   set_platen_speed(scene_.loading_speed_m_s);
   strain_path_ = 0;
   last_eps1_ = 0;
@@ -347,7 +348,10 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
       if (saved.name == column.name) column.values = saved.values;
   }
   snapshots_ = snapshots;
-  if (stage_ == TestStage::loading) sim_.walls.servo.max_speed_m_s = scene_.lateral_max_speed_m_s;
+  if (stage_ == TestStage::loading) {
+    sim_.walls.servo.max_speed_m_s = scene_.lateral_max_speed_m_s;
+    sim_.walls.servo.gain = scene_.loading_servo_gain;
+  }
 }
 
 void TriaxialTest::restore_prepared(const SimulationState& st, const DriverState& d) {

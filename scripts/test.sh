@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The whole test suite: bootstrap and build if needed, then ctest (GoogleTest
+# physics tests and the pytest suite).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+./scripts/bootstrap.sh
+./scripts/build.sh
+ctest --test-dir build --output-on-failure --timeout 1500 "$@"

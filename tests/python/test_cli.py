@@ -1,0 +1,145 @@
+"""The `triax` command line: validation errors, output contract, failure modes,
+kill-and-resume, thread determinism."""
+import signal
+import subprocess
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from cli_helpers import TINY_SCENE, triax, triax_bin
+from triaxdem import results
+
+
+def write(tmp_path, text, name="scene.yaml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_version_and_help():
+    r = triax("--version")
+    assert r.returncode == 0 and r.stdout.startswith("triax 0.")
+    r = triax("--help")
+    assert r.returncode == 0 and "run" in r.stdout and "check" in r.stdout
+
+
+def test_check_accepts_the_tiny_scene():
+    r = triax("check", TINY_SCENE)
+    assert r.returncode == 0, r.stderr
+    assert "ok" in r.stdout
+
+
+@pytest.mark.parametrize(
+    "text, line, key, words",
+    [
+        ("seed: 1\nmaterial:\n  contact_modulus: 3e8\n", 3, "material.contact_modulus", "unknown key"),
+        ("material:\n  friction_angle_deg: steep\n", 2, "material.friction_angle_deg", "expected a number"),
+        ("seed: 2\nspecimen:\n  void_ratio: -0.5\n", 3, "specimen.void_ratio", "outside the allowed range"),
+        ("test:\n  confining_pressure_Pa: [1, 2]\n", 2, "test.confining_pressure_Pa", "expected a number"),
+        ("specimen:\n  grains: cubes\n", 2, "specimen.grains", "not one of"),
+        ("numerics:\n  energy: maybe\n", 2, "numerics.energy", "true or false"),
+        ("specimen:\n  d_min_m: 0.004\n  d_max_m: 0.003\n", 3, "specimen.d_max_m", "must not be smaller"),
+    ],
+)
+def test_check_rejects_bad_scenes_with_one_line_naming_file_line_key(tmp_path, text, line, key, words):
+    p = write(tmp_path, text)
+    r = triax("check", p)
+    assert r.returncode == 2
+    msg = r.stderr.strip()
+    assert len(msg.splitlines()) == 1, msg
+    assert f"{p}:{line}:" in msg and f"'{key}'" in msg and words in msg, msg
+
+
+def test_malformed_yaml_and_missing_file(tmp_path):
+    p = write(tmp_path, "material: [unclosed\n")
+    r = triax("check", p)
+    assert r.returncode == 2 and "malformed YAML" in r.stderr and str(p) in r.stderr
+    r = triax("check", tmp_path / "nope.yaml")
+    assert r.returncode == 2 and "nope.yaml" in r.stderr and "cannot open" in r.stderr
+
+
+def test_bad_scene_writes_no_output(tmp_path):
+    p = write(tmp_path, "seed: 1\nbogus: 3\n")
+    out = tmp_path / "out.h5"
+    r = triax("run", p, "-o", out)
+    assert r.returncode == 2
+    assert list(tmp_path.iterdir()) == [p]
+
+
+def test_unstable_run_stops_with_step_and_body_and_writes_nothing(tmp_path):
+    text = TINY_SCENE.read_text() + "numerics:\n  time_step_s: 2.0e-5\n"
+    p = write(tmp_path, text)
+    out = tmp_path / "out.h5"
+    r = triax("run", p, "-o", out, "-q")
+    assert r.returncode == 3, r.stderr
+    msg = r.stderr.strip()
+    assert "unstable at step" in msg and ("body" in msg or "bodies" in msg or "kinetic energy" in msg), msg
+    assert not out.exists() and not (tmp_path / "out.h5.tmp").exists()
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("tiny")
+    out = d / "tiny.h5"
+    r = triax("run", TINY_SCENE, "-o", out, "--threads", "1", "-q")
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def test_result_follows_the_hdf5_contract(tiny_run):
+    assert results.check_contract(tiny_run) == []
+    attrs = results.load_attrs(tiny_run)
+    assert attrs["threads"] == 1 and attrs["seed"] == 5
+    assert "contact_modulus_Pa" in attrs["scene_yaml"]
+    s = results.load_series(tiny_run)
+    loading = s["stage"] == 2
+    assert s["eps1"][loading][-1] >= 0.03
+    # compression positive: the platens push harder than the confinement
+    assert s["sigma1"][loading][-1] > 2 * s["sigma3"][loading][-1] > 0
+    snaps = results.list_snapshots(tiny_run)
+    assert [round(e, 3) for _, e in snaps] == [0.0, 0.02]
+    snap = results.load_snapshot(tiny_run, 1)
+    assert snap["displacement_fluctuation"].shape == snap["position"].shape
+
+
+def test_results_do_not_depend_on_threads_and_survive_kill_and_resume(tmp_path, tiny_run):
+    """Interrupt a 2-thread run with SIGTERM, resume it: the series equals the
+    uninterrupted 1-thread run bit for bit."""
+    text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
+    p = write(tmp_path, text)
+    out = tmp_path / "resumed.h5"
+    proc = subprocess.Popen([triax_bin(), "run", str(p), "-o", str(out), "--threads", "2", "-q"],
+                            stderr=subprocess.PIPE, text=True)
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143, err  # interrupted, not finished
+    assert (tmp_path / "resumed.h5.checkpoint").exists()
+    assert not out.exists()
+    r = triax("run", p, "-o", out, "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    assert "resuming from" in r.stderr
+    assert not (tmp_path / "resumed.h5.checkpoint").exists()
+    a, b = results.load_series(tiny_run), results.load_series(out)
+    assert a.keys() == b.keys()
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_prepared_specimen_is_reused_and_checked(tmp_path):
+    spec = tmp_path / "spec.h5"
+    r = triax("prepare", TINY_SCENE, "-o", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(spec) as f:
+        assert f.attrs["kind"] == b"specimen" or f.attrs["kind"] == "specimen"
+    out = tmp_path / "from_spec.h5"
+    r = triax("run", TINY_SCENE, "-o", out, "--specimen", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    s = results.load_series(out)
+    assert (s["stage"] == 0).sum() == 0 and s["eps1"][-1] >= 0.03
+    # A scene whose preparation differs may not reuse it: the key is named.
+    other = write(tmp_path, TINY_SCENE.read_text().replace("seed: 5", "seed: 6"))
+    r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
+    assert r.returncode == 2 and "seed=5" in r.stderr and "seed=6" in r.stderr
