@@ -1,0 +1,35 @@
+# triax-dem workflow: every parameter study of Kozicki, Tejchman & Muehlhaus
+# (2014), from scene files to HDF5 results to figures.
+#   snakemake --cores 2 smoke          the CI-sized reproduction
+#   snakemake --cores 2 <study>        one study at config scale (default smoke)
+#   snakemake --cores 2 all --config scale=paper
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config/config.yaml"
+validate(config, "config/schema.yaml")
+
+include: "rules/common.smk"
+include: "rules/simulate.smk"
+include: "rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        study_targets(config["scale"]),
+
+
+rule smoke:
+    input:
+        study_targets("smoke"),
+
+
+for _study in STUDIES:
+
+    rule:
+        name:
+            _study
+        input:
+            study_targets(config["scale"], only=_study),

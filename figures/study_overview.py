@@ -1,0 +1,41 @@
+"""Overview of one study: sigma_1, epsilon_v and the mobilised friction angle
+against epsilon_1 for each of its runs (not a figure of the paper; the paper's
+figures have their own scripts)."""
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import style  # noqa: E402
+from style import LABEL, plt  # noqa: E402
+from triaxdem import analysis, results  # noqa: E402
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("results", nargs="+")
+    p.add_argument("-o", "--output", required=True, help="PNG path (a PDF is written beside it)")
+    p.add_argument("--title", default="")
+    a = p.parse_args(argv)
+    fig, ax = plt.subplots(1, 3)
+    for path in a.results:
+        s = results.load_series(path)
+        load = s["stage"] == 2
+        e1 = 100 * s["eps1"][load]
+        s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
+        label = Path(path).parent.name
+        ax[0].plot(e1, s["sigma1"][load] / 1e6, label=label)
+        ax[1].plot(e1, 100 * s["epsv"][load], label=label)
+        ax[2].plot(e1, analysis.mobilised_friction_angle(s["sigma1"][load], s3), label=label)
+    for axis, y in zip(ax, ["sigma1", "epsv", "phi"]):
+        axis.set_xlabel(LABEL["eps1"])
+        axis.set_ylabel(LABEL[y])
+    ax[0].legend()
+    fig.suptitle(a.title)
+    style.save(fig, a.output)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,64 @@
+# Helpers of the workflow: the studies, their cases at each scale, and the
+# specimens that loading runs share.
+import hashlib
+import sys
+from pathlib import Path
+
+import yaml
+
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
+from make_scene import compose, MISSING_FEATURES  # noqa: E402
+
+PYTHON = sys.executable  # the venv's interpreter that runs snakemake
+SCALES = ["smoke", "fast", "paper"]
+STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
+STUDY = {s: yaml.safe_load(Path(f"studies/{s}.yaml").read_text()) for s in STUDIES}
+SCALE = {s: yaml.safe_load(Path(f"config/scales/{s}.yaml").read_text()) for s in SCALES}
+# Grain models the solver has now; other studies are listed but cannot run.
+RUNNABLE_GRAINS = {"spheres"}
+
+
+def cases(study, scale):
+    if SCALE[scale]["cases"] == "smoke":
+        return list(STUDY[study]["smoke"])
+    return list(STUDY[study]["cases"])
+
+
+def runnable(study, scale, case):
+    scene = compose(study, case, scale)
+    return STUDY[study].get("requires") not in MISSING_FEATURES and scene["specimen"]["grains"] in RUNNABLE_GRAINS
+
+
+def specimen_id(study, case, scale):
+    """Runs whose preparation is the same share one specimen: everything but
+    the loading, the walls, the output and the test friction."""
+    scene = compose(study, case, scale)
+    prep = {k: v for k, v in scene.items() if k not in ("loading", "walls", "output")}
+    prep["material"] = {k: v for k, v in prep["material"].items() if k != "friction_angle_deg"}
+    return hashlib.sha1(yaml.safe_dump(prep, sort_keys=True).encode()).hexdigest()[:12]
+
+
+SPECIMEN_OWNER = {}  # (scale, specimen id) -> (study, case) whose scene prepares it
+for _scale in SCALES:
+    for _study in STUDIES:
+        for _case in STUDY[_study]["cases"]:
+            SPECIMEN_OWNER.setdefault((_scale, specimen_id(_study, _case, _scale)), (_study, _case))
+
+
+def result_path(scale, study, case):
+    return f"results/{scale}/{study}/{case}/result.h5"
+
+
+def study_targets(scale, only=None):
+    """Results and figures of every runnable case of the studies at `scale`."""
+    out = []
+    for study in STUDIES if only is None else [only]:
+        runs = [c for c in cases(study, scale) if runnable(study, scale, c)]
+        if not runs:
+            # Not runnable yet: asked for alone, its scene rule says why.
+            if only is not None:
+                out += [f"results/{scale}/{study}/{c}/scene.yaml" for c in cases(study, scale)]
+            continue
+        out += [result_path(scale, study, c) for c in runs]
+        out += expand("results/{scale}/figures/overview_{study}.{ext}", scale=scale, study=study, ext=["png", "pdf"])
+    return out

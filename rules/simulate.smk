@@ -1,0 +1,57 @@
+# Scenes, specimen preparation and loading runs.
+
+
+rule scene:
+    output:
+        "results/{scale}/{study}/{case}/scene.yaml",
+    log:
+        "results/{scale}/{study}/{case}/scene.log",
+    localrule: True
+    shell:
+        "({PYTHON} workflow/scripts/make_scene.py {wildcards.study} {wildcards.case} {wildcards.scale} -o {output}"
+        " && {config[triax]} check {output}) > {log} 2>&1 || (cat {log} >&2; exit 1)"
+
+
+rule specimen_scene:
+    output:
+        "results/{scale}/specimens/{specimen}.yaml",
+    params:
+        owner=lambda w: SPECIMEN_OWNER[(w.scale, w.specimen)],
+    localrule: True
+    shell:
+        "{PYTHON} workflow/scripts/make_scene.py {params.owner[0]} {params.owner[1]} {wildcards.scale} -o {output}"
+
+
+rule prepare:
+    input:
+        "results/{scale}/specimens/{specimen}.yaml",
+    output:
+        "results/{scale}/specimens/{specimen}.h5",
+    log:
+        "results/{scale}/specimens/{specimen}.log",
+    benchmark:
+        "results/{scale}/specimens/{specimen}.benchmark.tsv"
+    threads: config["threads_per_run"]
+    resources:
+        mem_mb=2000,
+        runtime=lambda w: 30 if w.scale == "smoke" else 24 * 60,
+    shell:
+        "{config[triax]} prepare {input} -o {output} --threads {threads} 2> {log}"
+
+
+rule run:
+    input:
+        scene="results/{scale}/{study}/{case}/scene.yaml",
+        specimen=lambda w: f"results/{w.scale}/specimens/{specimen_id(w.study, w.case, w.scale)}.h5",
+    output:
+        "results/{scale}/{study}/{case}/result.h5",
+    log:
+        "results/{scale}/{study}/{case}/run.log",
+    benchmark:
+        "results/{scale}/{study}/{case}/benchmark.tsv"
+    threads: config["threads_per_run"]
+    resources:
+        mem_mb=2000,
+        runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
+    shell:
+        "{config[triax]} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads} 2> {log}"

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: bootstrap, build, and run the smoke reproduction through
+# Snakemake on 2 cores. Results and figures land under results/smoke/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+./scripts/bootstrap.sh
+./scripts/build.sh
+.venv/bin/snakemake --cores 2 smoke "$@"
+echo "smoke: HDF5 results in results/smoke/<study>/<case>/result.h5, figures in results/smoke/figures/"

@@ -1,0 +1,19 @@
+"""The documentation keeps up with the code."""
+import re
+
+from cli_helpers import REPO, triax
+
+
+def test_solver_readme_holds_the_schema_table_triax_prints():
+    printed = triax("schema", check=True).stdout
+    readme = (REPO / "solver" / "README.md").read_text()
+    block = re.search(r"<!-- schema:begin -->\n(.*?)<!-- schema:end -->", readme, re.S).group(1)
+    assert block == printed, "run: build/solver/triax schema, and paste it into solver/README.md"
+
+
+def test_every_series_dataset_is_documented(tmp_path):
+    from triaxdem.results import SERIES_UNITS
+
+    readme = (REPO / "solver" / "README.md").read_text()
+    for name in SERIES_UNITS:
+        assert f"`{name}`" in readme, name

@@ -1,0 +1,54 @@
+"""The Snakemake workflow: dry runs list the expected jobs, and the smoke
+reproduction runs for real and writes results that keep the HDF5 contract."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from cli_helpers import REPO, triax_bin
+from triaxdem import results
+
+SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
+
+
+def snakemake(*args):
+    env = dict(os.environ)
+    return subprocess.run([SNAKEMAKE, *args, "--cores", "2", "--config", f"triax={triax_bin()}"], cwd=REPO,
+                          capture_output=True, text=True, env=env)
+
+
+def runnable_smoke_cases():
+    out = []
+    for p in sorted((REPO / "studies").glob("*.yaml")):
+        if p.stem == "base_sets":
+            continue
+        study = yaml.safe_load(p.read_text())
+        if study["base"] == "SM" and not study.get("requires"):
+            out += [(p.stem, c) for c in study["smoke"]]
+    return out
+
+
+def test_dry_run_of_smoke_lists_every_runnable_case():
+    r = snakemake("-n", "smoke")
+    assert r.returncode == 0, r.stderr
+    for study, case in runnable_smoke_cases():
+        path = f"results/smoke/{study}/{case}/result.h5"
+        assert path in r.stdout or (REPO / path).exists(), path
+
+
+def test_study_that_needs_a_missing_feature_says_so():
+    r = snakemake("membranes", "--forceall")
+    assert r.returncode != 0
+    assert "needs flexible membranes" in r.stdout + r.stderr
+
+
+def test_smoke_reproduction_runs_and_keeps_the_contract():
+    r = snakemake("smoke")
+    assert r.returncode == 0, r.stderr[-3000:]
+    for study, case in runnable_smoke_cases():
+        path = REPO / f"results/smoke/{study}/{case}/result.h5"
+        assert results.check_contract(path) == [], path
+    figures = list((REPO / "results/smoke/figures").glob("overview_*.png"))
+    assert figures and all(f.stat().st_size > 1000 for f in figures)

@@ -1,0 +1,67 @@
+"""Compose the scene file of one run: common keys, the study's parameter set,
+the case's overrides, then the scale's reductions (see config/scales/)."""
+import argparse
+import copy
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+
+# Study features the solver does not have yet, by the `requires:` key.
+MISSING_FEATURES = {"membranes": "flexible membranes (a later issue)"}
+
+
+def deep_merge(base: dict, over: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in (over or {}).items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def compose(study_name: str, case: str, scale_name: str) -> dict:
+    sets = yaml.safe_load((REPO / "studies" / "base_sets.yaml").read_text())
+    study = yaml.safe_load((REPO / "studies" / f"{study_name}.yaml").read_text())
+    scale = yaml.safe_load((REPO / "config" / "scales" / f"{scale_name}.yaml").read_text())
+    if case not in study["cases"]:
+        raise SystemExit(f"make_scene: study '{study_name}' has no case '{case}'")
+    scene = deep_merge(sets["common"], sets["sets"][study["base"]])
+    scene = deep_merge(scene, study["cases"][case] or {})
+    # Scale: lengths, then the edge once more, speed, strain, fixed keys.
+    spec = scene["specimen"]
+    for key in ("d_min_m", "d_max_m", "side_m"):
+        spec[key] = spec[key] * scale["length_factor"]
+    if "grid_spacing_m" in spec:
+        spec["grid_spacing_m"] *= scale["length_factor"]
+    spec["side_m"] = max(spec["side_m"] * scale["side_factor"], 3 * spec["d_max_m"])
+    load = scene["loading"]
+    load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
+    load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
+    scene = deep_merge(scene, scale.get("scene") or {})
+    strains = scene["output"].get("snapshot_strains", [])
+    scene["output"]["snapshot_strains"] = [e for e in strains if e <= load["target_strain"] + 1e-12]
+    return scene
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("study")
+    p.add_argument("case")
+    p.add_argument("scale")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args(argv)
+    study = yaml.safe_load((REPO / "studies" / f"{a.study}.yaml").read_text())
+    if study.get("requires") in MISSING_FEATURES:
+        raise SystemExit(f"make_scene: study '{a.study}' needs {MISSING_FEATURES[study['requires']]}, "
+                         "which the solver does not have yet")
+    scene = compose(a.study, a.case, a.scale)
+    header = f"# {a.study}/{a.case} at scale {a.scale}: composed by workflow/scripts/make_scene.py\n"
+    out = Path(a.output)
+    tmp = out.with_suffix(out.suffix + ".tmp")
+    tmp.write_text(header + yaml.safe_dump(scene, sort_keys=False))
+    tmp.replace(out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
