@@ -14,6 +14,7 @@ specimen:
   void_ratio: 0.53
 preparation:
   friction_angle_deg: 0
+  friction_search: false
   wall_speed_m_s: 1.0
   settle_kinetic_ratio: 1.0e-2
 loading:

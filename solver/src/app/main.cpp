@@ -8,6 +8,8 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <gsl/gsl_errno.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -51,7 +53,7 @@ class Progress {
     last_ = now();
     last_step_ = s.step_count();
     char line[256];
-    if (t.stage() == TestStage::loading || t.stage() == TestStage::done) {
+    if (t.loading_start_row() >= 0) {
       // Time left from the progress made since the previous line.
       const double p = t.progress();
       const double rate = (p - last_progress_) / std::max(1e-9, wall - last_wall_);
@@ -100,6 +102,7 @@ int run(const RunOptions& o, const std::string& command) {
   TriaxialTest test(scene);
   if (o.threads <= 0 && scene.threads > 0) omp_set_num_threads(scene.threads);
   const std::string checkpoint = o.output + ".checkpoint";
+  Progress progress(o.quiet);
   bool resumed = false;
   if (!o.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
@@ -124,13 +127,17 @@ int run(const RunOptions& o, const std::string& command) {
       }
       test.restore_prepared(st.simulation, st.driver);
     } else {
-      test.generate();
+      test.generate([&](const TriaxialTest& trial) { progress.update(trial); });
+      if (!o.quiet && !test.search_log().first.empty()) {
+        progress.finish();
+        std::fprintf(stderr, "triax: preparation friction %.3f deg gives e0 = %.4f (%zu trials)\n",
+                     test.preparation_friction_deg(), test.targeted_void_ratio(), test.search_log().first.size());
+      }
     }
   }
   if (o.prepare_only) test.stop_after_preparation();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  Progress progress(o.quiet);
   if (!o.quiet)
     std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads, inertial number %.2g\n",
                  test.simulation().spheres.size(), test.simulation().time_step(), omp_get_max_threads(),
@@ -183,6 +190,7 @@ int run(const RunOptions& o, const std::string& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gsl_set_error_handler_off();  // GSL reports through return codes, never aborts
   CLI::App app{"triax: DEM triaxial tests (Kozicki, Tejchman & Muehlhaus 2014)"};
   app.set_version_flag("--version", std::string("triax ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);

@@ -84,6 +84,14 @@ std::int64_t read_int_attribute(hid_t obj, const std::string& name) {
   return v;
 }
 
+std::vector<double> read_doubles_attribute(hid_t obj, const std::string& name) {
+  Handle a(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "no attribute " + name), H5Aclose);
+  Handle space(H5Aget_space(a.id()), H5Sclose);
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id())));
+  if (!v.empty()) check(H5Aread(a.id(), H5T_NATIVE_DOUBLE, v.data()), "read attribute " + name);
+  return v;
+}
+
 template <class T>
 static void write_array(hid_t parent, const std::string& name, hid_t type, const T* data, std::size_t rows,
                         std::size_t cols, const std::string& unit) {

@@ -47,6 +47,7 @@ void write_attribute(hid_t obj, const std::string& name, const std::vector<doubl
 std::string read_string_attribute(hid_t obj, const std::string& name);
 double read_double_attribute(hid_t obj, const std::string& name);
 std::int64_t read_int_attribute(hid_t obj, const std::string& name);
+std::vector<double> read_doubles_attribute(hid_t obj, const std::string& name);
 
 // 1-D double dataset with a `unit` attribute (empty unit: none written).
 void write_series(hid_t parent, const std::string& name, const std::vector<double>& data, const std::string& unit);

@@ -99,6 +99,10 @@ std::string specimen_key(const TriaxialScene& s) {
     << "\nspecimen.d_min_m=" << s.d_min_m << "\nspecimen.d_max_m=" << s.d_max_m
     << "\nspecimen.grid_spacing_m=" << s.grid_spacing_m << "\nspecimen.void_ratio=" << s.void_ratio
     << "\npreparation.friction_angle_deg=" << s.preparation_friction_deg
+    << "\npreparation.friction_search=" << s.preparation_friction_search
+    << "\npreparation.search_max_friction_deg=" << s.preparation_search_max_deg
+    << "\npreparation.void_ratio_tolerance=" << s.void_ratio_tolerance
+    << "\npreparation.void_ratio_measure=" << s.void_ratio_measure
     << "\npreparation.wall_speed_m_s=" << s.preparation_wall_speed_m_s << "\npreparation.servo_gain=" << s.servo_gain
     << "\npreparation.settle_kinetic_ratio=" << s.settle_kinetic_ratio
     << "\npreparation.settle_stress_tolerance=" << s.settle_stress_tolerance
@@ -125,6 +129,9 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
     h5::write_attribute(f, "void_ratio_prepared", test.prepared_void_ratio());
     h5::write_attribute(f, "void_ratio_interior_prepared", test.prepared_void_ratio_interior());
     h5::write_attribute(f, "void_ratio_loading_start", test.loading_start_void_ratio());
+    h5::write_attribute(f, "preparation_friction_deg", test.preparation_friction_deg());
+    h5::write_attribute(f, "preparation_search_friction_deg", test.search_log().first);
+    h5::write_attribute(f, "preparation_search_void_ratio", test.search_log().second);
     h5::write_attribute(f, "loading_start_row", test.loading_start_row());
     h5::write_attribute(f, "inertial_number", test.inertial_number());
     h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
@@ -208,7 +215,10 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
                                             static_cast<double>(d.next_snapshot),
                                             static_cast<double>(d.settle_since_step),
                                             static_cast<double>(d.unload_phase), static_cast<double>(d.grain_count),
-                                            static_cast<double>(d.grid_cells), d.grid_spacing});
+                                            static_cast<double>(d.grid_cells), d.grid_spacing,
+                                            d.preparation_friction_deg});
+    h5::write_attribute(dg.id(), "search_friction_deg", d.search_mu);
+    h5::write_attribute(dg.id(), "search_void_ratio", d.search_e);
     write_series_group(f, test.series());
     h5::Handle snaps = h5::create_group(f, "snapshots");
     for (std::size_t k = 0; k < test.snapshots().size(); ++k)
@@ -282,7 +292,7 @@ LoadedState read_state_file(const std::string& path) {
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
     h5::Handle a(H5Aopen(dg.id(), "reals", H5P_DEFAULT), H5Aclose);
-    double r[16];
+    double r[17];
     H5Aread(a.id(), H5T_NATIVE_DOUBLE, r);
     TriaxialTest::DriverState& d = out.driver;
     d.stage = static_cast<int>(r[0]);
@@ -301,6 +311,9 @@ LoadedState read_state_file(const std::string& path) {
     d.grain_count = static_cast<std::int64_t>(r[13]);
     d.grid_cells = static_cast<std::int64_t>(r[14]);
     d.grid_spacing = r[15];
+    d.preparation_friction_deg = r[16];
+    d.search_mu = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
+    d.search_e = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
   }
   {
     h5::Handle sg = h5::open_group(f.id(), "series");

@@ -42,7 +42,13 @@ const std::vector<KeySpec>& scene_schema() {
       real("specimen.d_max_m", "m", "0.0075", 1e-6, 1, "largest grain diameter", true),
       real("specimen.grid_spacing_m", "m", "0", 0, 1, "spacing of the generation grid; 0 = d_min + d_max (10 mm for 2.5-7.5 mm)"),
       real("specimen.void_ratio", "1", "0.53", 0.2, 3, "target initial void ratio e0; sets the grain count (solid volume = side^3/(1+e0))"),
-      real("preparation.friction_angle_deg", "deg", "0", 0, 89, "inter-particle friction during isotropic compression (controls e0)"),
+      real("preparation.friction_angle_deg", "deg", "0", 0, 89, "inter-particle friction during isotropic compression when the search is off"),
+      {"preparation.friction_search", KeyType::boolean, "1", "true", 0, 0,
+       "find the preparation friction (Brent root search) so that the prepared e0 meets specimen.void_ratio", {}},
+      real("preparation.search_max_friction_deg", "deg", "89", 0, 89, "upper end of the friction bracket of the search (lower end 0)", true),
+      real("preparation.void_ratio_tolerance", "1", "0.005", 0, 0.5, "|e0 - target| accepted by the search", true),
+      {"preparation.void_ratio_measure", KeyType::text, "", "interior", 0, 0,
+       "which void ratio the target means: interior (away from the walls) or box (whole specimen)", {"interior", "box"}},
       real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100, "largest wall speed of the servo during compression", true),
       real("preparation.servo_gain", "1", "0.2", 0, 1, "fraction of the stiffness-estimated correction applied per step", true),
       real("preparation.settle_kinetic_ratio", "1", "1e-4", 0, 1, "settled when E_kin < ratio x E_el (and stresses within tolerance)", true),
@@ -249,6 +255,10 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.grid_spacing_m = r.real("specimen.grid_spacing_m", s.grid_spacing_m);
   s.void_ratio = r.real("specimen.void_ratio", s.void_ratio);
   s.preparation_friction_deg = r.real("preparation.friction_angle_deg", s.preparation_friction_deg);
+  s.preparation_friction_search = r.boolean("preparation.friction_search", s.preparation_friction_search);
+  s.preparation_search_max_deg = r.real("preparation.search_max_friction_deg", s.preparation_search_max_deg);
+  s.void_ratio_tolerance = r.real("preparation.void_ratio_tolerance", s.void_ratio_tolerance);
+  s.void_ratio_measure = r.text("preparation.void_ratio_measure", s.void_ratio_measure);
   s.preparation_wall_speed_m_s = r.real("preparation.wall_speed_m_s", s.preparation_wall_speed_m_s);
   s.servo_gain = r.real("preparation.servo_gain", s.servo_gain);
   s.settle_kinetic_ratio = r.real("preparation.settle_kinetic_ratio", s.settle_kinetic_ratio);

@@ -48,6 +48,10 @@ struct TriaxialScene {
   double void_ratio = 0.53;   // target e0, sets the grain count
   // preparation
   double preparation_friction_deg = 0;
+  bool preparation_friction_search = true;   // find it so that e0 hits the target
+  double preparation_search_max_deg = 89;    // upper end of the search bracket
+  double void_ratio_tolerance = 0.005;
+  std::string void_ratio_measure = "interior";  // or "box": which e the target means
   double preparation_wall_speed_m_s = 0.5;
   double servo_gain = 0.2;
   double settle_kinetic_ratio = 1e-4;

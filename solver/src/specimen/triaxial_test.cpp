@@ -1,6 +1,11 @@
 #include "triaxial_test.hpp"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include <omp.h>
+
+#include <memory>
+#include <optional>
 
 #include <algorithm>
 #include <cmath>
@@ -33,12 +38,17 @@ void TriaxialTest::configure_simulation() {
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
 }
 
-void TriaxialTest::generate() {
+void TriaxialTest::generate(const Observer& observe) {
+  if (scene_.preparation_friction_search) {
+    search_preparation_friction(observe);
+    return;
+  }
+  preparation_friction_deg_ = scene_.preparation_friction_deg;
   const double solid_volume = std::pow(scene_.side_m, 3) / (1.0 + scene_.void_ratio);
   const double spacing = scene_.grid_spacing_m > 0 ? scene_.grid_spacing_m : scene_.d_min_m + scene_.d_max_m;
   grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, solid_volume, spacing, scene_.seed);
   // Stage 0: isotropic compression with the preparation friction; smooth walls.
-  sim_.material.friction_angle_deg = scene_.preparation_friction_deg;
+  sim_.material.friction_angle_deg = preparation_friction_deg_;
   for (auto& w : sim_.walls.wall) {
     w.control = WallControl::stress;
     w.target_stress_Pa = scene_.confining_pressure_Pa;
@@ -96,6 +106,93 @@ double TriaxialTest::void_ratio_interior() const {
   }
   const double volume = (hi - lo).prod();
   return solid > 0 ? volume / solid - 1.0 : void_ratio();
+}
+
+double TriaxialTest::targeted_void_ratio() const {
+  return scene_.void_ratio_measure == "box" ? void_ratio() : void_ratio_interior();
+}
+
+namespace {
+struct SearchContext {
+  std::function<double(double)> f;
+};
+double call_search_function(double mu, void* ctx) { return static_cast<SearchContext*>(ctx)->f(mu); }
+}  // namespace
+
+void TriaxialTest::search_preparation_friction(const Observer& observe) {
+  const double target = scene_.void_ratio;
+  const double tol = scene_.void_ratio_tolerance;
+  std::optional<TriaxialTest> best;
+  double best_error = 1e300;
+  // One trial: a fresh specimen from the same seed, prepared with friction mu.
+  auto trial = [&](double mu) {
+    TriaxialScene s = scene_;
+    s.preparation_friction_search = false;
+    s.preparation_friction_deg = mu;
+    TriaxialTest t(s);
+    t.stop_after_preparation();
+    t.generate();
+    while (t.advance(1000))
+      if (observe) observe(t);
+    const double e = t.targeted_void_ratio();
+    search_mu_.push_back(mu);
+    search_e_.push_back(e);
+    if (std::abs(e - target) < best_error) {
+      best_error = std::abs(e - target);
+      best.emplace(std::move(t));
+    }
+    return e - target;
+  };
+  const double lo = 0.0, hi = scene_.preparation_search_max_deg;
+  const double f_lo = trial(lo);
+  auto report = [&](const std::string& what) {
+    std::ostringstream m;
+    m << "preparation cannot reach " << scene_.void_ratio_measure << " e0 = " << target << ": " << what
+      << " (trials mu_prep/e0:";
+    for (std::size_t i = 0; i < search_mu_.size(); ++i) m << " " << search_mu_[i] << "/" << search_e_[i];
+    m << ")";
+    throw SimulationError(m.str());
+  };
+  if (std::abs(f_lo) > tol) {
+    if (f_lo > 0) report("frictionless preparation already gives e0 = " + std::to_string(f_lo + target) + ", the densest reachable");
+    const double f_hi = trial(hi);
+    if (std::abs(f_hi) > tol) {
+      if (f_hi < 0) report("mu_prep = " + std::to_string(hi) + " deg gives only e0 = " + std::to_string(f_hi + target) + ", the loosest reachable");
+      // Brent's method on e0(mu) - target in the bracket [lo, hi].
+      SearchContext ctx{trial};
+      gsl_function fn{&call_search_function, &ctx};
+      std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
+          gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
+      // GSL evaluates the bracket ends again; the trials are deterministic, so
+      // seed it with the known values through a cache.
+      std::vector<std::pair<double, double>> cache{{lo, f_lo}, {hi, f_hi}};
+      ctx.f = [&](double mu) {
+        for (const auto& [m, f] : cache)
+          if (m == mu) return f;
+        const double f = trial(mu);
+        cache.emplace_back(mu, f);
+        return f;
+      };
+      gsl_root_fsolver_set(solver.get(), &fn, lo, hi);
+      for (int iter = 0; iter < 20 && best_error > tol; ++iter) {
+        gsl_root_fsolver_iterate(solver.get());
+        if (gsl_root_fsolver_x_upper(solver.get()) - gsl_root_fsolver_x_lower(solver.get()) < 0.01) break;
+      }
+      if (best_error > tol) report("the search closed in on mu_prep without meeting the tolerance");
+    }
+  }
+  // Continue from the trial that met the target: stage 0 is done.
+  std::vector<double> mu = std::move(search_mu_), e = std::move(search_e_);
+  const TriaxialScene scene = scene_;
+  *this = std::move(*best);
+  scene_ = scene;
+  search_mu_ = std::move(mu);
+  search_e_ = std::move(e);
+  stop_after_preparation_ = false;
+  stage_ = TestStage::friction_switch;
+  sim_.set_friction_angle(scene_.material.friction_angle_deg);
+  settle_since_step_ = sim_.step_count();
+  next_output_ = sim_.time();
 }
 
 double TriaxialTest::progress() const {
@@ -247,6 +344,7 @@ bool TriaxialTest::advance(std::int64_t max_steps) {
               stage_ = TestStage::done;
               return false;
             }
+
             stage_ = TestStage::friction_switch;
             sim_.set_friction_angle(scene_.material.friction_angle_deg);
             settle_since_step_ = sim_.step_count();
@@ -319,6 +417,9 @@ TriaxialTest::DriverState TriaxialTest::driver_state() const {
   d.grain_count = static_cast<std::int64_t>(grid_.grain_count);
   d.grid_cells = grid_.cells_per_side;
   d.grid_spacing = grid_.grid_spacing_m;
+  d.preparation_friction_deg = preparation_friction_deg_;
+  d.search_mu = search_mu_;
+  d.search_e = search_e_;
   return d;
 }
 
@@ -341,6 +442,9 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
   grid_.grain_count = static_cast<std::size_t>(d.grain_count);
   grid_.cells_per_side = static_cast<int>(d.grid_cells);
   grid_.grid_spacing_m = d.grid_spacing;
+  preparation_friction_deg_ = d.preparation_friction_deg;
+  search_mu_ = d.search_mu;
+  search_e_ = d.search_e;
   // Columns by name: a file lists them in its own order.
   for (auto& column : series_.columns()) {
     column.values.clear();

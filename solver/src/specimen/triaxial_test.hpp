@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -42,14 +44,21 @@ class TriaxialTest {
  public:
   explicit TriaxialTest(const TriaxialScene& scene);
 
-  // Generate the grains on the grid (not needed after restore()).
-  void generate();
+  // Generate the grains on the grid and set up stage 0 (not needed after
+  // restore()). With preparation.friction_search the preparation is run here,
+  // once per trial friction of a Brent root search on e0(mu_prep) - target,
+  // and the test continues from the trial that met the target.
+  using Observer = std::function<void(const TriaxialTest&)>;
+  void generate(const Observer& observe = {});
 
   // Advance by at most `max_steps`; returns false once the test is over.
   bool advance(std::int64_t max_steps);
 
   // Stop after stage 0 (for `triax prepare`).
-  void stop_after_preparation() { stop_after_preparation_ = true; }
+  void stop_after_preparation() {
+    stop_after_preparation_ = true;
+    if (stage_ != TestStage::compression) stage_ = TestStage::done;  // the search prepared it already
+  }
 
   TestStage stage() const { return stage_; }
   double eps1() const;
@@ -66,6 +75,11 @@ class TriaxialTest {
   const TriaxialScene& scene() const { return scene_; }
   const GridSpecimen& grid() const { return grid_; }
   double prepared_void_ratio() const { return prepared_void_ratio_; }
+  // The void ratio the target means (interior or box), now.
+  double targeted_void_ratio() const;
+  double preparation_friction_deg() const { return preparation_friction_deg_; }
+  // Trial frictions and the e0 they gave (empty without a search).
+  std::pair<std::vector<double>, std::vector<double>> search_log() const { return {search_mu_, search_e_}; }
   double prepared_void_ratio_interior() const { return prepared_void_ratio_interior_; }
   double loading_start_void_ratio() const { return loading_void_ratio_; }
   std::int64_t loading_start_row() const { return loading_start_row_; }
@@ -83,6 +97,8 @@ class TriaxialTest {
     int unload_phase = 0;  // 0 before, 1 unloading, 2 reloading/after
     std::int64_t grain_count = 0, grid_cells = 0;
     double grid_spacing = 0;
+    double preparation_friction_deg = 0;
+    std::vector<double> search_mu, search_e;
   };
   DriverState driver_state() const;
   void restore(const SimulationState& sim_state, const DriverState& driver, const SeriesRecorder& series,
@@ -100,8 +116,12 @@ class TriaxialTest {
   void finish_fluctuation(Snapshot& s);
   void set_platen_speed(double shortening_speed);
 
+  void search_preparation_friction(const Observer& observe);
+
   TriaxialScene scene_;
   Simulation sim_;
+  double preparation_friction_deg_ = 0;
+  std::vector<double> search_mu_, search_e_;
   GridSpecimen grid_;
   SeriesRecorder series_;
   std::vector<Snapshot> snapshots_;
