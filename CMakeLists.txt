@@ -20,6 +20,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 find_package(Git QUIET)
 
 enable_testing()

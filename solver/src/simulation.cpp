@@ -183,10 +183,11 @@ void Simulation::assemble_forces() {
   const auto& off = neighbors_.body_pair_offset;
   const auto& entry = neighbors_.body_pair_entry;
   const auto& woff = neighbors_.body_wall_offset;
-  std::vector<double> slide, roll;
+  std::vector<double>& slide = body_plastic_slide_;
+  std::vector<double>& roll = body_plastic_roll_;
   if constexpr (Energy) {
-    slide.assign(n, 0.0);
-    roll.assign(n, 0.0);
+    slide.resize(n);
+    roll.resize(n);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -291,6 +292,12 @@ void Simulation::integrate() {
     v[i] = v_new;
     w[i] = w_new;
     x[i] += dt * v_new;
+    // Orientation: rotate by the angle w dt about w (first-order quaternion
+    // increment, renormalised; a sphere's physics does not depend on it).
+    const Vec3 half = 0.5 * dt * w_new;
+    Quat q = Quat(1.0, half.x(), half.y(), half.z()) * spheres.orientation[i];
+    q.normalize();
+    spheres.orientation[i] = q;
     // Keep the damped resultants: they give the velocities before the kick,
     // which the kinetic energy at time t needs.
     spheres.force[i] = fd;
@@ -311,6 +318,7 @@ SimulationState Simulation::save_state() const {
   st.position = spheres.position;
   st.velocity = spheres.velocity;
   st.angular_velocity = spheres.angular_velocity;
+  st.orientation = spheres.orientation;
   st.force = spheres.force;
   st.torque = spheres.torque;
   st.radius = spheres.radius;
@@ -331,6 +339,7 @@ void Simulation::restore_state(const SimulationState& st) {
   for (std::size_t i = 0; i < st.radius.size(); ++i) spheres.add(st.position[i], st.radius[i], material.density_kg_m3);
   spheres.velocity = st.velocity;
   spheres.angular_velocity = st.angular_velocity;
+  if (st.orientation.size() == st.radius.size()) spheres.orientation = st.orientation;
   spheres.force = st.force;
   spheres.torque = st.torque;
   walls.wall = st.walls;

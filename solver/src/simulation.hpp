@@ -46,6 +46,7 @@ inline const char* stage_name(int s) {
 // specimens): bodies, contact histories, walls, clocks and the ledger.
 struct SimulationState {
   std::vector<Vec3> position, velocity, angular_velocity, force, torque;
+  std::vector<Quat> orientation;
   std::vector<double> radius;
   PairContacts pairs;
   WallContacts wall_contacts;
@@ -128,7 +129,7 @@ class Simulation {
   PairContacts pairs_;
   WallContacts wall_contacts_;
   EnergyLedger ledger_;
-  std::vector<double> body_damping_work_;
+  std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers
   std::array<double, kStageCount> stage_seconds_{};
 };
 

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "scenes.hpp"
 
@@ -33,8 +34,10 @@ TEST(Collision, HeadOnDurationAndRestitutionMatchTheLinearSpring) {
     contact_steps += static_cast<int>(sim.contact_count());
     worst_energy_error = std::max(worst_energy_error, std::abs(energy_total(sim) - e0) / e0);
   }
-  EXPECT_NEAR(contact_steps * sim.time_step(), duration, 0.01 * duration);
   const double restitution = (sim.spheres.velocity[1].x() - sim.spheres.velocity[0].x()) / (2 * v0);
+  std::printf("[ measured ] contact duration error %.3g, restitution error %.3g, worst energy error %.3g\n",
+              contact_steps * sim.time_step() / duration - 1, restitution - 1, worst_energy_error);
+  EXPECT_NEAR(contact_steps * sim.time_step(), duration, 0.01 * duration);
   EXPECT_NEAR(restitution, 1.0, 1e-3);
   EXPECT_LT(worst_energy_error, 1e-3);
   EXPECT_EQ(sim.ledger().plastic(), 0.0);
@@ -75,6 +78,8 @@ TEST(EnergyBalance, CompressedPackingClosesWithinOnePerMille) {
   ASSERT_GT(l.boundary_work, 1.2 * w_servo);
   const EnergySnapshot e = sim.energy_state();
   const double closure = std::abs(l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping));
+  std::printf("[ measured ] energy closure |W - E| / W = %.3g (W = %.4g J)\n", closure / l.boundary_work,
+              l.boundary_work);
   EXPECT_LT(closure, 1e-3 * l.boundary_work) << "W = " << l.boundary_work;
   EXPECT_GT(l.plastic_slide, 0.0);
   EXPECT_GT(l.plastic_roll, 0.0);

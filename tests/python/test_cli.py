@@ -8,7 +8,7 @@ import h5py
 import numpy as np
 import pytest
 
-from cli_helpers import TINY_SCENE, triax, triax_bin
+from cli_helpers import TINY_SCENE, triax, triax_bin, triax_env
 from triaxdem import results
 
 
@@ -111,7 +111,7 @@ def test_results_do_not_depend_on_threads_and_survive_kill_and_resume(tmp_path, 
     p = write(tmp_path, text)
     out = tmp_path / "resumed.h5"
     proc = subprocess.Popen([triax_bin(), "run", str(p), "-o", str(out), "--threads", "2", "-q"],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
     time.sleep(0.8)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)

@@ -20,6 +20,7 @@
 
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
+#include "io/xdmf.hpp"
 #include "version.hpp"
 
 using namespace triax;
@@ -169,8 +170,10 @@ int run(const RunOptions& o, const std::string& command) {
   info.command = command;
   if (o.prepare_only)
     write_state_file(o.output, test, "specimen");
-  else
+  else {
     write_result_file(o.output, test, info);
+    write_snapshot_xdmf(o.output, test);
+  }
   std::error_code ignored;
   std::filesystem::remove(checkpoint, ignored);
   if (!o.quiet) {

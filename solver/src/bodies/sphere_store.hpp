@@ -15,6 +15,7 @@ struct SphereStore {
   std::vector<Vec3> position;          // m
   std::vector<Vec3> velocity;          // m/s, at the half step t - dt/2
   std::vector<Vec3> angular_velocity;  // rad/s, global frame, half step
+  std::vector<Quat> orientation;       // body to global rotation (unit quaternion)
   // Properties.
   std::vector<double> radius;        // m
   std::vector<double> mass;          // kg
@@ -33,6 +34,7 @@ struct SphereStore {
     position.push_back(x);
     velocity.push_back(Vec3::Zero());
     angular_velocity.push_back(Vec3::Zero());
+    orientation.push_back(Quat::Identity());
     radius.push_back(radius_m);
     mass.push_back(m);
     inverse_mass.push_back(1.0 / m);

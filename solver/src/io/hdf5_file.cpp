@@ -61,7 +61,7 @@ void write_attribute(hid_t obj, const std::string& name, const std::vector<doubl
   Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
                  "attribute " + name),
            H5Aclose);
-  check(H5Awrite(a.id(), H5T_NATIVE_DOUBLE, value.data()), "write attribute " + name);
+  if (!value.empty()) check(H5Awrite(a.id(), H5T_NATIVE_DOUBLE, value.data()), "write attribute " + name);
 }
 std::string read_string_attribute(hid_t obj, const std::string& name) {
   Handle a(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "no attribute " + name), H5Aclose);
@@ -120,6 +120,13 @@ void write_vectors(hid_t parent, const std::string& name, const std::vector<Vec3
   write_matrix(parent, name, flat, 3, unit);
 }
 
+void write_quaternions(hid_t parent, const std::string& name, const std::vector<Quat>& data) {
+  std::vector<double> flat;
+  flat.reserve(4 * data.size());
+  for (const Quat& q : data) flat.insert(flat.end(), {q.w(), q.x(), q.y(), q.z()});
+  write_matrix(parent, name, flat, 4, "1");
+}
+
 template <class T>
 static std::vector<T> read_array(hid_t parent, const std::string& name, hid_t type) {
   Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "no dataset " + name), H5Dclose);
@@ -135,6 +142,13 @@ std::vector<double> read_doubles(hid_t parent, const std::string& name) {
 std::vector<std::int64_t> read_ints(hid_t parent, const std::string& name) {
   return read_array<std::int64_t>(parent, name, H5T_NATIVE_INT64);
 }
+std::vector<Quat> read_quaternions(hid_t parent, const std::string& name) {
+  const auto flat = read_doubles(parent, name);
+  std::vector<Quat> out(flat.size() / 4);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Quat(flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]);
+  return out;
+}
+
 std::vector<Vec3> read_vectors(hid_t parent, const std::string& name) {
   const auto flat = read_doubles(parent, name);
   std::vector<Vec3> out(flat.size() / 3);

@@ -56,6 +56,9 @@ void write_matrix(hid_t parent, const std::string& name, const std::vector<doubl
                   const std::string& unit);
 void write_matrix(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data, std::size_t cols);
 void write_vectors(hid_t parent, const std::string& name, const std::vector<Vec3>& data, const std::string& unit);
+// Quaternions as N x 4 rows (w, x, y, z).
+void write_quaternions(hid_t parent, const std::string& name, const std::vector<Quat>& data);
+std::vector<Quat> read_quaternions(hid_t parent, const std::string& name);
 std::vector<double> read_doubles(hid_t parent, const std::string& name);
 std::vector<std::int64_t> read_ints(hid_t parent, const std::string& name);
 std::vector<Vec3> read_vectors(hid_t parent, const std::string& name);

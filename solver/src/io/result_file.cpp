@@ -38,6 +38,7 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::write_series(g.id(), "radius", s.radius, "m");
   h5::write_vectors(g.id(), "velocity", s.velocity, "m/s");
   h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
+  h5::write_quaternions(g.id(), "orientation", s.orientation);
   h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
   h5::write_vectors(g.id(), "contact_normal_force", s.contact_normal_force, "N");
   h5::write_vectors(g.id(), "contact_shear_force", s.contact_shear_force, "N");
@@ -58,6 +59,7 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
   s.radius = h5::read_doubles(g.id(), "radius");
   s.velocity = h5::read_vectors(g.id(), "velocity");
   s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
+  s.orientation = h5::read_quaternions(g.id(), "orientation");
   s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");
   s.contact_normal_force = h5::read_vectors(g.id(), "contact_normal_force");
   s.contact_shear_force = h5::read_vectors(g.id(), "contact_shear_force");
@@ -156,6 +158,7 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
     h5::write_vectors(g.id(), "angular_velocity", st.angular_velocity, "rad/s");
     h5::write_vectors(g.id(), "force", st.force, "N");
     h5::write_vectors(g.id(), "torque", st.torque, "N m");
+    h5::write_quaternions(g.id(), "orientation", st.orientation);
     h5::write_series(g.id(), "radius", st.radius, "m");
     // contacts
     std::vector<std::int64_t> ab, flags;
@@ -240,6 +243,7 @@ LoadedState read_state_file(const std::string& path) {
   st.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
   st.force = h5::read_vectors(g.id(), "force");
   st.torque = h5::read_vectors(g.id(), "torque");
+  st.orientation = h5::read_quaternions(g.id(), "orientation");
   st.radius = h5::read_doubles(g.id(), "radius");
   {
     const auto ab = h5::read_ints(g.id(), "pair_bodies");

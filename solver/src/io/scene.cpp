@@ -57,7 +57,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9, "sigma_c, isotropic during preparation, lateral during loading", true),
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100, "rate of shortening of the specimen height (each platen moves at half)", true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
-      real("loading.lateral_max_speed_m_s", "m/s", "0.1", 1e-7, 100, "largest lateral wall speed of the servo during loading", true),
+      real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100, "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
       real("loading.unload_at_strain", "1", "0", 0, 0.8, "eps1 where an unload-reload cycle starts; 0 = none"),
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),

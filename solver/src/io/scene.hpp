@@ -61,7 +61,7 @@ struct TriaxialScene {
   double confining_pressure_Pa = 2e5;
   double loading_speed_m_s = 0.01;
   double target_strain = 0.3;
-  double lateral_max_speed_m_s = 0.1;
+  double lateral_max_speed_m_s = 0;  // 0: 2 x loading speed
   double loading_servo_gain = 0.5;
   double unload_at_strain = 0;     // 0: no unload-reload cycle
   double unload_by_strain = 0.001;

@@ -74,7 +74,7 @@ struct ContactResult {
 // so that the energy balance closes to second order in the time step (a
 // plain F_new . du is first order).
 template <bool TrackEnergy>
-inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double stiffness, double& dissipated) {
+[[gnu::always_inline]] inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double stiffness, double& dissipated) {
   const double n2 = trial.squaredNorm();
   if (n2 <= limit * limit) return trial;
   const double norm = std::sqrt(n2);
@@ -88,7 +88,7 @@ inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double
 //  tan_friction: tan(mu) of this contact (grain or wall friction)
 //  rolling_limit: eta (Ra+Rb)/2, the lever of the rolling cap (m)
 template <bool Rolling, bool TrackEnergy>
-inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s, double tan_friction,
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s, double tan_friction,
                                       double rolling_limit, double dt, bool is_new, ContactHistory& h) {
   ContactResult r{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
   const Vec3& n = k.normal;

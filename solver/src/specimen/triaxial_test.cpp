@@ -143,8 +143,11 @@ void TriaxialTest::search_preparation_friction(const Observer& observe) {
     }
     return e - target;
   };
-  const double lo = 0.0, hi = scene_.preparation_search_max_deg;
-  const double f_lo = trial(lo);
+  // Bracket: [0, mu] first (dense targets, as the paper did), widened to
+  // [mu, search_max] (loose targets) when mu is not loose enough.
+  double lo = 0.0, hi = std::min(scene_.material.friction_angle_deg, scene_.preparation_search_max_deg);
+  if (hi <= 0) hi = scene_.preparation_search_max_deg;
+  double f_lo = trial(lo);
   auto report = [&](const std::string& what) {
     std::ostringstream m;
     m << "preparation cannot reach " << scene_.void_ratio_measure << " e0 = " << target << ": " << what
@@ -154,25 +157,33 @@ void TriaxialTest::search_preparation_friction(const Observer& observe) {
     throw SimulationError(m.str());
   };
   if (std::abs(f_lo) > tol) {
-    if (f_lo > 0) report("frictionless preparation already gives e0 = " + std::to_string(f_lo + target) + ", the densest reachable");
-    const double f_hi = trial(hi);
+    if (f_lo > 0)
+      report("frictionless preparation already gives e0 = " + std::to_string(f_lo + target) + ", the densest reachable");
+    double f_hi = trial(hi);
+    if (std::abs(f_hi) > tol && f_hi < 0 && hi < scene_.preparation_search_max_deg) {
+      lo = hi;
+      f_lo = f_hi;
+      hi = scene_.preparation_search_max_deg;
+      f_hi = trial(hi);
+    }
     if (std::abs(f_hi) > tol) {
-      if (f_hi < 0) report("mu_prep = " + std::to_string(hi) + " deg gives only e0 = " + std::to_string(f_hi + target) + ", the loosest reachable");
-      // Brent's method on e0(mu) - target in the bracket [lo, hi].
-      SearchContext ctx{trial};
-      gsl_function fn{&call_search_function, &ctx};
-      std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
-          gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-      // GSL evaluates the bracket ends again; the trials are deterministic, so
-      // seed it with the known values through a cache.
+      if (f_hi < 0)
+        report("mu_prep = " + std::to_string(hi) + " deg gives only e0 = " + std::to_string(f_hi + target) +
+               ", the loosest reachable");
+      // Brent's method on e0(mu) - target in the bracket [lo, hi]. GSL
+      // evaluates the bracket ends again; trials are deterministic, so a
+      // cache answers those.
       std::vector<std::pair<double, double>> cache{{lo, f_lo}, {hi, f_hi}};
-      ctx.f = [&](double mu) {
+      SearchContext ctx{[&](double mu) {
         for (const auto& [m, f] : cache)
           if (m == mu) return f;
         const double f = trial(mu);
         cache.emplace_back(mu, f);
         return f;
-      };
+      }};
+      gsl_function fn{&call_search_function, &ctx};
+      std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
+          gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
       gsl_root_fsolver_set(solver.get(), &fn, lo, hi);
       for (int iter = 0; iter < 20 && best_error > tol; ++iter) {
         gsl_root_fsolver_iterate(solver.get());
@@ -237,6 +248,12 @@ void TriaxialTest::set_platen_speed(double shortening_speed) {
   sim_.walls.wall[kWallsZ[1]].velocity_m_s = -0.5 * shortening_speed;
 }
 
+// A dilating specimen pushes each lateral wall out at up to about
+// (1 + tan psi)/2 of the platen speed; twice the loading speed leaves room.
+double TriaxialTest::lateral_speed_cap() const {
+  return scene_.lateral_max_speed_m_s > 0 ? scene_.lateral_max_speed_m_s : 2.0 * scene_.loading_speed_m_s;
+}
+
 void TriaxialTest::begin_loading() {
   stage_ = TestStage::loading;
   height0_ = sim_.walls.length(2);
@@ -247,7 +264,7 @@ void TriaxialTest::begin_loading() {
     sim_.set_wall_friction(w, scene_.top_bottom_friction_deg);
   }
   for (int w = 0; w < 4; ++w) sim_.set_wall_friction(w, scene_.lateral_friction_deg);
-  sim_.walls.servo.max_speed_m_s = scene_.lateral_max_speed_m_s;
+  sim_.walls.servo.max_speed_m_s = lateral_speed_cap();
   sim_.walls.servo.gain = scene_.loading_servo_gain;
   set_platen_speed(scene_.loading_speed_m_s);
   strain_path_ = 0;
@@ -271,6 +288,7 @@ void TriaxialTest::take_snapshot() {
   s.position = sp.position;
   s.velocity = sp.velocity;
   s.angular_velocity = sp.angular_velocity;
+  s.orientation = sp.orientation;
   s.radius = sp.radius;
   const PairContacts& pc = sim_.pair_contacts();
   for (std::size_t p = 0; p < pc.size(); ++p) {
@@ -453,7 +471,7 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
   }
   snapshots_ = snapshots;
   if (stage_ == TestStage::loading) {
-    sim_.walls.servo.max_speed_m_s = scene_.lateral_max_speed_m_s;
+    sim_.walls.servo.max_speed_m_s = lateral_speed_cap();
     sim_.walls.servo.gain = scene_.loading_servo_gain;
   }
 }

@@ -31,6 +31,7 @@ struct Snapshot {
   std::int64_t step = 0;
   Vec3 box_min, box_max;
   std::vector<Vec3> position, velocity, angular_velocity;
+  std::vector<Quat> orientation;
   std::vector<double> radius;
   std::vector<std::int64_t> contact_bodies;  // pairs; wall w is -1 - w
   std::vector<Vec3> contact_normal_force, contact_shear_force, contact_point;
@@ -115,6 +116,7 @@ class TriaxialTest {
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
   void set_platen_speed(double shortening_speed);
+  double lateral_speed_cap() const;
 
   void search_preparation_friction(const Observer& observe);
 

@@ -1,0 +1,103 @@
+"""The triaxial test on a small dense specimen of spheres with moments (about
+500 grains, tests/data/small_dense.yaml), prepared by the friction search and
+loaded to 10 %; and a loose preparation. Physical checks with stated bounds."""
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+import pytest
+
+from cli_helpers import REPO, triax
+from triaxdem import analysis, results
+
+SCENE = REPO / "tests" / "data" / "small_dense.yaml"
+SIGMA_C = 2.0e5
+START_UP_STRAIN = 0.005  # the servo settles within 0.5 % of strain
+
+
+@pytest.fixture(scope="module")
+def dense(tmp_path_factory):
+    out = tmp_path_factory.mktemp("dense") / "dense.h5"
+    r = triax("run", SCENE, "-o", out, "--threads", "2", "-q")
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def loading(path):
+    s = results.load_series(path)
+    keep = s["stage"] == 2
+    return {k: v[keep] for k, v in s.items()}
+
+
+def test_preparation_meets_the_target_void_ratio(dense):
+    a = results.load_attrs(dense)
+    assert abs(a["void_ratio_interior_prepared"] - 0.53) <= 0.005
+    trials_e = np.atleast_1d(a["preparation_search_void_ratio"])
+    assert len(trials_e) >= 2 and trials_e.min() < 0.53 < trials_e.max()  # a real bracket was searched
+    assert 0 < a["preparation_friction_deg"] < 18
+
+
+def test_servo_holds_the_confining_pressure_within_one_percent(dense):
+    s = loading(dense)
+    after = s["eps1"] > START_UP_STRAIN
+    for key in ("sigma2", "sigma3"):
+        deviation = np.abs(s[key][after] / SIGMA_C - 1)
+        assert deviation.max() < 0.01, (key, deviation.max())
+
+
+def test_dense_sand_contracts_then_dilates_with_a_realistic_peak(dense):
+    s = loading(dense)
+    i_min = np.argmin(s["epsv"])
+    assert s["epsv"][i_min] < 0 and s["eps1"][i_min] < 0.03  # contraction first
+    assert s["epsv"][-1] > s["epsv"][i_min] + 0.01             # then dilation
+    phi = analysis.mobilised_friction_angle(s["sigma1"], 0.5 * (s["sigma2"] + s["sigma3"]))
+    phi_max, _ = analysis.peak_friction(s["eps1"], phi)
+    assert 30 < phi_max < 55
+    psi, _ = analysis.dilatancy_angle(s["eps1"], s["epsv"])
+    assert psi > 10
+
+
+def test_energy_closure_below_one_percent(dense):
+    s = results.load_series(dense)
+    closure = analysis.energy_closure(s)
+    assert closure[s["stage"] == 2].max() < 0.01
+
+
+def test_contact_orientations_are_isotropic_after_preparation(dense):
+    """Fabric tensor of the sphere-sphere contact normals at the start of
+    loading: eigenvalues within 0.05 of 1/3 (about 900 contacts; the
+    sampling scatter of such a tensor is about 0.02)."""
+    snap = results.load_snapshot(dense, 0)
+    grains = snap["contact_bodies"][:, 1] >= 0
+    f = snap["contact_normal_force"][grains]
+    n = f / np.linalg.norm(f, axis=1)[:, None]
+    eig = np.linalg.eigvalsh(n.T @ n / len(n))
+    assert np.abs(eig - 1 / 3).max() < 0.05, eig
+
+
+def test_xdmf_beside_the_result_points_at_existing_datasets(dense):
+    xdmf = dense.with_suffix(".xdmf")
+    root = ET.parse(xdmf).getroot()
+    items = root.findall(".//DataItem")
+    assert len(items) >= 3 * len(results.list_snapshots(dense))
+    with h5py.File(dense) as f:
+        for item in items:
+            name, path = item.text.split(":")
+            assert name == dense.name
+            dims = tuple(int(x) for x in item.get("Dimensions").split())
+            assert f[path].shape == dims, path
+
+
+def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
+    loose = tmp_path / "loose.yaml"
+    loose.write_text(SCENE.read_text().replace("void_ratio: 0.53", "void_ratio: 0.62"))
+    r = triax("prepare", loose, "-o", tmp_path / "loose.h5", "--threads", "2", "-q")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(tmp_path / "loose.h5") as f:
+        reals = f["driver"].attrs["reals"]
+        assert abs(reals[7] - 0.62) <= 0.005  # interior e at the end of stage 0
+    far = tmp_path / "far.yaml"
+    far.write_text(SCENE.read_text().replace("void_ratio: 0.53", "void_ratio: 0.30"))
+    r = triax("prepare", far, "-o", tmp_path / "far.h5", "--threads", "2", "-q")
+    assert r.returncode == 3
+    assert "densest reachable" in r.stderr and not (tmp_path / "far.h5").exists()
