@@ -5,19 +5,12 @@
 #include <cmath>
 
 #include "laws/linear_contact_law.hpp"
+#include "scenes.hpp"
 
 using namespace triax;
 
 namespace {
-GrainMaterial paper_sm_material() {
-  GrainMaterial m;
-  m.contact_modulus_Pa = 3e8;
-  m.stiffness_ratio = 0.3;
-  m.friction_angle_deg = 18;
-  m.rolling_stiffness_coefficient = 0.7;
-  m.rolling_limit_coefficient = 0.4;
-  return m;
-}
+GrainMaterial paper_sm_material() { return triax::testing::sand_with_moments(); }
 
 ContactKinematics resting(double overlap, double ra, double rb) {
   ContactKinematics k;

@@ -31,9 +31,9 @@ def loading(path):
 
 def test_preparation_meets_the_target_void_ratio(dense):
     a = results.load_attrs(dense)
-    assert abs(a["void_ratio_interior_prepared"] - 0.53) <= 0.005
+    assert abs(a["void_ratio_interior_prepared"] - 0.60) <= 0.005
     trials_e = np.atleast_1d(a["preparation_search_void_ratio"])
-    assert len(trials_e) >= 2 and trials_e.min() < 0.53 < trials_e.max()  # a real bracket was searched
+    assert len(trials_e) >= 2 and trials_e.min() < 0.60 < trials_e.max()  # a real bracket was searched
     assert 0 < a["preparation_friction_deg"] < 18
 
 
@@ -90,14 +90,14 @@ def test_xdmf_beside_the_result_points_at_existing_datasets(dense):
 
 def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
     loose = tmp_path / "loose.yaml"
-    loose.write_text(SCENE.read_text().replace("void_ratio: 0.53", "void_ratio: 0.62"))
+    loose.write_text(SCENE.read_text().replace("void_ratio: 0.60", "void_ratio: 0.66"))
     r = triax("prepare", loose, "-o", tmp_path / "loose.h5", "--threads", "2", "-q")
     assert r.returncode == 0, r.stderr
     with h5py.File(tmp_path / "loose.h5") as f:
         reals = f["driver"].attrs["reals"]
-        assert abs(reals[7] - 0.62) <= 0.005  # interior e at the end of stage 0
+        assert abs(reals[7] - 0.66) <= 0.005  # interior e at the end of stage 0
     far = tmp_path / "far.yaml"
-    far.write_text(SCENE.read_text().replace("void_ratio: 0.53", "void_ratio: 0.30"))
+    far.write_text(SCENE.read_text().replace("void_ratio: 0.60", "void_ratio: 0.30"))
     r = triax("prepare", far, "-o", tmp_path / "far.h5", "--threads", "2", "-q")
     assert r.returncode == 3
     assert "densest reachable" in r.stderr and not (tmp_path / "far.h5").exists()

@@ -1,5 +1,7 @@
 #include "triaxial_test.hpp"
 
+#include "../measurements/solid_volume.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <omp.h>
@@ -85,9 +87,7 @@ double TriaxialTest::epsv() const {
 double TriaxialTest::void_ratio() const { return sim_.walls.volume() / sim_.spheres.solid_volume() - 1.0; }
 
 // Interior: the box shrunk by d_max on every side, where the layering next to
-// the flat walls has faded; solid volume from the spheres whose centres lie
-// inside (an estimate without bias: spheres cut by the boundary are counted in
-// or out with equal chance).
+// the flat walls has faded; solid volume from the parts of the spheres inside.
 double TriaxialTest::void_ratio_interior() const {
   const double margin = scene_.d_max_m;
   Vec3 lo, hi;
@@ -96,16 +96,8 @@ double TriaxialTest::void_ratio_interior() const {
     hi[k] = sim_.walls.wall[2 * k + 1].position_m - margin;
     if (hi[k] <= lo[k]) return void_ratio();
   }
-  double solid = 0;
-  const auto& x = sim_.spheres.position;
-  for (std::size_t i = 0; i < sim_.spheres.size(); ++i) {
-    if ((x[i].array() > lo.array()).all() && (x[i].array() < hi.array()).all()) {
-      const double r = sim_.spheres.radius[i];
-      solid += 4.0 / 3.0 * kPi * r * r * r;
-    }
-  }
-  const double volume = (hi - lo).prod();
-  return solid > 0 ? volume / solid - 1.0 : void_ratio();
+  const double solid = solid_volume_in_box(sim_.spheres, lo, hi);
+  return solid > 0 ? (hi - lo).prod() / solid - 1.0 : void_ratio();
 }
 
 double TriaxialTest::targeted_void_ratio() const {
