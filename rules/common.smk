@@ -62,3 +62,8 @@ def study_targets(scale, only=None):
         out += [result_path(scale, study, c) for c in runs]
         out += expand("results/{scale}/figures/overview_{study}.{ext}", scale=scale, study=study, ext=["png", "pdf"])
     return out
+
+
+def overview_inputs(w):
+    """The results a study's overview figure plots."""
+    return [result_path(w.scale, w.study, c) for c in cases(w.study, w.scale) if runnable(w.study, w.scale, c)]

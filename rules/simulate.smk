@@ -6,20 +6,27 @@ rule scene:
         "results/{scale}/{study}/{case}/scene.yaml",
     log:
         "results/{scale}/{study}/{case}/scene.log",
+    params:
+        python=PYTHON,
+        triax=config["triax"],
     localrule: True
     shell:
-        "({PYTHON} workflow/scripts/make_scene.py {wildcards.study} {wildcards.case} {wildcards.scale} -o {output}"
-        " && {config[triax]} check {output}) > {log} 2>&1 || (cat {log} >&2; exit 1)"
+        "({params.python} workflow/scripts/make_scene.py {wildcards.study} {wildcards.case} {wildcards.scale} -o {output}"
+        " && {params.triax} check {output}) > {log} 2>&1 || (cat {log} >&2; exit 1)"
 
 
 rule specimen_scene:
     output:
         "results/{scale}/specimens/{specimen}.yaml",
+    log:
+        "results/{scale}/specimens/{specimen}.scene.log",
     params:
         owner=lambda w: SPECIMEN_OWNER[(w.scale, w.specimen)],
+        python=PYTHON,
     localrule: True
     shell:
-        "{PYTHON} workflow/scripts/make_scene.py {params.owner[0]} {params.owner[1]} {wildcards.scale} -o {output}"
+        "{params.python} workflow/scripts/make_scene.py {params.owner[0]} {params.owner[1]} {wildcards.scale}"
+        " -o {output} 2> {log}"
 
 
 rule prepare:
@@ -31,12 +38,14 @@ rule prepare:
         "results/{scale}/specimens/{specimen}.log",
     benchmark:
         "results/{scale}/specimens/{specimen}.benchmark.tsv"
+    params:
+        triax=config["triax"],
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 24 * 60,
     shell:
-        "{config[triax]} prepare {input} -o {output} --threads {threads} 2> {log}"
+        "{params.triax} prepare {input} -o {output} --threads {threads} 2> {log}"
 
 
 rule run:
@@ -49,9 +58,11 @@ rule run:
         "results/{scale}/{study}/{case}/run.log",
     benchmark:
         "results/{scale}/{study}/{case}/benchmark.tsv"
+    params:
+        triax=config["triax"],
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
     shell:
-        "{config[triax]} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads} 2> {log}"
+        "{params.triax} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads} 2> {log}"
