@@ -101,3 +101,32 @@ def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
     r = triax("prepare", far, "-o", tmp_path / "far.h5", "--threads", "2", "-q")
     assert r.returncode == 3
     assert "densest reachable" in r.stderr and not (tmp_path / "far.h5").exists()
+
+
+def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
+    """SIGTERM after the first trial of the friction search; the same command
+    reuses the journal and gives the uninterrupted result bit for bit."""
+    import signal
+    import subprocess
+    import time
+
+    from cli_helpers import triax_bin, triax_env
+
+    out = tmp_path / "resumed.h5"
+    journal = tmp_path / "resumed.h5.search"
+    proc = subprocess.Popen([triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    deadline = time.time() + 600
+    while not (journal.exists() and journal.read_text().strip()) and time.time() < deadline:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 143, err
+    assert "preparation search" in err and journal.exists() and not out.exists()
+    r = triax("run", SCENE, "-o", out, "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    assert "resuming the preparation search" in r.stderr
+    assert not journal.exists() and not (tmp_path / "resumed.h5.search-best").exists()
+    a, b = results.load_series(dense), results.load_series(out)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)

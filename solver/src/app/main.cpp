@@ -16,6 +16,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <iostream>
 
 #include "io/result_file.hpp"
@@ -29,6 +32,7 @@ namespace {
 
 std::atomic<int> g_signal{0};
 void on_signal(int s) { g_signal = s; }
+struct Interrupted {};  // a signal arrived during the preparation search
 
 std::string duration_text(double s) {
   char b[64];
@@ -104,6 +108,8 @@ int run(const RunOptions& o, const std::string& command) {
   if (o.threads <= 0 && scene.threads > 0) omp_set_num_threads(scene.threads);
   const std::string checkpoint = o.output + ".checkpoint";
   Progress progress(o.quiet);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   bool resumed = false;
   if (!o.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
@@ -128,7 +134,50 @@ int run(const RunOptions& o, const std::string& command) {
       }
       test.restore_prepared(st.simulation, st.driver);
     } else {
-      test.generate([&](const TriaxialTest& trial) { progress.update(trial); });
+      // The search keeps its finished trials in OUT.search (mu, e0 per line)
+      // and the best trial's state in OUT.search-best, both removed once the
+      // result is written; a killed search picks them up.
+      const std::string journal_file = o.output + ".search", best_file = o.output + ".search-best";
+      std::map<double, double> done;
+      if (o.no_resume) {
+        std::filesystem::remove(journal_file);
+        std::filesystem::remove(best_file);
+      } else if (std::ifstream in(journal_file); in) {
+        double mu, e;
+        while (in >> mu >> e) done[mu] = e;
+        if (!done.empty() && !o.quiet)
+          std::fprintf(stderr, "triax: resuming the preparation search from %s (%zu trials done)\n",
+                       journal_file.c_str(), done.size());
+      }
+      TriaxialTest::SearchJournal journal;
+      journal.lookup = [&](double mu) -> std::optional<double> {
+        auto it = done.find(mu);
+        return it == done.end() ? std::nullopt : std::optional<double>(it->second);
+      };
+      journal.record = [&](double mu, double e, const TriaxialTest& trial, bool best) {
+        if (best) write_state_file(best_file, trial, "search-best");
+        done[mu] = e;
+        const std::string tmp = journal_file + ".tmp";
+        {
+          std::ofstream out(tmp);
+          out.precision(17);
+          for (const auto& [m, v] : done) out << m << " " << v << "\n";
+        }
+        std::filesystem::rename(tmp, journal_file);
+      };
+      journal.load_best = [&](double mu) {
+        LoadedState st = read_state_file(best_file);
+        TriaxialTest best(test.trial_scene(mu));
+        best.restore(st.simulation, st.driver, st.series, st.snapshots);
+        best.stop_after_preparation();
+        return best;
+      };
+      test.generate(
+          [&](const TriaxialTest& trial) {
+            progress.update(trial);
+            if (g_signal != 0) throw Interrupted{};
+          },
+          &journal);
       if (!o.quiet && !test.search_log().first.empty()) {
         progress.finish();
         std::fprintf(stderr, "triax: preparation friction %.3f deg gives e0 = %.4f (%zu trials)\n",
@@ -137,8 +186,6 @@ int run(const RunOptions& o, const std::string& command) {
     }
   }
   if (o.prepare_only) test.stop_after_preparation();
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   if (!o.quiet)
     std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads, inertial number %.2g\n",
                  test.simulation().spheres.size(), test.simulation().time_step(), omp_get_max_threads(),
@@ -176,6 +223,8 @@ int run(const RunOptions& o, const std::string& command) {
   }
   std::error_code ignored;
   std::filesystem::remove(checkpoint, ignored);
+  std::filesystem::remove(o.output + ".search", ignored);
+  std::filesystem::remove(o.output + ".search-best", ignored);
   if (!o.quiet) {
     const auto& st = test.simulation().stage_seconds();
     double total = 0;
@@ -233,7 +282,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     o.prepare_only = app.got_subcommand("prepare");
-    return run(o, command);
+    try {
+      return run(o, command);
+    } catch (const Interrupted&) {
+      std::fprintf(stderr, "\ntriax: interrupted during the preparation search; its finished trials are kept in %s.search "
+                   "(run the same command to resume)\n", o.output.c_str());
+      return 128 + g_signal;
+    }
   } catch (const SceneError& e) {
     std::cerr << "triax: error: " << e.what() << "\n";
     return 2;

@@ -40,9 +40,9 @@ void TriaxialTest::configure_simulation() {
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
 }
 
-void TriaxialTest::generate(const Observer& observe) {
+void TriaxialTest::generate(const Observer& observe, const SearchJournal* journal) {
   if (scene_.preparation_friction_search) {
-    search_preparation_friction(observe);
+    search_preparation_friction(observe, journal);
     return;
   }
   preparation_friction_deg_ = scene_.preparation_friction_deg;
@@ -111,17 +111,27 @@ struct SearchContext {
 double call_search_function(double mu, void* ctx) { return static_cast<SearchContext*>(ctx)->f(mu); }
 }  // namespace
 
-void TriaxialTest::search_preparation_friction(const Observer& observe) {
+void TriaxialTest::search_preparation_friction(const Observer& observe, const SearchJournal* journal) {
   const double target = scene_.void_ratio;
   const double tol = scene_.void_ratio_tolerance;
   std::optional<TriaxialTest> best;
   double best_error = 1e300;
   // One trial: a fresh specimen from the same seed, prepared with friction mu.
+  std::optional<double> best_journal_mu;  // the best trial is one the journal holds
   auto trial = [&](double mu) {
-    TriaxialScene s = scene_;
-    s.preparation_friction_search = false;
-    s.preparation_friction_deg = mu;
-    TriaxialTest t(s);
+    if (journal) {
+      if (const std::optional<double> e = journal->lookup(mu)) {
+        search_mu_.push_back(mu);
+        search_e_.push_back(*e);
+        if (std::abs(*e - target) < best_error) {
+          best_error = std::abs(*e - target);
+          best_journal_mu = mu;
+          best.reset();
+        }
+        return *e - target;
+      }
+    }
+    TriaxialTest t(trial_scene(mu));
     t.stop_after_preparation();
     t.generate();
     while (t.advance(1000))
@@ -129,8 +139,11 @@ void TriaxialTest::search_preparation_friction(const Observer& observe) {
     const double e = t.targeted_void_ratio();
     search_mu_.push_back(mu);
     search_e_.push_back(e);
-    if (std::abs(e - target) < best_error) {
+    const bool is_best = std::abs(e - target) < best_error;
+    if (journal) journal->record(mu, e, t, is_best);
+    if (is_best) {
       best_error = std::abs(e - target);
+      best_journal_mu.reset();
       best.emplace(std::move(t));
     }
     return e - target;
@@ -185,6 +198,7 @@ void TriaxialTest::search_preparation_friction(const Observer& observe) {
     }
   }
   // Continue from the trial that met the target: stage 0 is done.
+  if (!best && best_journal_mu) best.emplace(journal->load_best(*best_journal_mu));
   std::vector<double> mu = std::move(search_mu_), e = std::move(search_e_);
   const TriaxialScene scene = scene_;
   *this = std::move(*best);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <string>
 #include <vector>
@@ -50,7 +51,14 @@ class TriaxialTest {
   // once per trial friction of a Brent root search on e0(mu_prep) - target,
   // and the test continues from the trial that met the target.
   using Observer = std::function<void(const TriaxialTest&)>;
-  void generate(const Observer& observe = {});
+  // Where a search keeps its finished trials, so that a killed search
+  // resumes without running them again (trials are deterministic).
+  struct SearchJournal {
+    std::function<std::optional<double>(double mu)> lookup;  // e0 of a finished trial
+    std::function<void(double mu, double e0, const TriaxialTest& trial, bool best)> record;
+    std::function<TriaxialTest(double mu)> load_best;  // the best trial, if it was recorded
+  };
+  void generate(const Observer& observe = {}, const SearchJournal* journal = nullptr);
 
   // Advance by at most `max_steps`; returns false once the test is over.
   bool advance(std::int64_t max_steps);
@@ -89,6 +97,14 @@ class TriaxialTest {
   // A checkpoint cannot hold a half-measured displacement fluctuation.
   bool checkpoint_safe() const { return fluctuation_end_step_ < 0; }
 
+  // The scene of one search trial: a fixed preparation friction.
+  TriaxialScene trial_scene(double mu) const {
+    TriaxialScene s = scene_;
+    s.preparation_friction_search = false;
+    s.preparation_friction_deg = mu;
+    return s;
+  }
+
   // The driver's own state, for checkpoints.
   struct DriverState {
     int stage = 0;
@@ -118,7 +134,7 @@ class TriaxialTest {
   void set_platen_speed(double shortening_speed);
   double lateral_speed_cap() const;
 
-  void search_preparation_friction(const Observer& observe);
+  void search_preparation_friction(const Observer& observe, const SearchJournal* journal);
 
   TriaxialScene scene_;
   Simulation sim_;
