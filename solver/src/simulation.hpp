@@ -123,7 +123,6 @@ class Simulation {
   double tan_friction_ = 0;
   double energy_supplied_floor_ = 0;  // initial elastic + kinetic energy
   bool initialised_ = false;
-  double last_displacement_ = 1e300;
 
   NeighborList neighbors_;
   PairContacts pairs_;

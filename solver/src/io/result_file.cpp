@@ -68,14 +68,9 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
     s.displacement_fluctuation = h5::read_vectors(g.id(), "displacement_fluctuation");
     s.fluctuation_steps = static_cast<int>(h5::read_int_attribute(g.id(), "fluctuation_steps"));
   }
-  // box attributes are recomputed from the stored vectors
-  h5::Handle a(H5Aopen(g.id(), "box_min", H5P_DEFAULT), H5Aclose);
-  double v[3];
-  H5Aread(a.id(), H5T_NATIVE_DOUBLE, v);
-  s.box_min = Vec3(v[0], v[1], v[2]);
-  h5::Handle b(H5Aopen(g.id(), "box_max", H5P_DEFAULT), H5Aclose);
-  H5Aread(b.id(), H5T_NATIVE_DOUBLE, v);
-  s.box_max = Vec3(v[0], v[1], v[2]);
+  const auto lo = h5::read_doubles_attribute(g.id(), "box_min"), hi = h5::read_doubles_attribute(g.id(), "box_max");
+  s.box_min = Vec3(lo[0], lo[1], lo[2]);
+  s.box_max = Vec3(hi[0], hi[1], hi[2]);
   return s;
 }
 
@@ -283,10 +278,8 @@ LoadedState read_state_file(const std::string& path) {
     x.friction_angle_deg = walls[6 * w + 5];
   }
   {
-    h5::Handle a(H5Aopen(g.id(), "ledger", H5P_DEFAULT), H5Aclose);
-    double l[4];
-    H5Aread(a.id(), H5T_NATIVE_DOUBLE, l);
-    st.ledger = EnergyLedger{l[0], l[1], l[2], l[3]};
+    const auto l = h5::read_doubles_attribute(g.id(), "ledger");
+    st.ledger = EnergyLedger{l.at(0), l.at(1), l.at(2), l.at(3)};
   }
   st.time = h5::read_double_attribute(g.id(), "time");
   st.time_step = h5::read_double_attribute(g.id(), "time_step");
@@ -295,9 +288,8 @@ LoadedState read_state_file(const std::string& path) {
   st.step = h5::read_int_attribute(g.id(), "step");
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
-    h5::Handle a(H5Aopen(dg.id(), "reals", H5P_DEFAULT), H5Aclose);
-    double r[17];
-    H5Aread(a.id(), H5T_NATIVE_DOUBLE, r);
+    const auto r = h5::read_doubles_attribute(dg.id(), "reals");
+    if (r.size() < 17) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
     TriaxialTest::DriverState& d = out.driver;
     d.stage = static_cast<int>(r[0]);
     d.height0 = r[1];
