@@ -31,11 +31,12 @@ def runnable_smoke_cases():
 
 
 def test_dry_run_of_smoke_lists_every_runnable_case():
-    r = snakemake("-n", "smoke")
+    # --forceall: the listing must not depend on results already on disk
+    r = snakemake("-n", "smoke", "--forceall")
     assert r.returncode == 0, r.stderr
     for study, case in runnable_smoke_cases():
         path = f"results/smoke/{study}/{case}/result.h5"
-        assert path in r.stdout or (REPO / path).exists(), path
+        assert path in r.stdout, path
 
 
 def test_study_that_needs_a_missing_feature_says_so():

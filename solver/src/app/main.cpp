@@ -247,19 +247,19 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("triax ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);
   RunOptions o;
+  // `run` and `prepare` share their options; `run` may start from a specimen.
+  auto add_run_options = [&](CLI::App* cmd, const char* output_what) {
+    cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
+    cmd->add_option("-o,--output", o.output, output_what)->required();
+    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
+    cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint or search journal");
+    cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+  };
   auto* run_cmd = app.add_subcommand("run", "run a scene and write its result file");
-  run_cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
-  run_cmd->add_option("-o,--output", o.output, "result file (HDF5)")->required();
+  add_run_options(run_cmd, "result file (HDF5)");
   run_cmd->add_option("--specimen", o.specimen, "start from a prepared specimen (from `triax prepare`)");
-  run_cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
-  run_cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint");
-  run_cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
-  auto* prep_cmd = app.add_subcommand("prepare", "generate and prepare a specimen, write its state file");
-  prep_cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
-  prep_cmd->add_option("-o,--output", o.output, "specimen state file (HDF5)")->required();
-  prep_cmd->add_option("--threads", o.threads, "OpenMP threads");
-  prep_cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint");
-  prep_cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+  add_run_options(app.add_subcommand("prepare", "generate and prepare a specimen, write its state file"),
+                  "specimen state file (HDF5)");
   auto* check_cmd = app.add_subcommand("check", "validate a scene file, write nothing");
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
