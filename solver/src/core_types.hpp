@@ -11,6 +11,7 @@ namespace triax {
 
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
+using Mat3 = Eigen::Matrix3d;
 using BodyId = std::int32_t;
 
 // A run that cannot go on (instability, unreachable target, ...). The message

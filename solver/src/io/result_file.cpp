@@ -214,7 +214,9 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
                                             static_cast<double>(d.settle_since_step),
                                             static_cast<double>(d.unload_phase), static_cast<double>(d.grain_count),
                                             static_cast<double>(d.grid_cells), d.grid_spacing,
-                                            d.preparation_friction_deg});
+                                            d.preparation_friction_deg, d.settle_anchor_time,
+                                            d.settle_anchor_void_ratio,
+                                            static_cast<double>(d.settle_void_ratio_steady)});
     h5::write_attribute(dg.id(), "search_friction_deg", d.search_mu);
     h5::write_attribute(dg.id(), "search_void_ratio", d.search_e);
     write_series_group(f, test.series());
@@ -289,7 +291,7 @@ LoadedState read_state_file(const std::string& path) {
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
     const auto r = h5::read_doubles_attribute(dg.id(), "reals");
-    if (r.size() < 17) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
+    if (r.size() < 20) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
     TriaxialTest::DriverState& d = out.driver;
     d.stage = static_cast<int>(r[0]);
     d.height0 = r[1];
@@ -308,6 +310,9 @@ LoadedState read_state_file(const std::string& path) {
     d.grid_cells = static_cast<std::int64_t>(r[14]);
     d.grid_spacing = r[15];
     d.preparation_friction_deg = r[16];
+    d.settle_anchor_time = r[17];
+    d.settle_anchor_void_ratio = r[18];
+    d.settle_void_ratio_steady = static_cast<int>(r[19]);
     d.search_mu = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
     d.search_e = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
   }

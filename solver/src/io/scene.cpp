@@ -52,6 +52,9 @@ const std::vector<KeySpec>& scene_schema() {
       real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100, "largest wall speed of the servo during compression", true),
       real("preparation.servo_gain", "1", "0.2", 0, 1, "fraction of the stiffness-estimated correction applied per step", true),
       real("preparation.settle_kinetic_ratio", "1", "1e-4", 0, 1, "settled when E_kin < ratio x E_el (and stresses within tolerance)", true),
+      real("preparation.settle_void_ratio_change", "1", "2e-4", 0, 1, "or settled when the box e changed by less than this over the window (and E_kin < 10 x ratio x E_el); 0 = off"),
+      real("preparation.settle_window_crossings", "1", "10", 1, 1e6, "length of that window in p-wave crossings of the specimen", true),
+      real("preparation.local_damping", "1", "numerics.local_damping", 0, 0.99, "alpha during isotropic compression (stage 0) only"),
       real("preparation.settle_stress_tolerance", "1", "0.01", 0, 1, "settled when every wall stress is within this fraction of the confining pressure", true),
       real("preparation.max_time_s", "s", "10", 0, 1e6, "simulated time allowed to settle, else error", true),
       real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9, "sigma_c, isotropic during preparation, lateral during loading", true),
@@ -262,6 +265,9 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.preparation_wall_speed_m_s = r.real("preparation.wall_speed_m_s", s.preparation_wall_speed_m_s);
   s.servo_gain = r.real("preparation.servo_gain", s.servo_gain);
   s.settle_kinetic_ratio = r.real("preparation.settle_kinetic_ratio", s.settle_kinetic_ratio);
+  s.settle_void_ratio_change = r.real("preparation.settle_void_ratio_change", s.settle_void_ratio_change);
+  s.settle_window_crossings = r.real("preparation.settle_window_crossings", s.settle_window_crossings);
+  s.preparation_damping = r.real("preparation.local_damping", s.local_damping);
   s.settle_stress_tolerance = r.real("preparation.settle_stress_tolerance", s.settle_stress_tolerance);
   s.preparation_max_time_s = r.real("preparation.max_time_s", s.preparation_max_time_s);
   s.confining_pressure_Pa = r.real("test.confining_pressure_Pa", s.confining_pressure_Pa);

@@ -35,6 +35,7 @@ struct TriaxialScene {
   GrainMaterial material;
   // numerics
   double local_damping = 0.08;
+  double preparation_damping = 0.08;  // stage 0 only; defaults to local_damping
   double time_step_safety_factor = 0.3;
   double coordination_bound = 12;
   double time_step_s = 0;
@@ -55,6 +56,8 @@ struct TriaxialScene {
   double preparation_wall_speed_m_s = 0.5;
   double servo_gain = 0.2;
   double settle_kinetic_ratio = 1e-4;
+  double settle_void_ratio_change = 2e-4;  // 0 = only the kinetic rule
+  double settle_window_crossings = 10;
   double settle_stress_tolerance = 0.01;
   double preparation_max_time_s = 10;
   // test

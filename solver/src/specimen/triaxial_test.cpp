@@ -57,7 +57,7 @@ void TriaxialTest::generate(const Observer& observe, const SearchJournal* journa
     w.friction_angle_deg = 0;
   }
   sim_.initialise();
-  stage_ = TestStage::compression;
+  enter_stage(TestStage::compression);
   next_output_ = 0;
   record_row();
   next_output_ = scene_.output_interval_preparation_s;
@@ -206,7 +206,7 @@ void TriaxialTest::search_preparation_friction(const Observer& observe, const Se
   search_mu_ = std::move(mu);
   search_e_ = std::move(e);
   stop_after_preparation_ = false;
-  stage_ = TestStage::friction_switch;
+  enter_stage(TestStage::friction_switch);
   sim_.set_friction_angle(scene_.material.friction_angle_deg);
   settle_since_step_ = sim_.step_count();
   next_output_ = sim_.time();
@@ -240,12 +240,38 @@ void TriaxialTest::record_row() {
       sim_.material.friction_angle_deg);
 }
 
-bool TriaxialTest::settled() const {
+// Settled: every wall stress within tolerance of sigma_c, and either the
+// kinetic energy is negligible (E_kin < ratio E_el) or the box void ratio has
+// changed by less than settle_void_ratio_change over the last window of
+// settle_window_crossings p-wave crossings while E_kin < 10 ratio E_el.
+// The second branch is for frictionless packings, whose slow creep modes keep
+// E_kin/E_el near 1e-3 long after the void ratio has stopped moving.
+bool TriaxialTest::settled() {
+  const double now = sim_.time(), e_box = void_ratio();
+  const double crossing = scene_.side_m / std::sqrt(scene_.material.contact_modulus_Pa / scene_.material.density_kg_m3);
+  if (settle_anchor_time_ < 0) {
+    settle_anchor_time_ = now;
+    settle_anchor_void_ratio_ = e_box;
+  } else if (now - settle_anchor_time_ >= scene_.settle_window_crossings * crossing) {
+    settle_void_ratio_steady_ = std::abs(e_box - settle_anchor_void_ratio_) < scene_.settle_void_ratio_change;
+    settle_anchor_time_ = now;
+    settle_anchor_void_ratio_ = e_box;
+  }
   const double target = scene_.confining_pressure_Pa;
   for (int w = 0; w < kWallCount; ++w)
     if (std::abs(sim_.walls.normal_stress(w) - target) > scene_.settle_stress_tolerance * target) return false;
   const EnergySnapshot e = sim_.energy_state();
-  return e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
+  if (e.kinetic() < scene_.settle_kinetic_ratio * e.elastic()) return true;
+  return settle_void_ratio_steady_ && e.kinetic() < 10 * scene_.settle_kinetic_ratio * e.elastic();
+}
+
+// Stage 0 may use its own damping (preparation.local_damping): it only has to
+// bring the packing to rest; stages 1 and 2 use numerics.local_damping.
+void TriaxialTest::enter_stage(TestStage stage) {
+  stage_ = stage;
+  sim_.settings.damping = stage == TestStage::compression ? scene_.preparation_damping : scene_.local_damping;
+  settle_anchor_time_ = -1;
+  settle_void_ratio_steady_ = false;
 }
 
 void TriaxialTest::set_platen_speed(double shortening_speed) {
@@ -261,7 +287,7 @@ double TriaxialTest::lateral_speed_cap() const {
 }
 
 void TriaxialTest::begin_loading() {
-  stage_ = TestStage::loading;
+  enter_stage(TestStage::loading);
   height0_ = sim_.walls.length(2);
   volume0_ = sim_.walls.volume();
   loading_void_ratio_ = void_ratio();
@@ -369,7 +395,7 @@ bool TriaxialTest::advance(std::int64_t max_steps) {
               return false;
             }
 
-            stage_ = TestStage::friction_switch;
+            enter_stage(TestStage::friction_switch);
             sim_.set_friction_angle(scene_.material.friction_angle_deg);
             settle_since_step_ = sim_.step_count();
           } else {
@@ -437,6 +463,9 @@ TriaxialTest::DriverState TriaxialTest::driver_state() const {
   d.loading_start_row = loading_start_row_;
   d.next_snapshot = static_cast<std::int64_t>(next_snapshot_);
   d.settle_since_step = settle_since_step_;
+  d.settle_anchor_time = settle_anchor_time_;
+  d.settle_anchor_void_ratio = settle_anchor_void_ratio_;
+  d.settle_void_ratio_steady = settle_void_ratio_steady_ ? 1 : 0;
   d.unload_phase = unload_phase_;
   d.grain_count = static_cast<std::int64_t>(grid_.grain_count);
   d.grid_cells = grid_.cells_per_side;
@@ -462,6 +491,10 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
   loading_start_row_ = d.loading_start_row;
   next_snapshot_ = static_cast<std::size_t>(d.next_snapshot);
   settle_since_step_ = d.settle_since_step;
+  sim_.settings.damping = stage_ == TestStage::compression ? scene_.preparation_damping : scene_.local_damping;
+  settle_anchor_time_ = d.settle_anchor_time;
+  settle_anchor_void_ratio_ = d.settle_anchor_void_ratio;
+  settle_void_ratio_steady_ = d.settle_void_ratio_steady != 0;
   unload_phase_ = d.unload_phase;
   grid_.grain_count = static_cast<std::size_t>(d.grain_count);
   grid_.cells_per_side = static_cast<int>(d.grid_cells);
@@ -486,7 +519,7 @@ void TriaxialTest::restore_prepared(const SimulationState& st, const DriverState
   SeriesRecorder empty = series_;
   restore(st, d, empty, {});
   // The prepared specimen ends stage 0: switch friction and settle (stage 1).
-  stage_ = TestStage::friction_switch;
+  enter_stage(TestStage::friction_switch);
   sim_.set_friction_angle(scene_.material.friction_angle_deg);
   settle_since_step_ = sim_.step_count();
   next_output_ = sim_.time();

@@ -111,6 +111,8 @@ class TriaxialTest {
     double height0 = 0, volume0 = 0, next_output = 0, strain_path = 0, last_eps1 = 0;
     double prepared_void_ratio = 0, prepared_void_ratio_interior = 0, loading_void_ratio = 0;
     std::int64_t loading_start_row = -1, next_snapshot = 0, settle_since_step = 0;
+    double settle_anchor_time = -1, settle_anchor_void_ratio = 0;
+    int settle_void_ratio_steady = 0;
     int unload_phase = 0;  // 0 before, 1 unloading, 2 reloading/after
     std::int64_t grain_count = 0, grid_cells = 0;
     double grid_spacing = 0;
@@ -127,7 +129,8 @@ class TriaxialTest {
   void configure_simulation();
   void declare_series();
   void record_row();
-  bool settled() const;
+  bool settled();
+  void enter_stage(TestStage stage);  // sets the stage and its damping
   void begin_loading();
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
@@ -153,6 +156,9 @@ class TriaxialTest {
   std::int64_t loading_start_row_ = -1;
   std::size_t next_snapshot_ = 0;
   std::int64_t settle_since_step_ = 0;
+  // Void-ratio steadiness window of the settle rule (see settled()).
+  double settle_anchor_time_ = -1, settle_anchor_void_ratio_ = 0;
+  bool settle_void_ratio_steady_ = false;
   int unload_phase_ = 0;
   // pending fluctuation measurement
   std::vector<Vec3> fluctuation_start_;
