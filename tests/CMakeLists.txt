@@ -1,6 +1,9 @@
 file(GLOB TRIAX_TEST_SOURCES CONFIGURE_DEPENDS cpp/*.cpp)
 add_executable(triax_tests ${TRIAX_TEST_SOURCES})
 target_link_libraries(triax_tests PRIVATE triax_core GTest::gtest GTest::gtest_main)
+# test_cluster_shape.cpp checks the compiled-in shape library against the file.
+target_compile_definitions(triax_tests PRIVATE
+  TRIAX_CLUSTER_SHAPES_YAML_FILE="${PROJECT_SOURCE_DIR}/solver/shapes/cluster_shapes.yaml")
 include(GoogleTest)
 gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
@@ -8,7 +11,16 @@ gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" E
 # the bootstrap script builds.
 set(TRIAX_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 add_test(NAME pytest
-         COMMAND ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+         COMMAND ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider -m "not slurm" ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(pytest PROPERTIES LABELS "python"
+  ENVIRONMENT "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+
+# The smoke workflow through a real single-node SLURM on localhost
+# (scripts/slurm_localhost.sh installs and starts it; the test skips with the
+# script's reason where that cannot be done, TRIAX_REQUIRE_SLURM=1 fails instead).
+add_test(NAME pytest_slurm
+         COMMAND ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider -rs -m slurm ${CMAKE_CURRENT_SOURCE_DIR}/python/test_slurm.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(pytest_slurm PROPERTIES LABELS "python;slurm" TIMEOUT 1200
   ENVIRONMENT "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")

@@ -11,6 +11,9 @@ namespace triax {
 
 namespace {
 inline double sign(double x) { return (x > 0) - (x < 0); }
+// Loops shorter than this run on one thread: for a few bodies the fork and
+// barrier cost more than the work (results do not depend on it).
+constexpr std::size_t kParallelMinimum = 512;
 
 class StageClock {
  public:
@@ -27,11 +30,53 @@ class StageClock {
 };
 }  // namespace
 
+std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, const Quat& q) {
+  const ClusterShape& shape = ShapeLibrary::instance().shapes().at(static_cast<std::size_t>(shape_index));
+  const UnionMassProperties& u = shape.mass;  // unit diameter, unit density
+  const double rho = material.density_kg_m3;
+  const std::size_t c = clusters.size();
+  if (clusters.member_begin.empty()) clusters.member_begin.push_back(static_cast<std::int32_t>(spheres.size()));
+  clusters.position.push_back(x);
+  clusters.velocity.push_back(Vec3::Zero());
+  clusters.angular_momentum.push_back(Vec3::Zero());
+  clusters.orientation.push_back(q.normalized());
+  clusters.shape.push_back(shape_index);
+  clusters.grain_diameter.push_back(d);
+  const double volume = u.volume * d * d * d;
+  clusters.volume.push_back(volume);
+  clusters.mass.push_back(rho * volume);
+  clusters.inverse_mass.push_back(1.0 / (rho * volume));
+  const Vec3 inertia = rho * std::pow(d, 5) * u.principal_moments;
+  clusters.principal_inertia.push_back(inertia);
+  clusters.inverse_principal_inertia.push_back(inertia.cwiseInverse());
+  clusters.force.push_back(Vec3::Zero());
+  clusters.torque.push_back(Vec3::Zero());
+  // Members in the principal frame of the computed union (the library's
+  // frame is principal only to the precision of its stored digits).
+  for (const MemberSphere& m : shape.members) {
+    const Vec3 offset = d * (u.principal_axes.transpose() * (m.centre - u.centre_of_mass));
+    clusters.member_offset.push_back(offset);
+    spheres.add(x + clusters.orientation[c] * offset, d * m.radius, rho, static_cast<std::int32_t>(c));
+  }
+  clusters.member_begin.push_back(static_cast<std::int32_t>(spheres.size()));
+  return c;
+}
+
 void Simulation::initialise() {
   if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
-  dt_ = settings.time_step_s > 0
-            ? settings.time_step_s
-            : settings.time_step_safety_factor * critical_time_step(spheres, material, settings.coordination_bound);
+  double dt_critical = critical_time_step(spheres, material, settings.coordination_bound);
+  if (!clusters.empty())
+    dt_critical = std::min(dt_critical, critical_time_step(clusters, spheres, material, settings.coordination_bound));
+  dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * dt_critical;
+  volume_weight_.assign(spheres.size(), 1.0);
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    double members = 0;
+    for (std::int32_t i = clusters.member_begin[c]; i < clusters.member_begin[c + 1]; ++i)
+      members += 4.0 / 3.0 * kPi * std::pow(spheres.radius[i], 3);
+    for (std::int32_t i = clusters.member_begin[c]; i < clusters.member_begin[c + 1]; ++i)
+      volume_weight_[i] = clusters.volume[c] / members;
+  }
+  cluster_damping_work_.assign(clusters.size(), 0.0);
   neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : 0.5 * spheres.min_radius());
   set_friction_angle(material.friction_angle_deg);
   for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);
@@ -98,7 +143,7 @@ void Simulation::evaluate_pair_contacts() {
   const auto& w = spheres.angular_velocity;
   const auto& rad = spheres.radius;
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (np >= kParallelMinimum)
   for (std::size_t p = 0; p < np; ++p) {
     const BodyId a = pairs_.a[p], b = pairs_.b[p];
     const Vec3 d = x[b] - x[a];
@@ -139,7 +184,7 @@ template <bool Energy>
 void Simulation::evaluate_wall_contacts() {
   const std::size_t nw = wall_contacts_.size();
   const double dt = dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nw >= kParallelMinimum)
   for (std::size_t q = 0; q < nw; ++q) {
     const BodyId i = wall_contacts_.sphere[q];
     const int wi = wall_contacts_.wall[q];
@@ -189,7 +234,7 @@ void Simulation::assemble_forces() {
     slide.resize(n);
     roll.resize(n);
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     double ds = 0, dr = 0;
@@ -269,12 +314,12 @@ void Simulation::update_walls() {
 
 template <bool Energy>
 void Simulation::integrate() {
-  const std::size_t n = spheres.size();
+  const std::size_t n = spheres.first_member();
   const double dt = dt_, alpha = settings.damping;
   auto& x = spheres.position;
   auto& v = spheres.velocity;
   auto& w = spheres.angular_velocity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
     const double im = spheres.inverse_mass[i], ii = spheres.inverse_inertia[i];
     const Vec3 f = spheres.force[i], t = spheres.torque[i];
@@ -304,6 +349,83 @@ void Simulation::integrate() {
     spheres.torque[i] = td;
   }
   if constexpr (Energy) ledger_.damping += deterministic_sum(n, [&](std::size_t i) { return body_damping_work_[i]; });
+  if (!clusters.empty()) integrate_clusters<Energy>();
+}
+
+namespace {
+// Rotation by the rotation vector theta (angle |theta| about its direction).
+inline Quat rotation(const Vec3& theta) {
+  const double angle = theta.norm();
+  if (angle < 1e-300) return Quat::Identity();
+  return Quat(Eigen::AngleAxisd(angle, theta / angle));
+}
+}  // namespace
+
+// Rigid clusters: resultants about the centre of mass, local damping on
+// their components, then leapfrog for the momentum and angular momentum L
+// (global frame). The orientation advances by the angular velocity at the
+// half step, I^-1 L at an orientation predicted to t + dt/2 (second order;
+// a torque-free cluster keeps L exactly and its energy to O(dt^2)).
+template <bool Energy>
+void Simulation::integrate_clusters() {
+  const std::size_t nc = clusters.size();
+  const double dt = dt_, alpha = settings.damping;
+  ClusterStore& c = clusters;
+#pragma omp parallel for schedule(static) if (nc >= kParallelMinimum)
+  for (std::size_t k = 0; k < nc; ++k) {
+    const Vec3 X = c.position[k];
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::int32_t i = c.member_begin[k]; i < c.member_begin[k + 1]; ++i) {
+      f += spheres.force[i];
+      t += spheres.torque[i] + (spheres.position[i] - X).cross(spheres.force[i]);
+    }
+    const double im = c.inverse_mass[k];
+    const Vec3& inv_i = c.inverse_principal_inertia[k];
+    const Quat q = c.orientation[k];
+    const Vec3 v = c.velocity[k], L = c.angular_momentum[k];
+    const Vec3 v_mid = v + 0.5 * dt * im * f;
+    const Vec3 w_mid = ClusterStore::angular_velocity(q, inv_i, L + 0.5 * dt * t);
+    Vec3 fd, td;
+    for (int a = 0; a < 3; ++a) {
+      fd[a] = f[a] - alpha * sign(v_mid[a]) * std::abs(f[a]);
+      td[a] = t[a] - alpha * sign(w_mid[a]) * std::abs(t[a]);
+    }
+    const Vec3 v_new = v + dt * im * fd;
+    const Vec3 L_new = L + dt * td;
+    if constexpr (Energy) {
+      const Vec3 w_old = ClusterStore::angular_velocity(q, inv_i, L);
+      const Vec3 w_new = ClusterStore::angular_velocity(q, inv_i, L_new);
+      cluster_damping_work_[k] = -0.5 * dt * ((fd - f).dot(v + v_new) + (td - t).dot(w_old + w_new));
+    }
+    const Quat q_half = (rotation(0.5 * dt * ClusterStore::angular_velocity(q, inv_i, L + 0.5 * dt * td)) * q).normalized();
+    const Vec3 w_half = ClusterStore::angular_velocity(q_half, inv_i, L_new);
+    c.velocity[k] = v_new;
+    c.angular_momentum[k] = L_new;
+    c.position[k] = X + dt * v_new;
+    c.orientation[k] = (rotation(dt * w_half) * q).normalized();
+    c.force[k] = fd;
+    c.torque[k] = td;
+    place_members(k, q_half);
+  }
+  if constexpr (Energy)
+    ledger_.damping += deterministic_sum(nc, [&](std::size_t k) { return cluster_damping_work_[k]; });
+}
+
+// Members at the cluster's new pose; their velocities are the rigid-body
+// field of the half-step velocities (lever arms at the half-step pose).
+void Simulation::place_members(std::size_t k, const Quat& q_for_velocity) {
+  ClusterStore& c = clusters;
+  const std::int32_t first = c.member_begin[0];
+  const Vec3 X = c.position[k], v = c.velocity[k];
+  const Vec3 w = ClusterStore::angular_velocity(q_for_velocity, c.inverse_principal_inertia[k], c.angular_momentum[k]);
+  const Quat q = c.orientation[k];
+  for (std::int32_t i = c.member_begin[k]; i < c.member_begin[k + 1]; ++i) {
+    const Vec3& offset = c.member_offset[i - first];
+    spheres.position[i] = X + q * offset;
+    spheres.velocity[i] = v + w.cross(q_for_velocity * offset);
+    spheres.angular_velocity[i] = w;
+    spheres.orientation[i] = q;
+  }
 }
 
 void Simulation::move_walls() {
@@ -322,6 +444,15 @@ SimulationState Simulation::save_state() const {
   st.force = spheres.force;
   st.torque = spheres.torque;
   st.radius = spheres.radius;
+  st.owner = spheres.owner;
+  st.cluster_shape = clusters.shape;
+  st.cluster_diameter = clusters.grain_diameter;
+  st.cluster_position = clusters.position;
+  st.cluster_velocity = clusters.velocity;
+  st.cluster_angular_momentum = clusters.angular_momentum;
+  st.cluster_orientation = clusters.orientation;
+  st.cluster_force = clusters.force;
+  st.cluster_torque = clusters.torque;
   st.pairs = pairs_;
   st.wall_contacts = wall_contacts_;
   st.walls = walls.wall;
@@ -336,7 +467,21 @@ SimulationState Simulation::save_state() const {
 
 void Simulation::restore_state(const SimulationState& st) {
   spheres = SphereStore{};
-  for (std::size_t i = 0; i < st.radius.size(); ++i) spheres.add(st.position[i], st.radius[i], material.density_kg_m3);
+  clusters = ClusterStore{};
+  const std::size_t n_free = st.owner.empty() ? st.radius.size() : static_cast<std::size_t>(std::count(st.owner.begin(), st.owner.end(), -1));
+  for (std::size_t i = 0; i < n_free; ++i) spheres.add(st.position[i], st.radius[i], material.density_kg_m3);
+  // Clusters are rebuilt from shape and diameter (same properties, bit for
+  // bit), then given their saved state.
+  for (std::size_t c = 0; c < st.cluster_shape.size(); ++c)
+    add_cluster(st.cluster_shape[c], st.cluster_diameter[c], st.cluster_position[c], st.cluster_orientation[c]);
+  if (spheres.size() != st.radius.size()) throw SimulationError("state: cluster members do not match the spheres");
+  clusters.position = st.cluster_position;
+  clusters.velocity = st.cluster_velocity;
+  clusters.angular_momentum = st.cluster_angular_momentum;
+  clusters.orientation = st.cluster_orientation;
+  clusters.force = st.cluster_force;
+  clusters.torque = st.cluster_torque;
+  spheres.position = st.position;
   spheres.velocity = st.velocity;
   spheres.angular_velocity = st.angular_velocity;
   if (st.orientation.size() == st.radius.size()) spheres.orientation = st.orientation;
@@ -363,7 +508,7 @@ EnergySnapshot Simulation::energy_state() const {
   // Per body: half of each of its contacts' energy, in the fixed incidence
   // order, then a deterministic sum over bodies.
   std::vector<std::array<double, 5>> per_body(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 5> e{};
     for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
@@ -392,8 +537,10 @@ EnergySnapshot Simulation::energy_state() const {
   s.elastic_normal = deterministic_sum(n, [&](std::size_t i) { return per_body[i][0]; });
   s.elastic_shear = deterministic_sum(n, [&](std::size_t i) { return per_body[i][1]; });
   s.elastic_roll = deterministic_sum(n, [&](std::size_t i) { return per_body[i][2]; });
-  s.kinetic_trans = deterministic_sum(n, [&](std::size_t i) { return per_body[i][3]; });
-  s.kinetic_rot = deterministic_sum(n, [&](std::size_t i) { return per_body[i][4]; });
+  s.kinetic_trans = deterministic_sum(n, [&](std::size_t i) { return per_body[i][3]; }) +
+                    deterministic_sum(clusters.size(), [&](std::size_t c) { return cluster_kinetic_energy_of(c)[0]; });
+  s.kinetic_rot = deterministic_sum(n, [&](std::size_t i) { return per_body[i][4]; }) +
+                  deterministic_sum(clusters.size(), [&](std::size_t c) { return cluster_kinetic_energy_of(c)[1]; });
   return s;
 }
 
@@ -402,6 +549,7 @@ EnergySnapshot Simulation::energy_state() const {
 // elastic energy at t and the work done up to t balance exactly for linear
 // springs (the plain 1/2 m v(t + dt/2)^2 is off by half a step of work).
 std::array<double, 2> Simulation::kinetic_energy_of(std::size_t i) const {
+  if (spheres.owner[i] >= 0) return {0.0, 0.0};  // counted by its cluster
   const Vec3& v = spheres.velocity[i];
   const Vec3& w = spheres.angular_velocity[i];
   if (step_ == 0) return {0.5 * spheres.mass[i] * v.squaredNorm(), 0.5 * spheres.inertia[i] * w.squaredNorm()};
@@ -410,11 +558,29 @@ std::array<double, 2> Simulation::kinetic_energy_of(std::size_t i) const {
   return {0.5 * spheres.mass[i] * v.dot(v_before), 0.5 * spheres.inertia[i] * w.dot(w_before)};
 }
 
+// The same product form for a cluster: 1/2 m v- . v+ and 1/2 L- . I^-1 L+
+// (inverse inertia at the current orientation).
+std::array<double, 2> Simulation::cluster_kinetic_energy_of(std::size_t k) const {
+  const ClusterStore& c = clusters;
+  const Vec3& v = c.velocity[k];
+  const Vec3& L = c.angular_momentum[k];
+  const Vec3 w = ClusterStore::angular_velocity(c.orientation[k], c.inverse_principal_inertia[k], L);
+  if (step_ == 0) return {0.5 * c.mass[k] * v.squaredNorm(), 0.5 * L.dot(w)};
+  const Vec3 v_before = v - dt_ * c.inverse_mass[k] * c.force[k];
+  const Vec3 L_before = L - dt_ * c.torque[k];
+  return {0.5 * c.mass[k] * v.dot(v_before), 0.5 * L_before.dot(w)};
+}
+
 double Simulation::kinetic_energy() const {
-  return deterministic_sum(spheres.size(), [&](std::size_t i) {
-    const auto k = kinetic_energy_of(i);
-    return k[0] + k[1];
-  });
+  return deterministic_sum(spheres.size(),
+                           [&](std::size_t i) {
+                             const auto k = kinetic_energy_of(i);
+                             return k[0] + k[1];
+                           }) +
+         deterministic_sum(clusters.size(), [&](std::size_t c) {
+           const auto k = cluster_kinetic_energy_of(c);
+           return k[0] + k[1];
+         });
 }
 
 std::size_t Simulation::contact_count() const {
@@ -451,6 +617,9 @@ void Simulation::check_stability() const {
         !spheres.angular_velocity[i].allFinite())
       fail("body " + std::to_string(i) + " has a non-finite position or velocity");
   }
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    if (!clusters.angular_momentum[c].allFinite() || !clusters.orientation[c].coeffs().allFinite())
+      fail("cluster " + std::to_string(c) + " has a non-finite orientation or angular momentum");
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     if (!pairs_.active[p]) continue;
     const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];

@@ -5,7 +5,10 @@
 //   2. contacts    evaluate every candidate pair and sphere-wall contact
 //   3. assemble    sum contact forces onto each body, in a fixed order
 //   4. walls       measure wall forces, servo the walls, account their work
-//   5. integrate   local damping, kick (velocities), drift (positions)
+//   5. integrate   local damping, kick (velocities), drift (positions) of
+//                  free spheres; rigid clusters: member forces summed onto
+//                  the cluster, then the same for translation and rotation
+//                  (full inertia tensor), members placed from the cluster
 //   6. move walls
 // The features a scene uses (rolling resistance, energy bookkeeping) are
 // chosen once, by instantiating the step for them; no stage tests them per
@@ -16,6 +19,8 @@
 #include <chrono>
 #include <cstdint>
 
+#include "bodies/cluster_shape.hpp"
+#include "bodies/cluster_store.hpp"
 #include "bodies/sphere_store.hpp"
 #include "boundaries/wall_box.hpp"
 #include "contacts/contact_store.hpp"
@@ -48,6 +53,12 @@ struct SimulationState {
   std::vector<Vec3> position, velocity, angular_velocity, force, torque;
   std::vector<Quat> orientation;
   std::vector<double> radius;
+  std::vector<std::int32_t> owner;  // per sphere: cluster, -1 free
+  // Clusters: shape index and grain diameter fix the properties; then state.
+  std::vector<int> cluster_shape;
+  std::vector<double> cluster_diameter;
+  std::vector<Vec3> cluster_position, cluster_velocity, cluster_angular_momentum, cluster_force, cluster_torque;
+  std::vector<Quat> cluster_orientation;
   PairContacts pairs;
   WallContacts wall_contacts;
   std::array<Wall, kWallCount> walls;
@@ -59,9 +70,23 @@ struct SimulationState {
 class Simulation {
  public:
   SphereStore spheres;
+  ClusterStore clusters;
   WallBox walls;
   GrainMaterial material;
   SimulationSettings settings;
+
+  // A rigid cluster of library shape `shape_index` with grain (enclosing)
+  // diameter d, centre of mass x and orientation q (principal frame to
+  // global); its members are appended to `spheres`, at rest.
+  std::size_t add_cluster(int shape_index, double grain_diameter_m, const Vec3& x, const Quat& q);
+
+  // Grains: free spheres plus clusters.
+  std::size_t grain_count() const { return spheres.first_member() + clusters.size(); }
+  // Solid volume: free spheres plus the union volume of every cluster.
+  double solid_volume() const { return spheres.free_solid_volume() + clusters.solid_volume(); }
+  // Per sphere: the factor that turns its volume into its share of the
+  // solid (1 free; union / sum of member volumes for a cluster member).
+  const std::vector<double>& sphere_volume_weight() const { return volume_weight_; }
 
   // Fix the time step and skin; call after bodies, walls and material are set.
   void initialise();
@@ -115,6 +140,10 @@ class Simulation {
   void update_walls();
   template <bool Energy>
   void integrate();
+  template <bool Energy>
+  void integrate_clusters();
+  std::array<double, 2> cluster_kinetic_energy_of(std::size_t c) const;
+  void place_members(std::size_t c, const Quat& q_for_velocity);
   void move_walls();
 
   double dt_ = 0;
@@ -129,6 +158,8 @@ class Simulation {
   WallContacts wall_contacts_;
   EnergyLedger ledger_;
   std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers
+  std::vector<double> cluster_damping_work_;
+  std::vector<double> volume_weight_;
   std::array<double, kStageCount> stage_seconds_{};
 };
 

@@ -31,7 +31,7 @@ inline Simulation grid_packing(std::uint64_t seed = 7, double damping = 0.08) {
   Simulation sim;
   sim.material = sand_with_moments();
   sim.settings.damping = damping;
-  generate_grid_specimen(sim, Grading{}, 270 * 8.18e-8, 0.008, seed);
+  generate_grid_specimen(sim, Grading{}, {}, 270 * 8.18e-8, 0.008, seed);
   return sim;
 }
 

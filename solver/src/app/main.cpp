@@ -3,6 +3,7 @@
 //   triax prepare SCENE.yaml -o PREPARED.h5
 //   triax check SCENE.yaml
 //   triax schema
+//   triax shapes          cluster shape indexes (a, c1, c2) as CSV
 // Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
 // (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
 #include <omp.h>
@@ -66,7 +67,7 @@ class Progress {
       last_wall_ = wall;
       const double eta = rate > 0 ? (1 - p) / rate : 0;
       std::snprintf(line, sizeof line, "loading: eps1 %5.2f %% of %.0f %% | %8.3g steps/s | %8.3g particle-steps/s | ETA %s",
-                    100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.spheres.size(),
+                    100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.grain_count(),
                     rate > 0 ? duration_text(eta).c_str() : "?");
     } else {
       const EnergySnapshot e = s.energy_state();
@@ -188,7 +189,7 @@ int run(const RunOptions& o, const std::string& command) {
   if (o.prepare_only) test.stop_after_preparation();
   if (!o.quiet)
     std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads, inertial number %.2g\n",
-                 test.simulation().spheres.size(), test.simulation().time_step(), omp_get_max_threads(),
+                 test.simulation().grain_count(), test.simulation().time_step(), omp_get_max_threads(),
                  test.inertial_number());
   auto last_checkpoint = std::chrono::steady_clock::now();
   while (test.advance(500)) {
@@ -264,6 +265,7 @@ int main(int argc, char** argv) {
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
   app.add_subcommand("schema", "print the scene keys as a Markdown table");
+  app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -274,6 +276,10 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("schema")) {
       std::cout << scene_schema_markdown();
+      return 0;
+    }
+    if (app.got_subcommand("shapes")) {
+      std::cout << ShapeLibrary::instance().index_table_csv();
       return 0;
     }
     if (app.got_subcommand("check")) {

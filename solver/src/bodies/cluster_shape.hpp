@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../core_types.hpp"
@@ -47,6 +48,22 @@ EnclosingSphere enclosing_sphere(const std::vector<MemberSphere>& members);
 // 1e-3 relative at the default).
 double convex_hull_volume(const std::vector<MemberSphere>& members, int points_per_sphere = 4000);
 
+// The bracket behind convex_hull_volume (as hull_volume in shapes.py): the
+// hull of the points x_i + r_i d_j (inscribed, `lower`) and of the points
+// x_i + (r_i / cos t) d_j (circumscribed, `upper`), where d_j are the
+// Fibonacci directions and t their covering radius; `volume` is the midpoint.
+struct HullVolumeBracket {
+  double volume = 0, lower = 0, upper = 0;
+  double rel_error() const { return 0.5 * (upper - lower) / volume; }  // strict bound
+};
+HullVolumeBracket convex_hull_volume_bracket(const std::vector<MemberSphere>& members, int points_per_sphere = 4000);
+
+// `n` nearly uniform unit vectors on a golden-angle spiral (deterministic),
+// and the cosine of their covering radius (every unit vector lies within
+// that angle of one of them).
+std::vector<Vec3> fibonacci_sphere(int n);
+double covering_cosine(const std::vector<Vec3>& directions);
+
 // Caliper width of the union along the unit direction u.
 double width_along(const std::vector<MemberSphere>& members, const Vec3& u);
 
@@ -60,6 +77,15 @@ struct ShapeIndexes {
 // degenerate eigenspace are chosen widest first (the widest direction in it,
 // then the widest orthogonal to that), as in python/triaxdem/shapes.py.
 ShapeIndexes shape_indexes(const std::vector<MemberSphere>& members);
+// The same with the union's mass properties already computed.
+ShapeIndexes shape_indexes(const std::vector<MemberSphere>& members, const UnionMassProperties& mass,
+                           int points_per_sphere = 4000);
+
+// The axes a is measured along (columns, right-handed): the eigenvectors of
+// `inertia` in ascending order of the moments, with every degenerate
+// eigenspace (moments equal to `rtol` of the largest) laid along the widest
+// directions of the union as described above.
+Mat3 principal_frame(const std::vector<MemberSphere>& members, const Mat3& inertia, double rtol = 1e-3);
 
 // One shape of the library, normalised: origin at the centre of mass of the
 // union, axes the principal axes, grain (enclosing) diameter 1.
@@ -92,6 +118,9 @@ class ShapeLibrary {
 
   // The CSV of `triax shapes`: header "shape,a,c1,c2", rows a..i, C6, A, B, C.
   std::string index_table_csv() const;
+
+  // The text of solver/shapes/cluster_shapes.yaml as embedded at build time.
+  static std::string_view embedded_yaml();
 
  private:
   ShapeLibrary();

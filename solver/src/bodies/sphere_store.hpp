@@ -22,13 +22,18 @@ struct SphereStore {
   std::vector<double> inverse_mass;  // 1/kg
   std::vector<double> inertia;       // kg m^2 (2/5 m R^2, isotropic)
   std::vector<double> inverse_inertia;
+  // The cluster a sphere is a member of, -1 for a free sphere. Free spheres
+  // come first: members occupy [first_member(), size()).
+  std::vector<std::int32_t> owner;
   // Resultants of the current step.
   std::vector<Vec3> force;   // N
   std::vector<Vec3> torque;  // N m
 
   std::size_t size() const { return radius.size(); }
 
-  BodyId add(const Vec3& x, double radius_m, double density_kg_m3) {
+  BodyId add(const Vec3& x, double radius_m, double density_kg_m3, std::int32_t owner_cluster = -1) {
+    if (owner_cluster < 0 && !owner.empty() && owner.back() >= 0)
+      throw SimulationError("free spheres must be added before cluster members");
     const double m = density_kg_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
     const double i = 0.4 * m * radius_m * radius_m;
     position.push_back(x);
@@ -42,7 +47,14 @@ struct SphereStore {
     inverse_inertia.push_back(1.0 / i);
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    owner.push_back(owner_cluster);
     return static_cast<BodyId>(radius.size() - 1);
+  }
+
+  std::size_t first_member() const {
+    std::size_t n = size();
+    while (n > 0 && owner[n - 1] >= 0) --n;
+    return n;
   }
 
   double max_radius() const {
@@ -55,9 +67,11 @@ struct SphereStore {
     for (double ri : radius) r = ri < r ? ri : r;
     return r;
   }
-  double solid_volume() const {
+  // Volume of the free spheres (cluster members are counted by their cluster).
+  double free_solid_volume() const {
     double v = 0;
-    for (double r : radius) v += 4.0 / 3.0 * kPi * r * r * r;
+    for (std::size_t i = 0; i < size(); ++i)
+      if (owner[i] < 0) v += 4.0 / 3.0 * kPi * radius[i] * radius[i] * radius[i];
     return v;
   }
 };

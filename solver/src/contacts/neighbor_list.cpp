@@ -24,7 +24,7 @@ double NeighborList::max_displacement(const SphereStore& s) const {
   if (reference_position_.size() != s.size()) return 1e300;
   double d2 = 0;
   const std::size_t n = s.size();
-#pragma omp parallel for reduction(max : d2) schedule(static)
+#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= 512)
   for (std::size_t i = 0; i < n; ++i) d2 = std::max(d2, (s.position[i] - reference_position_[i]).squaredNorm());
   return std::sqrt(d2);
 }
@@ -87,13 +87,14 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
           for (int m = cell_start[c]; m < cell_start[c + 1]; ++m) {
             const std::int32_t j = cell_members[m];
             if (static_cast<std::size_t>(j) <= i) continue;
+            if (s.owner[i] >= 0 && s.owner[i] == s.owner[j]) continue;  // members of one cluster never touch
             const double reach = s.radius[i] + s.radius[j] + skin_m_;
             if ((s.position[j] - xi).squaredNorm() < reach * reach) visit(j);
           }
         }
   };
   std::vector<std::int64_t> start(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= 512)
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t count = 0;
     for_each_candidate(i, [&](std::int32_t) { ++count; });
@@ -103,7 +104,7 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
 
   PairContacts fresh;
   fresh.resize(static_cast<std::size_t>(start[n]));
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= 512)
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t p = start[i];
     for_each_candidate(i, [&](std::int32_t j) {

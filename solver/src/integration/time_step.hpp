@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../bodies/cluster_store.hpp"
 #include "../bodies/sphere_store.hpp"
 #include "../laws/linear_contact_law.hpp"
 
@@ -20,11 +21,33 @@ namespace triax {
 inline double critical_time_step(const SphereStore& s, const GrainMaterial& m, double coordination_bound) {
   const double r_max = s.max_radius();
   double dt = 1e300;
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  for (std::size_t i = 0; i < s.first_member(); ++i) {
     const ContactStiffness k = pair_stiffness(m, s.radius[i], r_max);
     const double k_trans = coordination_bound * k.normal;
     const double k_rot = coordination_bound * (k.shear * s.radius[i] * s.radius[i] + k.rolling);
     dt = std::min({dt, std::sqrt(s.mass[i] / k_trans), std::sqrt(s.inertia[i] / k_rot)});
+  }
+  return dt;
+}
+
+// A cluster with z contacts (the same bound, per cluster) on members no
+// stiffer than Kn(r_member_max, Rmax): translation sqrt(m / (z Kn)); rotation
+// sqrt(I_min / (z Kn l^2)) with l the farthest member surface from the centre
+// of mass (normal forces on a cluster have lever arms, unlike on a sphere).
+inline double critical_time_step(const ClusterStore& c, const SphereStore& s, const GrainMaterial& m,
+                                 double coordination_bound) {
+  const double r_max = s.max_radius();
+  const std::size_t first = c.empty() ? 0 : static_cast<std::size_t>(c.member_begin[0]);
+  double dt = 1e300;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    double r_member = 0, lever = 0;
+    for (std::int32_t i = c.member_begin[k]; i < c.member_begin[k + 1]; ++i) {
+      r_member = std::max(r_member, s.radius[i]);
+      lever = std::max(lever, c.member_offset[i - first].norm() + s.radius[i]);
+    }
+    const double kn = coordination_bound * pair_stiffness(m, r_member, r_max).normal;
+    const double i_min = c.principal_inertia[k].minCoeff();
+    dt = std::min({dt, std::sqrt(c.mass[k] / kn), std::sqrt(i_min / (kn * lever * lever))});
   }
   return dt;
 }

@@ -39,6 +39,7 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::write_vectors(g.id(), "velocity", s.velocity, "m/s");
   h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
   h5::write_quaternions(g.id(), "orientation", s.orientation);
+  if (!s.cluster.empty()) h5::write_matrix(g.id(), "cluster", s.cluster, 1);
   h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
   h5::write_vectors(g.id(), "contact_normal_force", s.contact_normal_force, "N");
   h5::write_vectors(g.id(), "contact_shear_force", s.contact_shear_force, "N");
@@ -60,6 +61,7 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
   s.velocity = h5::read_vectors(g.id(), "velocity");
   s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
   s.orientation = h5::read_quaternions(g.id(), "orientation");
+  if (h5::exists(g.id(), "cluster")) s.cluster = h5::read_ints(g.id(), "cluster");
   s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");
   s.contact_normal_force = h5::read_vectors(g.id(), "contact_normal_force");
   s.contact_shear_force = h5::read_vectors(g.id(), "contact_shear_force");
@@ -122,7 +124,8 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
     h5::write_attribute(f, "steps", sim.step_count());
     h5::write_attribute(f, "time_step_s", sim.time_step());
     h5::write_attribute(f, "status", std::string("complete"));
-    h5::write_attribute(f, "grain_count", static_cast<std::int64_t>(sim.spheres.size()));
+    h5::write_attribute(f, "grain_count", static_cast<std::int64_t>(sim.grain_count()));
+    h5::write_attribute(f, "sphere_count", static_cast<std::int64_t>(sim.spheres.size()));
     h5::write_attribute(f, "void_ratio_prepared", test.prepared_void_ratio());
     h5::write_attribute(f, "void_ratio_interior_prepared", test.prepared_void_ratio_interior());
     h5::write_attribute(f, "void_ratio_loading_start", test.loading_start_void_ratio());
@@ -155,6 +158,17 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
     h5::write_vectors(g.id(), "torque", st.torque, "N m");
     h5::write_quaternions(g.id(), "orientation", st.orientation);
     h5::write_series(g.id(), "radius", st.radius, "m");
+    // clusters: shape and diameter rebuild the properties, then the state
+    h5::write_matrix(g.id(), "owner", std::vector<std::int64_t>(st.owner.begin(), st.owner.end()), 1);
+    h5::write_matrix(g.id(), "cluster_shape",
+                     std::vector<std::int64_t>(st.cluster_shape.begin(), st.cluster_shape.end()), 1);
+    h5::write_series(g.id(), "cluster_diameter", st.cluster_diameter, "m");
+    h5::write_vectors(g.id(), "cluster_position", st.cluster_position, "m");
+    h5::write_vectors(g.id(), "cluster_velocity", st.cluster_velocity, "m/s");
+    h5::write_vectors(g.id(), "cluster_angular_momentum", st.cluster_angular_momentum, "kg m^2/s");
+    h5::write_vectors(g.id(), "cluster_force", st.cluster_force, "N");
+    h5::write_vectors(g.id(), "cluster_torque", st.cluster_torque, "N m");
+    h5::write_quaternions(g.id(), "cluster_orientation", st.cluster_orientation);
     // contacts
     std::vector<std::int64_t> ab, flags;
     std::vector<Vec3> fs, mo, nn;
@@ -242,6 +256,19 @@ LoadedState read_state_file(const std::string& path) {
   st.torque = h5::read_vectors(g.id(), "torque");
   st.orientation = h5::read_quaternions(g.id(), "orientation");
   st.radius = h5::read_doubles(g.id(), "radius");
+  {
+    const auto owner = h5::read_ints(g.id(), "owner");
+    st.owner.assign(owner.begin(), owner.end());
+    const auto shape = h5::read_ints(g.id(), "cluster_shape");
+    st.cluster_shape.assign(shape.begin(), shape.end());
+    st.cluster_diameter = h5::read_doubles(g.id(), "cluster_diameter");
+    st.cluster_position = h5::read_vectors(g.id(), "cluster_position");
+    st.cluster_velocity = h5::read_vectors(g.id(), "cluster_velocity");
+    st.cluster_angular_momentum = h5::read_vectors(g.id(), "cluster_angular_momentum");
+    st.cluster_force = h5::read_vectors(g.id(), "cluster_force");
+    st.cluster_torque = h5::read_vectors(g.id(), "cluster_torque");
+    st.cluster_orientation = h5::read_quaternions(g.id(), "cluster_orientation");
+  }
   {
     const auto ab = h5::read_ints(g.id(), "pair_bodies");
     const auto fs = h5::read_vectors(g.id(), "pair_shear_force");

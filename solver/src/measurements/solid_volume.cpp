@@ -81,8 +81,11 @@ double sphere_volume_in_box(const Vec3& centre, double r, const Vec3& box_lo, co
   return v * hp;
 }
 
-double solid_volume_in_box(const SphereStore& s, const Vec3& lo, const Vec3& hi) {
-  return deterministic_sum(s.size(), [&](std::size_t i) { return sphere_volume_in_box(s.position[i], s.radius[i], lo, hi); });
+double solid_volume_in_box(const SphereStore& s, const Vec3& lo, const Vec3& hi, const std::vector<double>& weight) {
+  return deterministic_sum(s.size(), [&](std::size_t i) {
+    const double v = sphere_volume_in_box(s.position[i], s.radius[i], lo, hi);
+    return weight.empty() ? v : weight[i] * v;
+  });
 }
 
 }  // namespace triax

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "../simulation.hpp"
 
@@ -20,11 +22,18 @@ struct GridSpecimen {
   double grid_spacing_m = 0;
 };
 
-// Draws diameters uniformly in [d_min, d_max] (GSL mt19937, `seed`) until
-// their volume reaches `solid_volume_m3`, puts the grains on a cubic grid of
-// spacing `grid_spacing_m` (cell centres, x fastest), and places the six walls
-// on the faces of the grid box. Velocities start at zero.
-GridSpecimen generate_grid_specimen(Simulation& sim, const Grading& grading, double solid_volume_m3,
-                                    double grid_spacing_m, std::uint64_t seed);
+// The grain kinds of specimen.grains: empty for spheres, else the indexes
+// (into ShapeLibrary::shapes()) of the cluster shapes mixed in equal parts.
+std::vector<int> grain_kinds(const std::string& grains);
+
+// Draws grain diameters uniformly in [d_min, d_max] (GSL mt19937, `seed`)
+// until their solid volume reaches `solid_volume_m3`, puts the grains on a
+// cubic grid of spacing `grid_spacing_m` (cell centres, x fastest), and
+// places the six walls on the faces of the grid box. Velocities start at
+// zero. For clusters d is the enclosing-sphere diameter, the volume is the
+// union's, the shapes are dealt in equal parts (cyclically, then shuffled)
+// and every cluster gets a uniformly random orientation.
+GridSpecimen generate_grid_specimen(Simulation& sim, const Grading& grading, const std::vector<int>& cluster_shapes,
+                                    double solid_volume_m3, double grid_spacing_m, std::uint64_t seed);
 
 }  // namespace triax

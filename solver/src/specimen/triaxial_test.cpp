@@ -48,7 +48,8 @@ void TriaxialTest::generate(const Observer& observe, const SearchJournal* journa
   preparation_friction_deg_ = scene_.preparation_friction_deg;
   const double solid_volume = std::pow(scene_.side_m, 3) / (1.0 + scene_.void_ratio);
   const double spacing = scene_.grid_spacing_m > 0 ? scene_.grid_spacing_m : scene_.d_min_m + scene_.d_max_m;
-  grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, solid_volume, spacing, scene_.seed);
+  grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, grain_kinds(scene_.grains), solid_volume,
+                                 spacing, scene_.seed);
   // Stage 0: isotropic compression with the preparation friction; smooth walls.
   sim_.material.friction_angle_deg = preparation_friction_deg_;
   for (auto& w : sim_.walls.wall) {
@@ -84,7 +85,7 @@ double TriaxialTest::eps1() const {
 double TriaxialTest::epsv() const {
   return stage_ >= TestStage::loading ? (sim_.walls.volume() - volume0_) / volume0_ : 0.0;
 }
-double TriaxialTest::void_ratio() const { return sim_.walls.volume() / sim_.spheres.solid_volume() - 1.0; }
+double TriaxialTest::void_ratio() const { return sim_.walls.volume() / sim_.solid_volume() - 1.0; }
 
 // Interior: the box shrunk by d_max on every side, where the layering next to
 // the flat walls has faded; solid volume from the parts of the spheres inside.
@@ -96,7 +97,7 @@ double TriaxialTest::void_ratio_interior() const {
     hi[k] = sim_.walls.wall[2 * k + 1].position_m - margin;
     if (hi[k] <= lo[k]) return void_ratio();
   }
-  const double solid = solid_volume_in_box(sim_.spheres, lo, hi);
+  const double solid = solid_volume_in_box(sim_.spheres, lo, hi, sim_.sphere_volume_weight());
   return solid > 0 ? (hi - lo).prod() / solid - 1.0 : void_ratio();
 }
 
@@ -234,7 +235,7 @@ void TriaxialTest::record_row() {
   auto mean_stress = [&](int axis) { return 0.5 * (b.normal_stress(2 * axis) + b.normal_stress(2 * axis + 1)); };
   series_.row()(sim_.time())(static_cast<double>(sim_.step_count()))(static_cast<double>(stage_))(eps1())(epsv())(
       mean_stress(2))(mean_stress(0))(mean_stress(1))(void_ratio())(void_ratio_interior())(contacts)(
-      static_cast<double>(sim_.wall_contact_count()))(2.0 * contacts / static_cast<double>(sim_.spheres.size()))(
+      static_cast<double>(sim_.wall_contact_count()))(2.0 * contacts / static_cast<double>(sim_.grain_count()))(
       e.elastic_normal)(e.elastic_shear)(e.elastic_roll)(e.kinetic_trans)(e.kinetic_rot)(l.plastic_slide)(
       l.plastic_roll)(l.plastic())(l.damping)(l.boundary_work)(b.length(0))(b.length(1))(b.length(2))(
       sim_.material.friction_angle_deg);
@@ -322,6 +323,7 @@ void TriaxialTest::take_snapshot() {
   s.angular_velocity = sp.angular_velocity;
   s.orientation = sp.orientation;
   s.radius = sp.radius;
+  if (!sim_.clusters.empty()) s.cluster.assign(sp.owner.begin(), sp.owner.end());
   const PairContacts& pc = sim_.pair_contacts();
   for (std::size_t p = 0; p < pc.size(); ++p) {
     if (!pc.active[p]) continue;

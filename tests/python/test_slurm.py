@@ -1,0 +1,151 @@
+"""The SLURM profile (profiles/slurm): its dry run needs no SLURM at all, and
+the smoke reproduction goes through a real single-node SLURM on localhost
+(scripts/slurm_localhost.sh): sbatch, srun inside each job, accounting in
+slurmdbd, and results that keep the HDF5 contract.
+
+The real run (marker `slurm`) starts the cluster itself: the script installs
+what is missing with apt-get and needs root. Where it cannot, the test is
+skipped with the script's reason, or fails if TRIAX_REQUIRE_SLURM=1. A cluster
+this test started is stopped afterwards; one that was already running stays.
+Deselect with `-m "not slurm"`."""
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from cli_helpers import REPO, triax_bin
+from test_workflow import SNAKEMAKE, runnable_smoke_cases
+from triaxdem import results
+
+PROFILE = REPO / "profiles" / "slurm"
+SCRIPT = REPO / "scripts" / "slurm_localhost.sh"
+SLURM_COMMANDS = ("sbatch", "srun", "sinfo", "squeue", "sacct", "sacctmgr", "scontrol", "scancel", "sshare")
+# What the workflow needs of the repository; results/ and .snakemake/ start empty.
+NOT_COPIED = {".git", ".venv", "build", "results", ".snakemake", ".pytest_cache", "logs", "benchmarks",
+              "__pycache__"}
+
+
+def _env(**extra):
+    env = dict(os.environ)
+    env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+    for k in ("TRIAX_SLURM_PARTITION", "TRIAX_SLURM_ACCOUNT"):
+        env.pop(k, None)
+    env.update(extra)
+    return env
+
+
+def _dry_run_env(tmp_path, **extra):
+    """PATH with the venv and the few commands snakemake calls, and no SLURM
+    command, as on a machine without SLURM."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    for c in ("which", "sh", "bash", "env"):
+        (bin_dir / c).symlink_to(shutil.which(c))
+    env = _env(PATH=f"{Path(SNAKEMAKE).parent}{os.pathsep}{bin_dir}", **extra)
+    env.pop("SLURM_CONF", None)
+    return env
+
+
+def _dry_run(env):
+    return subprocess.run([SNAKEMAKE, "--profile", str(PROFILE), "-n", "smoke", "--forceall",
+                           "--config", f"triax={triax_bin()}"],
+                          cwd=REPO, capture_output=True, text=True, env=env, timeout=300)
+
+
+def test_profile_dry_run_needs_no_slurm(tmp_path):
+    env = _dry_run_env(tmp_path)
+    assert not any(shutil.which(c, path=env["PATH"]) for c in SLURM_COMMANDS)
+    r = _dry_run(env)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Using profile" in r.stdout + r.stderr
+    for study, case in runnable_smoke_cases():
+        assert f"results/smoke/{study}/{case}/result.h5" in r.stdout
+    # The rules' own runtime wins over the profile's default; jobs without one
+    # get the default.
+    assert re.search(r"rule run:(?:\n .*)*\n +resources: .*runtime=30\b", r.stdout)
+    assert re.search(r"rule overview:(?:\n .*)*\n +resources: .*runtime=60\b", r.stdout)
+    assert "slurm_partition" not in r.stdout and "slurm_account" not in r.stdout
+
+
+def test_profile_takes_partition_and_account_from_the_environment(tmp_path):
+    r = _dry_run(_dry_run_env(tmp_path, TRIAX_SLURM_PARTITION="compute", TRIAX_SLURM_ACCOUNT="proj123"))
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert re.search(r"rule prepare:(?:\n .*)*\n +resources: .*slurm_partition=compute, slurm_account=proj123",
+                     r.stdout)
+
+
+@pytest.fixture(scope="module")
+def slurm_cluster():
+    """SLURM_CONF of the localhost cluster, started by the script if needed."""
+    if not SCRIPT.exists() or shutil.which("bash") is None:
+        pytest.skip("scripts/slurm_localhost.sh or bash missing")
+    was_running = subprocess.run(["bash", str(SCRIPT), "status"], capture_output=True, text=True).returncode == 0
+    r = subprocess.run(["bash", str(SCRIPT), "start"], capture_output=True, text=True, timeout=1200)
+    if r.returncode != 0:
+        if not was_running:
+            subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True, timeout=300)
+        why = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
+        if os.environ.get("TRIAX_REQUIRE_SLURM") == "1":
+            pytest.fail(f"no SLURM on localhost: {why}")
+        pytest.skip(f"no SLURM on localhost: {why}")
+    conf = re.search(r"SLURM_CONF=(\S+)", subprocess.run(["bash", str(SCRIPT), "env"], capture_output=True,
+                                                          text=True, check=True).stdout).group(1)
+    yield conf
+    if not was_running:
+        subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True, timeout=300)
+
+
+def _workflow_copy(dest):
+    for p in REPO.iterdir():
+        if p.name in NOT_COPIED:
+            continue
+        if p.is_dir():
+            shutil.copytree(p, dest / p.name, symlinks=True, ignore=shutil.ignore_patterns(*NOT_COPIED))
+        else:
+            shutil.copy2(p, dest / p.name)
+    return dest
+
+
+@pytest.mark.slurm
+def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
+    work = _workflow_copy(tmp_path / "repo")
+    # The solver as it is now: a rebuild during the minutes of the run must not
+    # give specimens and loading runs different binaries.
+    triax = shutil.copy2(triax_bin(), work / "triax")
+    env = _env(SLURM_CONF=slurm_cluster, TRIAX_SLURM_ACCOUNT="triax")
+    # A fresh copy: its results/ and .snakemake/ are its own, so the normal
+    # smoke results of the work tree stay as they are.
+    r = subprocess.run([SNAKEMAKE, "--profile", "profiles/slurm", "smoke", "--config", f"triax={triax}",
+                        # a localhost cluster answers at once: poll sooner than on a real one
+                        "--slurm-init-seconds-before-status-checks", "5"],
+                       cwd=work, capture_output=True, text=True, env=env, timeout=1800)
+    log = r.stdout + r.stderr
+    assert r.returncode == 0, log[-5000:]
+
+    # Every simulation went through sbatch: one SLURM job per prepare and run job.
+    run_id = re.search(r"SLURM run ID: (\S+)", log).group(1)
+    job_ids = re.findall(r"has been submitted with SLURM jobid (\d+)", log)
+    n_sims = len(re.findall(r"^rule (?:prepare|run):$", log, re.M))
+    n_runs = len(runnable_smoke_cases())
+    assert n_sims > n_runs and len(job_ids) == n_sims, (job_ids, n_sims)
+
+    # ... and slurmdbd accounted each: completed, in the account given, with
+    # the srun step that the job step executor starts inside the batch script.
+    acct = subprocess.run(["sacct", "-n", "-P", "-j", ",".join(job_ids), "-o", "JobID,JobName,Account,State,ExitCode"],
+                          capture_output=True, text=True, env=env, check=True).stdout
+    rows = [line.split("|") for line in acct.splitlines() if line]
+    jobs = {row[0]: row for row in rows if "." not in row[0]}
+    assert set(jobs) == set(job_ids), acct
+    for jid, name, account, state, exit_code in jobs.values():
+        assert (name, account, state, exit_code) == (run_id, "triax", "COMPLETED", "0:0"), (jid, acct)
+    steps = {row[0].split(".")[0] for row in rows if row[0].endswith(".0") and row[3] == "COMPLETED"}
+    assert steps == set(job_ids), acct
+
+    for study, case in runnable_smoke_cases():
+        path = work / f"results/smoke/{study}/{case}/result.h5"
+        assert results.check_contract(path) == [], path
+    figures = list((work / "results/smoke/figures").glob("overview_*.png"))
+    assert figures and all(f.stat().st_size > 1000 for f in figures)
