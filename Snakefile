@@ -33,3 +33,13 @@ for _study in STUDIES:
             _study
         input:
             study_targets(config["scale"], only=_study),
+
+
+# One target per paper figure and table (fig01 ... fig28, table1).
+for _figure in PAPER_FIGURES:
+
+    rule:
+        name:
+            _figure
+        input:
+            figure_targets(config["scale"], _figure),

@@ -14,8 +14,8 @@ SCALES = ["smoke", "fast", "paper"]
 STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
 STUDY = {s: yaml.safe_load(Path(f"studies/{s}.yaml").read_text()) for s in STUDIES}
 SCALE = {s: yaml.safe_load(Path(f"config/scales/{s}.yaml").read_text()) for s in SCALES}
-# Grain models the solver has now; other studies are listed but cannot run.
-RUNNABLE_GRAINS = {"spheres"}
+# Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
+RUNNABLE_GRAINS = {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C"}
 
 
 def cases(study, scale):
@@ -67,3 +67,24 @@ def study_targets(scale, only=None):
 def overview_inputs(w):
     """The results a study's overview figure plots."""
     return [result_path(w.scale, w.study, c) for c in cases(w.study, w.scale) if runnable(w.study, w.scale, c)]
+
+
+# The paper's figures and tables, each fed by the studies that list it under
+# `figures:`; figure 1 (the contact law) and Table I (the shape indexes) need
+# no simulation.
+PAPER_FIGURES = [f"fig{n:02d}" for n in range(1, 29)] + ["table1"]
+FIGURE_STUDIES = {f: [] for f in PAPER_FIGURES}
+for _study in STUDIES:
+    for _fig in STUDY[_study].get("figures", []):
+        FIGURE_STUDIES[_fig].append(_study)
+
+
+def figure_targets(scale, figure):
+    """What target `figure` builds at `scale`: the runs and overview plots of
+    the studies that feed it, plus the figure's own product where it has one."""
+    out = []
+    for study in FIGURE_STUDIES[figure]:
+        out += study_targets(scale, only=study)
+    if figure == "table1":
+        out.append(f"results/{scale}/tables/table1_shape_indexes.csv")
+    return out

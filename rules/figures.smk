@@ -14,3 +14,16 @@ rule overview:
     localrule: True
     shell:
         "{params.python} figures/study_overview.py --title {wildcards.study} -o {output.png} {input} 2> {log}"
+
+
+rule table1_shape_indexes:
+    """Table I from the solver's own shape library (computed, not copied)."""
+    output:
+        "results/{scale}/tables/table1_shape_indexes.csv",
+    log:
+        "results/{scale}/tables/table1_shape_indexes.log",
+    params:
+        triax=config["triax"],
+    localrule: True
+    shell:
+        "{params.triax} shapes > {output}.tmp 2> {log} && mv {output}.tmp {output}"

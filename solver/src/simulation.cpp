@@ -11,9 +11,6 @@ namespace triax {
 
 namespace {
 inline double sign(double x) { return (x > 0) - (x < 0); }
-// Loops shorter than this run on one thread: for a few bodies the fork and
-// barrier cost more than the work (results do not depend on it).
-constexpr std::size_t kParallelMinimum = 512;
 
 class StageClock {
  public:
@@ -78,6 +75,7 @@ void Simulation::initialise() {
   }
   cluster_damping_work_.assign(clusters.size(), 0.0);
   neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : 0.5 * spheres.min_radius());
+  neighbors_.set_parallel_minimum(settings.parallel_minimum);
   set_friction_angle(material.friction_angle_deg);
   for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);
   body_damping_work_.assign(spheres.size(), 0.0);
@@ -143,7 +141,8 @@ void Simulation::evaluate_pair_contacts() {
   const auto& w = spheres.angular_velocity;
   const auto& rad = spheres.radius;
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
-#pragma omp parallel for schedule(static) if (np >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (np >= parallel_minimum)
   for (std::size_t p = 0; p < np; ++p) {
     const BodyId a = pairs_.a[p], b = pairs_.b[p];
     const Vec3 d = x[b] - x[a];
@@ -184,7 +183,8 @@ template <bool Energy>
 void Simulation::evaluate_wall_contacts() {
   const std::size_t nw = wall_contacts_.size();
   const double dt = dt_;
-#pragma omp parallel for schedule(static) if (nw >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (nw >= parallel_minimum)
   for (std::size_t q = 0; q < nw; ++q) {
     const BodyId i = wall_contacts_.sphere[q];
     const int wi = wall_contacts_.wall[q];
@@ -234,7 +234,8 @@ void Simulation::assemble_forces() {
     slide.resize(n);
     roll.resize(n);
   }
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (n >= parallel_minimum)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     double ds = 0, dr = 0;
@@ -319,7 +320,8 @@ void Simulation::integrate() {
   auto& x = spheres.position;
   auto& v = spheres.velocity;
   auto& w = spheres.angular_velocity;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (n >= parallel_minimum)
   for (std::size_t i = 0; i < n; ++i) {
     const double im = spheres.inverse_mass[i], ii = spheres.inverse_inertia[i];
     const Vec3 f = spheres.force[i], t = spheres.torque[i];
@@ -371,7 +373,8 @@ void Simulation::integrate_clusters() {
   const std::size_t nc = clusters.size();
   const double dt = dt_, alpha = settings.damping;
   ClusterStore& c = clusters;
-#pragma omp parallel for schedule(static) if (nc >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (nc >= parallel_minimum)
   for (std::size_t k = 0; k < nc; ++k) {
     const Vec3 X = c.position[k];
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -508,7 +511,8 @@ EnergySnapshot Simulation::energy_state() const {
   // Per body: half of each of its contacts' energy, in the fixed incidence
   // order, then a deterministic sum over bodies.
   std::vector<std::array<double, 5>> per_body(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimum)
+  const std::size_t parallel_minimum = settings.parallel_minimum;
+#pragma omp parallel for schedule(static) if (n >= parallel_minimum)
   for (std::size_t i = 0; i < n; ++i) {
     std::array<double, 5> e{};
     for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {

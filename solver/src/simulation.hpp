@@ -39,6 +39,9 @@ struct SimulationSettings {
   bool track_energy = true;        // plastic/damping dissipation every step
   double max_overlap_fraction = 0.5;  // of the smaller radius, else unstable
   int stability_check_interval = 200;  // steps between instability checks
+  // Loops over fewer items run on one thread: for a few hundred bodies the
+  // fork and barrier cost more than the work. Results do not depend on it.
+  std::size_t parallel_minimum = 512;
 };
 
 enum Stage { kNeighbors, kContacts, kAssemble, kWalls, kIntegrate, kStageCount };

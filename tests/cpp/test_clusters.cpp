@@ -2,6 +2,8 @@
 // collisions between clusters, no contacts inside a cluster, state restore.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "scenes.hpp"
@@ -161,6 +163,24 @@ TEST(ClusterState, RestoreContinuesBitForBit) {
     EXPECT_EQ(a.clusters.angular_momentum[c], b.clusters.angular_momentum[c]);
   }
   for (std::size_t i = 0; i < a.spheres.size(); ++i) EXPECT_EQ(a.spheres.position[i], b.spheres.position[i]);
+}
+
+TEST(ClusterState, ResultsDoNotDependOnTheThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim = colliding_pair(18.0);
+    sim.settings.parallel_minimum = 0;
+    sim.run_steps(8000);
+    omp_set_num_threads(2);
+    return sim;
+  };
+  const Simulation one = run(1), two = run(2);
+  ASSERT_GT(one.ledger().plastic_slide, 0.0);  // they did collide and slide
+  for (std::size_t c = 0; c < one.clusters.size(); ++c) {
+    EXPECT_EQ(one.clusters.position[c], two.clusters.position[c]);
+    EXPECT_EQ(one.clusters.angular_momentum[c], two.clusters.angular_momentum[c]);
+  }
+  EXPECT_EQ(one.ledger().damping, two.ledger().damping);
 }
 
 }  // namespace

@@ -137,6 +137,7 @@ Simulation loaded_packing(double skin_fraction, int threads) {
   omp_set_num_threads(threads);
   Simulation sim = grid_packing(21);
   sim.settings.skin_m = skin_fraction * sim.spheres.min_radius();
+  sim.settings.parallel_minimum = 0;  // every loop threaded, small as the scene is
   sim.initialise();
   compress(sim, 0.5, 15000);
   omp_set_num_threads(2);

@@ -24,7 +24,7 @@ double NeighborList::max_displacement(const SphereStore& s) const {
   if (reference_position_.size() != s.size()) return 1e300;
   double d2 = 0;
   const std::size_t n = s.size();
-#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= 512)
+#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= parallel_minimum_)
   for (std::size_t i = 0; i < n; ++i) d2 = std::max(d2, (s.position[i] - reference_position_[i]).squaredNorm());
   return std::sqrt(d2);
 }
@@ -94,7 +94,7 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
         }
   };
   std::vector<std::int64_t> start(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= 512)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= parallel_minimum_)
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t count = 0;
     for_each_candidate(i, [&](std::int32_t) { ++count; });
@@ -104,7 +104,7 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
 
   PairContacts fresh;
   fresh.resize(static_cast<std::size_t>(start[n]));
-#pragma omp parallel for schedule(dynamic, 256) if (n >= 512)
+#pragma omp parallel for schedule(dynamic, 256) if (n >= parallel_minimum_)
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t p = start[i];
     for_each_candidate(i, [&](std::int32_t j) {

@@ -19,6 +19,7 @@ class NeighborList {
 
   double skin() const { return skin_m_; }
   void set_skin(double skin_m) { skin_m_ = skin_m; }
+  void set_parallel_minimum(std::size_t n) { parallel_minimum_ = n; }
 
   // Rebuild the candidate lists, carrying over the history of pairs that stay.
   void build(const SphereStore& spheres, const WallBox& walls, PairContacts& pairs, WallContacts& wall_contacts);
@@ -40,6 +41,7 @@ class NeighborList {
 
  private:
   double skin_m_;
+  std::size_t parallel_minimum_ = 512;  // shorter loops run on one thread
   std::size_t builds_ = 0;
   std::vector<Vec3> reference_position_;
   std::array<double, kWallCount> reference_wall_position_{};

@@ -33,6 +33,8 @@ const std::vector<KeySpec>& scene_schema() {
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
       real("numerics.time_step_safety_factor", "1", "0.3", 0, 2, "dt = factor x critical estimate (see solver/README.md)", true),
       real("numerics.coordination_bound", "1", "12", 1, 100, "bound on contacts per sphere used by the critical-step estimate"),
+      real("numerics.max_overlap_fraction", "1", "0.5", 0, 10,
+           "an overlap above this fraction of the smaller radius (of the sphere at a wall) stops the run as unstable", true),
       real("numerics.time_step_s", "s", "0", 0, 1, "fixed time step; 0 = from the safety factor"),
       real("numerics.skin_fraction", "1", "0.5", 0, 10, "Verlet skin as a fraction of the smallest radius (speed only, never results)", true),
       {"numerics.energy", KeyType::boolean, "1", "true", 0, 0, "track plastic and damping dissipation every step", {}},
@@ -251,6 +253,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.local_damping = r.real("numerics.local_damping", s.local_damping);
   s.time_step_safety_factor = r.real("numerics.time_step_safety_factor", s.time_step_safety_factor);
   s.coordination_bound = r.real("numerics.coordination_bound", s.coordination_bound);
+  s.max_overlap_fraction = r.real("numerics.max_overlap_fraction", s.max_overlap_fraction);
   s.time_step_s = r.real("numerics.time_step_s", s.time_step_s);
   s.skin_fraction = r.real("numerics.skin_fraction", s.skin_fraction);
   s.track_energy = r.boolean("numerics.energy", s.track_energy);

@@ -33,6 +33,7 @@ void TriaxialTest::configure_simulation() {
   s.damping = scene_.local_damping;
   s.time_step_safety_factor = scene_.time_step_safety_factor;
   s.coordination_bound = scene_.coordination_bound;
+  s.max_overlap_fraction = scene_.max_overlap_fraction;
   s.time_step_s = scene_.time_step_s;
   s.track_energy = scene_.track_energy;
   s.skin_m = scene_.skin_fraction * 0.5 * scene_.d_min_m;

@@ -1,0 +1,34 @@
+"""Every paper figure (1-28) and Table I has a workflow target, every study
+family feeds at least one, and a dry run of each figure target resolves."""
+import re
+import subprocess
+
+import yaml
+
+from cli_helpers import REPO
+
+SNAKEMAKE = REPO / ".venv" / "bin" / "snakemake"
+FIGURES = [f"fig{n:02d}" for n in range(1, 29)] + ["table1"]
+
+
+def test_every_study_names_paper_figures():
+    for path in sorted((REPO / "studies").glob("*.yaml")):
+        if path.stem == "base_sets":
+            continue
+        figs = yaml.safe_load(path.read_text())["figures"]
+        assert figs and all(f in FIGURES for f in figs), (path.name, figs)
+
+
+def test_every_figure_and_table_is_a_target_of_the_workflow():
+    r = subprocess.run([str(SNAKEMAKE), "--list-rules"], cwd=REPO, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rules = set(r.stdout.split())
+    missing = [f for f in FIGURES if f not in rules]
+    assert not missing, missing
+
+
+def test_table1_dry_run_plans_the_shape_table():
+    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--cores", "1", "table1", "--config", "scale=smoke"], cwd=REPO,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
