@@ -2,6 +2,8 @@
 
 
 rule overview:
+    conda:
+        "../workflow/envs/python.yaml"
     input:
         overview_inputs,
     output:
@@ -18,6 +20,8 @@ rule overview:
 
 rule table1_shape_indexes:
     """Table I from the solver's own shape library (computed, not copied)."""
+    conda:
+        "../workflow/envs/solver.yaml"
     output:
         "results/{scale}/tables/table1_shape_indexes.csv",
     log:

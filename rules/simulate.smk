@@ -2,6 +2,8 @@
 
 
 rule scene:
+    conda:
+        "../workflow/envs/python.yaml"
     output:
         "results/{scale}/{study}/{case}/scene.yaml",
     log:
@@ -16,6 +18,8 @@ rule scene:
 
 
 rule specimen_scene:
+    conda:
+        "../workflow/envs/python.yaml"
     output:
         "results/{scale}/specimens/{specimen}.yaml",
     log:
@@ -30,6 +34,8 @@ rule specimen_scene:
 
 
 rule prepare:
+    conda:
+        "../workflow/envs/solver.yaml"
     input:
         "results/{scale}/specimens/{specimen}.yaml",
     output:
@@ -49,6 +55,8 @@ rule prepare:
 
 
 rule run:
+    conda:
+        "../workflow/envs/solver.yaml"
     input:
         scene="results/{scale}/{study}/{case}/scene.yaml",
         specimen=lambda w: f"results/{w.scale}/specimens/{specimen_id(w.study, w.case, w.scale)}.h5",

@@ -32,3 +32,8 @@ def test_table1_dry_run_plans_the_shape_table():
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
+
+
+def test_snakemake_lint_passes():
+    r = subprocess.run([str(SNAKEMAKE), "--lint"], cwd=REPO, capture_output=True, text=True)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
