@@ -19,11 +19,15 @@ rule all:
     default_target: True
     input:
         study_targets(config["scale"]),
+        figure_targets(config["scale"], "fig01"),
+        figure_targets(config["scale"], "table1"),
 
 
 rule smoke:
     input:
         study_targets("smoke"),
+        figure_targets("smoke", "fig01"),
+        figure_targets("smoke", "table1"),
 
 
 for _study in STUDIES:

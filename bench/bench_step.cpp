@@ -1,7 +1,10 @@
-// Time-step throughput on a dense packing of spheres with contact moments
-// under sigma_c (Google Benchmark). The packing is prepared once with the
-// triaxial driver and cached beside the binary (bench_packing_<N>.h5).
+// Time-step throughput on dense packings under sigma_c (Google Benchmark):
+// spheres with contact moments (set SM) and six-sphere clusters (set C6).
+// Each packing is prepared once with the triaxial driver and cached in the
+// working directory (bench_packing_<model>_<N>.h5).
 //   build/bench/triax_bench --benchmark_filter=DenseStep
+// FeatureCost switches one feature of the SM step off at a time (rolling
+// resistance, energy bookkeeping) to show what each costs.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -15,9 +18,10 @@ using namespace triax;
 
 namespace {
 
-TriaxialScene packing_scene(int grains) {
+TriaxialScene packing_scene(int grains, const std::string& model) {
   TriaxialScene s;
   s.seed = 17;
+  s.grains = model;
   s.material.friction_angle_deg = 18;
   s.material.rolling_stiffness_coefficient = 0.7;
   s.material.rolling_limit_coefficient = 0.4;
@@ -25,8 +29,14 @@ TriaxialScene packing_scene(int grains) {
   s.d_max_m = 0.0075;
   s.void_ratio = 0.53;
   // Edge for `grains` grains of mean volume pi/6 E[d^3] at e0.
-  const double mean_volume = 3.14159265358979 / 6 * (std::pow(s.d_max_m, 4) - std::pow(s.d_min_m, 4)) /
+  const double unit_volume = model == "spheres" ? 3.14159265358979 / 6 : ShapeLibrary::instance().shape(model).mass.volume;
+  const double mean_volume = unit_volume * (std::pow(s.d_max_m, 4) - std::pow(s.d_min_m, 4)) /
                              (4 * (s.d_max_m - s.d_min_m));
+  if (model != "spheres") {  // set C6: no contact moments, mu = 30 deg
+    s.material.friction_angle_deg = 30;
+    s.material.rolling_stiffness_coefficient = 0;
+    s.material.rolling_limit_coefficient = 0;
+  }
   s.side_m = std::cbrt(grains * mean_volume * (1 + s.void_ratio));
   s.preparation_friction_search = false;
   s.preparation_friction_deg = 3.5;
@@ -36,12 +46,12 @@ TriaxialScene packing_scene(int grains) {
 }
 
 // A dense packing at the end of preparation (all six walls servo-controlled).
-const TriaxialTest& packing(int grains) {
-  static std::map<int, TriaxialTest> cache;
-  if (auto it = cache.find(grains); it != cache.end()) return it->second;
-  const TriaxialScene scene = packing_scene(grains);
+const TriaxialTest& packing(int grains, const std::string& model = "spheres") {
+  static std::map<std::pair<int, std::string>, TriaxialTest> cache;
+  if (auto it = cache.find({grains, model}); it != cache.end()) return it->second;
+  const TriaxialScene scene = packing_scene(grains, model);
   TriaxialTest test(scene);
-  const std::string file = "bench_packing_" + std::to_string(grains) + ".h5";
+  const std::string file = "bench_packing_" + model + "_" + std::to_string(grains) + ".h5";
   if (std::filesystem::exists(file)) {
     LoadedState st = read_state_file(file);
     test.restore_prepared(st.simulation, st.driver);
@@ -56,13 +66,10 @@ const TriaxialTest& packing(int grains) {
     fresh.restore_prepared(st.simulation, st.driver);
     test = fresh;
   }
-  return cache.emplace(grains, test).first->second;
+  return cache.emplace(std::make_pair(grains, model), test).first->second;
 }
 
-void DenseStep(benchmark::State& state) {
-  const int grains = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
-  Simulation sim = packing(grains).simulation();
+void time_steps(benchmark::State& state, Simulation& sim) {
   sim.run_steps(10);  // settle the neighbour lists
   for (auto _ : state) sim.step();
   const double steps = static_cast<double>(state.iterations());
@@ -70,13 +77,44 @@ void DenseStep(benchmark::State& state) {
       benchmark::Counter(steps * static_cast<double>(sim.spheres.size()), benchmark::Counter::kIsRate);
   state.counters["contacts_per_s"] =
       benchmark::Counter(steps * static_cast<double>(sim.contact_count()), benchmark::Counter::kIsRate);
-  state.counters["grains"] = static_cast<double>(sim.spheres.size());
+  state.counters["grains"] = static_cast<double>(sim.grain_count());
+  state.counters["spheres"] = static_cast<double>(sim.spheres.size());
   state.counters["contacts"] = static_cast<double>(sim.contact_count());
   omp_set_num_threads(2);
+}
+
+// Args: grains, threads.
+void DenseStep(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(static_cast<int>(state.range(0))).simulation();
+  time_steps(state, sim);
+}
+
+// Args: clusters, threads. Particle-steps count member spheres.
+void DenseStepC6(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(static_cast<int>(state.range(0)), "C6").simulation();
+  time_steps(state, sim);
+}
+
+// Args: feature switched off (0 none, 1 rolling resistance, 2 energy bookkeeping), threads.
+void FeatureCost(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(5000).simulation();
+  if (state.range(0) == 1) {
+    sim.material.rolling_stiffness_coefficient = 0;
+    sim.material.rolling_limit_coefficient = 0;
+  }
+  if (state.range(0) == 2) sim.settings.track_energy = false;
+  static const char* label[] = {"all features", "no rolling resistance", "no energy bookkeeping"};
+  state.SetLabel(label[state.range(0)]);
+  time_steps(state, sim);
 }
 
 }  // namespace
 
 BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK_MAIN();

@@ -87,4 +87,6 @@ def figure_targets(scale, figure):
         out += study_targets(scale, only=study)
     if figure == "table1":
         out.append(f"results/{scale}/tables/table1_shape_indexes.csv")
+    if figure == "fig01":
+        out += [f"results/{scale}/figures/fig01_contact_law.{ext}" for ext in ("png", "pdf")]
     return out

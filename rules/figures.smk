@@ -31,3 +31,35 @@ rule table1_shape_indexes:
     localrule: True
     shell:
         "{params.triax} shapes > {output}.tmp 2> {log} && mv {output}.tmp {output}"
+
+
+rule contact_law_curves:
+    """Figure 1's data: one contact through the solver's own law."""
+    output:
+        "results/{scale}/figures/fig01_contact_law.h5",
+    log:
+        "results/{scale}/figures/fig01_contact_law.h5.log",
+    params:
+        triax=config["triax"],
+    localrule: True
+    conda:
+        "../workflow/envs/solver.yaml"
+    shell:
+        "{params.triax} contact-law -o {output} > {log} 2>&1"
+
+
+rule fig01_contact_law:
+    input:
+        "results/{scale}/figures/fig01_contact_law.h5",
+    output:
+        png="results/{scale}/figures/fig01_contact_law.png",
+        pdf="results/{scale}/figures/fig01_contact_law.pdf",
+    log:
+        "results/{scale}/figures/fig01_contact_law.log",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} figures/fig01_contact_law.py {input} -o {output.png} 2> {log}"

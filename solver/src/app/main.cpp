@@ -4,6 +4,7 @@
 //   triax check SCENE.yaml
 //   triax schema
 //   triax shapes          cluster shape indexes (a, c1, c2) as CSV
+//   triax contact-law -o F.h5 [--scene S.yaml]   one contact along fig. 1's paths
 // Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
 // (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
 #include <omp.h>
@@ -266,6 +267,12 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
   app.add_subcommand("schema", "print the scene keys as a Markdown table");
   app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
+  auto* law_cmd = app.add_subcommand("contact-law", "drive one contact through the contact law (figure 1), write HDF5");
+  std::string law_out, law_scene;
+  double law_radius = 0.0025;
+  law_cmd->add_option("-o,--output", law_out, "output file (HDF5)")->required();
+  law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)");
+  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -280,6 +287,15 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("shapes")) {
       std::cout << ShapeLibrary::instance().index_table_csv();
+      return 0;
+    }
+    if (app.got_subcommand("contact-law")) {
+      GrainMaterial m;  // set SM: Ec 0.3 GPa, nu_c 0.3, mu 18 deg, beta 0.7, eta 0.4
+      m.rolling_stiffness_coefficient = 0.7;
+      m.rolling_limit_coefficient = 0.4;
+      if (!law_scene.empty()) m = load_scene(law_scene).material;
+      write_contact_law_file(law_out, drive_single_contact(m, law_radius), m);
+      std::cout << law_out << "\n";
       return 0;
     }
     if (app.got_subcommand("check")) {

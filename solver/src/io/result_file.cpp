@@ -240,6 +240,30 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
   });
 }
 
+void write_contact_law_file(const std::string& path, const ContactLawCurves& c, const GrainMaterial& m) {
+  write_atomically(path, [&](hid_t f) {
+    h5::write_attribute(f, "kind", std::string("contact_law"));
+    h5::write_attribute(f, "solver_version", std::string(kVersion));
+    h5::write_attribute(f, "radius_m", c.radius_m);
+    h5::write_attribute(f, "contact_modulus_Pa", m.contact_modulus_Pa);
+    h5::write_attribute(f, "normal_stiffness_N_m", c.stiffness.normal);
+    h5::write_attribute(f, "shear_stiffness_N_m", c.stiffness.shear);
+    h5::write_attribute(f, "rolling_stiffness_Nm_rad", c.stiffness.rolling);
+    h5::write_attribute(f, "tan_friction", c.tan_friction);
+    h5::write_attribute(f, "rolling_lever_m", c.rolling_lever_m);
+    h5::write_attribute(f, "overlap_of_shear_paths_m", c.normal_overlap_for_shear_m);
+    h5::Handle n = h5::create_group(f, "normal");
+    h5::write_series(n.id(), "overlap", c.normal_overlap_m, "m");
+    h5::write_series(n.id(), "force", c.normal_force_N, "N");
+    h5::Handle t = h5::create_group(f, "tangential");
+    h5::write_series(t.id(), "displacement", c.tangential_displacement_m, "m");
+    h5::write_series(t.id(), "force", c.tangential_force_N, "N");
+    h5::Handle r = h5::create_group(f, "rolling");
+    h5::write_series(r.id(), "rotation", c.rolling_rotation_rad, "rad");
+    h5::write_series(r.id(), "moment", c.rolling_moment_Nm, "N m");
+  });
+}
+
 LoadedState read_state_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
   LoadedState out;

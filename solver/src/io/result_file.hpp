@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "../laws/contact_law_driver.hpp"
 #include "../specimen/triaxial_test.hpp"
 
 namespace triax {
@@ -30,6 +31,10 @@ struct LoadedState {
   std::vector<Snapshot> snapshots;
 };
 LoadedState read_state_file(const std::string& path);
+
+// Figure 1's curves from the single-contact driver: /normal, /tangential,
+// /rolling with unit-tagged datasets; stiffnesses and caps as attributes.
+void write_contact_law_file(const std::string& path, const ContactLawCurves& curves, const GrainMaterial& material);
 
 // The scene keys a prepared specimen depends on, as "key=value" lines; two
 // scenes may share a specimen when these agree.

@@ -1,0 +1,100 @@
+#include "contact_law_driver.hpp"
+
+#include <cmath>
+
+namespace triax {
+
+namespace {
+// Sphere a at the origin, b on +x at distance 2R - U; the contact point in
+// the middle of the overlap.
+ContactKinematics pair_at_overlap(double radius, double overlap) {
+  ContactKinematics k;
+  k.normal = Vec3::UnitX();
+  k.overlap = overlap;
+  k.offset_a = (radius - 0.5 * overlap) * k.normal;
+  k.offset_b = -(radius - 0.5 * overlap) * k.normal;
+  k.velocity_a = k.velocity_b = Vec3::Zero();
+  k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
+  return k;
+}
+}  // namespace
+
+ContactLawCurves drive_single_contact(const GrainMaterial& m, double radius, int steps) {
+  ContactLawCurves c;
+  c.radius_m = radius;
+  c.stiffness = pair_stiffness(m, radius, radius);
+  c.tan_friction = std::tan(degrees_to_radians(m.friction_angle_deg));
+  c.rolling_lever_m = m.rolling_limit_coefficient * radius;  // eta (Ra + Rb) / 2
+  const double dt = 1.0;  // the law is rate-independent: velocities are increments
+  const double u_max = 0.02 * radius;
+
+  // Normal: load to u_max, unload to u_max/2, reload, unload into separation.
+  {
+    const double legs[][2] = {{0, u_max}, {u_max, 0.5 * u_max}, {0.5 * u_max, u_max}, {u_max, -0.2 * u_max}};
+    ContactHistory h;
+    bool touching = false;
+    for (const auto& leg : legs)
+      for (int i = 0; i <= steps; ++i) {
+        const double u = leg[0] + (leg[1] - leg[0]) * i / steps;
+        double fn = 0;
+        if (u > 0) {
+          evaluate_contact<false, false>(pair_at_overlap(radius, u), c.stiffness, c.tan_friction, 0, dt, !touching, h);
+          fn = h.normal_force;
+        }
+        touching = u > 0;
+        c.normal_overlap_m.push_back(u);
+        c.normal_force_N.push_back(fn);
+      }
+  }
+  // Tangential at a fixed overlap: slide to +x_max, back to -x_max, to +x_max.
+  c.normal_overlap_for_shear_m = 0.5 * u_max;
+  const double fn = c.stiffness.normal * c.normal_overlap_for_shear_m;
+  {
+    const double x_max = 3.0 * c.tan_friction * fn / c.stiffness.shear;  // three times the elastic range
+    const double legs[][2] = {{0, x_max}, {x_max, -x_max}, {-x_max, x_max}};
+    ContactHistory h;
+    bool is_new = true;
+    double x = 0;
+    c.tangential_displacement_m.push_back(0);
+    c.tangential_force_N.push_back(0);
+    for (const auto& leg : legs)
+      for (int i = 1; i <= steps; ++i) {
+        const double x_next = leg[0] + (leg[1] - leg[0]) * i / steps;
+        ContactKinematics k = pair_at_overlap(radius, c.normal_overlap_for_shear_m);
+        k.velocity_b = Vec3(0, (x_next - x) / dt, 0);
+        evaluate_contact<false, false>(k, c.stiffness, c.tan_friction, 0, dt, is_new, h);
+        is_new = false;
+        x = x_next;
+        // The force on b resists b's displacement: plot the spring's reaction.
+        c.tangential_displacement_m.push_back(x);
+        c.tangential_force_N.push_back(-h.shear_force.y());
+      }
+  }
+  // Rolling without slip at the same overlap: the two spheres turn in
+  // opposite senses about z, relative rotation to +t_max, -t_max, +t_max.
+  if (c.stiffness.rolling > 0) {
+    const double t_max = 3.0 * c.rolling_lever_m * fn / c.stiffness.rolling;
+    const double legs[][2] = {{0, t_max}, {t_max, -t_max}, {-t_max, t_max}};
+    ContactHistory h;
+    bool is_new = true;
+    double t = 0;
+    c.rolling_rotation_rad.push_back(0);
+    c.rolling_moment_Nm.push_back(0);
+    for (const auto& leg : legs)
+      for (int i = 1; i <= steps; ++i) {
+        const double t_next = leg[0] + (leg[1] - leg[0]) * i / steps;
+        ContactKinematics k = pair_at_overlap(radius, c.normal_overlap_for_shear_m);
+        const double w = 0.5 * (t_next - t) / dt;
+        k.angular_velocity_b = Vec3(0, 0, w);
+        k.angular_velocity_a = Vec3(0, 0, -w);
+        evaluate_contact<true, false>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
+        is_new = false;
+        t = t_next;
+        c.rolling_rotation_rad.push_back(t);
+        c.rolling_moment_Nm.push_back(-h.moment.z());
+      }
+  }
+  return c;
+}
+
+}  // namespace triax
