@@ -21,6 +21,7 @@ rule all:
         study_targets(config["scale"]),
         figure_targets(config["scale"], "fig01"),
         figure_targets(config["scale"], "table1"),
+        figure_targets(config["scale"], "fig14"),
 
 
 rule smoke:
@@ -28,6 +29,7 @@ rule smoke:
         study_targets("smoke"),
         figure_targets("smoke", "fig01"),
         figure_targets("smoke", "table1"),
+        figure_targets("smoke", "fig14"),
 
 
 for _study in STUDIES:

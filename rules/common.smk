@@ -70,8 +70,8 @@ def overview_inputs(w):
 
 
 # The paper's figures and tables, each fed by the studies that list it under
-# `figures:`; figure 1 (the contact law) and Table I (the shape indexes) need
-# no simulation.
+# `figures:`; figure 1 (the contact law), figure 14 (the grain shapes) and
+# Table I (their indexes) also have products that need no simulation.
 PAPER_FIGURES = [f"fig{n:02d}" for n in range(1, 29)] + ["table1"]
 FIGURE_STUDIES = {f: [] for f in PAPER_FIGURES}
 for _study in STUDIES:
@@ -86,7 +86,9 @@ def figure_targets(scale, figure):
     for study in FIGURE_STUDIES[figure]:
         out += study_targets(scale, only=study)
     if figure == "table1":
-        out.append(f"results/{scale}/tables/table1_shape_indexes.csv")
+        out += [f"results/{scale}/tables/table1_shape_indexes.{ext}" for ext in ("png", "pdf", "csv")]
+    if figure == "fig14":
+        out += [f"results/{scale}/figures/fig14_grain_shapes.{ext}" for ext in ("png", "pdf")]
     if figure == "fig01":
         out += [f"results/{scale}/figures/fig01_contact_law.{ext}" for ext in ("png", "pdf")]
     return out

@@ -18,19 +18,54 @@ rule overview:
         "{params.python} figures/study_overview.py --title {wildcards.study} -o {output.png} {input} 2> {log}"
 
 
-rule table1_shape_indexes:
-    """Table I from the solver's own shape library (computed, not copied)."""
-    conda:
-        "../workflow/envs/solver.yaml"
+rule shape_library:
+    """The cluster shapes of the solver's library (computed, not copied)."""
     output:
-        "results/{scale}/tables/table1_shape_indexes.csv",
+        "results/{scale}/figures/shape_library.h5",
     log:
-        "results/{scale}/tables/table1_shape_indexes.log",
+        "results/{scale}/figures/shape_library.log",
     params:
         triax=config["triax"],
     localrule: True
+    conda:
+        "../workflow/envs/solver.yaml"
     shell:
-        "{params.triax} shapes > {output}.tmp 2> {log} && mv {output}.tmp {output}"
+        "{params.triax} shapes -o {output} > {log} 2>&1"
+
+
+rule table1_shape_indexes:
+    input:
+        "results/{scale}/figures/shape_library.h5",
+    output:
+        png="results/{scale}/tables/table1_shape_indexes.png",
+        pdf="results/{scale}/tables/table1_shape_indexes.pdf",
+        csv="results/{scale}/tables/table1_shape_indexes.csv",
+    log:
+        "results/{scale}/tables/table1_shape_indexes.log",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} figures/table1_shape_indexes.py {input} -o {output.png} 2> {log}"
+
+
+rule fig14_grain_shapes:
+    input:
+        "results/{scale}/figures/shape_library.h5",
+    output:
+        png="results/{scale}/figures/fig14_grain_shapes.png",
+        pdf="results/{scale}/figures/fig14_grain_shapes.pdf",
+    log:
+        "results/{scale}/figures/fig14_grain_shapes.log",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} figures/fig14_grain_shapes.py {input} -o {output.png} 2> {log}"
 
 
 rule contact_law_curves:

@@ -266,7 +266,10 @@ int main(int argc, char** argv) {
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
   app.add_subcommand("schema", "print the scene keys as a Markdown table");
-  app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
+  auto* shapes_cmd =
+      app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
+  std::string shapes_out;
+  shapes_cmd->add_option("-o,--output", shapes_out, "also write each shape's member spheres and indexes to this HDF5 file");
   auto* law_cmd = app.add_subcommand("contact-law", "drive one contact through the contact law (figure 1), write HDF5");
   std::string law_out, law_scene;
   double law_radius = 0.0025;
@@ -287,6 +290,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("shapes")) {
       std::cout << ShapeLibrary::instance().index_table_csv();
+      if (!shapes_out.empty()) write_shape_library_file(shapes_out, ShapeLibrary::instance());
       return 0;
     }
     if (app.got_subcommand("contact-law")) {

@@ -264,6 +264,39 @@ void write_contact_law_file(const std::string& path, const ContactLawCurves& c, 
   });
 }
 
+void write_shape_library_file(const std::string& path, const ShapeLibrary& lib) {
+  write_atomically(path, [&](hid_t f) {
+    h5::write_attribute(f, "kind", std::string("shape_library"));
+    h5::write_attribute(f, "solver_version", std::string(kVersion));
+    h5::Handle shapes = h5::create_group(f, "shapes");
+    for (const ClusterShape& s : lib.shapes()) {
+      h5::Handle g = h5::create_group(shapes.id(), s.name);
+      std::vector<Vec3> centre;
+      std::vector<double> radius;
+      for (const MemberSphere& m : s.members) {
+        centre.push_back(s.mass.principal_axes.transpose() * (m.centre - s.mass.centre_of_mass));
+        radius.push_back(m.radius);
+      }
+      h5::write_vectors(g.id(), "centre", centre, "grain diameters");
+      h5::write_series(g.id(), "radius", radius, "grain diameters");
+      h5::write_attribute(g.id(), "description", s.description);
+      h5::write_attribute(g.id(), "volume", s.mass.volume);
+      h5::write_attribute(g.id(), "indexes_a_c1_c2", std::vector<double>{s.indexes.a, s.indexes.c1, s.indexes.c2});
+      h5::write_attribute(g.id(), "table_i_a_c1_c2", std::vector<double>{s.target_a, s.target_c1, s.target_c2});
+    }
+    h5::Handle mixtures = h5::create_group(f, "mixtures");
+    for (const ShapeMixture& m : lib.mixtures()) {
+      h5::Handle g = h5::create_group(mixtures.id(), m.name);
+      std::string names;
+      for (const std::string& n : m.shapes) names += (names.empty() ? "" : ",") + n;
+      h5::write_attribute(g.id(), "shapes", names);
+      const ShapeIndexes x = lib.mixture_indexes(m);
+      h5::write_attribute(g.id(), "indexes_a_c1_c2", std::vector<double>{x.a, x.c1, x.c2});
+      h5::write_attribute(g.id(), "table_i_a_c1_c2", std::vector<double>{m.target_a, m.target_c1, m.target_c2});
+    }
+  });
+}
+
 LoadedState read_state_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
   LoadedState out;

@@ -36,6 +36,11 @@ LoadedState read_state_file(const std::string& path);
 // /rolling with unit-tagged datasets; stiffnesses and caps as attributes.
 void write_contact_law_file(const std::string& path, const ContactLawCurves& curves, const GrainMaterial& material);
 
+// The cluster shapes (fig. 14, Table I): /shapes/<name> with member centres
+// (principal frame, unit grain diameter), radii and the computed indexes as
+// attributes; /mixtures/<name> with its shapes.
+void write_shape_library_file(const std::string& path, const ShapeLibrary& library);
+
 // The scene keys a prepared specimen depends on, as "key=value" lines; two
 // scenes may share a specimen when these agree.
 std::string specimen_key(const TriaxialScene& scene);
