@@ -109,8 +109,17 @@ def _workflow_copy(dest):
     return dest
 
 
+# What goes through SLURM: by default the smoke cases of the sphere (SM)
+# studies (13 SLURM jobs, about 3 minutes on 2 cores, which keeps CI within
+# its budget; every job takes the same path through the plugin), or
+# TRIAX_SLURM_TARGET=smoke for the whole smoke reproduction (about 10 minutes).
+FULL_SMOKE = os.environ.get("TRIAX_SLURM_TARGET", "") == "smoke"
+
+
 @pytest.mark.slurm
 def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
+    cases = runnable_smoke_cases() if FULL_SMOKE else runnable_smoke_cases(bases=("SM",))
+    targets = ["smoke"] if FULL_SMOKE else sorted({study for study, _ in cases})
     work = _workflow_copy(tmp_path / "repo")
     # The solver as it is now: a rebuild during the minutes of the run must not
     # give specimens and loading runs different binaries.
@@ -118,7 +127,7 @@ def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
     env = _env(SLURM_CONF=slurm_cluster, TRIAX_SLURM_ACCOUNT="triax")
     # A fresh copy: its results/ and .snakemake/ are its own, so the normal
     # smoke results of the work tree stay as they are.
-    r = subprocess.run([SNAKEMAKE, "--profile", "profiles/slurm", "smoke", "--config", f"triax={triax}",
+    r = subprocess.run([SNAKEMAKE, "--profile", "profiles/slurm", *targets, "--config", f"triax={triax}", "scale=smoke",
                         # a localhost cluster answers at once: poll sooner than on a real one
                         "--slurm-init-seconds-before-status-checks", "5"],
                        cwd=work, capture_output=True, text=True, env=env, timeout=1800)
@@ -129,7 +138,7 @@ def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
     run_id = re.search(r"SLURM run ID: (\S+)", log).group(1)
     job_ids = re.findall(r"has been submitted with SLURM jobid (\d+)", log)
     n_sims = len(re.findall(r"^rule (?:prepare|run):$", log, re.M))
-    n_runs = len(runnable_smoke_cases())
+    n_runs = len(cases)
     assert n_sims > n_runs and len(job_ids) == n_sims, (job_ids, n_sims)
 
     # ... and slurmdbd accounted each: completed, in the account given, with
@@ -144,7 +153,7 @@ def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
     steps = {row[0].split(".")[0] for row in rows if row[0].endswith(".0") and row[3] == "COMPLETED"}
     assert steps == set(job_ids), acct
 
-    for study, case in runnable_smoke_cases():
+    for study, case in cases:
         path = work / f"results/smoke/{study}/{case}/result.h5"
         assert results.check_contract(path) == [], path
     figures = list((work / "results/smoke/figures").glob("overview_*.png"))

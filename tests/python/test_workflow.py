@@ -19,13 +19,14 @@ def snakemake(*args):
                           capture_output=True, text=True, env=env)
 
 
-def runnable_smoke_cases():
+def runnable_smoke_cases(bases=("SM", "C6", "MIX")):
+    """(study, case) of every smoke case the solver can run, of studies on `bases`."""
     out = []
     for p in sorted((REPO / "studies").glob("*.yaml")):
         if p.stem == "base_sets":
             continue
         study = yaml.safe_load(p.read_text())
-        if study["base"] == "SM" and not study.get("requires"):
+        if study["base"] in bases and not study.get("requires"):
             out += [(p.stem, c) for c in study["smoke"]]
     return out
 
