@@ -30,6 +30,7 @@ rule smoke:
         figure_targets("smoke", "fig01"),
         figure_targets("smoke", "table1"),
         figure_targets("smoke", "fig14"),
+        "results/smoke/report.md",
 
 
 for _study in STUDIES:
@@ -39,6 +40,11 @@ for _study in STUDIES:
             _study
         input:
             study_targets(config["scale"], only=_study),
+
+
+rule report:
+    input:
+        f"results/{config['scale']}/report.md",
 
 
 # One target per paper figure and table (fig01 ... fig28, table1).

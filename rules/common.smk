@@ -92,3 +92,15 @@ def figure_targets(scale, figure):
     if figure == "fig01":
         out += [f"results/{scale}/figures/fig01_contact_law.{ext}" for ext in ("png", "pdf")]
     return out
+
+
+def report_inputs(scale):
+    """Runs and figure PNGs of every paper figure target at `scale`, for the report page."""
+    runs, figs = [], []
+    for f in PAPER_FIGURES:
+        for t in figure_targets(scale, f):
+            if t.endswith("result.h5"):
+                runs.append(t)
+            elif t.endswith(".png"):
+                figs.append(t)
+    return sorted(set(runs)), sorted(set(figs))

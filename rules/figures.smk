@@ -98,3 +98,22 @@ rule fig01_contact_law:
         "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/fig01_contact_law.py {input} -o {output.png} 2> {log}"
+
+
+rule report_page:
+    """results/<scale>/report.md: every run and figure of the scale."""
+    input:
+        runs=lambda w: report_inputs(w.scale)[0],
+        figures=lambda w: report_inputs(w.scale)[1],
+    output:
+        "results/{scale}/report.md",
+    log:
+        "results/{scale}/report.log",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
+        " --figures {input.figures} -o {output} 2> {log}"

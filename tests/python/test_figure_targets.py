@@ -37,3 +37,21 @@ def test_table1_dry_run_plans_the_shape_table():
 def test_snakemake_lint_passes():
     r = subprocess.run([str(SNAKEMAKE), "--lint"], cwd=REPO, capture_output=True, text=True)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+
+
+def test_dry_run_of_all_lists_every_runnable_case_at_each_scale():
+    for scale in ("smoke", "fast", "paper"):
+        r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--cores", "2", "all", "--config", f"scale={scale}"],
+                           cwd=REPO, capture_output=True, text=True)
+        assert r.returncode == 0, (scale, r.stderr[-2000:])
+        for path in sorted((REPO / "studies").glob("*.yaml")):
+            if path.stem == "base_sets":
+                continue
+            study = yaml.safe_load(path.read_text())
+            if study.get("requires"):
+                continue  # membranes: listed, not runnable yet (test_workflow checks the message)
+            cases = study["smoke"] if scale == "smoke" else list(study["cases"])
+            for case in cases:
+                assert f"results/{scale}/{path.stem}/{case}/result.h5" in r.stdout, (scale, path.stem, case)
+        for product in ("fig01_contact_law.png", "fig14_grain_shapes.png"):
+            assert f"results/{scale}/figures/{product}" in r.stdout, (scale, product)

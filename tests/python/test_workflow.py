@@ -54,3 +54,10 @@ def test_smoke_reproduction_runs_and_keeps_the_contract():
         assert results.check_contract(path) == [], path
     figures = list((REPO / "results/smoke/figures").glob("overview_*.png"))
     assert figures and all(f.stat().st_size > 1000 for f in figures)
+    for name in ("fig01_contact_law", "fig14_grain_shapes"):
+        assert (REPO / f"results/smoke/figures/{name}.pdf").stat().st_size > 1000
+    # The report page lists every run and shows every figure.
+    report = (REPO / "results/smoke/report.md").read_text()
+    for study, case in runnable_smoke_cases():
+        assert f"| {study} | {case} |" in report, (study, case)
+    assert report.count("![") >= len(figures) + 3
