@@ -313,7 +313,7 @@ LoadedState read_state_file(const std::string& path) {
   st.torque = h5::read_vectors(g.id(), "torque");
   st.orientation = h5::read_quaternions(g.id(), "orientation");
   st.radius = h5::read_doubles(g.id(), "radius");
-  {
+  if (h5::exists(g.id(), "owner")) {  // state files before clusters have none: all free spheres
     const auto owner = h5::read_ints(g.id(), "owner");
     st.owner.assign(owner.begin(), owner.end());
     const auto shape = h5::read_ints(g.id(), "cluster_shape");
@@ -375,7 +375,7 @@ LoadedState read_state_file(const std::string& path) {
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
     const auto r = h5::read_doubles_attribute(dg.id(), "reals");
-    if (r.size() < 20) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
+    if (r.size() < 17) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
     TriaxialTest::DriverState& d = out.driver;
     d.stage = static_cast<int>(r[0]);
     d.height0 = r[1];
@@ -394,9 +394,11 @@ LoadedState read_state_file(const std::string& path) {
     d.grid_cells = static_cast<std::int64_t>(r[14]);
     d.grid_spacing = r[15];
     d.preparation_friction_deg = r[16];
-    d.settle_anchor_time = r[17];
-    d.settle_anchor_void_ratio = r[18];
-    d.settle_void_ratio_steady = static_cast<int>(r[19]);
+    if (r.size() >= 20) {  // the void-ratio settle window (older files: a fresh window)
+      d.settle_anchor_time = r[17];
+      d.settle_anchor_void_ratio = r[18];
+      d.settle_void_ratio_steady = static_cast<int>(r[19]);
+    }
     d.search_mu = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
     d.search_e = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
   }
