@@ -68,3 +68,11 @@ def test_c6_energy_closure_below_one_percent(c6):
     s = results.load_series(c6)
     closure = analysis.energy_closure(s)
     assert closure[s["stage"] == 2].max() < 0.01
+
+
+def test_summary_reports_the_paper_scalars(c6):
+    from triaxdem.summary import summary
+
+    text = summary(c6)
+    for key in ("grains", "e0 interior", "phi_max", "psi", "E ", "coordination", "energy closure"):
+        assert key in text, (key, text)

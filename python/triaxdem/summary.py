@@ -1,0 +1,59 @@
+"""The paper's scalar results of one triaxial result file, on a terminal:
+grains, e0 reached (interior and box), the preparation search, phi_max and its
+strain, phi_cr (if the run reached 30 %), psi, E, nu, coordination at the
+start and end of loading, the worst energy closure and lateral-stress error.
+
+    PYTHONPATH=python .venv/bin/python -m triaxdem.summary result.h5
+"""
+import argparse
+
+import numpy as np
+
+from . import analysis, results
+
+START_UP_STRAIN = 0.005  # servo error counted after 0.5 % of strain
+
+
+def summary(path) -> str:
+    a = results.load_attrs(path)
+    s = results.load_series(path)
+    load = s["stage"] == 2
+    e1, ev = s["eps1"][load], s["epsv"][load]
+    s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
+    phi = analysis.mobilised_friction_angle(s["sigma1"][load], s3)
+    phi_max, at = analysis.peak_friction(e1, phi)
+    lines = [f"grains {int(a['grain_count'])} (spheres {int(a.get('sphere_count', a['grain_count']))}), "
+             f"e0 interior {a['void_ratio_interior_prepared']:.4f}, box {a['void_ratio_prepared']:.4f}, "
+             f"mu_prep {a['preparation_friction_deg']:.3f} deg"]
+    mu = np.atleast_1d(a.get("preparation_search_friction_deg", []))
+    if mu.size:
+        e = np.atleast_1d(a["preparation_search_void_ratio"])
+        lines.append("search trials " + ", ".join(f"{m:.3f} deg -> {x:.4f}" for m, x in zip(mu, e)))
+    lines.append(f"phi_max {phi_max:.2f} deg at eps1 {100 * at:.2f} %")
+    if e1.max() >= 0.30 - 1e-9:
+        lines.append(f"phi_cr {analysis.residual_friction(e1, phi):.2f} deg")
+    try:
+        lines.append(f"psi {analysis.dilatancy_angle(e1, ev)[0]:.2f} deg")
+    except ValueError:
+        pass
+    lines.append(f"E {analysis.youngs_modulus_loading(e1, s['sigma1'][load], s3) / 1e6:.1f} MPa, "
+                 f"nu {analysis.poisson_ratio(e1, ev):.3f}")
+    lines.append(f"coordination {s['coordination'][load][0]:.2f} -> {s['coordination'][load][-1]:.2f}")
+    lines.append(f"energy closure max {analysis.energy_closure(s)[load].max():.2e}")
+    after = e1 > START_UP_STRAIN
+    if after.any():
+        dev = max(np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max())
+        lines.append(f"lateral stress within {100 * dev:.3f} % of sigma_c after {100 * START_UP_STRAIN:.1f} % strain")
+    lines.append(f"steps {int(a['steps'])}, wall {a['wall_time_s']:.0f} s, eps1 reached {100 * e1[-1]:.1f} %")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("results", nargs="+")
+    for path in p.parse_args(argv).results:
+        print(f"{path}:\n{summary(path)}\n")
+
+
+if __name__ == "__main__":
+    main()
