@@ -104,6 +104,16 @@ def load_series(path) -> dict[str, np.ndarray]:
         return {name: np.asarray(ds[()], dtype=float) for name, ds in f["series"].items()}
 
 
+LOADING_STAGE = 2  # /series stage column: 0 preparation, 1 friction switch, 2 loading
+
+
+def load_loading(path) -> dict[str, np.ndarray]:
+    """The rows of ``/series`` recorded during loading (stage 2)."""
+    s = load_series(path)
+    keep = s["stage"] == LOADING_STAGE
+    return {k: v[keep] for k, v in s.items()}
+
+
 def series_units(path) -> dict[str, str]:
     """The ``unit`` attribute of each dataset of ``/series``."""
     with h5py.File(path, "r") as f:

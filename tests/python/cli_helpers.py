@@ -22,3 +22,11 @@ def triax_env():
 def triax(*args, check=False, **kw):
     return subprocess.run([triax_bin(), *map(str, args)], capture_output=True, text=True, check=check,
                           env=triax_env(), **kw)
+
+
+def run_scene(tmp_path_factory, name, scene, threads=2):
+    """Run `scene` to a result file in a fresh temporary directory; the path."""
+    out = tmp_path_factory.mktemp(name) / f"{name}.h5"
+    r = triax("run", scene, "-o", out, "--threads", str(threads), "-q")
+    assert r.returncode == 0, r.stderr
+    return out

@@ -7,7 +7,7 @@ import io
 import numpy as np
 import pytest
 
-from cli_helpers import REPO, triax
+from cli_helpers import REPO, run_scene, triax
 from triaxdem import analysis, results
 
 SCENE = REPO / "tests" / "data" / "small_c6.yaml"
@@ -34,16 +34,10 @@ def test_shapes_prints_the_index_table_as_csv_within_three_percent_of_table_i():
 
 @pytest.fixture(scope="module")
 def c6(tmp_path_factory):
-    out = tmp_path_factory.mktemp("c6") / "c6.h5"
-    r = triax("run", SCENE, "-o", out, "--threads", "2", "-q")
-    assert r.returncode == 0, r.stderr
-    return out
+    return run_scene(tmp_path_factory, "c6", SCENE)
 
 
-def loading(path):
-    s = results.load_series(path)
-    keep = s["stage"] == 2
-    return {k: v[keep] for k, v in s.items()}
+loading = results.load_loading
 
 
 def test_c6_specimen_is_made_of_clusters(c6):

@@ -7,7 +7,7 @@ import h5py
 import numpy as np
 import pytest
 
-from cli_helpers import REPO, triax
+from cli_helpers import REPO, run_scene, triax
 from triaxdem import analysis, results
 
 SCENE = REPO / "tests" / "data" / "small_dense.yaml"
@@ -17,16 +17,10 @@ START_UP_STRAIN = 0.005  # the servo settles within 0.5 % of strain
 
 @pytest.fixture(scope="module")
 def dense(tmp_path_factory):
-    out = tmp_path_factory.mktemp("dense") / "dense.h5"
-    r = triax("run", SCENE, "-o", out, "--threads", "2", "-q")
-    assert r.returncode == 0, r.stderr
-    return out
+    return run_scene(tmp_path_factory, "dense", SCENE)
 
 
-def loading(path):
-    s = results.load_series(path)
-    keep = s["stage"] == 2
-    return {k: v[keep] for k, v in s.items()}
+loading = results.load_loading
 
 
 def test_preparation_meets_the_target_void_ratio(dense):
