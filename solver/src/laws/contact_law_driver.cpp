@@ -46,54 +46,48 @@ ContactLawCurves drive_single_contact(const GrainMaterial& m, double radius, int
         c.normal_force_N.push_back(fn);
       }
   }
-  // Tangential at a fixed overlap: slide to +x_max, back to -x_max, to +x_max.
+  // Tangential and rolling paths at a fixed overlap, each a reversal
+  // 0 -> +max -> -max -> +max of one displacement. `step` applies the
+  // increment d to the kinematics, evaluates and returns the reaction.
   c.normal_overlap_for_shear_m = 0.5 * u_max;
   const double fn = c.stiffness.normal * c.normal_overlap_for_shear_m;
-  {
-    const double x_max = 3.0 * c.tan_friction * fn / c.stiffness.shear;  // three times the elastic range
-    const double legs[][2] = {{0, x_max}, {x_max, -x_max}, {-x_max, x_max}};
+  auto reversal = [&](double max, auto&& step, std::vector<double>& path, std::vector<double>& reaction) {
+    const double legs[][2] = {{0, max}, {max, -max}, {-max, max}};
     ContactHistory h;
     bool is_new = true;
     double x = 0;
-    c.tangential_displacement_m.push_back(0);
-    c.tangential_force_N.push_back(0);
+    path.push_back(0);
+    reaction.push_back(0);
     for (const auto& leg : legs)
       for (int i = 1; i <= steps; ++i) {
         const double x_next = leg[0] + (leg[1] - leg[0]) * i / steps;
         ContactKinematics k = pair_at_overlap(radius, c.normal_overlap_for_shear_m);
-        k.velocity_b = Vec3(0, (x_next - x) / dt, 0);
-        evaluate_contact<false, false>(k, c.stiffness, c.tan_friction, 0, dt, is_new, h);
+        reaction.push_back(step(k, x_next - x, is_new, h));
         is_new = false;
         x = x_next;
-        // The force on b resists b's displacement: plot the spring's reaction.
-        c.tangential_displacement_m.push_back(x);
-        c.tangential_force_N.push_back(-h.shear_force.y());
+        path.push_back(x);
       }
-  }
-  // Rolling without slip at the same overlap: the two spheres turn in
-  // opposite senses about z, relative rotation to +t_max, -t_max, +t_max.
-  if (c.stiffness.rolling > 0) {
-    const double t_max = 3.0 * c.rolling_lever_m * fn / c.stiffness.rolling;
-    const double legs[][2] = {{0, t_max}, {t_max, -t_max}, {-t_max, t_max}};
-    ContactHistory h;
-    bool is_new = true;
-    double t = 0;
-    c.rolling_rotation_rad.push_back(0);
-    c.rolling_moment_Nm.push_back(0);
-    for (const auto& leg : legs)
-      for (int i = 1; i <= steps; ++i) {
-        const double t_next = leg[0] + (leg[1] - leg[0]) * i / steps;
-        ContactKinematics k = pair_at_overlap(radius, c.normal_overlap_for_shear_m);
-        const double w = 0.5 * (t_next - t) / dt;
-        k.angular_velocity_b = Vec3(0, 0, w);
-        k.angular_velocity_a = Vec3(0, 0, -w);
-        evaluate_contact<true, false>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
-        is_new = false;
-        t = t_next;
-        c.rolling_rotation_rad.push_back(t);
-        c.rolling_moment_Nm.push_back(-h.moment.z());
-      }
-  }
+  };
+  // Sliding of b along y, to three times the elastic range; the force on b
+  // resists its displacement, so the spring's reaction is -Fs.
+  reversal(3.0 * c.tan_friction * fn / c.stiffness.shear,
+           [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
+             k.velocity_b = Vec3(0, d / dt, 0);
+             evaluate_contact<false, false>(k, c.stiffness, c.tan_friction, 0, dt, is_new, h);
+             return -h.shear_force.y();
+           },
+           c.tangential_displacement_m, c.tangential_force_N);
+  // Rolling without slip: the two spheres turn in opposite senses about z.
+  if (c.stiffness.rolling > 0)
+    reversal(3.0 * c.rolling_lever_m * fn / c.stiffness.rolling,
+             [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
+               const double w = 0.5 * d / dt;
+               k.angular_velocity_b = Vec3(0, 0, w);
+               k.angular_velocity_a = Vec3(0, 0, -w);
+               evaluate_contact<true, false>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
+               return -h.moment.z();
+             },
+             c.rolling_rotation_rad, c.rolling_moment_Nm);
   return c;
 }
 
