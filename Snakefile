@@ -19,17 +19,13 @@ rule all:
     default_target: True
     input:
         study_targets(config["scale"]),
-        figure_targets(config["scale"], "fig01"),
-        figure_targets(config["scale"], "table1"),
-        figure_targets(config["scale"], "fig14"),
+        [figure_targets(config["scale"], f) for f in PAPER_FIGURES],
 
 
 rule smoke:
     input:
         study_targets("smoke"),
-        figure_targets("smoke", "fig01"),
-        figure_targets("smoke", "table1"),
-        figure_targets("smoke", "fig14"),
+        [figure_targets("smoke", f) for f in PAPER_FIGURES],
         "results/smoke/report.md",
 
 

@@ -80,6 +80,7 @@ void time_steps(benchmark::State& state, Simulation& sim) {
   state.counters["grains"] = static_cast<double>(sim.grain_count());
   state.counters["spheres"] = static_cast<double>(sim.spheres.size());
   state.counters["contacts"] = static_cast<double>(sim.contact_count());
+  state.counters["candidate_pairs"] = static_cast<double>(sim.pair_contacts().size());
   omp_set_num_threads(2);
 }
 

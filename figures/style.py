@@ -26,3 +26,58 @@ def save(fig, png_path):
     """Write the PNG and a PDF beside it."""
     fig.savefig(png_path)
     fig.savefig(str(png_path)[: -len(".png")] + ".pdf")
+
+
+# ---------------------------------------------------------------- shared by the figure scripts
+import argparse  # noqa: E402
+import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from triaxdem import analysis, results  # noqa: E402
+
+REFERENCE_DIR = Path(__file__).resolve().parents[1] / "data-reference"
+
+
+def figure_arguments(doc, argv=None):
+    """The command line every run-fed figure script takes:
+    script -o OUT.png RESULT.h5 ...  (results/<scale>/<study>/<case>/result.h5)."""
+    p = argparse.ArgumentParser(description=doc)
+    p.add_argument("results", nargs="*", help="result files; study and case are read from their paths")
+    p.add_argument("-o", "--output", required=True, help="PNG path (a PDF is written beside it)")
+    return p.parse_args(argv)
+
+
+def study_case(path):
+    """(study, case) of results/<scale>/<study>/<case>/result.h5."""
+    p = Path(path)
+    return p.parent.parent.name, p.parent.name
+
+
+def by_case(paths, study=None):
+    """{case: path} of the given results (of one study if named)."""
+    out = {}
+    for path in paths:
+        s, c = study_case(path)
+        if study is None or s == study:
+            out[c] = path
+    return out
+
+
+def loading_curves(path):
+    """The loading branch in the paper's units: eps1 and epsv in %, sigma1 in MPa,
+    phi in degrees, and the raw loading rows under 'rows'."""
+    s = results.load_loading(path)
+    sigma3 = 0.5 * (s["sigma2"] + s["sigma3"])
+    return {
+        "eps1": 100 * s["eps1"],
+        "epsv": 100 * s["epsv"],
+        "sigma1": s["sigma1"] / 1e6,
+        "phi": analysis.mobilised_friction_angle(s["sigma1"], sigma3),
+        "rows": s,
+    }
+
+
+def no_data(ax, what="no run of this case at this scale"):
+    """Mark an empty panel (a case the current scale does not run)."""
+    ax.text(0.5, 0.5, what, ha="center", va="center", transform=ax.transAxes, fontsize=7, color="0.4")

@@ -79,6 +79,31 @@ for _study in STUDIES:
         FIGURE_STUDIES[_fig].append(_study)
 
 
+# Figures drawn from runs: one script per figure, figures/figNN_<what>.py
+# (figure 1 and 14 have rules of their own, they need no run). The generic
+# rule `paper_figure` calls   script -o OUT.png RESULT.h5 ...   with the results
+# of every runnable case of the studies that list the figure; a script reads
+# the study and case of each result from its path results/<scale>/<study>/<case>/.
+RUN_FIGURE_SCRIPTS = {
+    p.stem[:5]: p.stem
+    for p in sorted(Path("figures").glob("fig[0-9][0-9]_*.py"))
+    if p.stem[:5] not in ("fig01", "fig14")
+}
+
+
+def run_figure_inputs(scale, figure):
+    """The results a run-fed figure plots at `scale` (empty: nothing to plot yet)."""
+    return [result_path(scale, study, c)
+            for study in FIGURE_STUDIES[figure]
+            for c in cases(study, scale) if runnable(study, scale, c)]
+
+
+def run_figure_products(scale, figure):
+    if figure not in RUN_FIGURE_SCRIPTS or not run_figure_inputs(scale, figure):
+        return []
+    return [f"results/{scale}/figures/{RUN_FIGURE_SCRIPTS[figure]}.{ext}" for ext in ("png", "pdf")]
+
+
 def figure_targets(scale, figure):
     """What target `figure` builds at `scale`: the runs and overview plots of
     the studies that feed it, plus the figure's own product where it has one."""
@@ -91,6 +116,7 @@ def figure_targets(scale, figure):
         out += [f"results/{scale}/figures/fig14_grain_shapes.{ext}" for ext in ("png", "pdf")]
     if figure == "fig01":
         out += [f"results/{scale}/figures/fig01_contact_law.{ext}" for ext in ("png", "pdf")]
+    out += run_figure_products(scale, figure)
     return out
 
 

@@ -117,3 +117,24 @@ rule report_page:
     shell:
         "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
         " --figures {input.figures} -o {output} 2> {log}"
+
+
+rule paper_figure:
+    """A paper figure drawn from runs (see RUN_FIGURE_SCRIPTS in common.smk)."""
+    input:
+        script="figures/{stem}.py",
+        results=lambda w: run_figure_inputs(w.scale, w.stem[:5]),
+    output:
+        png="results/{scale}/figures/{stem}.png",
+        pdf="results/{scale}/figures/{stem}.pdf",
+    log:
+        "results/{scale}/figures/{stem}.log",
+    wildcard_constraints:
+        stem="|".join(RUN_FIGURE_SCRIPTS.values()) or "(?!)",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} {input.script} -o {output.png} {input.results} 2> {log}"

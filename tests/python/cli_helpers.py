@@ -30,3 +30,11 @@ def run_scene(tmp_path_factory, name, scene, threads=2):
     r = triax("run", scene, "-o", out, "--threads", str(threads), "-q")
     assert r.returncode == 0, r.stderr
     return out
+
+
+def snakemake_smoke(*extra):
+    """Run the workflow's smoke target with this checkout's triax."""
+    import sys
+    snakemake = str(Path(sys.executable).parent / "snakemake")
+    return subprocess.run([snakemake, "smoke", *extra, "--cores", "2", "--config", f"triax={triax_bin()}"], cwd=REPO,
+                          capture_output=True, text=True, env=triax_env())

@@ -46,9 +46,7 @@ def test_study_that_needs_a_missing_feature_says_so():
     assert "needs flexible membranes" in r.stdout + r.stderr
 
 
-def test_smoke_reproduction_runs_and_keeps_the_contract():
-    r = snakemake("smoke")
-    assert r.returncode == 0, r.stderr[-3000:]
+def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
     for study, case in runnable_smoke_cases():
         path = REPO / f"results/smoke/{study}/{case}/result.h5"
         assert results.check_contract(path) == [], path
