@@ -112,10 +112,21 @@ void FeatureCost(benchmark::State& state) {
   time_steps(state, sim);
 }
 
+// Args: Verlet skin in percent of the smallest radius, threads (SM, 5000).
+void Skin(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(5000).simulation();
+  sim.set_skin(0.01 * static_cast<double>(state.range(0)) * sim.spheres.min_radius());
+  state.SetLabel("skin " + std::to_string(state.range(0)) + " % of r_min");
+  time_steps(state, sim);
+}
+
 }  // namespace
 
 BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+
+BENCHMARK(Skin)->Args({10, 1})->Args({25, 1})->Args({50, 1})->Args({100, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK_MAIN();

@@ -92,6 +92,13 @@ void Simulation::initialise() {
   energy_supplied_floor_ = elastic + kinetic_energy();
 }
 
+void Simulation::set_skin(double skin_m) {
+  if (!initialised_) initialise();
+  settings.skin_m = skin_m;
+  neighbors_.set_skin(skin_m);
+  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+}
+
 void Simulation::set_friction_angle(double degrees) {
   material.friction_angle_deg = degrees;
   tan_friction_ = std::tan(degrees_to_radians(degrees));
@@ -159,8 +166,8 @@ void Simulation::evaluate_pair_contacts() {
     ContactKinematics k;
     k.normal = d / dist;
     k.overlap = reach - dist;
-    k.offset_a = (rad[a] - 0.5 * k.overlap) * k.normal;
-    k.offset_b = -(rad[b] - 0.5 * k.overlap) * k.normal;
+    k.lever_a = rad[a] - 0.5 * k.overlap;
+    k.lever_b = rad[b] - 0.5 * k.overlap;
     k.velocity_a = v[a];
     k.velocity_b = v[b];
     k.angular_velocity_a = w[a];
@@ -170,8 +177,9 @@ void Simulation::evaluate_pair_contacts() {
     const ContactResult r = evaluate_contact<Rolling, Energy>(k, pair_stiffness(material, rad[a], rad[b]), tan_mu,
                                                               eta * 0.5 * reach, dt, is_new, h);
     pairs_.force_on_b[p] = r.force_on_b;
-    pairs_.torque_on_b[p] = k.offset_b.cross(r.force_on_b) + r.moment_on_b;
-    pairs_.torque_on_a[p] = -k.offset_a.cross(r.force_on_b) - r.moment_on_b;
+    const ContactTorques t = contact_torques(k, r);
+    pairs_.torque_on_a[p] = t.on_a;
+    pairs_.torque_on_b[p] = t.on_b;
     if constexpr (Energy) {
       pairs_.dissipation_slide[p] = r.plastic_slide;
       pairs_.dissipation_roll[p] = r.plastic_roll;
@@ -204,8 +212,8 @@ void Simulation::evaluate_wall_contacts() {
     k.normal = Vec3::Zero();
     k.normal[axis] = -inward;  // from the sphere toward the wall
     k.overlap = overlap;
-    k.offset_a = (r - 0.5 * overlap) * k.normal;
-    k.offset_b = Vec3::Zero();
+    k.lever_a = r - 0.5 * overlap;
+    k.lever_b = 0;
     k.velocity_a = spheres.velocity[i];
     k.velocity_b = Vec3::Zero();
     k.velocity_b[axis] = wall.velocity_m_s;
@@ -217,7 +225,7 @@ void Simulation::evaluate_wall_contacts() {
     const ContactResult res =
         evaluate_contact<false, Energy>(k, wall_stiffness(material, r), wall.tan_friction, 0.0, dt, is_new, h);
     wall_contacts_.force_on_sphere[q] = -res.force_on_b;
-    wall_contacts_.torque_on_sphere[q] = k.offset_a.cross(-res.force_on_b);
+    wall_contacts_.torque_on_sphere[q] = contact_torques(k, res).on_a;
     if constexpr (Energy) wall_contacts_.dissipation_slide[q] = res.plastic_slide;
   }
 }

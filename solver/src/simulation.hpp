@@ -104,6 +104,9 @@ class Simulation {
   std::int64_t step_count() const { return step_; }
 
   // Change the grain friction (preparation uses a different one).
+  // Change the Verlet skin and rebuild the candidate lists now (speed only:
+  // the pairs that touch, and so the results, do not depend on it).
+  void set_skin(double skin_m);
   void set_friction_angle(double degrees);
   void set_wall_friction(int w, double degrees);
 

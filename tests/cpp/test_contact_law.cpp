@@ -16,8 +16,8 @@ ContactKinematics resting(double overlap, double ra, double rb) {
   ContactKinematics k;
   k.normal = Vec3::UnitZ();
   k.overlap = overlap;
-  k.offset_a = (ra - 0.5 * overlap) * k.normal;
-  k.offset_b = -(rb - 0.5 * overlap) * k.normal;
+  k.lever_a = ra - 0.5 * overlap;
+  k.lever_b = rb - 0.5 * overlap;
   k.velocity_a = k.velocity_b = k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
   return k;
 }
@@ -102,7 +102,8 @@ TEST(ContactLaw, RollingMomentElasticBelowCapHeldAtCapBeyondWithWork) {
   k.angular_velocity_b = Vec3(omega, 0, 0);
   // Roll without sliding at the contact point: give b the translation that
   // cancels the tangential velocity of its contact point.
-  k.velocity_b = -k.angular_velocity_b.cross(k.offset_b);
+  // (The contact point is at -lever_b n from the centre of b.)
+  k.velocity_b = -k.angular_velocity_b.cross(-k.lever_b * k.normal);
   double rotation = 0, dissipated = 0;
   for (int i = 0; i < 3000; ++i) {
     const auto res = evaluate_contact<true, true>(k, s, 0.3, lever, dt, i == 0, h);

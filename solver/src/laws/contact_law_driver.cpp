@@ -11,8 +11,7 @@ ContactKinematics pair_at_overlap(double radius, double overlap) {
   ContactKinematics k;
   k.normal = Vec3::UnitX();
   k.overlap = overlap;
-  k.offset_a = (radius - 0.5 * overlap) * k.normal;
-  k.offset_b = -(radius - 0.5 * overlap) * k.normal;
+  k.lever_a = k.lever_b = radius - 0.5 * overlap;
   k.velocity_a = k.velocity_b = Vec3::Zero();
   k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
   return k;

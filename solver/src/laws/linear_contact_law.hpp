@@ -50,12 +50,13 @@ struct ContactHistory {
   double normal_force = 0.0;        // |Fn|, N (0 when not touching)
 };
 
-// Inputs of one evaluation, in the global frame. Offsets are from each body
-// centre to the contact point (the middle of the overlap).
+// Inputs of one evaluation, in the global frame. The contact point (the
+// middle of the overlap) lies on the line of centres: at lever_a n from the
+// centre of a and at -lever_b n from the centre of b (a wall has lever 0).
 struct ContactKinematics {
   Vec3 normal;            // unit, from a to b
   double overlap;         // U > 0
-  Vec3 offset_a, offset_b;
+  double lever_a, lever_b;  // m, Ra - U/2 and Rb - U/2 for two spheres
   Vec3 velocity_a, velocity_b;
   Vec3 angular_velocity_a, angular_velocity_b;
 };
@@ -66,6 +67,17 @@ struct ContactResult {
   double plastic_slide;   // J dissipated by Coulomb slip in this step
   double plastic_roll;    // J dissipated by rolling beyond the cap in this step
 };
+
+// Torques of one contact about the two centres. Only the shear force has a
+// moment arm (the normal force acts along the line of centres), so one cross
+// product n x Fs serves both bodies.
+struct ContactTorques {
+  Vec3 on_a, on_b;
+};
+inline ContactTorques contact_torques(const ContactKinematics& k, const ContactResult& r) {
+  const Vec3 arm = k.normal.cross(r.force_on_b);  // = n x Fs
+  return {-k.lever_a * arm - r.moment_on_b, -k.lever_b * arm + r.moment_on_b};
+}
 
 // Scales a trial force (or moment) back onto the cone |F| <= limit.
 // The dissipation of the step is the work done on the spring minus the
@@ -103,11 +115,11 @@ template <bool Rolling, bool TrackEnergy>
   const double spin = 0.5 * dt * (k.angular_velocity_a + k.angular_velocity_b).dot(n);
   const Vec3 frame_rotation = tilt + spin * n;
   {
-    const double magnitude = h.shear_force.norm();
+    const double magnitude2 = h.shear_force.squaredNorm();
     Vec3 fs = h.shear_force - h.shear_force.cross(frame_rotation);
     fs -= fs.dot(n) * n;  // exactly tangent
-    const double rotated = fs.norm();
-    h.shear_force = rotated > 0 ? Vec3(fs * (magnitude / rotated)) : Vec3(Vec3::Zero());
+    const double rotated2 = fs.squaredNorm();
+    h.shear_force = rotated2 > 0 ? Vec3(fs * std::sqrt(magnitude2 / rotated2)) : Vec3(Vec3::Zero());
   }
   if constexpr (Rolling) h.moment -= h.moment.cross(frame_rotation);
   h.normal = n;
@@ -116,10 +128,11 @@ template <bool Rolling, bool TrackEnergy>
   h.normal_force = s.normal * k.overlap;
 
   // Incremental tangential displacement of b relative to a at the contact point.
-  const Vec3 va = k.velocity_a + k.angular_velocity_a.cross(k.offset_a);
-  const Vec3 vb = k.velocity_b + k.angular_velocity_b.cross(k.offset_b);
-  const Vec3 v_rel = vb - va;
-  const Vec3 v_tangent = v_rel - v_rel.dot(n) * n;
+  // v_b - v_a at the point, with w x (lever n) for the spins: the spin parts
+  // are tangent already, so one cross product gives both.
+  const Vec3 v_centres = k.velocity_b - k.velocity_a;
+  const Vec3 v_tangent = v_centres - v_centres.dot(n) * n -
+                         (k.lever_a * k.angular_velocity_a + k.lever_b * k.angular_velocity_b).cross(n);
   const Vec3 trial_shear = h.shear_force - s.shear * dt * v_tangent;
   h.shear_force = cap_to_cone<TrackEnergy>(h.shear_force, trial_shear, tan_friction * h.normal_force, s.shear, r.plastic_slide);
   r.force_on_b = h.normal_force * n + h.shear_force;
