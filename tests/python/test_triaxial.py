@@ -98,8 +98,9 @@ def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
 
 
 def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
-    """SIGTERM after the first trial of the friction search; the same command
-    reuses the journal and gives the uninterrupted result bit for bit."""
+    """SIGTERM during the second trial of the friction search: the first trial
+    is in the journal, the second is checkpointed where it was; the same
+    command picks both up and gives the uninterrupted result bit for bit."""
     import signal
     import subprocess
     import time
@@ -117,10 +118,13 @@ def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
     _, err = proc.communicate(timeout=600)
     assert proc.returncode == 143, err
     assert "preparation search" in err and journal.exists() and not out.exists()
+    assert (tmp_path / "resumed.h5.search-trial").exists()
     r = triax("run", SCENE, "-o", out, "--threads", "2")
     assert r.returncode == 0, r.stderr
     assert "resuming the preparation search" in r.stderr
-    assert not journal.exists() and not (tmp_path / "resumed.h5.search-best").exists()
+    assert "resuming the search trial" in r.stderr
+    for left in ("search", "search-best", "search-trial"):
+        assert not (tmp_path / f"resumed.h5.{left}").exists(), left
     a, b = results.load_series(dense), results.load_series(out)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)

@@ -140,10 +140,12 @@ int run(const RunOptions& o, const std::string& command) {
       // and the best trial's state in OUT.search-best, both removed once the
       // result is written; a killed search picks them up.
       const std::string journal_file = o.output + ".search", best_file = o.output + ".search-best";
+      const std::string trial_file = o.output + ".search-trial";  // the trial in progress
       std::map<double, double> done;
       if (o.no_resume) {
         std::filesystem::remove(journal_file);
         std::filesystem::remove(best_file);
+        std::filesystem::remove(trial_file);
       } else if (std::ifstream in(journal_file); in) {
         double mu, e;
         while (in >> mu >> e) done[mu] = e;
@@ -166,6 +168,27 @@ int run(const RunOptions& o, const std::string& command) {
           for (const auto& [m, v] : done) out << m << " " << v << "\n";
         }
         std::filesystem::rename(tmp, journal_file);
+      };
+      auto last_trial_checkpoint = std::chrono::steady_clock::now();
+      journal.checkpoint_trial = [&](double, const TriaxialTest& trial) {
+        const auto now = std::chrono::steady_clock::now();
+        const double since = std::chrono::duration<double>(now - last_trial_checkpoint).count();
+        const bool due = g_signal != 0 || (scene.checkpoint_interval_s > 0 && since >= scene.checkpoint_interval_s);
+        if (!due || !trial.checkpoint_safe()) return;
+        write_state_file(trial_file, trial, "search-trial");
+        last_trial_checkpoint = now;
+      };
+      journal.resume_trial = [&](double mu) -> std::optional<TriaxialTest> {
+        if (o.no_resume || !std::filesystem::exists(trial_file)) return std::nullopt;
+        LoadedState st = read_state_file(trial_file);
+        if (st.scene_yaml != scene.yaml_text || st.driver.preparation_friction_deg != mu) return std::nullopt;
+        TriaxialTest t(test.trial_scene(mu));
+        t.restore(st.simulation, st.driver, st.series, st.snapshots);
+        t.stop_after_preparation();
+        if (!o.quiet)
+          std::fprintf(stderr, "triax: resuming the search trial at %.4g deg from %s (step %lld)\n", mu,
+                       trial_file.c_str(), static_cast<long long>(t.simulation().step_count()));
+        return t;
       };
       journal.load_best = [&](double mu) {
         LoadedState st = read_state_file(best_file);
@@ -227,6 +250,7 @@ int run(const RunOptions& o, const std::string& command) {
   std::filesystem::remove(checkpoint, ignored);
   std::filesystem::remove(o.output + ".search", ignored);
   std::filesystem::remove(o.output + ".search-best", ignored);
+  std::filesystem::remove(o.output + ".search-trial", ignored);
   if (!o.quiet) {
     const auto& st = test.simulation().stage_seconds();
     double total = 0;
@@ -312,7 +336,8 @@ int main(int argc, char** argv) {
       return run(o, command);
     } catch (const Interrupted&) {
       std::fprintf(stderr, "\ntriax: interrupted during the preparation search; its finished trials are kept in %s.search "
-                   "(run the same command to resume)\n", o.output.c_str());
+                   "and the trial in progress in %s.search-trial (run the same command to resume)\n",
+                   o.output.c_str(), o.output.c_str());
       return 128 + g_signal;
     }
   } catch (const SceneError& e) {

@@ -133,11 +133,17 @@ void TriaxialTest::search_preparation_friction(const Observer& observe, const Se
         return *e - target;
       }
     }
-    TriaxialTest t(trial_scene(mu));
-    t.stop_after_preparation();
-    t.generate();
-    while (t.advance(1000))
+    std::optional<TriaxialTest> resumed;
+    if (journal && journal->resume_trial) resumed = journal->resume_trial(mu);
+    TriaxialTest t = resumed ? std::move(*resumed) : TriaxialTest(trial_scene(mu));
+    if (!resumed) {
+      t.stop_after_preparation();
+      t.generate();
+    }
+    while (t.advance(1000)) {
+      if (journal && journal->checkpoint_trial) journal->checkpoint_trial(mu, t);
       if (observe) observe(t);
+    }
     const double e = t.targeted_void_ratio();
     search_mu_.push_back(mu);
     search_e_.push_back(e);

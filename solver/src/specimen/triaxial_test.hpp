@@ -58,6 +58,10 @@ class TriaxialTest {
     std::function<std::optional<double>(double mu)> lookup;  // e0 of a finished trial
     std::function<void(double mu, double e0, const TriaxialTest& trial, bool best)> record;
     std::function<TriaxialTest(double mu)> load_best;  // the best trial, if it was recorded
+    // Optional: a trial in progress, kept now and then so that a killed search
+    // loses at most the last interval of a (possibly hours-long) trial.
+    std::function<void(double mu, const TriaxialTest& trial)> checkpoint_trial;
+    std::function<std::optional<TriaxialTest>(double mu)> resume_trial;
   };
   void generate(const Observer& observe = {}, const SearchJournal* journal = nullptr);
 
