@@ -19,13 +19,15 @@ rule all:
     default_target: True
     input:
         study_targets(config["scale"]),
-        [figure_targets(config["scale"], f) for f in PAPER_FIGURES],
+        [figure_targets(config["scale"], f, explain_missing=False) for f in PAPER_FIGURES],
+        table2_product(config["scale"]),
 
 
 rule smoke:
     input:
         study_targets("smoke"),
-        [figure_targets("smoke", f) for f in PAPER_FIGURES],
+        [figure_targets("smoke", f, explain_missing=False) for f in PAPER_FIGURES],
+        table2_product("smoke"),
         "results/smoke/report.md",
 
 

@@ -104,12 +104,15 @@ def run_figure_products(scale, figure):
     return [f"results/{scale}/figures/{RUN_FIGURE_SCRIPTS[figure]}.{ext}" for ext in ("png", "pdf")]
 
 
-def figure_targets(scale, figure):
+def figure_targets(scale, figure, explain_missing=True):
     """What target `figure` builds at `scale`: the runs and overview plots of
-    the studies that feed it, plus the figure's own product where it has one."""
+    the studies that feed it, plus the figure's own product where it has one.
+    With explain_missing, a study that cannot run yet contributes its scene
+    files, whose rule says why (for the figure's own target, not for `all`)."""
     out = []
     for study in FIGURE_STUDIES[figure]:
-        out += study_targets(scale, only=study)
+        if explain_missing or any(runnable(study, scale, c) for c in cases(study, scale)):
+            out += study_targets(scale, only=study)
     if figure == "table1":
         out += [f"results/{scale}/tables/table1_shape_indexes.{ext}" for ext in ("png", "pdf", "csv")]
     if figure == "fig14":
@@ -124,9 +127,15 @@ def report_inputs(scale):
     """Runs and figure PNGs of every paper figure target at `scale`, for the report page."""
     runs, figs = [], []
     for f in PAPER_FIGURES:
-        for t in figure_targets(scale, f):
+        for t in figure_targets(scale, f, explain_missing=False):
             if t.endswith("result.h5"):
                 runs.append(t)
             elif t.endswith(".png"):
                 figs.append(t)
+    figs.append(table2_product(scale))
     return sorted(set(runs)), sorted(set(figs))
+
+
+def table2_product(scale):
+    """The table of the scalar results of every run of the scale."""
+    return f"results/{scale}/tables/table2_study_results.png"

@@ -105,6 +105,7 @@ rule report_page:
     input:
         runs=lambda w: report_inputs(w.scale)[0],
         figures=lambda w: report_inputs(w.scale)[1],
+        shapes="results/{scale}/figures/shape_library.h5",
     output:
         "results/{scale}/report.md",
     log:
@@ -116,7 +117,7 @@ rule report_page:
         "../workflow/envs/python.yaml"
     shell:
         "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
-        " --figures {input.figures} -o {output} 2> {log}"
+        " --figures {input.figures} --shape-library {input.shapes} -o {output} 2> {log}"
 
 
 rule paper_figure:
@@ -138,3 +139,22 @@ rule paper_figure:
         "../workflow/envs/python.yaml"
     shell:
         "{params.python} {input.script} -o {output.png} {input.results} 2> {log}"
+
+
+rule table2_study_results:
+    """The scalar results of every runnable study run of the scale, one row each."""
+    input:
+        lambda w: [t for t in study_targets(w.scale) if t.endswith("result.h5")],
+    output:
+        png="results/{scale}/tables/table2_study_results.png",
+        pdf="results/{scale}/tables/table2_study_results.pdf",
+        csv="results/{scale}/tables/table2_study_results.csv",
+    log:
+        "results/{scale}/tables/table2_study_results.log",
+    params:
+        python=PYTHON,
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} figures/table2_study_results.py -o {output.png} {input} 2> {log}"

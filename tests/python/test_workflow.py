@@ -54,8 +54,23 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
     assert figures and all(f.stat().st_size > 1000 for f in figures)
     for name in ("fig01_contact_law", "fig14_grain_shapes"):
         assert (REPO / f"results/smoke/figures/{name}.pdf").stat().st_size > 1000
+    # Every paper figure whose studies run at this scale was drawn from them.
+    runnable_studies = {study for study, _ in runnable_smoke_cases()}
+    drawn = 0
+    for script in sorted((REPO / "figures").glob("fig[0-9][0-9]_*.py")):
+        feeding = [p.stem for p in (REPO / "studies").glob("*.yaml")
+                   if script.stem[:5] in (yaml.safe_load(p.read_text()) or {}).get("figures", [])]
+        if not set(feeding) & runnable_studies:
+            continue  # membranes (figures 26-28): their scripts are tested on synthetic data
+        for ext in ("png", "pdf"):
+            assert (REPO / f"results/smoke/figures/{script.stem}.{ext}").stat().st_size > 1000, script.stem
+        drawn += 1
+    assert drawn >= 24, drawn
+    for ext in ("png", "pdf", "csv"):
+        assert (REPO / f"results/smoke/tables/table2_study_results.{ext}").stat().st_size > 100
     # The report page lists every run and shows every figure.
     report = (REPO / "results/smoke/report.md").read_text()
     for study, case in runnable_smoke_cases():
         assert f"| {study} | {case} |" in report, (study, case)
-    assert report.count("![") >= len(figures) + 3
+    assert report.count("![") >= len(figures) + drawn + 3
+    assert "numbers within tolerance" in report and "claims hold" in report  # the scorecard

@@ -1,7 +1,11 @@
-"""The report page of one scale: every run (grains, e0 reached, phi_max, psi,
-steps, wall time) and every figure inline, as Markdown under
-results/<scale>/report.md. Reads only HDF5 results and the figure files.
-The paper-number scorecard of [figures] will extend this page."""
+"""The report page of one scale, as Markdown under results/<scale>/report.md:
+the reproduction scorecard (its summary line first, then the paper's numbers
+and claims against these runs, triaxdem.scorecard), every run (grains, e0
+reached, phi_max, psi, steps, wall time) and every figure inline. Reads only
+HDF5 results, the shape library (Table I indexes; by default
+results/<scale>/figures/shape_library.h5 if it exists) and the figure files.
+The scorecard's tables are also written as CSV beside the page
+(report_scorecard.csv, report_scorecard_claims.csv)."""
 import argparse
 import os
 import sys
@@ -9,7 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
-from triaxdem import analysis, results  # noqa: E402
+from triaxdem import analysis, results, scorecard  # noqa: E402
 
 
 def run_row(path: Path, out_dir: Path) -> str:
@@ -35,12 +39,25 @@ def main(argv=None):
     p.add_argument("--results", nargs="*", default=[])
     p.add_argument("--figures", nargs="*", default=[])
     p.add_argument("-o", "--output", required=True)
+    p.add_argument("--shape-library", default=None,
+                   help="shape library for the Table I indexes (default: figures/shape_library.h5 beside the page, "
+                        "if present)")
+    p.add_argument("--no-scorecard", action="store_true", help="leave the scorecard out")
     a = p.parse_args(argv)
     out = Path(a.output)
-    lines = [f"# triax-dem report: scale `{a.scale}`", "",
-             f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.", "",
-             "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | file |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [f"# triax-dem report: scale `{a.scale}`", ""]
+    if not a.no_scorecard:
+        library = Path(a.shape_library) if a.shape_library else out.parent / "figures" / "shape_library.h5"
+        runs = {(Path(r).parent.parent.name, Path(r).parent.name): Path(r) for r in a.results}
+        numbers, claims = scorecard.build(runs, library if library.exists() else None)
+        lines += [scorecard.markdown_section(numbers, claims, a.scale)]  # its summary line leads the page
+        stem = out.with_name(out.stem + "_scorecard")
+        scorecard.write_csv(numbers, f"{stem}.csv")
+        scorecard.write_csv(claims, f"{stem}_claims.csv", scorecard.CLAIM_CSV_COLUMNS)
+    lines += ["## Runs", "",
+              f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.", "",
+              "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | file |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
     lines += ["", "## Figures", ""]
     for f in sorted(a.figures):

@@ -1,0 +1,46 @@
+"""Figure 4: effect of the loading speed of the platens on sigma_1 against
+epsilon_1 for the dense six-sphere-cluster specimen (set C6, e0 = 0.53):
+(a) v = 100 mm/s, (b) v = 10 mm/s, (c) v = 1 mm/s (study loading_speed).
+The legend gives each run's inertial number I (root attribute
+inertial_number), the measure of how quasi-static the loading is."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import c6_panels as P  # noqa: E402
+import style  # noqa: E402
+from style import LABEL, plt, results  # noqa: E402
+
+STUDY = "loading_speed"
+ORDER = [("v100mm_s", "a", "v = 100 mm/s", "tab:red"), ("v10mm_s", "b", "v = 10 mm/s", "k"),
+         ("v1mm_s", "c", "v = 1 mm/s", "tab:blue")]
+
+
+def make_figure(paths):
+    fig, ax = plt.subplots(figsize=(3.6, 2.8))
+    missing = []
+    for (case, path), (_, letter, text, colour) in zip(P.select(paths, STUDY, [o[0] for o in ORDER]), ORDER):
+        label = f"({letter}) {text}"
+        if path is None:
+            missing.append(label)
+            continue
+        inertial = results.load_attrs(path).get("inertial_number")
+        if inertial is not None:
+            label += f" (I = {float(inertial):.1e})"
+        c = style.loading_curves(path)
+        ax.plot(c["eps1"], c["sigma1"], color=colour, lw=1.0, label=label, gid=f"sigma1:{case}")
+    ax.set(xlabel=LABEL["eps1"], ylabel=LABEL["sigma1"])
+    ax.set_title("loading speed", fontsize=8)
+    P.legend(ax, missing, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
+def main(argv=None):
+    a = style.figure_arguments(__doc__, argv)
+    style.save(make_figure(a.results), a.output)
+
+
+if __name__ == "__main__":
+    main()

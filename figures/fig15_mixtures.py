@@ -1,0 +1,37 @@
+"""Figure 15: effect of the grain shape mixture (clusters of spheres, dense
+specimen) on (A) the vertical stress sigma_1 and (B) the volumetric strain
+epsilon_v against the vertical strain epsilon_1; curves a, b, c are the
+mixtures A, B, C (study shape_mixture). Each legend entry gives the run's
+peak friction angle and dilatancy angle beside the paper's. The paper's
+experimental curve d is not drawn (the paper gives no table of it)."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sm_panels  # noqa: E402
+import style  # noqa: E402
+from style import plt  # noqa: E402
+
+STUDY = "shape_mixture"
+CASES = [("A", "a", "mixture A"), ("B", "b", "mixture B"), ("C", "c", "mixture C")]
+
+
+def make_figure(paths):
+    found = style.by_case(paths, STUDY)
+    fig, ax = plt.subplots(1, 2)
+    plotted, _ = sm_panels.overlay(ax, found, CASES, ["sigma1", "epsv"], label=sm_panels.strength_label(STUDY, CASES))
+    sm_panels.panel_title(ax[0], "A")
+    sm_panels.panel_title(ax[1], "B")
+    fig.tight_layout()
+    y = sm_panels.legend_below(fig, ax[0], ncol=1)
+    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted], y=y)
+    return fig
+
+
+def main(argv=None):
+    sm_panels.figure_main(__doc__, make_figure, argv)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,30 @@
+"""Figure 16: energies during loading for the grain shape mixtures (A), (B)
+and (C) (study shape_mixture, clusters without contact moments), as figure 9:
+curves a total energy E = Ee + Ek + Dp + Dn, b plastic dissipation Dp,
+c normal elastic energy En^e, d tangential elastic energy Es^e, e damping
+dissipation Dn against epsilon_1, all counted from the start of loading."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sm_panels  # noqa: E402
+import style  # noqa: E402
+
+STUDY = "shape_mixture"
+PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]
+
+
+def make_figure(paths):
+    found = style.by_case(paths, STUDY)
+    fig = sm_panels.panel_grid(found, PANELS, sm_panels.energy_panel)
+    sm_panels.geometry_note(fig, [(l, STUDY, c, found[c]) for c, l, _ in PANELS if c in found])
+    return fig
+
+
+def main(argv=None):
+    sm_panels.figure_main(__doc__, make_figure, argv)
+
+
+if __name__ == "__main__":
+    main()

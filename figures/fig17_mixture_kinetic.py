@@ -1,0 +1,28 @@
+"""Figure 17: kinetic energy of the grains during loading for the grain shape
+mixtures (A), (B) and (C) (study shape_mixture): curve a rotational, curve b
+translational kinetic energy against epsilon_1."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sm_panels  # noqa: E402
+import style  # noqa: E402
+
+STUDY = "shape_mixture"
+PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]
+
+
+def make_figure(paths):
+    found = style.by_case(paths, STUDY)
+    fig = sm_panels.panel_grid(found, PANELS, sm_panels.kinetic_panel)
+    sm_panels.geometry_note(fig, [(l, STUDY, c, found[c]) for c, l, _ in PANELS if c in found])
+    return fig
+
+
+def main(argv=None):
+    sm_panels.figure_main(__doc__, make_figure, argv)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+"""Figure 20: coordination number (grain-grain contacts per grain, twice the
+contacts over the grains) against epsilon_1 for the three grain size ranges
+at d50 = 5 mm (SM; study grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm,
+c 1.5-8.5 mm."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sm_panels  # noqa: E402
+import style  # noqa: E402
+from style import plt  # noqa: E402
+
+STUDY = "grain_range"
+CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]
+
+
+def make_figure(paths):
+    found = style.by_case(paths, STUDY)
+    fig, ax = plt.subplots(figsize=(3.6, 2.8))
+    plotted, _ = sm_panels.series_overlay(ax, found, CASES, "coordination", "coordination number Z [-]")
+    fig.tight_layout()
+    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
+    return fig
+
+
+def main(argv=None):
+    sm_panels.figure_main(__doc__, make_figure, argv)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+"""Figure 27: coordination number (grain-grain contacts per grain) against
+epsilon_1 with flexible membranes (curve a) and rigid lateral walls (curve b)
+(SM spheres with contact moments; study membranes). The solver has no
+membranes yet, so this script is tested on synthetic result files."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import sm_panels  # noqa: E402
+import style  # noqa: E402
+from style import plt  # noqa: E402
+
+STUDY = "membranes"
+CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]
+
+
+def make_figure(paths):
+    found = style.by_case(paths, STUDY)
+    fig, ax = plt.subplots(figsize=(3.6, 2.8))
+    plotted, _ = sm_panels.series_overlay(ax, found, CASES, "coordination", "coordination number Z [-]")
+    fig.tight_layout()
+    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
+    return fig
+
+
+def main(argv=None):
+    sm_panels.figure_main(__doc__, make_figure, argv)
+
+
+if __name__ == "__main__":
+    main()
