@@ -31,7 +31,7 @@ rule smoke:
         "results/smoke/report.md",
 
 
-for _study in STUDIES:
+for _study in PAPER_STUDIES:
 
     rule:
         name:
@@ -53,3 +53,9 @@ for _figure in PAPER_FIGURES:
             _figure
         input:
             figure_targets(config["scale"], _figure),
+
+
+rule convergence:
+    """Run time against error of the numerics (figures/convergence_pareto.py)."""
+    input:
+        convergence_targets(),

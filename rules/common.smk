@@ -13,6 +13,9 @@ PYTHON = sys.executable  # the venv's interpreter that runs snakemake
 SCALES = ["smoke", "fast", "paper"]
 STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
 STUDY = {s: yaml.safe_load(Path(f"studies/{s}.yaml").read_text()) for s in STUDIES}
+# The paper's studies (`all`, `smoke`, the figures); the others (the numerics
+# study `convergence`) have targets of their own.
+PAPER_STUDIES = [s for s in STUDIES if STUDY[s].get("paper", True)]
 SCALE = {s: yaml.safe_load(Path(f"config/scales/{s}.yaml").read_text()) for s in SCALES}
 # Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
 RUNNABLE_GRAINS = {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C"}
@@ -52,7 +55,7 @@ def result_path(scale, study, case):
 def study_targets(scale, only=None):
     """Results and figures of every runnable case of the studies at `scale`."""
     out = []
-    for study in STUDIES if only is None else [only]:
+    for study in PAPER_STUDIES if only is None else [only]:
         runs = [c for c in cases(study, scale) if runnable(study, scale, c)]
         if not runs:
             # Not runnable yet: asked for alone, its scene rule says why.
@@ -139,3 +142,10 @@ def report_inputs(scale):
 def table2_product(scale):
     """The table of the scalar results of every run of the scale."""
     return f"results/{scale}/tables/table2_study_results.png"
+
+
+def convergence_targets():
+    """The run-time-versus-error study: its runs (always at scale `paper`, the
+    study sets its own small specimen) and the Pareto figure and table."""
+    runs = [result_path("paper", "convergence", c) for c in cases("convergence", "paper")]
+    return runs + [f"results/paper/figures/convergence_pareto.{ext}" for ext in ("png", "pdf", "csv")]

@@ -158,3 +158,24 @@ rule table2_study_results:
         "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/table2_study_results.py -o {output.png} {input} 2> {log}"
+
+
+rule convergence_pareto:
+    """Error of each numerics case against the study's reference, against its CPU time."""
+    input:
+        script="figures/convergence_pareto.py",
+        results=lambda w: [result_path(w.scale, "convergence", c) for c in cases("convergence", w.scale)],
+    output:
+        png="results/{scale}/figures/convergence_pareto.png",
+        pdf="results/{scale}/figures/convergence_pareto.pdf",
+        csv="results/{scale}/figures/convergence_pareto.csv",
+    log:
+        "results/{scale}/figures/convergence_pareto.log",
+    params:
+        python=PYTHON,
+        reference=STUDY["convergence"]["reference"],
+    localrule: True
+    conda:
+        "../workflow/envs/python.yaml"
+    shell:
+        "{params.python} {input.script} --reference {params.reference} -o {output.png} {input.results} 2> {log}"

@@ -99,6 +99,43 @@ void Simulation::set_skin(double skin_m) {
   neighbors_.build(spheres, walls, pairs_, wall_contacts_);
 }
 
+void Simulation::scale_density(double factor, bool keep_kinetic_energy) {
+  if (!initialised_) initialise();
+  if (factor == 1.0) return;
+  // Without keep_kinetic_energy (a restored state) the velocities stay as saved.
+  const double slow = keep_kinetic_energy ? 1.0 / std::sqrt(factor) : 1.0;
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    spheres.mass[i] *= factor;
+    spheres.inertia[i] *= factor;
+    spheres.inverse_mass[i] /= factor;
+    spheres.inverse_inertia[i] /= factor;
+  }
+  for (std::size_t i = 0; i < spheres.first_member(); ++i) {
+    spheres.velocity[i] *= slow;
+    spheres.angular_velocity[i] *= slow;
+  }
+  material.density_kg_m3 *= factor;
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    clusters.mass[c] *= factor;
+    clusters.inverse_mass[c] /= factor;
+    clusters.principal_inertia[c] *= factor;
+    clusters.inverse_principal_inertia[c] /= factor;
+    clusters.velocity[c] *= slow;
+    if (keep_kinetic_energy) clusters.angular_momentum[c] *= factor * slow;  // L = I w: I x f, w / sqrt(f)
+    place_members(c, clusters.orientation[c]);
+  }
+}
+
+void Simulation::set_time_step_safety_factor(double safety_factor) {
+  if (!initialised_) initialise();
+  if (safety_factor <= 0) return;
+  settings.time_step_safety_factor = safety_factor;
+  double dt_critical = critical_time_step(spheres, material, settings.coordination_bound);
+  if (!clusters.empty())
+    dt_critical = std::min(dt_critical, critical_time_step(clusters, spheres, material, settings.coordination_bound));
+  dt_ = safety_factor * dt_critical;
+}
+
 void Simulation::set_friction_angle(double degrees) {
   material.friction_angle_deg = degrees;
   tan_friction_ = std::tan(degrees_to_radians(degrees));

@@ -107,6 +107,11 @@ class Simulation {
   // Change the Verlet skin and rebuild the candidate lists now (speed only:
   // the pairs that touch, and so the results, do not depend on it).
   void set_skin(double skin_m);
+  // Multiply every mass and inertia by `factor` (density scaling); velocities
+  // are divided by sqrt(factor) so the kinetic energy, and so the ledger, is
+  // unchanged. Then dt = safety_factor x the new critical estimate (0: keep dt).
+  void scale_density(double factor, bool keep_kinetic_energy = true);
+  void set_time_step_safety_factor(double safety_factor);
   void set_friction_angle(double degrees);
   void set_wall_friction(int w, double degrees);
 

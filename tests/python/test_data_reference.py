@@ -61,6 +61,8 @@ def studies():
         if path.stem == "base_sets":
             continue
         doc = _load_yaml(path)
+        if doc.get("paper", True) is False:
+            continue  # the numerics study (convergence) has no paper numbers
         out[path.stem] = {"base": doc["base"], "cases": list(doc["cases"])}
     out["table1"] = {"base": None, "cases": TABLE1_SHAPES + TABLE1_MIXTURES}
     return out

@@ -15,7 +15,11 @@ def test_every_study_names_paper_figures():
     for path in sorted((REPO / "studies").glob("*.yaml")):
         if path.stem == "base_sets":
             continue
-        figs = yaml.safe_load(path.read_text())["figures"]
+        study = yaml.safe_load(path.read_text())
+        figs = study["figures"]
+        if study.get("paper", True) is False:  # the numerics study: its own target and figure
+            assert figs == [] and path.stem == "convergence", path.name
+            continue
         assert figs and all(f in FIGURES for f in figs), (path.name, figs)
 
 
@@ -48,6 +52,8 @@ def test_dry_run_of_all_lists_every_runnable_case_at_each_scale():
             if path.stem == "base_sets":
                 continue
             study = yaml.safe_load(path.read_text())
+            if study.get("paper", True) is False:
+                continue  # `convergence` has its own target (tests/python/test_convergence.py)
             if study.get("requires"):
                 continue  # membranes: listed, not runnable yet (test_workflow checks the message)
             cases = study["smoke"] if scale == "smoke" else list(study["cases"])

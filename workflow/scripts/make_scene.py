@@ -27,6 +27,7 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     if case not in study["cases"]:
         raise SystemExit(f"make_scene: study '{study_name}' has no case '{case}'")
     scene = deep_merge(sets["common"], sets["sets"][study["base"]])
+    scene = deep_merge(scene, study.get("common") or {})  # what every case of the study shares
     scene = deep_merge(scene, study["cases"][case] or {})
     # Scale: lengths, then the edge once more, speed, strain, fixed keys.
     spec = scene["specimen"]

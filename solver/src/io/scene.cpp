@@ -67,6 +67,8 @@ const std::vector<KeySpec>& scene_schema() {
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
       real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100, "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
+      real("loading.time_step_safety_factor", "1", "0", 0, 2, "dt during loading = factor x critical estimate; 0 = keep the preparation's step (the run-time-versus-error study varies it on one specimen)"),
+      real("loading.density_scaling", "1", "1", 1, 1e8, "masses and inertias multiplied by this during loading (velocities scaled so no kinetic energy appears); the critical step grows by its square root"),
       real("loading.unload_at_strain", "1", "0", 0, 0.8, "eps1 where an unload-reload cycle starts; 0 = none"),
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),
       real("walls.top_bottom_friction_deg", "deg", "0", 0, 89, "friction angle of the loading platens (0 = smooth)"),
@@ -278,6 +280,8 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.preparation_max_time_s = r.real("preparation.max_time_s", s.preparation_max_time_s);
   s.confining_pressure_Pa = r.real("test.confining_pressure_Pa", s.confining_pressure_Pa);
   s.loading_speed_m_s = r.real("loading.speed_m_s", s.loading_speed_m_s);
+  s.loading_time_step_safety_factor = r.real("loading.time_step_safety_factor", s.loading_time_step_safety_factor);
+  s.loading_density_scaling = r.real("loading.density_scaling", s.loading_density_scaling);
   s.target_strain = r.real("loading.target_strain", s.target_strain);
   s.lateral_max_speed_m_s = r.real("loading.lateral_max_speed_m_s", s.lateral_max_speed_m_s);
   s.loading_servo_gain = r.real("loading.servo_gain", s.loading_servo_gain);

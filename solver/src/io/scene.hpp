@@ -64,6 +64,8 @@ struct TriaxialScene {
   // test
   double confining_pressure_Pa = 2e5;
   double loading_speed_m_s = 0.01;
+  double loading_time_step_safety_factor = 0;  // 0: keep the preparation's step
+  double loading_density_scaling = 1;          // mass factor during loading
   double target_strain = 0.3;
   double lateral_max_speed_m_s = 0;  // 0: 2 x loading speed
   double loading_servo_gain = 0.5;

@@ -231,7 +231,8 @@ double TriaxialTest::inertial_number() const {
   // I = strain rate x d50 x sqrt(rho / p)
   const double rate = scene_.loading_speed_m_s / scene_.side_m;
   const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
-  return rate * d50 * std::sqrt(scene_.material.density_kg_m3 / scene_.confining_pressure_Pa);
+  const double density = scene_.material.density_kg_m3 * scene_.loading_density_scaling;
+  return rate * d50 * std::sqrt(density / scene_.confining_pressure_Pa);
 }
 
 void TriaxialTest::record_row() {
@@ -296,6 +297,9 @@ double TriaxialTest::lateral_speed_cap() const {
 
 void TriaxialTest::begin_loading() {
   enter_stage(TestStage::loading);
+  // Loading-stage numerics (one prepared specimen, several steps or masses).
+  sim_.scale_density(scene_.loading_density_scaling);
+  sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
   height0_ = sim_.walls.length(2);
   volume0_ = sim_.walls.volume();
   loading_void_ratio_ = void_ratio();
@@ -489,6 +493,10 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
                            const std::vector<Snapshot>& snapshots) {
   sim_.restore_state(st);
   stage_ = static_cast<TestStage>(d.stage);
+  // A state saved once loading had begun (height0 is set then; a prepared
+  // specimen has none) has the loading's masses and dt (the state carries the
+  // dt, and its velocities are the scaled ones already).
+  if (stage_ >= TestStage::loading && d.height0 > 0) sim_.scale_density(scene_.loading_density_scaling, false);
   height0_ = d.height0;
   volume0_ = d.volume0;
   next_output_ = d.next_output;

@@ -1,0 +1,126 @@
+"""The loading-stage numerics of the run-time-versus-error study: one prepared
+specimen loaded with another time-step safety factor or with density scaling,
+the critical step grows by the square root of the mass factor while the energy
+ledger still closes, and the Pareto script compares the cases with the
+reference; the `convergence` target plans one shared specimen for all cases."""
+import csv
+import subprocess
+
+import numpy as np
+import pytest
+import yaml
+
+from cli_helpers import REPO, TINY_SCENE, triax, triax_bin
+from triaxdem import analysis, results
+
+FIGURES = REPO / "figures"
+
+
+def loading_variant(tmp_path, name, **loading):
+    scene = yaml.safe_load(TINY_SCENE.read_text())
+    scene["loading"].update(loading)
+    path = tmp_path / name / "result.h5"  # results/<scale>/<study>/<case>/ layout: the case is the folder
+    path.parent.mkdir(parents=True)
+    scene_file = path.parent / "scene.yaml"
+    scene_file.write_text(yaml.safe_dump(scene))
+    return scene_file, path
+
+
+@pytest.fixture(scope="module")
+def ladder(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("convergence")
+    specimen = tmp / "specimen.h5"
+    r = triax("prepare", TINY_SCENE, "-o", specimen, "--threads", "1", "-q")
+    assert r.returncode == 0, r.stderr
+    runs = {}
+    for name, loading in {"s0p1": {"time_step_safety_factor": 0.1}, "s0p3": {"time_step_safety_factor": 0.3},
+                          "s0p3_m100": {"time_step_safety_factor": 0.3, "density_scaling": 100.0}}.items():
+        scene, out = loading_variant(tmp, name, **loading)
+        r = triax("run", scene, "-o", out, "--specimen", specimen, "--threads", "1", "-q")
+        assert r.returncode == 0, (name, r.stderr)
+        runs[name] = out
+    return runs
+
+
+def test_density_scaling_lengthens_the_step_by_its_square_root_and_keeps_the_ledger(ladder):
+    a, b = results.load_attrs(ladder["s0p3"]), results.load_attrs(ladder["s0p3_m100"])
+    assert b["time_step_s"] / a["time_step_s"] == pytest.approx(10.0, rel=1e-12)
+    assert b["inertial_number"] / a["inertial_number"] == pytest.approx(10.0, rel=1e-12)
+    assert b["steps"] < a["steps"]
+    for run in ladder.values():
+        s = results.load_loading(run)
+        assert np.nanmax(analysis.energy_closure(s)) < 1e-2, run
+
+
+def test_safety_factor_sets_the_loading_step_on_a_shared_specimen(ladder):
+    a, b = results.load_attrs(ladder["s0p1"]), results.load_attrs(ladder["s0p3"])
+    assert b["time_step_s"] / a["time_step_s"] == pytest.approx(3.0, rel=1e-12)
+    # Same specimen: the loading starts from the same void ratio.
+    ea = results.load_loading(ladder["s0p1"])["void_ratio"][0]
+    eb = results.load_loading(ladder["s0p3"])["void_ratio"][0]
+    assert ea == pytest.approx(eb, abs=1e-6)
+
+
+def test_pareto_script_compares_every_case_with_the_reference(tmp_path, ladder):
+    png = tmp_path / "pareto.png"
+    r = subprocess.run([str(REPO / ".venv/bin/python"), str(FIGURES / "convergence_pareto.py"), "--reference", "s0p1",
+                        "-o", str(png), *map(str, ladder.values())], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert png.stat().st_size > 5000 and png.with_suffix(".pdf").stat().st_size > 1000
+    rows = {row["case"]: row for row in csv.DictReader(open(png.with_suffix(".csv")))}
+    assert set(rows) == set(ladder)
+    assert float(rows["s0p1"]["d_phi_max"]) == 0 and float(rows["s0p1"]["rms_epsv_percent"]) == 0
+    assert float(rows["s0p3_m100"]["density_scaling"]) == 100
+    # A looser step is not the reference: its curve differs somewhat.
+    assert float(rows["s0p3"]["rms_stress_ratio"]) > 0
+
+
+def test_a_missing_reference_is_an_error(tmp_path, ladder):
+    r = subprocess.run([str(REPO / ".venv/bin/python"), str(FIGURES / "convergence_pareto.py"), "--reference", "nope",
+                        "-o", str(tmp_path / "p.png"), str(ladder["s0p3"])], capture_output=True, text=True)
+    assert r.returncode != 0 and "reference case 'nope'" in r.stderr
+
+
+def test_convergence_target_plans_one_specimen_for_every_case():
+    r = subprocess.run([str(REPO / ".venv/bin/snakemake"), "-n", "--forceall", "convergence", "--cores", "2",
+                        "--config", f"triax={triax_bin()}"], cwd=REPO, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    study = yaml.safe_load((REPO / "studies/convergence.yaml").read_text())
+    for case in study["cases"]:
+        assert f"results/paper/convergence/{case}/result.h5" in r.stdout, case
+    assert "results/paper/figures/convergence_pareto.png" in r.stdout
+    stats = r.stdout[r.stdout.index("Job stats"):]
+    prepare = [line.split() for line in stats.splitlines() if line.startswith("prepare")]
+    assert prepare and prepare[0][1] == "1", stats
+
+
+def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
+    """SIGTERM during a density-scaled loading, resume: the masses come back
+    scaled (not twice, not unscaled) and the series equals the uninterrupted run."""
+    import signal
+    import time
+
+    from cli_helpers import triax_env
+
+    specimen = tmp_path / "specimen.h5"
+    assert triax("prepare", TINY_SCENE, "-o", specimen, "--threads", "1", "-q").returncode == 0
+    scene, whole = loading_variant(tmp_path, "whole", density_scaling=4.0, speed_m_s=0.005)
+    assert triax("run", scene, "-o", whole, "--specimen", specimen, "--threads", "1", "-q").returncode == 0
+    text = scene.read_text() + "\n" if not scene.read_text().endswith("\n") else scene.read_text()
+    resumed_scene = tmp_path / "resumed.yaml"
+    data = yaml.safe_load(text)
+    data.setdefault("output", {})["checkpoint_interval_s"] = 0.5
+    resumed_scene.write_text(yaml.safe_dump(data))
+    out = tmp_path / "resumed.h5"
+    proc = subprocess.Popen([triax_bin(), "run", str(resumed_scene), "-o", str(out), "--specimen", str(specimen),
+                             "--threads", "1", "-q"], stderr=subprocess.PIPE, text=True, env=triax_env())
+    time.sleep(2.5)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, err
+    r = triax("run", resumed_scene, "-o", out, "--specimen", specimen, "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    assert "resuming from" in r.stderr and "(loading)" in r.stderr, r.stderr
+    a, b = results.load_series(whole), results.load_series(out)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
