@@ -98,7 +98,8 @@ void DenseStepC6(benchmark::State& state) {
   time_steps(state, sim);
 }
 
-// Args: feature switched off (0 none, 1 rolling resistance, 2 energy bookkeeping), threads.
+// Args: feature switched (0 none, 1 rolling resistance off, 2 energy bookkeeping off,
+// 3 sphere orientations on: off by default, no physics needs them), threads.
 void FeatureCost(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   Simulation sim = packing(5000).simulation();
@@ -107,7 +108,9 @@ void FeatureCost(benchmark::State& state) {
     sim.material.rolling_limit_coefficient = 0;
   }
   if (state.range(0) == 2) sim.settings.track_energy = false;
-  static const char* label[] = {"all features", "no rolling resistance", "no energy bookkeeping"};
+  if (state.range(0) == 3) sim.settings.track_sphere_orientation = true;
+  static const char* label[] = {"all features", "no rolling resistance", "no energy bookkeeping",
+                                "plus sphere orientations"};
   state.SetLabel(label[state.range(0)]);
   time_steps(state, sim);
 }
@@ -125,7 +128,7 @@ void Skin(benchmark::State& state) {
 
 BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK(Skin)->Args({10, 1})->Args({25, 1})->Args({50, 1})->Args({100, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 

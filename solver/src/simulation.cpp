@@ -358,8 +358,8 @@ void Simulation::update_walls() {
   }
 }
 
-template <bool Energy>
-void Simulation::integrate() {
+template <bool Energy, bool Orientation>
+void Simulation::integrate_spheres() {
   const std::size_t n = spheres.first_member();
   const double dt = dt_, alpha = settings.damping;
   auto& x = spheres.position;
@@ -384,18 +384,25 @@ void Simulation::integrate() {
     v[i] = v_new;
     w[i] = w_new;
     x[i] += dt * v_new;
-    // Orientation: rotate by the angle w dt about w (first-order quaternion
-    // increment, renormalised; a sphere's physics does not depend on it).
-    const Vec3 half = 0.5 * dt * w_new;
-    Quat q = Quat(1.0, half.x(), half.y(), half.z()) * spheres.orientation[i];
-    q.normalize();
-    spheres.orientation[i] = q;
+    if constexpr (Orientation) {
+      // Orientation: rotate by the angle w dt about w (first-order quaternion
+      // increment, renormalised; a sphere's physics does not depend on it).
+      const Vec3 half = 0.5 * dt * w_new;
+      Quat q = Quat(1.0, half.x(), half.y(), half.z()) * spheres.orientation[i];
+      q.normalize();
+      spheres.orientation[i] = q;
+    }
     // Keep the damped resultants: they give the velocities before the kick,
     // which the kinetic energy at time t needs.
     spheres.force[i] = fd;
     spheres.torque[i] = td;
   }
   if constexpr (Energy) ledger_.damping += deterministic_sum(n, [&](std::size_t i) { return body_damping_work_[i]; });
+}
+
+template <bool Energy>
+void Simulation::integrate() {
+  settings.track_sphere_orientation ? integrate_spheres<Energy, true>() : integrate_spheres<Energy, false>();
   if (!clusters.empty()) integrate_clusters<Energy>();
 }
 

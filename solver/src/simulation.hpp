@@ -37,6 +37,7 @@ struct SimulationSettings {
   double damping = 0;              // alpha, local non-viscous damping
   double skin_m = 0;               // 0: half the smallest radius
   bool track_energy = true;        // plastic/damping dissipation every step
+  bool track_sphere_orientation = false;  // free spheres' quaternions (no physics needs them)
   double max_overlap_fraction = 0.5;  // of the smaller radius, else unstable
   int stability_check_interval = 200;  // steps between instability checks
   // Loops over fewer items run on one thread: for a few hundred bodies the
@@ -151,6 +152,8 @@ class Simulation {
   void update_walls();
   template <bool Energy>
   void integrate();
+  template <bool Energy, bool Orientation>
+  void integrate_spheres();
   template <bool Energy>
   void integrate_clusters();
   std::array<double, 2> cluster_kinetic_energy_of(std::size_t c) const;

@@ -183,3 +183,30 @@ TEST(Stability, TooLargeATimeStepStopsWithAMessageNamingStepAndBody) {
     EXPECT_TRUE(m.find("bod") != std::string::npos || m.find("kinetic energy") != std::string::npos) << m;
   }
 }
+
+// A free sphere spinning at w about a fixed axis: with orientations tracked its
+// quaternion turns by |w| t about that axis; with them off (the default: no
+// physics needs a sphere's orientation) it stays at identity and the motion is
+// the same bit for bit.
+TEST(Orientation, TrackedOnlyWhenAskedAndNeverChangesTheMotion) {
+  auto spinning = [](bool track) {
+    Simulation sim;
+    sim.material = sand_with_moments();
+    walls_far_away(sim);
+    sim.settings.damping = 0;
+    sim.settings.time_step_s = 1e-5;
+    sim.settings.track_sphere_orientation = track;
+    sim.spheres.add(Vec3::Zero(), 1e-3, 2600);
+    sim.spheres.angular_velocity[0] = Vec3(0, 0, 50.0);  // rad/s about z
+    sim.spheres.velocity[0] = Vec3(0.01, 0, 0);
+    sim.initialise();
+    sim.run_steps(2000);  // 0.02 s: 1 rad
+    return sim;
+  };
+  const Simulation on = spinning(true), off = spinning(false);
+  const Quat expected(Eigen::AngleAxisd(1.0, Vec3::UnitZ()));
+  EXPECT_NEAR(on.spheres.orientation[0].angularDistance(expected), 0.0, 1e-6);
+  EXPECT_EQ(off.spheres.orientation[0].coeffs(), Quat::Identity().coeffs());
+  EXPECT_EQ(on.spheres.position[0], off.spheres.position[0]);
+  EXPECT_EQ(on.spheres.angular_velocity[0], off.spheres.angular_velocity[0]);
+}

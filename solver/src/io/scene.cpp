@@ -38,6 +38,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("numerics.time_step_s", "s", "0", 0, 1, "fixed time step; 0 = from the safety factor"),
       real("numerics.skin_fraction", "1", "0.5", 0, 10, "Verlet skin as a fraction of the smallest radius (speed only, never results)", true),
       {"numerics.energy", KeyType::boolean, "1", "true", 0, 0, "track plastic and damping dissipation every step", {}},
+      {"output.sphere_orientations", KeyType::boolean, "1", "false", 0, 0, "integrate the orientation of free spheres (no physics depends on it; off, they stay at identity)", {}},
       {"specimen.grains", KeyType::text, "", "spheres", 0, 0,
        "grain model: spheres (with contact moments: model 2), rigid clusters C6, one shape shape_a..shape_i, or a mixture (model 1)",
        {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C", "shape_a", "shape_b", "shape_c", "shape_d", "shape_e",
@@ -259,6 +260,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.time_step_s = r.real("numerics.time_step_s", s.time_step_s);
   s.skin_fraction = r.real("numerics.skin_fraction", s.skin_fraction);
   s.track_energy = r.boolean("numerics.energy", s.track_energy);
+  s.track_sphere_orientation = r.boolean("output.sphere_orientations", s.track_sphere_orientation);
   s.grains = r.text("specimen.grains", s.grains);
   s.side_m = r.real("specimen.side_m", s.side_m);
   s.d_min_m = r.real("specimen.d_min_m", s.d_min_m);

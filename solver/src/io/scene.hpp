@@ -42,6 +42,7 @@ struct TriaxialScene {
   double time_step_s = 0;
   double skin_fraction = 0.5;
   bool track_energy = true;
+  bool track_sphere_orientation = false;  // output.sphere_orientations
   // specimen
   std::string grains = "spheres";
   double side_m = 0.1;

@@ -36,6 +36,7 @@ void TriaxialTest::configure_simulation() {
   s.max_overlap_fraction = scene_.max_overlap_fraction;
   s.time_step_s = scene_.time_step_s;
   s.track_energy = scene_.track_energy;
+  s.track_sphere_orientation = scene_.track_sphere_orientation;
   s.skin_m = scene_.skin_fraction * 0.5 * scene_.d_min_m;
   sim_.walls.servo.gain = scene_.servo_gain;
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
