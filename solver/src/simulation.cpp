@@ -178,7 +178,7 @@ void Simulation::step_impl() {
 }
 
 template <bool Rolling, bool Energy>
-void Simulation::evaluate_pair_contacts() {
+[[gnu::flatten]] void Simulation::evaluate_pair_contacts() {
   const std::size_t np = pairs_.size();
   const auto& x = spheres.position;
   const auto& v = spheres.velocity;
@@ -225,7 +225,7 @@ void Simulation::evaluate_pair_contacts() {
 }
 
 template <bool Energy>
-void Simulation::evaluate_wall_contacts() {
+[[gnu::flatten]] void Simulation::evaluate_wall_contacts() {
   const std::size_t nw = wall_contacts_.size();
   const double dt = dt_;
   const std::size_t parallel_minimum = settings.parallel_minimum;
@@ -268,7 +268,7 @@ void Simulation::evaluate_wall_contacts() {
 }
 
 template <bool Energy>
-void Simulation::assemble_forces() {
+[[gnu::flatten]] void Simulation::assemble_forces() {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;
   const auto& entry = neighbors_.body_pair_entry;
@@ -359,7 +359,7 @@ void Simulation::update_walls() {
 }
 
 template <bool Energy, bool Orientation>
-void Simulation::integrate_spheres() {
+[[gnu::flatten]] void Simulation::integrate_spheres() {
   const std::size_t n = spheres.first_member();
   const double dt = dt_, alpha = settings.damping;
   auto& x = spheres.position;

@@ -74,7 +74,7 @@ struct ContactResult {
 struct ContactTorques {
   Vec3 on_a, on_b;
 };
-inline ContactTorques contact_torques(const ContactKinematics& k, const ContactResult& r) {
+[[gnu::always_inline]] inline ContactTorques contact_torques(const ContactKinematics& k, const ContactResult& r) {
   const Vec3 arm = k.normal.cross(r.force_on_b);  // = n x Fs
   return {-k.lever_a * arm - r.moment_on_b, -k.lever_b * arm + r.moment_on_b};
 }
