@@ -9,17 +9,13 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
-import style  # noqa: E402
 
 STUDY = "shape_mixture"
 PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]
 
 
 def make_figure(paths):
-    found = style.by_case(paths, STUDY)
-    fig = sm_panels.panel_grid(found, PANELS, sm_panels.energy_panel)
-    sm_panels.geometry_note(fig, [(l, STUDY, c, found[c]) for c, l, _ in PANELS if c in found])
-    return fig
+    return sm_panels.case_panels_figure(paths, STUDY, PANELS, sm_panels.energy_panel)
 
 
 def main(argv=None):

@@ -9,8 +9,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
 
 STUDY = "mean_grain_size"
 CASES = [("d50_2p5mm", "a", "d50 = 2.5 mm (1.25–3.75 mm)"), ("d50_5mm", "b", "d50 = 5 mm (2.5–7.5 mm)"),
@@ -18,16 +16,7 @@ CASES = [("d50_2p5mm", "a", "d50 = 2.5 mm (1.25–3.75 mm)"), ("d50_5mm", "b", "
 
 
 def make_figure(paths):
-    found = style.by_case(paths, STUDY)
-    fig, ax = plt.subplots(1, 2)
-    plotted, _ = sm_panels.overlay(ax, found, CASES, ["sigma1", "epsv"])
-    sm_panels.panel_title(ax[0], "A")
-    sm_panels.panel_title(ax[1], "B")
-    if plotted:
-        ax[0].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
-    return fig
+    return sm_panels.stress_and_volume_figure(paths, STUDY, CASES)
 
 
 def main(argv=None):

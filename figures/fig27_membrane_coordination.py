@@ -8,20 +8,13 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
 
 STUDY = "membranes"
 CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]
 
 
 def make_figure(paths):
-    found = style.by_case(paths, STUDY)
-    fig, ax = plt.subplots(figsize=(3.6, 2.8))
-    plotted, _ = sm_panels.series_overlay(ax, found, CASES, "coordination", "coordination number Z [-]")
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
-    return fig
+    return sm_panels.coordination_figure(paths, STUDY, CASES)
 
 
 def main(argv=None):

@@ -477,3 +477,36 @@ def draw_specimen(ax, snap, membrane=None, drop_sides=(), elev=20.0, azim=-60.0)
             membrane_art = ax.scatter(*nodes[keep].T, s=4, color="lightsteelblue", depthshade=True, zorder=2)
             membrane_art.set_gid("membrane")
     return grains, membrane_art
+
+
+def stress_and_volume_figure(paths, study, cases):
+    """(A) sigma_1 and (B) epsilon_v against epsilon_1, one curve per case of
+    `study` (figures 22 and 23)."""
+    found = style.by_case(paths, study)
+    fig, ax = plt.subplots(1, 2)
+    plotted, _ = overlay(ax, found, cases, ["sigma1", "epsv"])
+    panel_title(ax[0], "A")
+    panel_title(ax[1], "B")
+    if plotted:
+        ax[0].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
+    fig.tight_layout()
+    geometry_note(fig, [(l, study, c, p) for l, c, p in plotted])
+    return fig
+
+
+def case_panels_figure(paths, study, panels, draw):
+    """One panel per case of `study`, drawn by `draw(ax, path)` (figures 16, 17)."""
+    found = style.by_case(paths, study)
+    fig = panel_grid(found, panels, draw)
+    geometry_note(fig, [(l, study, c, found[c]) for c, l, _ in panels if c in found])
+    return fig
+
+
+def coordination_figure(paths, study, cases):
+    """Coordination number against epsilon_1, one curve per case (figures 20, 27)."""
+    found = style.by_case(paths, study)
+    fig, ax = plt.subplots(figsize=(3.6, 2.8))
+    plotted, _ = series_overlay(ax, found, cases, "coordination", "coordination number Z [-]")
+    fig.tight_layout()
+    geometry_note(fig, [(l, study, c, p) for l, c, p in plotted])
+    return fig
