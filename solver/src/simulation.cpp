@@ -164,7 +164,8 @@ void Simulation::step_impl() {
     neighbors_.build(spheres, walls, pairs_, wall_contacts_);
   clock.lap(kNeighbors);
   evaluate_pair_contacts<Rolling, Energy>();
-  evaluate_wall_contacts<Energy>();
+  const bool wall_friction = std::any_of(walls.wall.begin(), walls.wall.end(), [](const Wall& w) { return w.tan_friction > 0; });
+  wall_friction ? evaluate_wall_contacts<Energy, true>() : evaluate_wall_contacts<Energy, false>();
   clock.lap(kContacts);
   assemble_forces<Energy>();
   clock.lap(kAssemble);
@@ -224,7 +225,9 @@ template <bool Rolling, bool Energy>
   }
 }
 
-template <bool Energy>
+// Frictionless walls (the paper's smooth platens and lateral walls) carry a
+// normal force only: the tangential law would cap every trial force to zero.
+template <bool Energy, bool Friction>
 [[gnu::flatten]] void Simulation::evaluate_wall_contacts() {
   const std::size_t nw = wall_contacts_.size();
   const double dt = dt_;
@@ -242,6 +245,20 @@ template <bool Energy>
     if (overlap <= 0) {
       wall_contacts_.active[q] = 0;
       h.normal_force = 0;
+      if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
+      continue;
+    }
+    if constexpr (!Friction) {
+      wall_contacts_.active[q] = 1;
+      const double fn = wall_stiffness(material, r).normal * overlap;
+      h.normal_force = fn;
+      h.shear_force.setZero();
+      h.normal = Vec3::Zero();
+      h.normal[axis] = -inward;
+      Vec3 on_sphere = Vec3::Zero();
+      on_sphere[axis] = inward * fn;  // pushed back into the specimen
+      wall_contacts_.force_on_sphere[q] = on_sphere;
+      wall_contacts_.torque_on_sphere[q] = Vec3::Zero();
       if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
       continue;
     }

@@ -144,7 +144,7 @@ class Simulation {
   void step_impl();
   template <bool Rolling, bool Energy>
   void evaluate_pair_contacts();
-  template <bool Energy>
+  template <bool Energy, bool Friction>
   void evaluate_wall_contacts();
   template <bool Energy>
   void assemble_forces();

@@ -210,3 +210,33 @@ TEST(Orientation, TrackedOnlyWhenAskedAndNeverChangesTheMotion) {
   EXPECT_EQ(on.spheres.position[0], off.spheres.position[0]);
   EXPECT_EQ(on.spheres.angular_velocity[0], off.spheres.angular_velocity[0]);
 }
+
+// A sphere striking the bottom wall obliquely, no damping. A smooth wall (the
+// step's normal-only path) returns the normal velocity reversed and leaves the
+// tangential one untouched; the general frictional law with a vanishing wall
+// friction gives the same motion; a rough wall (30 deg) takes tangential speed.
+TEST(WallContact, SmoothWallPathMatchesTheFrictionalLawAtZeroFriction) {
+  auto bounce = [](double wall_friction_deg) {
+    Simulation sim;
+    sim.material = sand_with_moments();
+    walls_far_away(sim);
+    const double r = 1e-3;
+    sim.walls.wall[static_cast<int>(WallId::z_min)].position_m = 0.0;
+    sim.settings.damping = 0;
+    sim.spheres.add(Vec3(0, 0, r + 1e-6), r, 2600);
+    sim.spheres.velocity[0] = Vec3(0.02, 0, -0.05);
+    const double kn = wall_stiffness(sim.material, r).normal;
+    sim.settings.time_step_s = kPi * std::sqrt(sim.spheres.mass[0] / kn) / 500;
+    sim.initialise();
+    sim.set_wall_friction(static_cast<int>(WallId::z_min), wall_friction_deg);
+    sim.run_steps(3000);
+    return sim;
+  };
+  const Simulation smooth = bounce(0.0), nearly = bounce(1e-9), rough = bounce(30.0);
+  EXPECT_NEAR(smooth.spheres.velocity[0].z(), 0.05, 1e-3 * 0.05);  // elastic, reversed
+  EXPECT_DOUBLE_EQ(smooth.spheres.velocity[0].x(), 0.02);           // no tangential force at all
+  // 1e-9 deg of friction may take at most tan(1e-9 deg) x |dv_n| = 1.7e-12 m/s.
+  EXPECT_NEAR((smooth.spheres.velocity[0] - nearly.spheres.velocity[0]).norm(), 0.0, 1e-10);
+  EXPECT_NEAR((smooth.spheres.position[0] - nearly.spheres.position[0]).norm(), 0.0, 1e-12);
+  EXPECT_LT(rough.spheres.velocity[0].x(), 0.95 * 0.02);
+}
