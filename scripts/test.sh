@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/bootstrap.sh
 ./scripts/build.sh
-ctest --test-dir build --output-on-failure --timeout 1500 "$@"
+ctest --test-dir build --output-on-failure --timeout 1500 -j2 "$@"

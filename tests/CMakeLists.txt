@@ -7,20 +7,33 @@ target_compile_definitions(triax_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
-# The pytest suite (analysis, HDF5 contract, CLI, workflow), with the venv
-# the bootstrap script builds.
+# The pytest suite, with the venv the bootstrap script builds, in two entries
+# that ctest -j2 runs side by side: `pytest_workflow` runs the smoke workflow
+# and what reads its outputs (figures, scorecard); `pytest` all the rest
+# (analysis, HDF5 contract, CLI, triaxial and cluster runs, dry runs).
 set(TRIAX_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+set(TRIAX_SMOKE_TESTS python/test_workflow.py python/test_figures_c6.py python/test_figures_sm.py
+    python/test_scorecard.py)
+set(TRIAX_PYTEST ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider --durations=8)
+set(TRIAX_PYTEST_ENV "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+set(TRIAX_PYTEST_IGNORE "")
+foreach(t ${TRIAX_SMOKE_TESTS})
+  list(APPEND TRIAX_PYTEST_IGNORE "--ignore=${CMAKE_CURRENT_SOURCE_DIR}/${t}")
+endforeach()
 add_test(NAME pytest
-         COMMAND ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider -m "not slurm" ${CMAKE_CURRENT_SOURCE_DIR}/python
+         COMMAND ${TRIAX_PYTEST} -m "not slurm" ${TRIAX_PYTEST_IGNORE} ${CMAKE_CURRENT_SOURCE_DIR}/python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(pytest PROPERTIES LABELS "python"
-  ENVIRONMENT "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+set_tests_properties(pytest PROPERTIES LABELS "python" ENVIRONMENT "${TRIAX_PYTEST_ENV}")
+list(TRANSFORM TRIAX_SMOKE_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_test(NAME pytest_workflow
+         COMMAND ${TRIAX_PYTEST} -m "not slurm" ${TRIAX_SMOKE_TESTS}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(pytest_workflow PROPERTIES LABELS "python;workflow" ENVIRONMENT "${TRIAX_PYTEST_ENV}")
 
 # The smoke workflow through a real single-node SLURM on localhost
 # (scripts/slurm_localhost.sh installs and starts it; the test skips with the
 # script's reason where that cannot be done, TRIAX_REQUIRE_SLURM=1 fails instead).
 add_test(NAME pytest_slurm
-         COMMAND ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider -rs -m slurm ${CMAKE_CURRENT_SOURCE_DIR}/python/test_slurm.py
+         COMMAND ${TRIAX_PYTEST} -rs -m slurm ${CMAKE_CURRENT_SOURCE_DIR}/python/test_slurm.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(pytest_slurm PROPERTIES LABELS "python;slurm" TIMEOUT 1200
-  ENVIRONMENT "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+set_tests_properties(pytest_slurm PROPERTIES LABELS "python;slurm" TIMEOUT 1200 ENVIRONMENT "${TRIAX_PYTEST_ENV}")
