@@ -1,5 +1,6 @@
 # Helpers of the workflow: the studies, their cases at each scale, and the
 # specimens that loading runs share.
+import functools
 import hashlib
 import sys
 from pathlib import Path
@@ -7,7 +8,11 @@ from pathlib import Path
 import yaml
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
-from make_scene import compose, MISSING_FEATURES  # noqa: E402
+from make_scene import compose as _compose, MISSING_FEATURES  # noqa: E402
+
+# Every target function asks for scenes; compose each (study, case, scale) once.
+# The result is shared: read it, do not change it.
+compose = functools.lru_cache(maxsize=None)(_compose)
 
 PYTHON = sys.executable  # the venv's interpreter that runs snakemake
 SCALES = ["smoke", "fast", "paper"]

@@ -95,30 +95,40 @@ def test_convergence_target_plans_one_specimen_for_every_case():
 
 
 def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
-    """SIGTERM during a density-scaled loading, resume: the masses come back
-    scaled (not twice, not unscaled) and the series equals the uninterrupted run."""
+    """SIGTERM during a density-scaled loading (on its first progress line),
+    resume: the masses come back scaled (not twice, not unscaled) and the
+    series equals the uninterrupted run bit for bit."""
     import signal
     import time
+
+    import h5py
 
     from cli_helpers import triax_env
 
     specimen = tmp_path / "specimen.h5"
     assert triax("prepare", TINY_SCENE, "-o", specimen, "--threads", "1", "-q").returncode == 0
-    scene, whole = loading_variant(tmp_path, "whole", density_scaling=4.0, speed_m_s=0.005)
+    scene, whole = loading_variant(tmp_path, "whole", density_scaling=4.0, speed_m_s=0.01)
     assert triax("run", scene, "-o", whole, "--specimen", specimen, "--threads", "1", "-q").returncode == 0
-    text = scene.read_text() + "\n" if not scene.read_text().endswith("\n") else scene.read_text()
-    resumed_scene = tmp_path / "resumed.yaml"
-    data = yaml.safe_load(text)
-    data.setdefault("output", {})["checkpoint_interval_s"] = 0.5
-    resumed_scene.write_text(yaml.safe_dump(data))
+    data = yaml.safe_load(scene.read_text())
+    data.setdefault("output", {})["checkpoint_interval_s"] = 0.2
+    scene.write_text(yaml.safe_dump(data))  # (the checkpoint interval changes no result)
     out = tmp_path / "resumed.h5"
-    proc = subprocess.Popen([triax_bin(), "run", str(resumed_scene), "-o", str(out), "--specimen", str(specimen),
+    checkpoint = tmp_path / "resumed.h5.checkpoint"
+    proc = subprocess.Popen([triax_bin(), "run", str(scene), "-o", str(out), "--specimen", str(specimen),
                              "--threads", "1", "-q"], stderr=subprocess.PIPE, text=True, env=triax_env())
-    time.sleep(2.5)
-    proc.send_signal(signal.SIGTERM)
+    # Kill once a checkpoint shows the loading stage (stage 2 in /series).
+    while proc.poll() is None:
+        time.sleep(0.05)
+        try:
+            with h5py.File(checkpoint, "r") as f:
+                if f["series/stage"][-1] == 2:
+                    proc.send_signal(signal.SIGTERM)
+                    break
+        except (OSError, KeyError):
+            continue  # not written yet, or being renamed
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 143, err
-    r = triax("run", resumed_scene, "-o", out, "--specimen", specimen, "--threads", "1")
+    r = triax("run", scene, "-o", out, "--specimen", specimen, "--threads", "1")
     assert r.returncode == 0, r.stderr
     assert "resuming from" in r.stderr and "(loading)" in r.stderr, r.stderr
     a, b = results.load_series(whole), results.load_series(out)

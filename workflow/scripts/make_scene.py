@@ -2,6 +2,7 @@
 the case's overrides, then the scale's reductions (see config/scales/)."""
 import argparse
 import copy
+import functools
 import sys
 from pathlib import Path
 
@@ -20,10 +21,17 @@ def deep_merge(base: dict, over: dict) -> dict:
     return out
 
 
+@functools.lru_cache(maxsize=None)
+def _read(path: Path) -> dict:
+    """A YAML file, parsed once per process (the workflow composes every case
+    of every study at every scale when it starts). Callers must not mutate it."""
+    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def compose(study_name: str, case: str, scale_name: str) -> dict:
-    sets = yaml.safe_load((REPO / "studies" / "base_sets.yaml").read_text())
-    study = yaml.safe_load((REPO / "studies" / f"{study_name}.yaml").read_text())
-    scale = yaml.safe_load((REPO / "config" / "scales" / f"{scale_name}.yaml").read_text())
+    sets = _read(REPO / "studies" / "base_sets.yaml")
+    study = _read(REPO / "studies" / f"{study_name}.yaml")
+    scale = _read(REPO / "config" / "scales" / f"{scale_name}.yaml")
     if case not in study["cases"]:
         raise SystemExit(f"make_scene: study '{study_name}' has no case '{case}'")
     scene = deep_merge(sets["common"], sets["sets"][study["base"]])
