@@ -59,12 +59,16 @@ std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, co
   return c;
 }
 
+// The critical step of the current bodies (spheres, and clusters if any).
+double Simulation::critical_step() const {
+  double dt = critical_time_step(spheres, material, settings.coordination_bound);
+  if (!clusters.empty()) dt = std::min(dt, critical_time_step(clusters, spheres, material, settings.coordination_bound));
+  return dt;
+}
+
 void Simulation::initialise() {
   if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
-  double dt_critical = critical_time_step(spheres, material, settings.coordination_bound);
-  if (!clusters.empty())
-    dt_critical = std::min(dt_critical, critical_time_step(clusters, spheres, material, settings.coordination_bound));
-  dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * dt_critical;
+  dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * critical_step();
   volume_weight_.assign(spheres.size(), 1.0);
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     double members = 0;
@@ -130,10 +134,7 @@ void Simulation::set_time_step_safety_factor(double safety_factor) {
   if (!initialised_) initialise();
   if (safety_factor <= 0) return;
   settings.time_step_safety_factor = safety_factor;
-  double dt_critical = critical_time_step(spheres, material, settings.coordination_bound);
-  if (!clusters.empty())
-    dt_critical = std::min(dt_critical, critical_time_step(clusters, spheres, material, settings.coordination_bound));
-  dt_ = safety_factor * dt_critical;
+  dt_ = safety_factor * critical_step();
 }
 
 void Simulation::set_friction_angle(double degrees) {

@@ -113,6 +113,7 @@ class Simulation {
   // unchanged. Then dt = safety_factor x the new critical estimate (0: keep dt).
   void scale_density(double factor, bool keep_kinetic_energy = true);
   void set_time_step_safety_factor(double safety_factor);
+  double critical_step() const;  // estimate over all bodies, s
   void set_friction_angle(double degrees);
   void set_wall_friction(int w, double degrees);
 
