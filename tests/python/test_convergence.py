@@ -82,7 +82,7 @@ def test_a_missing_reference_is_an_error(tmp_path, ladder):
 
 
 def test_convergence_target_plans_one_specimen_for_every_case():
-    r = subprocess.run([str(REPO / ".venv/bin/snakemake"), "-n", "--forceall", "convergence", "--cores", "2",
+    r = subprocess.run([str(REPO / ".venv/bin/snakemake"), "-n", "--forceall", "--ignore-incomplete", "convergence", "--cores", "2",
                         "--config", f"triax={triax_bin()}"], cwd=REPO, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     study = yaml.safe_load((REPO / "studies/convergence.yaml").read_text())

@@ -32,7 +32,7 @@ def test_every_figure_and_table_is_a_target_of_the_workflow():
 
 
 def test_table1_dry_run_plans_the_shape_table():
-    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--cores", "1", "table1", "--config", "scale=smoke"], cwd=REPO,
+    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "1", "table1", "--config", "scale=smoke"], cwd=REPO,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
@@ -45,7 +45,7 @@ def test_snakemake_lint_passes():
 
 def test_dry_run_of_all_lists_every_runnable_case_at_each_scale():
     for scale in ("smoke", "fast", "paper"):
-        r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--cores", "2", "all", "--config", f"scale={scale}"],
+        r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "2", "all", "--config", f"scale={scale}"],
                            cwd=REPO, capture_output=True, text=True)
         assert r.returncode == 0, (scale, r.stderr[-2000:])
         for path in sorted((REPO / "studies").glob("*.yaml")):

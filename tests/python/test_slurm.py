@@ -50,7 +50,7 @@ def _dry_run_env(tmp_path, **extra):
 
 
 def _dry_run(env):
-    return subprocess.run([SNAKEMAKE, "--profile", str(PROFILE), "-n", "smoke", "--forceall",
+    return subprocess.run([SNAKEMAKE, "--profile", str(PROFILE), "-n", "smoke", "--forceall", "--ignore-incomplete",
                            "--config", f"triax={triax_bin()}"],
                           cwd=REPO, capture_output=True, text=True, env=env, timeout=300)
 

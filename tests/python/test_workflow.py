@@ -32,8 +32,9 @@ def runnable_smoke_cases(bases=("SM", "C6", "MIX")):
 
 
 def test_dry_run_of_smoke_lists_every_runnable_case():
-    # --forceall: the listing must not depend on results already on disk
-    r = snakemake("-n", "smoke", "--forceall")
+    # --forceall: the listing must not depend on results already on disk;
+    # --ignore-incomplete: nor on a workflow running beside it (ctest -j2)
+    r = snakemake("-n", "smoke", "--forceall", "--ignore-incomplete")
     assert r.returncode == 0, r.stderr
     for study, case in runnable_smoke_cases():
         path = f"results/smoke/{study}/{case}/result.h5"
