@@ -128,6 +128,9 @@ void Simulation::scale_density(double factor, bool keep_kinetic_energy) {
     if (keep_kinetic_energy) clusters.angular_momentum[c] *= factor * slow;  // L = I w: I x f, w / sqrt(f)
     place_members(c, clusters.orientation[c]);
   }
+  // A restored state carries its own dt; otherwise the critical step has
+  // grown by sqrt(factor) and the step follows (unless it is fixed).
+  if (keep_kinetic_energy && settings.time_step_s <= 0) dt_ = settings.time_step_safety_factor * critical_step();
 }
 
 void Simulation::set_time_step_safety_factor(double safety_factor) {

@@ -110,7 +110,9 @@ class Simulation {
   void set_skin(double skin_m);
   // Multiply every mass and inertia by `factor` (density scaling); velocities
   // are divided by sqrt(factor) so the kinetic energy, and so the ledger, is
-  // unchanged. Then dt = safety_factor x the new critical estimate (0: keep dt).
+  // unchanged, and dt follows the new critical estimate (safety factor x it)
+  // unless dt is fixed. keep_kinetic_energy = false: a restored state, whose
+  // velocities and dt are saved as they were.
   void scale_density(double factor, bool keep_kinetic_energy = true);
   void set_time_step_safety_factor(double safety_factor);
   double critical_step() const;  // estimate over all bodies, s

@@ -34,7 +34,8 @@ def ladder(tmp_path_factory):
     assert r.returncode == 0, r.stderr
     runs = {}
     for name, loading in {"s0p1": {"time_step_safety_factor": 0.1}, "s0p3": {"time_step_safety_factor": 0.3},
-                          "s0p3_m100": {"time_step_safety_factor": 0.3, "density_scaling": 100.0}}.items():
+                          "s0p3_m100": {"time_step_safety_factor": 0.3, "density_scaling": 100.0},
+                          "m100": {"density_scaling": 100.0}}.items():
         scene, out = loading_variant(tmp, name, **loading)
         r = triax("run", scene, "-o", out, "--specimen", specimen, "--threads", "1", "-q")
         assert r.returncode == 0, (name, r.stderr)
@@ -45,6 +46,10 @@ def ladder(tmp_path_factory):
 def test_density_scaling_lengthens_the_step_by_its_square_root_and_keeps_the_ledger(ladder):
     a, b = results.load_attrs(ladder["s0p3"]), results.load_attrs(ladder["s0p3_m100"])
     assert b["time_step_s"] / a["time_step_s"] == pytest.approx(10.0, rel=1e-12)
+    # Without a loading safety factor the step follows the masses too (the
+    # tiny scene's own safety factor is 0.3).
+    c = results.load_attrs(ladder["m100"])
+    assert c["time_step_s"] == pytest.approx(b["time_step_s"], rel=1e-12)
     assert b["inertial_number"] / a["inertial_number"] == pytest.approx(10.0, rel=1e-12)
     assert b["steps"] < a["steps"]
     for run in ladder.values():
@@ -131,6 +136,77 @@ def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
     r = triax("run", scene, "-o", out, "--specimen", specimen, "--threads", "1")
     assert r.returncode == 0, r.stderr
     assert "resuming from" in r.stderr and "(loading)" in r.stderr, r.stderr
+    a, b = results.load_series(whole), results.load_series(out)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def preparation_variant(tmp_path, name, **preparation):
+    scene = yaml.safe_load(TINY_SCENE.read_text())
+    scene["preparation"].update(preparation)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    return path
+
+
+def preparation_steps(series):
+    """dt of stage 0 (from time and step) and the steps before loading."""
+    stage, t, step = series["stage"], series["time"], series["step"]
+    rows = np.flatnonzero(stage == 0)
+    dt = np.diff(t[rows]) / np.diff(step[rows])
+    loading = np.flatnonzero(stage == 2)[0]
+    return np.median(dt[np.diff(step[rows]) > 0]), step[loading]
+
+
+def test_preparation_density_scaling_lengthens_only_the_preparation_step(tmp_path):
+    """preparation.density_scaling = 100: stage 0 runs at 10x the step and
+    takes fewer steps; the loading is at the true masses (the same dt and
+    inertial number as without scaling) and the ledger closes."""
+    runs = {}
+    for name, f in {"true": 1.0, "scaled": 100.0}.items():
+        out = tmp_path / f"{name}.h5"
+        r = triax("run", preparation_variant(tmp_path, name, density_scaling=f), "-o", out, "--threads", "1", "-q")
+        assert r.returncode == 0, r.stderr
+        runs[name] = out
+    dt_true, steps_true = preparation_steps(results.load_series(runs["true"]))
+    dt_scaled, steps_scaled = preparation_steps(results.load_series(runs["scaled"]))
+    assert dt_scaled / dt_true == pytest.approx(10.0, rel=1e-9)
+    assert steps_scaled < steps_true
+    a, b = results.load_attrs(runs["true"]), results.load_attrs(runs["scaled"])
+    assert b["time_step_s"] == pytest.approx(a["time_step_s"], rel=1e-12)
+    assert b["inertial_number"] == pytest.approx(a["inertial_number"], rel=1e-12)
+    s = results.load_loading(runs["scaled"])
+    assert np.nanmax(analysis.energy_closure(s)) < 1e-2
+    # The same physics prepared the specimen: a similar dense packing.
+    assert abs(b["void_ratio_interior_prepared"] - a["void_ratio_interior_prepared"]) < 0.1
+
+
+def test_a_density_scaled_preparation_survives_kill_and_resume(tmp_path):
+    """SIGTERM during a density-scaled preparation, resume: the masses come
+    back scaled and the prepared specimen equals the uninterrupted one."""
+    import signal
+    import time
+
+    from cli_helpers import triax_env
+
+    scene = preparation_variant(tmp_path, "scaled", density_scaling=100.0, settle_kinetic_ratio=1e-4)
+    whole = tmp_path / "whole.h5"
+    assert triax("prepare", scene, "-o", whole, "--threads", "1", "-q").returncode == 0
+    data = yaml.safe_load(scene.read_text())
+    data.setdefault("output", {})["checkpoint_interval_s"] = 0.1
+    scene.write_text(yaml.safe_dump(data))  # (the checkpoint interval changes no result)
+    out = tmp_path / "resumed.h5"
+    checkpoint = tmp_path / "resumed.h5.checkpoint"
+    proc = subprocess.Popen([triax_bin(), "prepare", str(scene), "-o", str(out), "--threads", "1", "-q"],
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    while proc.poll() is None and not checkpoint.exists():
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, f"the preparation ended before its first checkpoint: {err}"
+    r = triax("prepare", scene, "-o", out, "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    assert "resuming from" in r.stderr, r.stderr
     a, b = results.load_series(whole), results.load_series(out)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)

@@ -63,12 +63,13 @@ const std::vector<KeySpec>& scene_schema() {
       real("preparation.local_damping", "1", "numerics.local_damping", 0, 0.99, "alpha during isotropic compression (stage 0) only"),
       real("preparation.settle_stress_tolerance", "1", "0.01", 0, 1, "settled when every wall stress is within this fraction of the confining pressure", true),
       real("preparation.max_time_s", "s", "10", 0, 1e6, "simulated time allowed to settle, else error", true),
+      real("preparation.density_scaling", "1", "1", 1, 1e8, "masses and inertias multiplied by this during preparation (stages 0 and 1: only the state at rest matters); the critical step grows by its square root; loading uses loading.density_scaling"),
       real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9, "sigma_c, isotropic during preparation, lateral during loading", true),
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100, "rate of shortening of the specimen height (each platen moves at half)", true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
       real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100, "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
-      real("loading.time_step_safety_factor", "1", "0", 0, 2, "dt during loading = factor x critical estimate; 0 = keep the preparation's step (the run-time-versus-error study varies it on one specimen)"),
+      real("loading.time_step_safety_factor", "1", "0", 0, 2, "dt during loading = factor x critical estimate; 0 = the preparation's safety factor (the run-time-versus-error study varies it on one specimen)"),
       real("loading.density_scaling", "1", "1", 1, 1e8, "masses and inertias multiplied by this during loading (velocities scaled so no kinetic energy appears); the critical step grows by its square root"),
       real("loading.unload_at_strain", "1", "0", 0, 0.8, "eps1 where an unload-reload cycle starts; 0 = none"),
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),
@@ -280,6 +281,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.preparation_damping = r.real("preparation.local_damping", s.local_damping);
   s.settle_stress_tolerance = r.real("preparation.settle_stress_tolerance", s.settle_stress_tolerance);
   s.preparation_max_time_s = r.real("preparation.max_time_s", s.preparation_max_time_s);
+  s.preparation_density_scaling = r.real("preparation.density_scaling", s.preparation_density_scaling);
   s.confining_pressure_Pa = r.real("test.confining_pressure_Pa", s.confining_pressure_Pa);
   s.loading_speed_m_s = r.real("loading.speed_m_s", s.loading_speed_m_s);
   s.loading_time_step_safety_factor = r.real("loading.time_step_safety_factor", s.loading_time_step_safety_factor);

@@ -62,6 +62,7 @@ struct TriaxialScene {
   double settle_window_crossings = 10;
   double settle_stress_tolerance = 0.01;
   double preparation_max_time_s = 10;
+  double preparation_density_scaling = 1;  // mass factor during stages 0 and 1
   // test
   double confining_pressure_Pa = 2e5;
   double loading_speed_m_s = 0.01;

@@ -60,6 +60,7 @@ void TriaxialTest::generate(const Observer& observe, const SearchJournal* journa
     w.friction_angle_deg = 0;
   }
   sim_.initialise();
+  sim_.scale_density(scene_.preparation_density_scaling);
   enter_stage(TestStage::compression);
   next_output_ = 0;
   record_row();
@@ -250,6 +251,12 @@ void TriaxialTest::record_row() {
       sim_.material.friction_angle_deg);
 }
 
+// Time for a p-wave to cross the specimen (contact modulus, the masses of the
+// current stage: density scaling slows the waves down).
+double TriaxialTest::wave_crossing_s() const {
+  return scene_.side_m / std::sqrt(scene_.material.contact_modulus_Pa / sim_.material.density_kg_m3);
+}
+
 // Settled: every wall stress within tolerance of sigma_c, and either the
 // kinetic energy is negligible (E_kin < ratio E_el) or the box void ratio has
 // changed by less than settle_void_ratio_change over the last window of
@@ -258,7 +265,7 @@ void TriaxialTest::record_row() {
 // E_kin/E_el near 1e-3 long after the void ratio has stopped moving.
 bool TriaxialTest::settled() {
   const double now = sim_.time(), e_box = void_ratio();
-  const double crossing = scene_.side_m / std::sqrt(scene_.material.contact_modulus_Pa / scene_.material.density_kg_m3);
+  const double crossing = wave_crossing_s();
   if (settle_anchor_time_ < 0) {
     settle_anchor_time_ = now;
     settle_anchor_void_ratio_ = e_box;
@@ -298,8 +305,9 @@ double TriaxialTest::lateral_speed_cap() const {
 
 void TriaxialTest::begin_loading() {
   enter_stage(TestStage::loading);
-  // Loading-stage numerics (one prepared specimen, several steps or masses).
-  sim_.scale_density(scene_.loading_density_scaling);
+  // Loading-stage numerics (one prepared specimen, several steps or masses):
+  // from the preparation's masses to the loading's.
+  sim_.scale_density(scene_.loading_density_scaling / scene_.preparation_density_scaling);
   sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
   height0_ = sim_.walls.length(2);
   volume0_ = sim_.walls.volume();
@@ -397,7 +405,7 @@ bool TriaxialTest::advance(std::int64_t max_steps) {
         if (sim_.step_count() % kSettleCheckInterval != 0) break;
         // A settled state must also have lasted a few wave crossings after a
         // friction change (p-wave speed from the contact modulus).
-        const double crossing = scene_.side_m / std::sqrt(scene_.material.contact_modulus_Pa / scene_.material.density_kg_m3);
+        const double crossing = wave_crossing_s();
         const bool long_enough = sim_.time() - settle_since_step_ * sim_.time_step() > 3 * crossing;
         if (long_enough && settled()) {
           if (stage_ == TestStage::compression) {
@@ -497,7 +505,10 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
   // A state saved once loading had begun (height0 is set then; a prepared
   // specimen has none) has the loading's masses and dt (the state carries the
   // dt, and its velocities are the scaled ones already).
-  if (stage_ >= TestStage::loading && d.height0 > 0) sim_.scale_density(scene_.loading_density_scaling, false);
+  // Before that (a preparation checkpoint, a prepared specimen, a search
+  // trial) it has the preparation's.
+  const bool loading_began = stage_ >= TestStage::loading && d.height0 > 0;
+  sim_.scale_density(loading_began ? scene_.loading_density_scaling : scene_.preparation_density_scaling, false);
   height0_ = d.height0;
   volume0_ = d.volume0;
   next_output_ = d.next_output;

@@ -135,6 +135,7 @@ class TriaxialTest {
   void declare_series();
   void record_row();
   bool settled();
+  double wave_crossing_s() const;
   void enter_stage(TestStage stage);  // sets the stage and its damping
   void begin_loading();
   void take_snapshot();
