@@ -5,10 +5,13 @@ other loading-stage numerics (time-step safety factor, loading speed, density
 scaling). Each is compared with the study's reference (the tightest setting):
 errors in phi_max, psi_max, phi_cr, E, the RMS error of the sigma1/sigma3 and
 epsv curves over the common strain range, and the energy closure; against the
-run's wall time of its loading stage. Left: |error in phi_max| and right: RMS
-error of epsv, each against wall time, the Pareto front drawn through the
-cases no other case beats on both time and error. A CSV beside the PNG lists
-every number (with the inertial number of each case)."""
+cost of its loading stage in time steps (every case has the same grains, so a
+step costs the same in each; steps are exact where the wall time of a run on a
+shared machine is not). Left: |error in phi_max| and right: RMS error of
+epsv, each against the steps, the Pareto front drawn through the cases no
+other case beats on both cost and error. A CSV beside the PNG lists every
+number (with the inertial number, the speed-up over the reference in steps,
+and the measured wall time of each case)."""
 import argparse
 import csv
 from pathlib import Path
@@ -19,7 +22,8 @@ import yaml
 import style
 from style import analysis, plt, results
 
-COLUMNS = ["case", "safety_factor", "speed_mm_s", "density_scaling", "inertial_number", "steps", "wall_time_s",
+COLUMNS = ["case", "safety_factor", "speed_mm_s", "density_scaling", "inertial_number", "loading_steps", "speedup",
+           "wall_time_s",
            "phi_max", "d_phi_max", "psi_max", "d_psi_max", "phi_cr", "d_phi_cr", "E_MPa", "dE_percent",
            "rms_stress_ratio", "rms_epsv_percent", "energy_closure"]
 
@@ -39,7 +43,7 @@ def case_row(path):
         "speed_mm_s": 1000 * load.get("speed_m_s", 0.01),
         "density_scaling": load.get("density_scaling", 1),
         "inertial_number": attrs.get("inertial_number", np.nan),
-        "steps": attrs["steps"],
+        "loading_steps": int(s["step"][-1] - s["step"][0]),
         "wall_time_s": attrs["wall_time_s"],
         "phi_max": analysis.peak_friction(s["eps1"], phi)[0],
         "E_MPa": analysis.youngs_modulus_loading(s["eps1"], s["sigma1"], sigma3) / 1e6,
@@ -86,11 +90,12 @@ def table(paths, reference):
         row["dE_percent"] = 100 * (row["E_MPa"] / ref["E_MPa"] - 1)
         row["rms_stress_ratio"] = curve_rms(s, ref_s, stress_ratio)
         row["rms_epsv_percent"] = 100 * curve_rms(s, ref_s, lambda x: x["epsv"])
-    return [rows[c] for c in sorted(rows, key=lambda c: rows[c]["wall_time_s"])]
+        row["speedup"] = ref["loading_steps"] / row["loading_steps"]
+    return [rows[c] for c in sorted(rows, key=lambda c: rows[c]["loading_steps"])]
 
 
 def pareto_front(times, errors):
-    """Indices of the cases no other case beats on both time and error, by time."""
+    """Indices of the cases no other case beats on both cost and error, by cost."""
     order = np.argsort(times)
     front, best = [], np.inf
     for i in order:
@@ -103,7 +108,7 @@ def pareto_front(times, errors):
 def make_figure(paths, reference):
     rows = table(paths, reference)
     fig, axes = plt.subplots(1, 2)
-    t = np.array([r["wall_time_s"] for r in rows])
+    t = np.array([r["loading_steps"] for r in rows], dtype=float)
     for ax, key, label in ((axes[0], "d_phi_max", r"$|\Delta\phi_{max}|$ [deg]"),
                            (axes[1], "rms_epsv_percent", r"RMS error of $\varepsilon_v$ [%]")):
         err = np.abs(np.array([r[key] for r in rows], dtype=float))
@@ -114,7 +119,7 @@ def make_figure(paths, reference):
         front = [i for i in pareto_front(t[others], err[others])]
         ax.plot(t[others][front], err[others][front], "k--", lw=0.8, label="Pareto front", gid=f"front_{key}")
         ax.set_xscale("log")
-        ax.set_xlabel("wall time of the run [s]")
+        ax.set_xlabel("time steps of the loading")
         ax.set_ylabel(label)
         ax.legend()
     fig.suptitle(f"errors against the reference {reference}")

@@ -76,6 +76,11 @@ def test_pareto_script_compares_every_case_with_the_reference(tmp_path, ladder):
     assert set(rows) == set(ladder)
     assert float(rows["s0p1"]["d_phi_max"]) == 0 and float(rows["s0p1"]["rms_epsv_percent"]) == 0
     assert float(rows["s0p3_m100"]["density_scaling"]) == 100
+    # Cost in loading steps: a step 3x (10x) the reference's takes a third (a
+    # thirtieth) of its steps.
+    assert float(rows["s0p1"]["speedup"]) == 1
+    assert float(rows["s0p3"]["speedup"]) == pytest.approx(3.0, rel=0.02)
+    assert float(rows["s0p3_m100"]["speedup"]) == pytest.approx(30.0, rel=0.05)
     # A looser step is not the reference: its curve differs somewhat.
     assert float(rows["s0p3"]["rms_stress_ratio"]) > 0
 
