@@ -1,10 +1,19 @@
-# Provisional `fast` scale until the run-time-versus-error study ([performance])
-# picks its settings: the paper's grains and specimens, loading 5x faster.
-description: paper specimens, loading at 5x the paper's speed (provisional)
+# The `fast` scale, chosen from the run-time-versus-error study (`snakemake
+# convergence`, README "Speed"): half-size specimens (8x fewer grains, the
+# grains unchanged) at the paper's strain rates, and masses scaled so that each
+# loading runs at an inertial number up to 2e-3 (at most 1000x the density); a
+# faster case keeps its own. In that study (5 cm SM cube) I = 3.6e-3 moved
+# phi_max by 0.24 deg, E by 0.9 % and epsv by 0.2 % RMS, the scatter of a
+# tighter time step; I = 1.1e-2 moved psi by 3.4 deg and E by 14 %. The
+# preparation runs at 100x the density (only the packing at rest matters).
+description: half-size specimens at the paper's strain rates, masses scaled to inertial number 2e-3
 cases: all
 length_factor: 1.0
-side_factor: 1.0
-speed_factor: 5
+side_factor: 0.5          # specimen edge: 5 cm for the paper's 10 cm
+speed_factor: 0.5         # the same strain rate on the half-height specimen
 target_strain: 0.30
+inertial_number_max: 2.0e-3
+density_scaling_max: 1000
 scene:
+  preparation: {density_scaling: 100}
   output: {interval_strain: 0.001}

@@ -28,6 +28,26 @@ def _read(path: Path) -> dict:
     return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
+def inertial_number(scene: dict, density_scaling: float = 1.0) -> float:
+    """I = strain rate x d50 x sqrt(rho / p) of a scene's loading, as the
+    solver reports it (d50 = (d_min + d_max) / 2, p = sigma_c)."""
+    spec, load = scene["specimen"], scene["loading"]
+    # float(): YAML 1.1 reads "2.0e5" (no exponent sign) as a string.
+    rate = float(load["speed_m_s"]) / float(spec["side_m"])
+    d50 = 0.5 * (float(spec["d_min_m"]) + float(spec["d_max_m"]))
+    rho = float(scene["material"]["density_kg_m3"]) * density_scaling
+    return rate * d50 * (rho / float(scene["test"]["confining_pressure_Pa"])) ** 0.5
+
+
+def density_scaling_for(scene: dict, inertial_number_max: float, density_scaling_max: float) -> float:
+    """The mass factor that brings a loading up to inertial_number_max (never
+    above density_scaling_max, never below 1: a faster case keeps its own I).
+    Masses x f multiply I by sqrt(f); three significant digits."""
+    f = (inertial_number_max / inertial_number(scene)) ** 2
+    f = min(max(f, 1.0), density_scaling_max)
+    return float(f"{f:.3g}")
+
+
 def compose(study_name: str, case: str, scale_name: str) -> dict:
     sets = _read(REPO / "studies" / "base_sets.yaml")
     study = _read(REPO / "studies" / f"{study_name}.yaml")
@@ -47,6 +67,9 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     load = scene["loading"]
     load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
     load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
+    if scale.get("inertial_number_max") and "density_scaling" not in load:
+        load["density_scaling"] = density_scaling_for(scene, scale["inertial_number_max"],
+                                                      scale.get("density_scaling_max", 1e8))
     scene = deep_merge(scene, scale.get("scene") or {})
     strains = scene["output"].get("snapshot_strains", [])
     scene["output"]["snapshot_strains"] = [e for e in strains if e <= load["target_strain"] + 1e-12]

@@ -1,0 +1,59 @@
+"""The workflow's scales (config/scales/): the `fast` scale's masses are
+scaled so every loading runs at an inertial number up to its bound, a case's
+own density scaling is kept, and `paper` leaves the masses alone."""
+import sys
+
+import pytest
+import yaml
+
+from cli_helpers import REPO
+
+sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+from make_scene import compose, density_scaling_for, inertial_number  # noqa: E402
+
+FAST = yaml.safe_load((REPO / "config/scales/fast.yaml").read_text())
+
+
+def runnable_cases():
+    for path in sorted((REPO / "studies").glob("*.yaml")):
+        study = yaml.safe_load(path.read_text())
+        if path.stem == "base_sets" or study.get("requires") or study.get("paper") is False:
+            continue
+        for case in study["cases"]:
+            yield path.stem, case
+
+
+def test_inertial_number_is_rate_times_d50_times_root_density_over_pressure():
+    scene = {"specimen": {"side_m": 0.1, "d_min_m": 0.0025, "d_max_m": 0.0075},
+             "loading": {"speed_m_s": 0.01}, "material": {"density_kg_m3": 2600},
+             "test": {"confining_pressure_Pa": "2.0e5"}}  # (a string, as YAML 1.1 reads it)
+    assert inertial_number(scene) == pytest.approx(0.1 * 0.005 * (2600 / 2e5) ** 0.5, rel=1e-12)
+    assert inertial_number(scene, 100) == pytest.approx(10 * inertial_number(scene), rel=1e-12)
+    # Up to I = 2e-3 but at most 1000x; never below 1 (a fast case keeps its I).
+    assert density_scaling_for(scene, 2e-3, 1e8) == pytest.approx((2e-3 / inertial_number(scene)) ** 2, rel=1e-3)
+    assert density_scaling_for(scene, 2e-3, 1000) == 1000
+    assert density_scaling_for(scene, 1e-6, 1000) == 1
+
+
+def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
+    bound, most = FAST["inertial_number_max"], FAST["density_scaling_max"]
+    seen = set()
+    for study, case in runnable_cases():
+        scene = compose(study, case, "fast")
+        f = scene["loading"]["density_scaling"]
+        assert 1 <= f <= most, (study, case, f)
+        i = inertial_number(scene, f)
+        assert i <= bound * 1.002, (study, case, i)
+        if 1 < f < most:
+            assert i == pytest.approx(bound, rel=2e-3), (study, case)
+        seen.add(f)
+        assert scene["preparation"]["density_scaling"] == 100
+    assert len(seen) > 1  # the faster cases of the speed study get less
+
+
+def test_a_case_keeps_its_own_density_scaling_and_paper_scales_none():
+    assert compose("convergence", "s0p3_v10_m100", "fast")["loading"]["density_scaling"] == 100
+    for study, case in runnable_cases():
+        scene = compose(study, case, "paper")
+        assert "density_scaling" not in scene["loading"], (study, case)
+        assert "density_scaling" not in scene.get("preparation", {}), (study, case)
