@@ -6,7 +6,7 @@
    dense SM packing it prepares and caches (bench_packing_spheres_5000.h5);
 2. the same packing (positions, velocities, radii, walls, time step, friction)
    exported to an .npz and stepped by YADE (bench/yade_sm_step.py, Debian's
-   `yade` package: apt-get install yade) with the paper's law;
+   `yade` package: TRIAX_WITH_YADE=1 scripts/bootstrap.sh) with the paper's law;
 3. both throughputs in particle-steps per second, and their ratio.
 Differences that remain (stated, both favour YADE): YADE starts without the
 contact history and does no energy bookkeeping; triax tracks every energy term
@@ -49,7 +49,7 @@ def main(argv=None):
     p.add_argument("--bench", default=str(REPO / "build" / "bench" / "triax_bench"))
     a = p.parse_args(argv)
     if shutil.which("yade") is None:
-        sys.exit("yade_vs_triax: YADE is not installed (Debian: apt-get install yade)")
+        sys.exit("yade_vs_triax: YADE is not installed (TRIAX_WITH_YADE=1 scripts/bootstrap.sh installs Debian's yade)")
     work = Path(a.workdir)
     work.mkdir(parents=True, exist_ok=True)
     ours = triax_throughput(Path(a.bench).resolve(), work, 1)

@@ -11,6 +11,8 @@
 # Environment:
 #   TRIAX_SKIP_APT=1   skip the Debian package step entirely
 #   TRIAX_PYTHON=...   interpreter used to create the venv (default: python3)
+#   TRIAX_WITH_YADE=1  also Debian's `yade` (the paper's code), for
+#                      bench/yade_vs_triax.py only; nothing else needs it
 #
 # To force a clean rebuild of the venv: rm -rf .venv && scripts/bootstrap.sh
 set -euo pipefail
@@ -27,6 +29,9 @@ APT_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   git
 )
+if [[ "${TRIAX_WITH_YADE:-0}" == "1" ]]; then
+  APT_PACKAGES+=(yade)
+fi
 
 log() { printf 'bootstrap: %s\n' "$*"; }
 die() { printf 'bootstrap: ERROR: %s\n' "$*" >&2; exit 1; }
