@@ -5,7 +5,9 @@
 # faster case keeps its own. In that study (5 cm SM cube) I = 3.6e-3 moved
 # phi_max by 0.24 deg, E by 0.9 % and epsv by 0.2 % RMS, the scatter of a
 # tighter time step; I = 1.1e-2 moved psi by 3.4 deg and E by 14 %. The
-# preparation runs at 100x the density (only the packing at rest matters).
+# preparation runs at 10x the density (only the packing at rest matters; the
+# overlap of a collision grows as sqrt(density): at 100x a C6 compaction
+# overran the 50 % overlap limit).
 description: half-size specimens at the paper's strain rates, masses scaled to inertial number 2e-3
 cases: all
 length_factor: 1.0
@@ -15,5 +17,5 @@ target_strain: 0.30
 inertial_number_max: 2.0e-3
 density_scaling_max: 1000
 scene:
-  preparation: {density_scaling: 100}
+  preparation: {density_scaling: 10}
   output: {interval_strain: 0.001}

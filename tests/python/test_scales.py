@@ -47,7 +47,7 @@ def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
         if 1 < f < most:
             assert i == pytest.approx(bound, rel=2e-3), (study, case)
         seen.add(f)
-        assert scene["preparation"]["density_scaling"] == 100
+        assert scene["preparation"]["density_scaling"] == FAST["scene"]["preparation"]["density_scaling"]
     assert len(seen) > 1  # the faster cases of the speed study get less
 
 
