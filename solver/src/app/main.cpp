@@ -7,6 +7,7 @@
 //   triax contact-law -o F.h5 [--scene S.yaml]   one contact along fig. 1's paths
 // Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
 // (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
+#include <cmath>
 #include <omp.h>
 #include <unistd.h>
 
@@ -38,6 +39,7 @@ struct Interrupted {};  // a signal arrived during the preparation search
 
 std::string duration_text(double s) {
   char b[64];
+  s = std::round(s);  // whole seconds, so 59.6 s shows as 1m00s, not 0m60s
   if (s < 120)
     std::snprintf(b, sizeof b, "%.0fs", s);
   else if (s < 7200)
@@ -56,7 +58,9 @@ class Progress {
     const double wall = seconds(now() - start_);
     if (!force && seconds(now() - last_) < (tty_ ? 1.0 : 30.0)) return;
     const Simulation& s = t.simulation();
-    const double steps_per_s = (s.step_count() - last_step_) / std::max(1e-9, seconds(now() - last_));
+    // A new search trial counts its steps from zero again.
+    const std::int64_t steps = s.step_count() >= last_step_ ? s.step_count() - last_step_ : s.step_count();
+    const double steps_per_s = static_cast<double>(steps) / std::max(1e-9, seconds(now() - last_));
     last_ = now();
     last_step_ = s.step_count();
     char line[256];
@@ -72,9 +76,10 @@ class Progress {
                     rate > 0 ? duration_text(eta).c_str() : "?");
     } else {
       const EnergySnapshot e = s.energy_state();
-      std::snprintf(line, sizeof line, "%s: t %.4f s | e %.3f | sigma_z %.3g Pa | Ek/Ee %.2e | %8.3g steps/s",
-                    test_stage_name(t.stage()), s.time(), t.void_ratio(), s.walls.normal_stress(4),
-                    e.kinetic() / std::max(e.elastic(), 1e-300), steps_per_s);
+      std::snprintf(line, sizeof line,
+                    "%s (mu_prep %.3g deg): t %.4f s | e %.3f | sigma_z %.3g Pa | Ek/Ee %.2e | %8.3g steps/s",
+                    test_stage_name(t.stage()), t.preparation_friction_deg(), s.time(), t.void_ratio(),
+                    s.walls.normal_stress(4), e.kinetic() / std::max(e.elastic(), 1e-300), steps_per_s);
     }
     if (tty_)
       std::fprintf(stderr, "\r\033[K%s", line);
