@@ -45,8 +45,14 @@ def _lsq_slope(x, y) -> float:
 
 
 def _window_bounds(x, half):
-    """Index ranges [lo, hi) of the samples within ±half of each sample (x sorted)."""
-    return np.searchsorted(x, x - half, side="left"), np.searchsorted(x, x + half, side="right")
+    """Index ranges [lo, hi) of the samples within ±half of each sample (x sorted).
+
+    A sample exactly half away is inside: the bounds carry a tolerance of
+    1e-9 half, so evenly spaced strains (sums of one increment, off by the
+    last bit) give every interior window the same number of samples.
+    """
+    tol = 1e-9 * half
+    return np.searchsorted(x, x - half - tol, side="left"), np.searchsorted(x, x + half + tol, side="right")
 
 
 def _cum(a):

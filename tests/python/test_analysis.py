@@ -247,3 +247,14 @@ def test_energy_closure():
     closure = A.energy_closure(series)
     assert closure[0] == 0.0
     assert np.allclose(closure[1:], 0.05)
+
+
+def test_a_sample_exactly_half_a_window_away_is_inside():
+    # Strains as a run writes them: sums of one increment, so x_j - x_i is
+    # k x 0.1 only to the last bit. Every interior window of width 0.4 holds
+    # exactly the five samples within +-0.2, whatever the rounding.
+    x = np.cumsum(np.full(200, 0.1)) - 0.1
+    lo, hi = A._window_bounds(x, 0.2)
+    assert np.all((hi - lo)[2:-2] == 5)
+    y = np.arange(200.0)
+    np.testing.assert_allclose(A.moving_average(x, y, 0.4)[2:-2], y[2:-2], rtol=0, atol=1e-9)
