@@ -199,9 +199,13 @@ template <bool Rolling, bool Energy>
     const double dist2 = d.squaredNorm();
     ContactHistory& h = pairs_.history[p];
     if (dist2 >= reach * reach) {
-      pairs_.active[p] = 0;
-      h.normal_force = 0;
-      if constexpr (Energy) pairs_.dissipation_slide[p] = pairs_.dissipation_roll[p] = 0;
+      // Reset once, when the contact opens: a pair that is not touching
+      // already holds zeros, and most candidates are not touching.
+      if (pairs_.active[p]) {
+        pairs_.active[p] = 0;
+        h.normal_force = 0;
+        if constexpr (Energy) pairs_.dissipation_slide[p] = pairs_.dissipation_roll[p] = 0;
+      }
       continue;
     }
     const double dist = std::sqrt(dist2);
@@ -247,9 +251,11 @@ template <bool Energy, bool Friction>
     const double overlap = r - inward * (spheres.position[i][axis] - wall.position_m);
     ContactHistory& h = wall_contacts_.history[q];
     if (overlap <= 0) {
-      wall_contacts_.active[q] = 0;
-      h.normal_force = 0;
-      if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
+      if (wall_contacts_.active[q]) {  // reset once, as for pairs
+        wall_contacts_.active[q] = 0;
+        h.normal_force = 0;
+        if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
+      }
       continue;
     }
     if constexpr (!Friction) {
