@@ -17,3 +17,12 @@ def test_every_series_dataset_is_documented(tmp_path):
     readme = (REPO / "solver" / "README.md").read_text()
     for name in SERIES_UNITS:
         assert f"`{name}`" in readme, name
+
+
+def test_every_committed_scene_passes_the_solvers_check():
+    from cli_helpers import REPO, triax
+    scenes = sorted((REPO / "scenes").rglob("*.yaml")) + sorted((REPO / "bench" / "scenes").glob("*.yaml"))
+    assert scenes
+    for scene in scenes:
+        r = triax("check", scene)
+        assert r.returncode == 0, (scene, r.stderr)

@@ -1,0 +1,15 @@
+# C6 (sec. 3.1) dense at the paper's size: 10 cm cube, 2.5-7.5 mm clusters
+# (grain diameter = enclosing-sphere diameter), interior e0 = 0.53 by the
+# friction search in [0, 10] deg, stage-0 damping 0.2, preparation at 100x the
+# density (stages 0 and 1 only; the loading is at the true density); loaded at
+# 100 mm/s (the paper saw no effect of the speed from 1 to 100 mm/s) to 15 %;
+# generation grid 7.8 mm (just above d_max) so the walls have less empty box
+# to close.
+seed: 1
+material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 30, density_kg_m3: 2600}
+numerics: {local_damping: 0.08}
+specimen: {grains: C6, side_m: 0.1, grid_spacing_m: 0.0078, d_min_m: 0.0025, d_max_m: 0.0075, void_ratio: 0.53}
+preparation: {density_scaling: 100, wall_speed_m_s: 1.0, settle_kinetic_ratio: 1.0e-3, search_max_friction_deg: 10, local_damping: 0.2}
+test: {confining_pressure_Pa: 2.0e5}
+loading: {speed_m_s: 0.1, target_strain: 0.15}
+output: {checkpoint_interval_s: 300, snapshot_strains: [0, 0.05, 0.10, 0.15]}
