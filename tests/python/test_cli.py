@@ -143,3 +143,16 @@ def test_prepared_specimen_is_reused_and_checked(tmp_path):
     other = write(tmp_path, TINY_SCENE.read_text().replace("seed: 5", "seed: 6"))
     r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
     assert r.returncode == 2 and "seed=5" in r.stderr and "seed=6" in r.stderr
+
+
+def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):
+    import re
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "p.h5", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    last = [line for line in r.stderr.splitlines() if line.startswith("loading:")][-1]
+    m = re.match(r"loading: eps1 +([\d.]+) % of (\d+) % \| +([\d.e+]+) steps/s \| +([\d.e+]+) particle-steps/s \| ETA (\S+)",
+                 last)
+    assert m, last
+    assert float(m.group(1)) == pytest.approx(3.0) and m.group(2) == "3"
+    assert float(m.group(3)) > 0 and float(m.group(4)) > float(m.group(3))  # many grains per step
+    assert m.group(5) == "0s"

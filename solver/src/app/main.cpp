@@ -56,8 +56,13 @@ class Progress {
   void update(const TriaxialTest& t, bool force = false) {
     if (quiet_) return;
     const double wall = seconds(now() - start_);
-    if (!force && seconds(now() - last_) < (tty_ ? 1.0 : 30.0)) return;
     const Simulation& s = t.simulation();
+    if (last_step_ < 0) {  // the first call: a resumed run counts its speed from here
+      last_step_ = s.step_count();
+      last_ = now();
+      if (!force) return;
+    }
+    if (!force && seconds(now() - last_) < (tty_ ? 1.0 : 30.0)) return;
     // A new search trial counts its steps from zero again.
     const std::int64_t steps = s.step_count() >= last_step_ ? s.step_count() - last_step_ : s.step_count();
     const double steps_per_s = static_cast<double>(steps) / std::max(1e-9, seconds(now() - last_));
@@ -98,7 +103,7 @@ class Progress {
   static double seconds(clock::duration d) { return std::chrono::duration<double>(d).count(); }
   bool quiet_, tty_;
   clock::time_point start_, last_;
-  std::int64_t last_step_ = 0;
+  std::int64_t last_step_ = -1;  // -1: no line yet
   double last_progress_ = 0, last_wall_ = 0;
 };
 
