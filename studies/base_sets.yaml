@@ -17,10 +17,16 @@ sets:
   C6:
     material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 30, density_kg_m3: 2600}
     specimen: {grains: C6}
+    # Frictionless cluster packings creep under sigma_c (E_kin/E_el near 0.02,
+    # e still falling 3e-3 per 10 wave crossings, at the paper's size): a
+    # search trial counts as settled at E_kin < 3e-3 E_el, or with e steady
+    # to 3e-3 over the window and E_kin < 3e-2 E_el (solver/README.md).
+    preparation: &cluster_settle {settle_kinetic_ratio: 3.0e-3, settle_void_ratio_change: 3.0e-3}
   # Sec. 3.2: three cluster shapes in equal parts (the mixture is the case).
   MIX:
     material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 30, density_kg_m3: 2600}
     specimen: {grains: mixture_B}
+    preparation: *cluster_settle
   # Secs. 3.3-3.4: spheres with contact moments.
   SM:
     material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 18,

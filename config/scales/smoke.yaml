@@ -11,5 +11,6 @@ target_strain: 0.10
 scene:                    # scene keys set for every run of this scale
   # A specimen 6 d50 wide cannot reach the paper's bulk e0 (see solver/README.md):
   # the smoke prepares with the case's fixed friction instead of the search.
-  preparation: {wall_speed_m_s: 1.0, settle_kinetic_ratio: 1.0e-2, friction_search: false}
+  # (and keeps the solver's default void-ratio rule, which the cluster sets loosen)
+  preparation: {wall_speed_m_s: 1.0, settle_kinetic_ratio: 1.0e-2, settle_void_ratio_change: 2.0e-4, friction_search: false}
   output: {interval_strain: 0.001, snapshot_strains: [0, 0.05, 0.10], checkpoint_interval_s: 0}
