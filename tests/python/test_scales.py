@@ -57,3 +57,15 @@ def test_a_case_keeps_its_own_density_scaling_and_paper_scales_none():
         scene = compose(study, case, "paper")
         assert "density_scaling" not in scene["loading"], (study, case)
         assert "density_scaling" not in scene.get("preparation", {}), (study, case)
+
+
+def test_cluster_sets_settle_by_the_looser_rule_except_in_the_smoke_scale():
+    sets = yaml.safe_load((REPO / "studies/base_sets.yaml").read_text())["sets"]
+    assert sets["C6"]["preparation"] == sets["MIX"]["preparation"]  # one rule, written once
+    for scale in ("fast", "paper"):
+        for study, case in (("void_ratio", "dense"), ("shape_mixture", "A")):
+            prep = compose(study, case, scale)["preparation"]
+            assert prep["settle_kinetic_ratio"] == 3e-3 and prep["settle_void_ratio_change"] == 3e-3, (scale, study)
+        assert "settle_void_ratio_change" not in compose("grain_range", "base", scale)["preparation"]
+    smoke = compose("void_ratio", "dense", "smoke")["preparation"]
+    assert smoke["settle_void_ratio_change"] == 2e-4 and smoke["settle_kinetic_ratio"] == 1e-2
