@@ -215,3 +215,27 @@ def test_a_density_scaled_preparation_survives_kill_and_resume(tmp_path):
     a, b = results.load_series(whole), results.load_series(out)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_a_specimen_prepared_at_scaled_density_loads_at_the_true_one(tmp_path):
+    """`triax prepare` with preparation.density_scaling, then `run --specimen`:
+    the specimen file comes back with its scaled masses for stage 1 and the
+    loading is at the true masses (the step of an unscaled loading)."""
+    scaled = preparation_variant(tmp_path, "scaled", density_scaling=100.0)
+    specimen = tmp_path / "specimen.h5"
+    assert triax("prepare", scaled, "-o", specimen, "--threads", "1", "-q").returncode == 0
+    out = tmp_path / "from_specimen.h5"
+    r = triax("run", scaled, "-o", out, "--specimen", specimen, "--threads", "1", "-q")
+    assert r.returncode == 0, r.stderr
+    true = tmp_path / "true.h5"
+    assert triax("run", preparation_variant(tmp_path, "true"), "-o", true, "--threads", "1", "-q").returncode == 0
+    a, b = results.load_attrs(true), results.load_attrs(out)
+    assert b["time_step_s"] == pytest.approx(a["time_step_s"], rel=1e-12)
+    s = results.load_loading(out)
+    assert np.nanmax(analysis.energy_closure(s)) < 1e-2
+    # Stage 1 ran at the scaled masses: from its first row to the loading's
+    # first, the step was the preparation's, 10x the loading's.
+    series = results.load_series(out)
+    first1, first2 = np.flatnonzero(series["stage"] == 1)[0], np.flatnonzero(series["stage"] == 2)[0]
+    dt1 = (series["time"][first2] - series["time"][first1]) / (series["step"][first2] - series["step"][first1])
+    assert dt1 == pytest.approx(10 * a["time_step_s"], rel=1e-9)
