@@ -16,9 +16,15 @@ from triaxdem import analysis, results
 FIGURES = REPO / "figures"
 
 
-def loading_variant(tmp_path, name, **loading):
+def tiny_scene_with(section, keys):
+    """The tiny scene with `keys` set in one of its sections."""
     scene = yaml.safe_load(TINY_SCENE.read_text())
-    scene["loading"].update(loading)
+    scene[section].update(keys)
+    return scene
+
+
+def loading_variant(tmp_path, name, **loading):
+    scene = tiny_scene_with("loading", loading)
     path = tmp_path / name / "result.h5"  # results/<scale>/<study>/<case>/ layout: the case is the folder
     path.parent.mkdir(parents=True)
     scene_file = path.parent / "scene.yaml"
@@ -147,10 +153,8 @@ def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
 
 
 def preparation_variant(tmp_path, name, **preparation):
-    scene = yaml.safe_load(TINY_SCENE.read_text())
-    scene["preparation"].update(preparation)
     path = tmp_path / f"{name}.yaml"
-    path.write_text(yaml.safe_dump(scene))
+    path.write_text(yaml.safe_dump(tiny_scene_with("preparation", preparation)))
     return path
 
 
@@ -158,9 +162,10 @@ def preparation_steps(series):
     """dt of stage 0 (from time and step) and the steps before loading."""
     stage, t, step = series["stage"], series["time"], series["step"]
     rows = np.flatnonzero(stage == 0)
-    dt = np.diff(t[rows]) / np.diff(step[rows])
+    steps = np.diff(step[rows])
+    dt = np.diff(t[rows])[steps > 0] / steps[steps > 0]  # rows a step apart only
     loading = np.flatnonzero(stage == 2)[0]
-    return np.median(dt[np.diff(step[rows]) > 0]), step[loading]
+    return np.median(dt), step[loading]
 
 
 def test_preparation_density_scaling_lengthens_only_the_preparation_step(tmp_path):
