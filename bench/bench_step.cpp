@@ -71,8 +71,13 @@ const TriaxialTest& packing(int grains, const std::string& model = "spheres") {
 
 void time_steps(benchmark::State& state, Simulation& sim) {
   sim.run_steps(10);  // settle the neighbour lists
+  const auto before = sim.stage_seconds();
   for (auto _ : state) sim.step();
   const double steps = static_cast<double>(state.iterations());
+  // Where the step goes: microseconds per step in each stage.
+  static const char* stage_name[kStageCount] = {"us_neighbours", "us_contacts", "us_assemble", "us_walls", "us_integrate"};
+  for (int k = 0; k < kStageCount; ++k)
+    state.counters[stage_name[k]] = 1e6 * (sim.stage_seconds()[k] - before[k]) / steps;
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(steps * static_cast<double>(sim.spheres.size()), benchmark::Counter::kIsRate);
   state.counters["contacts_per_s"] =
