@@ -83,7 +83,7 @@ void Simulation::initialise() {
   set_friction_angle(material.friction_angle_deg);
   for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);
   body_damping_work_.assign(spheres.size(), 0.0);
-  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  rebuild_neighbors();
   initialised_ = true;
   // Energy the scene starts with: kinetic plus the elastic energy of any
   // initial overlaps (no contact has been evaluated yet).
@@ -100,7 +100,7 @@ void Simulation::set_skin(double skin_m) {
   if (!initialised_) initialise();
   settings.skin_m = skin_m;
   neighbors_.set_skin(skin_m);
-  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  rebuild_neighbors();
 }
 
 void Simulation::scale_density(double factor, bool keep_kinetic_energy) {
@@ -150,6 +150,13 @@ void Simulation::set_wall_friction(int w, double degrees) {
   walls.wall[w].tan_friction = std::tan(degrees_to_radians(degrees));
 }
 
+// The candidate lists and, with them, the per-entry loads (zero until a
+// pair touches: the next contact stage writes every touching pair's).
+void Simulation::rebuild_neighbors() {
+  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  pair_load_.assign(neighbors_.body_pair_entry.size(), BodyLoad{});
+}
+
 void Simulation::step() {
   if (!initialised_) initialise();
   const bool rolling = material.has_rolling_resistance();
@@ -165,7 +172,7 @@ template <bool Rolling, bool Energy>
 void Simulation::step_impl() {
   StageClock clock(stage_seconds_);
   if (neighbors_.needs_rebuild(neighbors_.max_displacement(spheres), walls))
-    neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+    rebuild_neighbors();
   clock.lap(kNeighbors);
   evaluate_pair_contacts<Rolling, Energy>();
   const bool wall_friction = std::any_of(walls.wall.begin(), walls.wall.end(), [](const Wall& w) { return w.tan_friction > 0; });
@@ -190,6 +197,8 @@ template <bool Rolling, bool Energy>
   const auto& w = spheres.angular_velocity;
   const auto& rad = spheres.radius;
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
+  const std::int32_t* slot = neighbors_.pair_entry_slot.data();
+  BodyLoad* load = pair_load_.data();
   const std::size_t parallel_minimum = settings.parallel_minimum;
 #pragma omp parallel for schedule(static) if (np >= parallel_minimum)
   for (std::size_t p = 0; p < np; ++p) {
@@ -204,7 +213,8 @@ template <bool Rolling, bool Energy>
       if (pairs_.active[p]) {
         pairs_.active[p] = 0;
         h.normal_force = 0;
-        if constexpr (Energy) pairs_.dissipation_slide[p] = pairs_.dissipation_roll[p] = 0;
+        load[slot[2 * p]] = BodyLoad{};
+        load[slot[2 * p + 1]] = BodyLoad{};
       }
       continue;
     }
@@ -222,13 +232,16 @@ template <bool Rolling, bool Energy>
     pairs_.active[p] = 1;
     const ContactResult r = evaluate_contact<Rolling, Energy>(k, pair_stiffness(material, rad[a], rad[b]), tan_mu,
                                                               eta * 0.5 * reach, dt, is_new, h);
-    pairs_.force_on_b[p] = r.force_on_b;
     const ContactTorques t = contact_torques(k, r);
-    pairs_.torque_on_a[p] = t.on_a;
-    pairs_.torque_on_b[p] = t.on_b;
-    if constexpr (Energy) {
-      pairs_.dissipation_slide[p] = r.plastic_slide;
-      pairs_.dissipation_roll[p] = r.plastic_roll;
+    BodyLoad& on_a = load[slot[2 * p]];
+    BodyLoad& on_b = load[slot[2 * p + 1]];
+    on_a.force = -r.force_on_b;
+    on_b.force = r.force_on_b;
+    on_a.torque = t.on_a;
+    on_b.torque = t.on_b;
+    if constexpr (Energy) {  // half to each body
+      on_a.plastic_slide = on_b.plastic_slide = 0.5 * r.plastic_slide;
+      on_a.plastic_roll = on_b.plastic_roll = 0.5 * r.plastic_roll;
     }
   }
 }
@@ -254,7 +267,6 @@ template <bool Energy, bool Friction>
       if (wall_contacts_.active[q]) {  // reset once, as for pairs
         wall_contacts_.active[q] = 0;
         h.normal_force = 0;
-        if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
       }
       continue;
     }
@@ -265,11 +277,11 @@ template <bool Energy, bool Friction>
       h.shear_force.setZero();
       h.normal = Vec3::Zero();
       h.normal[axis] = -inward;
-      Vec3 on_sphere = Vec3::Zero();
-      on_sphere[axis] = inward * fn;  // pushed back into the specimen
-      wall_contacts_.force_on_sphere[q] = on_sphere;
-      wall_contacts_.torque_on_sphere[q] = Vec3::Zero();
-      if constexpr (Energy) wall_contacts_.dissipation_slide[q] = 0;
+      WallResult& out = wall_contacts_.result[q];
+      out.force_on_sphere.setZero();
+      out.force_on_sphere[axis] = inward * fn;  // pushed back into the specimen
+      out.torque_on_sphere.setZero();
+      out.dissipation_slide = 0;
       continue;
     }
     ContactKinematics k;
@@ -288,9 +300,10 @@ template <bool Energy, bool Friction>
     // No contact moment at walls: the walls are flat platens, not grains.
     const ContactResult res =
         evaluate_contact<false, Energy>(k, wall_stiffness(material, r), wall.tan_friction, 0.0, dt, is_new, h);
-    wall_contacts_.force_on_sphere[q] = -res.force_on_b;
-    wall_contacts_.torque_on_sphere[q] = contact_torques(k, res).on_a;
-    if constexpr (Energy) wall_contacts_.dissipation_slide[q] = res.plastic_slide;
+    WallResult& out = wall_contacts_.result[q];
+    out.force_on_sphere = -res.force_on_b;
+    out.torque_on_sphere = contact_torques(k, res).on_a;
+    out.dissipation_slide = Energy ? res.plastic_slide : 0.0;
   }
 }
 
@@ -298,7 +311,7 @@ template <bool Energy>
 [[gnu::flatten]] void Simulation::assemble_forces() {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;
-  const auto& entry = neighbors_.body_pair_entry;
+  const BodyLoad* load = pair_load_.data();
   const auto& woff = neighbors_.body_wall_offset;
   std::vector<double>& slide = body_plastic_slide_;
   std::vector<double>& roll = body_plastic_roll_;
@@ -311,27 +324,21 @@ template <bool Energy>
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     double ds = 0, dr = 0;
+    // In increasing pair order; pairs not touching add exact zeros.
     for (std::int32_t e = off[i]; e < off[i + 1]; ++e) {
-      const std::int32_t code = entry[e];
-      const std::size_t p = static_cast<std::size_t>(code >> 1);
-      if (!pairs_.active[p]) continue;
-      if (code & 1) {
-        f += pairs_.force_on_b[p];
-        t += pairs_.torque_on_b[p];
-      } else {
-        f -= pairs_.force_on_b[p];
-        t += pairs_.torque_on_a[p];
-      }
+      f += load[e].force;
+      t += load[e].torque;
       if constexpr (Energy) {
-        ds += 0.5 * pairs_.dissipation_slide[p];
-        dr += 0.5 * pairs_.dissipation_roll[p];
+        ds += load[e].plastic_slide;
+        dr += load[e].plastic_roll;
       }
     }
     for (std::int32_t q = woff[i]; q < woff[i + 1]; ++q) {
       if (!wall_contacts_.active[q]) continue;
-      f += wall_contacts_.force_on_sphere[q];
-      t += wall_contacts_.torque_on_sphere[q];
-      if constexpr (Energy) ds += wall_contacts_.dissipation_slide[q];
+      const WallResult& r = wall_contacts_.result[q];
+      f += r.force_on_sphere;
+      t += r.torque_on_sphere;
+      if constexpr (Energy) ds += r.dissipation_slide;
     }
     spheres.force[i] = f;
     spheres.torque[i] = t;
@@ -355,7 +362,7 @@ void Simulation::update_walls() {
   for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
     if (!wall_contacts_.active[q]) continue;
     Wall& w = walls.wall[wall_contacts_.wall[q]];
-    w.force_N -= wall_contacts_.force_on_sphere[q];
+    w.force_N -= wall_contacts_.result[q].force_on_sphere;
     w.contact_stiffness_N_m += wall_stiffness(material, spheres.radius[wall_contacts_.sphere[q]]).normal;
   }
   const ServoSettings& servo = walls.servo;
@@ -435,9 +442,17 @@ void Simulation::integrate() {
 
 namespace {
 // Rotation by the rotation vector theta (angle |theta| about its direction).
+// A grain turns by far less than 1e-2 rad in a step: there the series of
+// cos(x/2) and sin(x/2)/x to x^4 are exact to rounding (the next terms are
+// below 3e-17 relative) and cost no sin or cos.
 inline Quat rotation(const Vec3& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-300) return Quat::Identity();
+  const double x2 = theta.squaredNorm();
+  if (x2 < 1e-4) {
+    const double c = 1.0 - x2 / 8.0 + x2 * x2 / 384.0;
+    const double s = 0.5 - x2 / 48.0 + x2 * x2 / 3840.0;  // sin(x/2) / x
+    return Quat(c, s * theta.x(), s * theta.y(), s * theta.z());
+  }
+  const double angle = std::sqrt(x2);
   return Quat(Eigen::AngleAxisd(angle, theta / angle));
 }
 }  // namespace
@@ -464,9 +479,10 @@ void Simulation::integrate_clusters() {
     const double im = c.inverse_mass[k];
     const Vec3& inv_i = c.inverse_principal_inertia[k];
     const Quat q = c.orientation[k];
+    const Mat3 R = q.toRotationMatrix();  // one matrix serves the angular velocities at q
     const Vec3 v = c.velocity[k], L = c.angular_momentum[k];
     const Vec3 v_mid = v + 0.5 * dt * im * f;
-    const Vec3 w_mid = ClusterStore::angular_velocity(q, inv_i, L + 0.5 * dt * t);
+    const Vec3 w_mid = ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * t);
     Vec3 fd, td;
     for (int a = 0; a < 3; ++a) {
       fd[a] = f[a] - alpha * sign(v_mid[a]) * std::abs(f[a]);
@@ -475,19 +491,21 @@ void Simulation::integrate_clusters() {
     const Vec3 v_new = v + dt * im * fd;
     const Vec3 L_new = L + dt * td;
     if constexpr (Energy) {
-      const Vec3 w_old = ClusterStore::angular_velocity(q, inv_i, L);
-      const Vec3 w_new = ClusterStore::angular_velocity(q, inv_i, L_new);
+      const Vec3 w_old = ClusterStore::angular_velocity(R, inv_i, L);
+      const Vec3 w_new = ClusterStore::angular_velocity(R, inv_i, L_new);
       cluster_damping_work_[k] = -0.5 * dt * ((fd - f).dot(v + v_new) + (td - t).dot(w_old + w_new));
     }
-    const Quat q_half = (rotation(0.5 * dt * ClusterStore::angular_velocity(q, inv_i, L + 0.5 * dt * td)) * q).normalized();
-    const Vec3 w_half = ClusterStore::angular_velocity(q_half, inv_i, L_new);
+    const Quat q_half = (rotation(0.5 * dt * ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * td)) * q).normalized();
+    const Mat3 R_half = q_half.toRotationMatrix();
+    const Vec3 w_half = ClusterStore::angular_velocity(R_half, inv_i, L_new);
+    const Quat q_new = (rotation(dt * w_half) * q).normalized();
     c.velocity[k] = v_new;
     c.angular_momentum[k] = L_new;
     c.position[k] = X + dt * v_new;
-    c.orientation[k] = (rotation(dt * w_half) * q).normalized();
+    c.orientation[k] = q_new;
     c.force[k] = fd;
     c.torque[k] = td;
-    place_members(k, q_half);
+    place_members(k, q_new.toRotationMatrix(), R_half, w_half);
   }
   if constexpr (Energy)
     ledger_.damping += deterministic_sum(nc, [&](std::size_t k) { return cluster_damping_work_[k]; });
@@ -496,15 +514,22 @@ void Simulation::integrate_clusters() {
 // Members at the cluster's new pose; their velocities are the rigid-body
 // field of the half-step velocities (lever arms at the half-step pose).
 void Simulation::place_members(std::size_t k, const Quat& q_for_velocity) {
-  ClusterStore& c = clusters;
+  const ClusterStore& c = clusters;
+  place_members(k, c.orientation[k].toRotationMatrix(), q_for_velocity.toRotationMatrix(),
+                ClusterStore::angular_velocity(q_for_velocity, c.inverse_principal_inertia[k], c.angular_momentum[k]));
+}
+
+// R_pose: rotation of the cluster's pose; R_velocity: of the pose the lever
+// arms of the velocities are taken at; w: the cluster's angular velocity.
+void Simulation::place_members(std::size_t k, const Mat3& R_pose, const Mat3& R_velocity, const Vec3& w) {
+  const ClusterStore& c = clusters;
   const std::int32_t first = c.member_begin[0];
   const Vec3 X = c.position[k], v = c.velocity[k];
-  const Vec3 w = ClusterStore::angular_velocity(q_for_velocity, c.inverse_principal_inertia[k], c.angular_momentum[k]);
   const Quat q = c.orientation[k];
   for (std::int32_t i = c.member_begin[k]; i < c.member_begin[k + 1]; ++i) {
     const Vec3& offset = c.member_offset[i - first];
-    spheres.position[i] = X + q * offset;
-    spheres.velocity[i] = v + w.cross(q_for_velocity * offset);
+    spheres.position[i] = X + R_pose * offset;
+    spheres.velocity[i] = v + w.cross(R_velocity * offset);
     spheres.angular_velocity[i] = w;
     spheres.orientation[i] = q;
   }
@@ -579,7 +604,7 @@ void Simulation::restore_state(const SimulationState& st) {
   set_friction_angle(st.friction_angle_deg);
   pairs_ = st.pairs;
   wall_contacts_ = st.wall_contacts;
-  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  rebuild_neighbors();
 }
 
 EnergySnapshot Simulation::energy_state() const {

@@ -161,6 +161,8 @@ class Simulation {
   void integrate_clusters();
   std::array<double, 2> cluster_kinetic_energy_of(std::size_t c) const;
   void place_members(std::size_t c, const Quat& q_for_velocity);
+  void rebuild_neighbors();
+  void place_members(std::size_t c, const Mat3& R_pose, const Mat3& R_velocity, const Vec3& w);
   void move_walls();
 
   double dt_ = 0;
@@ -172,6 +174,7 @@ class Simulation {
 
   NeighborList neighbors_;
   PairContacts pairs_;
+  std::vector<BodyLoad> pair_load_;  // per entry of neighbors_.body_pair_entry
   WallContacts wall_contacts_;
   EnergyLedger ledger_;
   std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers

@@ -83,18 +83,28 @@ TEST(ClusterRotation, TorqueFreeAsymmetricClusterKeepsAngularMomentumAndEnergy) 
   EXPECT_NEAR(sim.energy_state().kinetic_rot / e0, 1.0, 1e-4);
 }
 
-TEST(ClusterRotation, SpinAboutAPrincipalAxisIsSteady) {
+// Steady spin about the axis of the largest moment (stable): the orientation
+// after n steps is the exact rotation by w t. Two step sizes: 1e-3 rad per
+// step takes the series branch of the step rotation, 2e-2 rad its sin/cos one.
+void expect_steady_spin(double time_step_s, std::int64_t steps) {
   const int shape = asymmetric_shape();
   ASSERT_GE(shape, 0);
   Simulation sim = empty_scene();
   sim.add_cluster(shape, 0.005, Vec3::Zero(), Quat::Identity());
-  const Vec3 w0(0, 0, 50);  // about the axis of the largest moment: stable
+  const Vec3 w0(0, 0, 50);
   sim.clusters.angular_momentum[0] = sim.clusters.principal_inertia[0].cwiseProduct(w0);
-  sim.settings.time_step_s = 2e-5;
+  sim.settings.time_step_s = time_step_s;
   sim.initialise();
-  sim.run_steps(20000);  // 20000 x 2e-5 x 50 rad/s = 20 rad
+  sim.run_steps(steps);
   const Quat expect(Eigen::AngleAxisd(50 * sim.time(), Vec3::UnitZ()));
-  EXPECT_LT(sim.clusters.orientation[0].angularDistance(expect), 1e-6);
+  EXPECT_LT(sim.clusters.orientation[0].angularDistance(expect), 1e-9 * 50 * sim.time()) << "dt " << time_step_s;
+  const Vec3 x0 = sim.spheres.position[sim.clusters.member_begin[0]];
+  EXPECT_LT((x0 - expect * sim.clusters.member_offset[0]).norm(), 1e-12) << "dt " << time_step_s;
+}
+
+TEST(ClusterRotation, SpinAboutAPrincipalAxisIsSteady) {
+  expect_steady_spin(2e-5, 20000);  // 20 rad in steps of 1e-3 rad
+  expect_steady_spin(4e-4, 1000);   // 20 rad in steps of 2e-2 rad
 }
 
 TEST(ClusterContacts, MembersOfOneClusterNeverTouchEachOther) {

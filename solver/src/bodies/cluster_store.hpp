@@ -37,6 +37,10 @@ struct ClusterStore {
   static Vec3 angular_velocity(const Quat& q, const Vec3& inverse_principal, const Vec3& L) {
     return q * (inverse_principal.cwiseProduct(q.conjugate() * L));
   }
+  // The same with R the rotation matrix of q (cheaper when one q serves several vectors).
+  static Vec3 angular_velocity(const Mat3& R, const Vec3& inverse_principal, const Vec3& L) {
+    return R * inverse_principal.cwiseProduct(R.transpose() * L);
+  }
   double solid_volume() const {
     double v = 0;
     for (double x : volume) v += x;

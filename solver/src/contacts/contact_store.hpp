@@ -13,15 +13,23 @@
 
 namespace triax {
 
+// What one pair hands to one of its two bodies in a step, stored at that
+// body's entry of the incidence list (NeighborList::body_pair_entry): the
+// force assembly then reads each body's loads as one contiguous run, with no
+// branch on whether the pair touches and no scattered read. A pair that is
+// not touching holds zeros there (set once, when it opens).
+struct alignas(64) BodyLoad {
+  Vec3 force = Vec3::Zero();   // N, on this body
+  Vec3 torque = Vec3::Zero();  // N m, about its centre
+  double plastic_slide = 0;    // J, this body's half of the contact's dissipation
+  double plastic_roll = 0;     //   in the step (with energy tracking)
+};
+
 // Sphere-sphere candidates.
 struct PairContacts {
   std::vector<BodyId> a, b;                 // a < b
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> active;         // 1 while overlapping
-  // Results of the last force evaluation (zero when inactive).
-  std::vector<Vec3> force_on_b;
-  std::vector<Vec3> torque_on_a, torque_on_b;
-  std::vector<double> dissipation_slide, dissipation_roll;  // J in the last step
 
   std::size_t size() const { return a.size(); }
   void resize(std::size_t n) {
@@ -29,12 +37,14 @@ struct PairContacts {
     b.resize(n);
     history.resize(n);
     active.resize(n);
-    force_on_b.resize(n);
-    torque_on_a.resize(n);
-    torque_on_b.resize(n);
-    dissipation_slide.assign(n, 0.0);
-    dissipation_roll.assign(n, 0.0);
   }
+};
+
+// What one touching sphere-wall contact hands to its sphere.
+struct WallResult {
+  Vec3 force_on_sphere = Vec3::Zero();   // N; minus the force on the wall
+  Vec3 torque_on_sphere = Vec3::Zero();  // N m
+  double dissipation_slide = 0;  // J in the last step
 };
 
 // Sphere-wall candidates (sorted by sphere, then wall).
@@ -43,8 +53,7 @@ struct WallContacts {
   std::vector<std::int8_t> wall;
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> active;
-  std::vector<Vec3> force_on_sphere, torque_on_sphere;
-  std::vector<double> dissipation_slide;
+  std::vector<WallResult> result;  // valid while active
 
   std::size_t size() const { return sphere.size(); }
   void resize(std::size_t n) {
@@ -52,9 +61,7 @@ struct WallContacts {
     wall.resize(n);
     history.resize(n);
     active.resize(n);
-    force_on_sphere.resize(n);
-    torque_on_sphere.resize(n);
-    dissipation_slide.assign(n, 0.0);
+    result.assign(n, WallResult{});
   }
 };
 

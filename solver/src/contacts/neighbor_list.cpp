@@ -166,8 +166,11 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
   for (std::size_t i = 0; i < n; ++i) body_pair_offset[i + 1] += body_pair_offset[i];
   body_pair_entry.resize(static_cast<std::size_t>(body_pair_offset[n]));
   std::vector<std::int32_t> fill(body_pair_offset.begin(), body_pair_offset.end() - 1);
+  pair_entry_slot.resize(2 * pairs.size());
   for (std::size_t p = 0; p < pairs.size(); ++p) {
+    pair_entry_slot[2 * p] = fill[pairs.a[p]];
     body_pair_entry[fill[pairs.a[p]]++] = static_cast<std::int32_t>(2 * p);
+    pair_entry_slot[2 * p + 1] = fill[pairs.b[p]];
     body_pair_entry[fill[pairs.b[p]]++] = static_cast<std::int32_t>(2 * p + 1);
   }
 }

@@ -36,6 +36,8 @@ class NeighborList {
 
   // Incidence of pairs on bodies, in increasing pair order: entry = 2 p + (body is b).
   std::vector<std::int32_t> body_pair_offset, body_pair_entry;
+  // The inverse: where entry 2 p + (body is b) sits in body_pair_entry.
+  std::vector<std::int32_t> pair_entry_slot;
   // Wall contacts of sphere i are [body_wall_offset[i], body_wall_offset[i+1]).
   std::vector<std::int32_t> body_wall_offset;
 
