@@ -106,7 +106,7 @@ def test_result_follows_the_hdf5_contract(tiny_run):
 
 def test_results_do_not_depend_on_threads_and_survive_kill_and_resume(tmp_path, tiny_run):
     """Interrupt a 2-thread run with SIGTERM, resume it: the series equals the
-    uninterrupted 1-thread run bit for bit."""
+    uninterrupted 1-thread run bit for bit, and the wall time counts both parts."""
     text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
     p = write(tmp_path, text)
     out = tmp_path / "resumed.h5"
@@ -118,10 +118,16 @@ def test_results_do_not_depend_on_threads_and_survive_kill_and_resume(tmp_path, 
     assert proc.returncode == 143, err  # interrupted, not finished
     assert (tmp_path / "resumed.h5.checkpoint").exists()
     assert not out.exists()
+    with h5py.File(tmp_path / "resumed.h5.checkpoint") as f:
+        before = float(f.attrs["wall_time_s"])
+    assert 0.2 < before < 30  # the killed process ran for about 0.8 s
     r = triax("run", p, "-o", out, "--threads", "2")
     assert r.returncode == 0, r.stderr
     assert "resuming from" in r.stderr
     assert not (tmp_path / "resumed.h5.checkpoint").exists()
+    # The result reports the wall time of the whole run, both processes.
+    with h5py.File(out) as f:
+        assert float(f.attrs["wall_time_s"]) > before
     a, b = results.load_series(tiny_run), results.load_series(out)
     assert a.keys() == b.keys()
     for k in a:

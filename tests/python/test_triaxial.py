@@ -119,10 +119,15 @@ def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
     assert proc.returncode == 143, err
     assert "preparation search" in err and journal.exists() and not out.exists()
     assert (tmp_path / "resumed.h5.search-trial").exists()
+    with h5py.File(tmp_path / "resumed.h5.search-trial") as f:
+        killed_after = float(f.attrs["wall_time_s"])
+    assert killed_after > 0
     r = triax("run", SCENE, "-o", out, "--threads", "2")
     assert r.returncode == 0, r.stderr
     assert "resuming the preparation search" in r.stderr
     assert "resuming the search trial" in r.stderr
+    with h5py.File(out) as f:  # the whole run's wall time, the killed part too
+        assert float(f.attrs["wall_time_s"]) > killed_after
     for left in ("search", "search-best", "search-trial"):
         assert not (tmp_path / f"resumed.h5.{left}").exists(), left
     a, b = results.load_series(dense), results.load_series(out)

@@ -95,7 +95,10 @@ class Progress {
   void finish() {
     if (!quiet_ && tty_) std::fprintf(stderr, "\n");
   }
-  double elapsed() const { return seconds(now() - start_); }
+  // Wall time of the whole run: this process plus what earlier processes of
+  // a resumed run spent (kept in its state files).
+  double elapsed() const { return earlier_s_ + seconds(now() - start_); }
+  void add_earlier(double s) { earlier_s_ = std::max(earlier_s_, s); }
 
  private:
   using clock = std::chrono::steady_clock;
@@ -105,6 +108,7 @@ class Progress {
   clock::time_point start_, last_;
   std::int64_t last_step_ = -1;  // -1: no line yet
   double last_progress_ = 0, last_wall_ = 0;
+  double earlier_s_ = 0;
 };
 
 struct RunOptions {
@@ -128,6 +132,7 @@ int run(const RunOptions& o, const std::string& command) {
     if (st.scene_yaml != scene.yaml_text)
       throw SceneError(checkpoint + ": checkpoint of another scene; delete it or pass --no-resume");
     test.restore(st.simulation, st.driver, st.series, st.snapshots);
+    progress.add_earlier(st.wall_time_s);
     std::fprintf(stderr, "triax: resuming from %s at step %lld (%s)\n", checkpoint.c_str(),
                  static_cast<long long>(test.simulation().step_count()), test_stage_name(test.stage()));
     resumed = true;
@@ -159,6 +164,7 @@ int run(const RunOptions& o, const std::string& command) {
       } else if (std::ifstream in(journal_file); in) {
         double mu, e;
         while (in >> mu >> e) done[mu] = e;
+        if (!done.empty() && std::filesystem::exists(best_file)) progress.add_earlier(read_state_wall_time(best_file));
         if (!done.empty() && !o.quiet)
           std::fprintf(stderr, "triax: resuming the preparation search from %s (%zu trials done)\n",
                        journal_file.c_str(), done.size());
@@ -169,7 +175,7 @@ int run(const RunOptions& o, const std::string& command) {
         return it == done.end() ? std::nullopt : std::optional<double>(it->second);
       };
       journal.record = [&](double mu, double e, const TriaxialTest& trial, bool best) {
-        if (best) write_state_file(best_file, trial, "search-best");
+        if (best) write_state_file(best_file, trial, "search-best", progress.elapsed());
         done[mu] = e;
         const std::string tmp = journal_file + ".tmp";
         {
@@ -185,7 +191,7 @@ int run(const RunOptions& o, const std::string& command) {
         const double since = std::chrono::duration<double>(now - last_trial_checkpoint).count();
         const bool due = g_signal != 0 || (scene.checkpoint_interval_s > 0 && since >= scene.checkpoint_interval_s);
         if (!due || !trial.checkpoint_safe()) return;
-        write_state_file(trial_file, trial, "search-trial");
+        write_state_file(trial_file, trial, "search-trial", progress.elapsed());
         last_trial_checkpoint = now;
       };
       journal.resume_trial = [&](double mu) -> std::optional<TriaxialTest> {
@@ -195,6 +201,7 @@ int run(const RunOptions& o, const std::string& command) {
         TriaxialTest t(test.trial_scene(mu));
         t.restore(st.simulation, st.driver, st.series, st.snapshots);
         t.stop_after_preparation();
+        progress.add_earlier(st.wall_time_s);
         if (!o.quiet)
           std::fprintf(stderr, "triax: resuming the search trial at %.4g deg from %s (step %lld)\n", mu,
                        trial_file.c_str(), static_cast<long long>(t.simulation().step_count()));
@@ -232,7 +239,7 @@ int run(const RunOptions& o, const std::string& command) {
     const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count();
     if (test.checkpoint_safe() &&
         (interrupted || (scene.checkpoint_interval_s > 0 && since > scene.checkpoint_interval_s))) {
-      write_state_file(checkpoint, test, "checkpoint");
+      write_state_file(checkpoint, test, "checkpoint", progress.elapsed());
       last_checkpoint = std::chrono::steady_clock::now();
       if (interrupted) {
         progress.finish();
@@ -251,7 +258,7 @@ int run(const RunOptions& o, const std::string& command) {
   info.threads = omp_get_max_threads();
   info.command = command;
   if (o.prepare_only)
-    write_state_file(o.output, test, "specimen");
+    write_state_file(o.output, test, "specimen", progress.elapsed());
   else {
     write_result_file(o.output, test, info);
     write_snapshot_xdmf(o.output, test);

@@ -142,11 +142,13 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
   });
 }
 
-void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind) {
+void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
+                      double wall_time_s) {
   write_atomically(path, [&](hid_t f) {
     const SimulationState st = test.simulation().save_state();
     const TriaxialTest::DriverState d = test.driver_state();
     h5::write_attribute(f, "kind", kind);
+    h5::write_attribute(f, "wall_time_s", wall_time_s);
     h5::write_attribute(f, "solver_version", std::string(kVersion));
     h5::write_attribute(f, "scene_yaml", test.scene().yaml_text);
     h5::write_attribute(f, "specimen_key", specimen_key(test.scene()));
@@ -297,6 +299,11 @@ void write_shape_library_file(const std::string& path, const ShapeLibrary& lib) 
   });
 }
 
+double read_state_wall_time(const std::string& path) {
+  h5::Handle f = h5::open_file(path);
+  return H5Aexists(f.id(), "wall_time_s") > 0 ? h5::read_double_attribute(f.id(), "wall_time_s") : 0.0;
+}
+
 LoadedState read_state_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
   LoadedState out;
@@ -304,6 +311,7 @@ LoadedState read_state_file(const std::string& path) {
   out.kind = h5::read_string_attribute(f.id(), "kind");
   out.scene_yaml = h5::read_string_attribute(f.id(), "scene_yaml");
   out.specimen_key = h5::read_string_attribute(f.id(), "specimen_key");
+  if (H5Aexists(f.id(), "wall_time_s") > 0) out.wall_time_s = h5::read_double_attribute(f.id(), "wall_time_s");
   h5::Handle g = h5::open_group(f.id(), "state");
   SimulationState& st = out.simulation;
   st.position = h5::read_vectors(g.id(), "position");

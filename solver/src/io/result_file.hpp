@@ -21,16 +21,22 @@ struct RunInfo {
 void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info);
 
 // State files: `kind` is "checkpoint" or "specimen".
-void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind);
+// wall_time_s: the run's wall time so far (all its processes), so that a
+// resumed run reports the time of the whole run.
+void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
+                      double wall_time_s = 0);
 
 struct LoadedState {
   std::string kind, scene_yaml, specimen_key;
+  double wall_time_s = 0;  // of the run up to this state (0 in files from before it was kept)
   SimulationState simulation;
   TriaxialTest::DriverState driver;
   SeriesRecorder series;
   std::vector<Snapshot> snapshots;
 };
 LoadedState read_state_file(const std::string& path);
+// Only the wall time kept in a state file (0 if it has none).
+double read_state_wall_time(const std::string& path);
 
 // Figure 1's curves from the single-contact driver: /normal, /tangential,
 // /rolling with unit-tagged datasets; stiffnesses and caps as attributes.
