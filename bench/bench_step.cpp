@@ -4,7 +4,8 @@
 // working directory (bench_packing_<model>_<N>.h5).
 //   build/bench/triax_bench --benchmark_filter=DenseStep
 // FeatureCost switches one feature of the SM step off at a time (rolling
-// resistance, energy bookkeeping) to show what each costs.
+// resistance, energy bookkeeping), or one that is off by default on (sphere
+// orientations, wall friction), to show what each costs.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -104,7 +105,8 @@ void DenseStepC6(benchmark::State& state) {
 }
 
 // Args: feature switched (0 none, 1 rolling resistance off, 2 energy bookkeeping off,
-// 3 sphere orientations on: off by default, no physics needs them), threads.
+// 3 sphere orientations on: off by default, no physics needs them; 4 wall friction on
+// at the platens), threads.
 void FeatureCost(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   Simulation sim = packing(5000).simulation();
@@ -114,8 +116,10 @@ void FeatureCost(benchmark::State& state) {
   }
   if (state.range(0) == 2) sim.settings.track_energy = false;
   if (state.range(0) == 3) sim.settings.track_sphere_orientation = true;
+  if (state.range(0) == 4)  // rough platens (the wall roughness study): the tangential law at the z walls
+    for (int w : {4, 5}) sim.set_wall_friction(w, 18.0);
   static const char* label[] = {"all features", "no rolling resistance", "no energy bookkeeping",
-                                "plus sphere orientations"};
+                                "plus sphere orientations", "plus wall friction"};
   state.SetLabel(label[state.range(0)]);
   time_steps(state, sim);
 }
@@ -133,7 +137,7 @@ void Skin(benchmark::State& state) {
 
 BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Args({4, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK(Skin)->Args({10, 1})->Args({25, 1})->Args({50, 1})->Args({100, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
