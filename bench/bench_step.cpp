@@ -3,6 +3,7 @@
 // Each packing is prepared once with the triaxial driver and cached in the
 // working directory (bench_packing_<model>_<N>.h5).
 //   build/bench/triax_bench --benchmark_filter=DenseStep
+//   (DenseStep/8000 and DenseStepC6/11000 are the paper-size specimens.)
 // FeatureCost switches one feature of the SM step off at a time (rolling
 // resistance, energy bookkeeping), or one that is off by default on (sphere
 // orientations, wall friction), to show what each costs.
@@ -43,6 +44,18 @@ TriaxialScene packing_scene(int grains, const std::string& model) {
   s.preparation_friction_deg = 3.5;
   s.preparation_wall_speed_m_s = 1.0;
   s.settle_kinetic_ratio = 1e-3;
+  if (grains >= 8000) {
+    // The paper-size packings (SM 10 cm, about 8,000 spheres; C6 about 11,000
+    // clusters): prepared at 100x the density and, for clusters, with the
+    // cluster sets' settle rule, as scenes/paper_size/ does, or the one-off
+    // preparation takes hours. The smaller packings keep their settings, so
+    // their cached files stay what earlier measurements used.
+    s.preparation_density_scaling = 100;
+    if (model != "spheres") {
+      s.settle_kinetic_ratio = 3e-3;
+      s.settle_void_ratio_change = 3e-3;
+    }
+  }
   return s;
 }
 
@@ -137,6 +150,11 @@ void Skin(benchmark::State& state) {
 
 BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+// At the paper's size ([performance]: the SM baseline's 10 cm cube and about
+// 11,000 six-sphere clusters); their packings are prepared on first use (tens
+// of minutes), so filter them out for a quick run.
+BENCHMARK(DenseStep)->Args({8000, 1})->Args({8000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(DenseStepC6)->Args({11000, 1})->Args({11000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Args({4, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK(Skin)->Args({10, 1})->Args({25, 1})->Args({50, 1})->Args({100, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
