@@ -299,9 +299,16 @@ void write_shape_library_file(const std::string& path, const ShapeLibrary& lib) 
   });
 }
 
+namespace {
+// State files from before the wall time was kept have none: 0.
+double wall_time_attribute(hid_t f) {
+  return H5Aexists(f, "wall_time_s") > 0 ? h5::read_double_attribute(f, "wall_time_s") : 0.0;
+}
+}  // namespace
+
 double read_state_wall_time(const std::string& path) {
   h5::Handle f = h5::open_file(path);
-  return H5Aexists(f.id(), "wall_time_s") > 0 ? h5::read_double_attribute(f.id(), "wall_time_s") : 0.0;
+  return wall_time_attribute(f.id());
 }
 
 LoadedState read_state_file(const std::string& path) {
@@ -311,7 +318,7 @@ LoadedState read_state_file(const std::string& path) {
   out.kind = h5::read_string_attribute(f.id(), "kind");
   out.scene_yaml = h5::read_string_attribute(f.id(), "scene_yaml");
   out.specimen_key = h5::read_string_attribute(f.id(), "specimen_key");
-  if (H5Aexists(f.id(), "wall_time_s") > 0) out.wall_time_s = h5::read_double_attribute(f.id(), "wall_time_s");
+  out.wall_time_s = wall_time_attribute(f.id());
   h5::Handle g = h5::open_group(f.id(), "state");
   SimulationState& st = out.simulation;
   st.position = h5::read_vectors(g.id(), "position");
