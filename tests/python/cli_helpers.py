@@ -1,5 +1,6 @@
 """Shared helpers for tests that run the `triax` executable."""
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -38,3 +39,28 @@ def snakemake_smoke(*extra):
     snakemake = str(Path(sys.executable).parent / "snakemake")
     return subprocess.run([snakemake, "smoke", *extra, "--cores", "2", "--config", f"triax={triax_bin()}"], cwd=REPO,
                           capture_output=True, text=True, env=triax_env())
+
+
+# What a copy of the workflow leaves behind: build products, results and
+# Snakemake's own state of this checkout.
+NOT_COPIED = {".git", ".venv", "build", "results", ".snakemake", ".pytest_cache", "logs", "benchmarks",
+              "__pycache__", "bench_run"}
+
+
+def workflow_copy(dest):
+    """A copy of the workflow (Snakefile, rules, studies, config, scripts, ...)
+    at `dest`, with its own empty results/ and .snakemake/. Snakemake commands
+    that only read the workflow (dry runs, lint, list-rules) run there: in this
+    checkout another test process may be running the smoke workflow at the
+    same moment, and a dry run reads the lock files that run writes and
+    deletes."""
+    dest = Path(dest)
+    dest.mkdir(parents=True, exist_ok=True)
+    for p in REPO.iterdir():
+        if p.name in NOT_COPIED:
+            continue
+        if p.is_dir():
+            shutil.copytree(p, dest / p.name, symlinks=True, ignore=shutil.ignore_patterns(*NOT_COPIED))
+        else:
+            shutil.copy2(p, dest / p.name)
+    return dest

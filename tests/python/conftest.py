@@ -27,3 +27,10 @@ def smoke_outputs():
     r = snakemake_smoke()
     assert r.returncode == 0, r.stderr[-3000:]
     return Path(__file__).resolve().parents[2] / "results" / "smoke"
+
+
+@pytest.fixture(scope="session")
+def workflow_dir(tmp_path_factory):
+    """A copy of the workflow for dry runs (cli_helpers.workflow_copy)."""
+    from cli_helpers import workflow_copy
+    return workflow_copy(tmp_path_factory.mktemp("workflow"))

@@ -97,10 +97,10 @@ def test_a_missing_reference_is_an_error(tmp_path, ladder):
     assert r.returncode != 0 and "reference case 'nope'" in r.stderr
 
 
-def test_convergence_target_plans_one_specimen_for_every_case():
+def test_convergence_target_plans_one_specimen_for_every_case(workflow_dir):
     r = subprocess.run([str(REPO / ".venv/bin/snakemake"), "-n", "--forceall", "--ignore-incomplete", "convergence", "--cores", "2",
-                        "--config", f"triax={triax_bin()}"], cwd=REPO, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr[-2000:]
+                        "--config", f"triax={triax_bin()}"], cwd=workflow_dir, capture_output=True, text=True)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-2000:]
     study = yaml.safe_load((REPO / "studies/convergence.yaml").read_text())
     for case in study["cases"]:
         assert f"results/paper/convergence/{case}/result.h5" in r.stdout, case

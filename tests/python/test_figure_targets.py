@@ -23,31 +23,31 @@ def test_every_study_names_paper_figures():
         assert figs and all(f in FIGURES for f in figs), (path.name, figs)
 
 
-def test_every_figure_and_table_is_a_target_of_the_workflow():
-    r = subprocess.run([str(SNAKEMAKE), "--list-rules"], cwd=REPO, capture_output=True, text=True)
+def test_every_figure_and_table_is_a_target_of_the_workflow(workflow_dir):
+    r = subprocess.run([str(SNAKEMAKE), "--list-rules"], cwd=workflow_dir, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     rules = set(r.stdout.split())
     missing = [f for f in FIGURES if f not in rules]
     assert not missing, missing
 
 
-def test_table1_dry_run_plans_the_shape_table():
-    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "1", "table1", "--config", "scale=smoke"], cwd=REPO,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
+def test_table1_dry_run_plans_the_shape_table(workflow_dir):
+    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "1", "table1", "--config", "scale=smoke"],
+                       cwd=workflow_dir, capture_output=True, text=True)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
 
 
-def test_snakemake_lint_passes():
-    r = subprocess.run([str(SNAKEMAKE), "--lint"], cwd=REPO, capture_output=True, text=True)
+def test_snakemake_lint_passes(workflow_dir):
+    r = subprocess.run([str(SNAKEMAKE), "--lint"], cwd=workflow_dir, capture_output=True, text=True)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
 
 
-def test_dry_run_of_all_lists_every_runnable_case_at_each_scale():
+def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
     for scale in ("smoke", "fast", "paper"):
         r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "2", "all", "--config", f"scale={scale}"],
-                           cwd=REPO, capture_output=True, text=True)
-        assert r.returncode == 0, (scale, r.stderr[-2000:])
+                           cwd=workflow_dir, capture_output=True, text=True)
+        assert r.returncode == 0, (scale, (r.stdout + r.stderr)[-2000:])
         for path in sorted((REPO / "studies").glob("*.yaml")):
             if path.stem == "base_sets":
                 continue

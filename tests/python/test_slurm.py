@@ -16,16 +16,13 @@ from pathlib import Path
 
 import pytest
 
-from cli_helpers import REPO, triax_bin
+from cli_helpers import REPO, triax_bin, workflow_copy
 from test_workflow import SNAKEMAKE, runnable_smoke_cases
 from triaxdem import results
 
 PROFILE = REPO / "profiles" / "slurm"
 SCRIPT = REPO / "scripts" / "slurm_localhost.sh"
 SLURM_COMMANDS = ("sbatch", "srun", "sinfo", "squeue", "sacct", "sacctmgr", "scontrol", "scancel", "sshare")
-# What the workflow needs of the repository; results/ and .snakemake/ start empty.
-NOT_COPIED = {".git", ".venv", "build", "results", ".snakemake", ".pytest_cache", "logs", "benchmarks",
-              "__pycache__"}
 
 
 def _env(**extra):
@@ -49,17 +46,17 @@ def _dry_run_env(tmp_path, **extra):
     return env
 
 
-def _dry_run(env):
+def _dry_run(env, workdir):
     return subprocess.run([SNAKEMAKE, "--profile", str(PROFILE), "-n", "smoke", "--forceall", "--ignore-incomplete",
                            "--config", f"triax={triax_bin()}"],
-                          cwd=REPO, capture_output=True, text=True, env=env, timeout=300)
+                          cwd=workdir, capture_output=True, text=True, env=env, timeout=300)
 
 
-def test_profile_dry_run_needs_no_slurm(tmp_path):
+def test_profile_dry_run_needs_no_slurm(tmp_path, workflow_dir):
     env = _dry_run_env(tmp_path)
     assert not any(shutil.which(c, path=env["PATH"]) for c in SLURM_COMMANDS)
-    r = _dry_run(env)
-    assert r.returncode == 0, r.stderr[-3000:]
+    r = _dry_run(env, workflow_dir)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     assert "Using profile" in r.stdout + r.stderr
     for study, case in runnable_smoke_cases():
         assert f"results/smoke/{study}/{case}/result.h5" in r.stdout
@@ -70,9 +67,9 @@ def test_profile_dry_run_needs_no_slurm(tmp_path):
     assert "slurm_partition" not in r.stdout and "slurm_account" not in r.stdout
 
 
-def test_profile_takes_partition_and_account_from_the_environment(tmp_path):
-    r = _dry_run(_dry_run_env(tmp_path, TRIAX_SLURM_PARTITION="compute", TRIAX_SLURM_ACCOUNT="proj123"))
-    assert r.returncode == 0, r.stderr[-3000:]
+def test_profile_takes_partition_and_account_from_the_environment(tmp_path, workflow_dir):
+    r = _dry_run(_dry_run_env(tmp_path, TRIAX_SLURM_PARTITION="compute", TRIAX_SLURM_ACCOUNT="proj123"), workflow_dir)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     assert re.search(r"rule prepare:(?:\n .*)*\n +resources: .*slurm_partition=compute, slurm_account=proj123",
                      r.stdout)
 
@@ -98,17 +95,6 @@ def slurm_cluster():
         subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True, timeout=300)
 
 
-def _workflow_copy(dest):
-    for p in REPO.iterdir():
-        if p.name in NOT_COPIED:
-            continue
-        if p.is_dir():
-            shutil.copytree(p, dest / p.name, symlinks=True, ignore=shutil.ignore_patterns(*NOT_COPIED))
-        else:
-            shutil.copy2(p, dest / p.name)
-    return dest
-
-
 # What goes through SLURM: by default the smoke cases of the sphere (SM)
 # studies (13 SLURM jobs, about 3 minutes on 2 cores, which keeps CI within
 # its budget; every job takes the same path through the plugin), or
@@ -120,7 +106,7 @@ FULL_SMOKE = os.environ.get("TRIAX_SLURM_TARGET", "") == "smoke"
 def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
     cases = runnable_smoke_cases() if FULL_SMOKE else runnable_smoke_cases(bases=("SM",))
     targets = ["smoke"] if FULL_SMOKE else sorted({study for study, _ in cases})
-    work = _workflow_copy(tmp_path / "repo")
+    work = workflow_copy(tmp_path / "repo")
     # The solver as it is now: a rebuild during the minutes of the run must not
     # give specimens and loading runs different binaries.
     triax = shutil.copy2(triax_bin(), work / "triax")
