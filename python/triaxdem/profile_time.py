@@ -1,0 +1,140 @@
+"""How long a profile's simulations took, from the workflow's `benchmark:` files.
+
+    python -m triaxdem.profile_time results/fast [--cores 2] [--csv out.csv]
+
+Every `prepare` job writes results/<scale>/specimens/<key>.benchmark.tsv and
+every `run` job results/<scale>/<study>/<case>/benchmark.tsv (Snakemake's
+columns: `s` wall seconds, `cpu_time` CPU seconds, `max_rss` MB, ...). This
+sums them per rule and estimates the profile's wall time on N cores.
+
+Why CPU time and not `s`: a job's wall time counts whatever else the machine
+did meanwhile (another job on the same core, or a stopped process), its CPU
+time only the job itself. A single-thread job alone on a core takes its CPU
+time in wall time, so N cores working through single-thread jobs need about
+sum(cpu) / N, and never less than the longest job: that is the estimate
+printed. A job that was killed and resumed has a benchmark file of its last
+process only (the earlier processes' time is not in it); such jobs are
+counted and reported, as their time is a lower bound.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass
+class JobTime:
+    rule: str         # "prepare" or "run"
+    name: str         # specimen key, or study/case
+    wall_s: float     # Snakemake's `s`
+    cpu_s: float      # Snakemake's `cpu_time`
+    max_rss_mb: float
+    resumed: bool     # a checkpoint of an earlier process was there (time is a lower bound)
+
+
+def _read_benchmark(path: Path) -> dict[str, float]:
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh, delimiter="\t"))
+    if not rows:
+        raise ValueError(f"{path}: no row")
+    row = rows[-1]  # one row per repeat; the workflow runs each job once
+
+    def number(key):
+        try:
+            return float(row[key])
+        except (KeyError, TypeError, ValueError):
+            raise ValueError(f"{path}: column {key!r} missing or not a number") from None
+
+    return {"s": number("s"), "cpu_time": number("cpu_time"), "max_rss": number("max_rss")}
+
+
+def _was_resumed(log: Path) -> bool:
+    """The solver's log says so when it picks up an earlier process's state."""
+    try:
+        text = log.read_text(errors="replace")
+    except OSError:
+        return False
+    return "resum" in text
+
+
+def collect(results_dir) -> list[JobTime]:
+    root = Path(results_dir)
+    if not root.is_dir():
+        raise FileNotFoundError(f"{root}: no such results directory")
+    jobs = []
+    for path in sorted(root.glob("specimens/*.benchmark.tsv")):
+        b = _read_benchmark(path)
+        key = path.name[: -len(".benchmark.tsv")]
+        jobs.append(JobTime("prepare", key, b["s"], b["cpu_time"], b["max_rss"],
+                            _was_resumed(path.with_name(key + ".log"))))
+    for path in sorted(root.glob("*/*/benchmark.tsv")):
+        if path.parts[-3] == "specimens":
+            continue
+        b = _read_benchmark(path)
+        jobs.append(JobTime("run", f"{path.parts[-3]}/{path.parts[-2]}", b["s"], b["cpu_time"], b["max_rss"],
+                            _was_resumed(path.with_name("run.log"))))
+    return jobs
+
+
+def estimate_wall_s(jobs: list[JobTime], cores: int) -> float:
+    """sum(cpu) / cores, and at least the longest job."""
+    if not jobs:
+        return 0.0
+    return max(sum(j.cpu_s for j in jobs) / cores, max(j.cpu_s for j in jobs))
+
+
+def _hms(seconds: float) -> str:
+    s = int(round(seconds))
+    return f"{s // 3600} h {s % 3600 // 60:02d} min" if s >= 3600 else f"{s // 60} min {s % 60:02d} s"
+
+
+def summary(jobs: list[JobTime], cores: int) -> str:
+    lines = ["| rule | jobs | resumed | CPU time | wall time (as run) | longest job (CPU) |",
+             "|---|---|---|---|---|---|"]
+    for rule in ("prepare", "run"):
+        js = [j for j in jobs if j.rule == rule]
+        if not js:
+            continue
+        longest = max(js, key=lambda j: j.cpu_s)
+        lines.append(f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.cpu_s for j in js))} | "
+                     f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.cpu_s)} ({longest.name}) |")
+    lines.append("")
+    lines.append(f"estimated wall time on {cores} cores, one single-thread job per core: "
+                 f"{_hms(estimate_wall_s(jobs, cores))}")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results_dir", help="results/<scale> of a workflow run")
+    ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--csv", help="also write every job's times here")
+    a = ap.parse_args(argv)
+    if a.cores < 1:
+        print("profile_time: error: --cores must be at least 1", file=sys.stderr)
+        return 2
+    try:
+        jobs = collect(a.results_dir)
+    except (OSError, ValueError) as e:
+        print(f"profile_time: error: {e}", file=sys.stderr)
+        return 1
+    if not jobs:
+        print(f"profile_time: error: {a.results_dir}: no benchmark.tsv of a prepare or run job", file=sys.stderr)
+        return 1
+    print(summary(jobs, a.cores))
+    if a.csv:
+        tmp = Path(a.csv + ".tmp")
+        with open(tmp, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed"])
+            for j in jobs:
+                w.writerow([j.rule, j.name, j.wall_s, j.cpu_s, j.max_rss_mb, int(j.resumed)])
+        tmp.replace(a.csv)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,68 @@
+"""triaxdem.profile_time: a profile's simulation time from the benchmark files."""
+import pytest
+
+from triaxdem import profile_time
+
+HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+
+
+def _bench(path, wall, cpu, rss=20.0):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(HEADER + f"{wall}\t0:00:00\t{rss}\t1\t1\t1\t0\t0\t50\t{cpu}\n")
+
+
+@pytest.fixture
+def results(tmp_path):
+    root = tmp_path / "results" / "fast"
+    _bench(root / "specimens/aaa.benchmark.tsv", 6000.0, 400.0)  # stopped for a while: wall >> cpu
+    (root / "specimens/aaa.log").write_text("triax: resuming the search trial at 0 deg from x (step 10)\n")
+    _bench(root / "specimens/bbb.benchmark.tsv", 30.0, 20.0)
+    _bench(root / "void_ratio/dense/benchmark.tsv", 300.0, 290.0, rss=80.0)
+    _bench(root / "void_ratio/loose/benchmark.tsv", 310.0, 300.0)
+    (root / "void_ratio/loose/run.log").write_text("loading: eps1 1 %\n")
+    return root
+
+
+def test_jobs_are_found_per_rule_with_their_cpu_time(results):
+    jobs = {(j.rule, j.name): j for j in profile_time.collect(results)}
+    assert set(jobs) == {("prepare", "aaa"), ("prepare", "bbb"), ("run", "void_ratio/dense"),
+                         ("run", "void_ratio/loose")}
+    assert jobs["prepare", "aaa"].cpu_s == 400.0 and jobs["prepare", "aaa"].wall_s == 6000.0
+    assert jobs["prepare", "aaa"].resumed and not jobs["prepare", "bbb"].resumed
+    assert not jobs["run", "void_ratio/loose"].resumed
+    assert jobs["run", "void_ratio/dense"].max_rss_mb == 80.0
+
+
+def test_estimate_is_cpu_over_cores_but_never_below_the_longest_job(results):
+    jobs = profile_time.collect(results)
+    assert profile_time.estimate_wall_s(jobs, 2) == pytest.approx((400 + 20 + 290 + 300) / 2)
+    assert profile_time.estimate_wall_s(jobs, 1) == pytest.approx(1010)
+    assert profile_time.estimate_wall_s(jobs, 64) == pytest.approx(400)  # the longest job
+    assert profile_time.estimate_wall_s([], 2) == 0.0
+
+
+def test_cli_prints_the_table_and_writes_the_csv(results, tmp_path, capsys):
+    out = tmp_path / "times.csv"
+    assert profile_time.main([str(results), "--cores", "2", "--csv", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "| prepare | 2 | 1 | 7 min 00 s |" in text
+    assert "| run | 2 | 0 | 9 min 50 s |" in text
+    assert "on 2 cores, one single-thread job per core: 8 min 25 s" in text
+    lines = out.read_text().splitlines()
+    assert lines[0] == "rule,name,wall_s,cpu_s,max_rss_mb,resumed" and len(lines) == 5
+    assert not out.with_name(out.name + ".tmp").exists()
+
+
+def test_bad_input_is_one_line_naming_the_file(results, tmp_path, capsys):
+    assert profile_time.main([str(tmp_path / "nope")]) == 1
+    assert "nope: no such results directory" in capsys.readouterr().err
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert profile_time.main([str(empty)]) == 1
+    assert "no benchmark.tsv" in capsys.readouterr().err
+    bad = results / "void_ratio/dense/benchmark.tsv"
+    bad.write_text(HEADER + "x\t0\t1\t1\t1\t1\t0\t0\t50\t1\n")
+    assert profile_time.main([str(results)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "void_ratio/dense/benchmark.tsv: column 's'" in err and len(err.splitlines()) == 1
+    assert profile_time.main([str(results), "--cores", "0"]) == 2
