@@ -275,7 +275,8 @@ int run(const RunOptions& o, const std::string& command) {
     std::fprintf(stderr, "triax: wrote %s (%lld steps, %.1f s", o.output.c_str(),
                  static_cast<long long>(test.simulation().step_count()), info.wall_time_s);
     for (int s = 0; s < kStageCount; ++s) std::fprintf(stderr, "; %s %.0f %%", stage_name(s), 100 * st[s] / total);
-    std::fprintf(stderr, ")\n");
+    // Builds of this process's last simulation (the last trial of a search, then the loading).
+    std::fprintf(stderr, "; %zu neighbour-list builds)\n", test.simulation().neighbor_list().build_count());
     std::fprintf(stderr, "triax: prepared e = %.4f (interior %.4f)\n", test.prepared_void_ratio(),
                  test.prepared_void_ratio_interior());
   }
