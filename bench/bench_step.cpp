@@ -31,7 +31,7 @@ TriaxialScene packing_scene(int grains, const std::string& model) {
   s.d_max_m = 0.0075;
   s.void_ratio = 0.53;
   // Edge for `grains` grains of mean volume pi/6 E[d^3] at e0.
-  const double unit_volume = model == "spheres" ? 3.14159265358979 / 6 : ShapeLibrary::instance().shape(model).mass.volume;
+  const double unit_volume = model == "spheres" ? 3.14159265358979 / 6 : ShapeLibrary::instance().shape(model).mass().volume;
   const double mean_volume = unit_volume * (std::pow(s.d_max_m, 4) - std::pow(s.d_min_m, 4)) /
                              (4 * (s.d_max_m - s.d_min_m));
   if (model != "spheres") {  // set C6: no contact moments, mu = 30 deg

@@ -29,7 +29,7 @@ class StageClock {
 
 std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, const Quat& q) {
   const ClusterShape& shape = ShapeLibrary::instance().shapes().at(static_cast<std::size_t>(shape_index));
-  const UnionMassProperties& u = shape.mass;  // unit diameter, unit density
+  const UnionMassProperties& u = shape.mass();  // unit diameter, unit density
   const double rho = material.density_kg_m3;
   const std::size_t c = clusters.size();
   if (clusters.member_begin.empty()) clusters.member_begin.push_back(static_cast<std::int32_t>(spheres.size()));

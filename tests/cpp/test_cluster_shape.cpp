@@ -235,9 +235,9 @@ TEST(ClusterShape, AspectIndexDoesNotDependOnOrientation) {
     std::vector<MemberSphere> moved = s.members;
     for (MemberSphere& m : moved) m.centre = q * m.centre + shift;
     const ShapeIndexes ix = shape_indexes(moved);
-    EXPECT_LT(rel(ix.a, s.indexes.a), 1e-4) << name;
-    EXPECT_LT(rel(ix.c1, s.indexes.c1), 1e-4) << name;
-    EXPECT_LT(rel(ix.c2, s.indexes.c2), 1e-3) << name;
+    EXPECT_LT(rel(ix.a, s.indexes().a), 1e-4) << name;
+    EXPECT_LT(rel(ix.c1, s.indexes().c1), 1e-4) << name;
+    EXPECT_LT(rel(ix.c2, s.indexes().c2), 1e-3) << name;
     const Mat3 axes = principal_frame(moved, union_mass_properties(moved).inertia);
     EXPECT_NEAR(axes.determinant(), 1.0, 1e-9) << name;
   }
@@ -245,7 +245,7 @@ TEST(ClusterShape, AspectIndexDoesNotDependOnOrientation) {
 
 TEST(ClusterShape, OctahedralClusterHasAspectOneAlthoughFeretWidthsDiffer) {
   const ClusterShape& c6 = ShapeLibrary::instance().shape("C6");
-  EXPECT_NEAR(c6.indexes.a, 1.0, 1e-9);
+  EXPECT_NEAR(c6.indexes().a, 1.0, 1e-9);
   // the width across two arms is smaller than along an arm
   const double diagonal = width_along(c6.members, Vec3(1, 1, 0));
   EXPECT_LT(diagonal, 0.9 * width_along(c6.members, Vec3::UnitX()));
@@ -283,10 +283,10 @@ TEST(ShapeLibrary, C6IsShapeC) {
     EXPECT_EQ(c6.members[k].centre, c.members[k].centre);
     EXPECT_EQ(c6.members[k].radius, c.members[k].radius);
   }
-  EXPECT_EQ(c6.indexes.a, c.indexes.a);
-  EXPECT_EQ(c6.indexes.c1, c.indexes.c1);
-  EXPECT_EQ(c6.indexes.c2, c.indexes.c2);
-  EXPECT_EQ(c6.mass.volume, c.mass.volume);
+  EXPECT_EQ(c6.indexes().a, c.indexes().a);
+  EXPECT_EQ(c6.indexes().c1, c.indexes().c1);
+  EXPECT_EQ(c6.indexes().c2, c.indexes().c2);
+  EXPECT_EQ(c6.mass().volume, c.mass().volume);
 }
 
 TEST(ShapeLibrary, ShapesReproduceTableIAndThePythonIndexes) {
@@ -302,20 +302,20 @@ TEST(ShapeLibrary, ShapesReproduceTableIAndThePythonIndexes) {
     EXPECT_EQ(s.target_c1, y["target"]["c1"].as<double>());
     EXPECT_EQ(s.target_c2, y["target"]["c2"].as<double>());
     // within 3 % of Table I
-    EXPECT_LT(rel(s.indexes.a, s.target_a), 0.03);
-    EXPECT_LT(rel(s.indexes.c1, s.target_c1), 0.03);
-    EXPECT_LT(rel(s.indexes.c2, s.target_c2), 0.03);
+    EXPECT_LT(rel(s.indexes().a, s.target_a), 0.03);
+    EXPECT_LT(rel(s.indexes().c1, s.target_c1), 0.03);
+    EXPECT_LT(rel(s.indexes().c2, s.target_c2), 0.03);
     // within 0.2 % of what the Python code computed
-    EXPECT_LT(rel(s.indexes.a, y["a"].as<double>()), 2e-3);
-    EXPECT_LT(rel(s.indexes.c1, y["c1"].as<double>()), 2e-3);
-    EXPECT_LT(rel(s.indexes.c2, y["c2"].as<double>()), 2e-3);
+    EXPECT_LT(rel(s.indexes().a, y["a"].as<double>()), 2e-3);
+    EXPECT_LT(rel(s.indexes().c1, y["c1"].as<double>()), 2e-3);
+    EXPECT_LT(rel(s.indexes().c2, y["c2"].as<double>()), 2e-3);
     // volume and principal moments per volume as stored (the same quadrature)
-    EXPECT_LT(rel(s.mass.volume, y["volume"].as<double>()), 1e-4);
+    EXPECT_LT(rel(s.mass().volume, y["volume"].as<double>()), 1e-4);
     for (int a = 0; a < 3; ++a)
-      EXPECT_LT(rel(s.mass.inertia(a, a) / s.mass.volume, y["inertia_per_volume"][a].as<double>()), 1e-4) << a;
+      EXPECT_LT(rel(s.mass().inertia(a, a) / s.mass().volume, y["inertia_per_volume"][a].as<double>()), 1e-4) << a;
     std::printf("%-2s a %.5f (stored %.4f) c1 %.5f (stored %.4f) c2 %.5f (stored %.4f) V %.7f (stored %.7f)\n",
-                name.c_str(), s.indexes.a, y["a"].as<double>(), s.indexes.c1, y["c1"].as<double>(), s.indexes.c2,
-                y["c2"].as<double>(), s.mass.volume, y["volume"].as<double>());
+                name.c_str(), s.indexes().a, y["a"].as<double>(), s.indexes().c1, y["c1"].as<double>(), s.indexes().c2,
+                y["c2"].as<double>(), s.mass().volume, y["volume"].as<double>());
   }
 }
 
@@ -332,12 +332,12 @@ TEST(ShapeLibrary, ShapesAreNormalised) {
       EXPECT_NEAR(s.members[k].radius, spheres[k][3].as<double>(), 2e-6);
     }
     // origin at the centre of mass, axes principal
-    EXPECT_LT(s.mass.centre_of_mass.norm(), 1e-4);
-    const double largest = s.mass.principal_moments.maxCoeff();
+    EXPECT_LT(s.mass().centre_of_mass.norm(), 1e-4);
+    const double largest = s.mass().principal_moments.maxCoeff();
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
         if (a != b) {
-          EXPECT_LT(std::abs(s.mass.inertia(a, b)), 1e-4 * largest) << a << b;
+          EXPECT_LT(std::abs(s.mass().inertia(a, b)), 1e-4 * largest) << a << b;
         }
     // grain diameter = enclosing diameter = 1, about the origin
     const EnclosingSphere e = enclosing_sphere(s.members);
@@ -369,7 +369,7 @@ TEST(ShapeLibrary, MixturesReproduceTableI) {
     EXPECT_LT(rel(ix.c2, stored[name]["mean"]["c2"].as<double>()), 2e-3);
     // the number-weighted mean of the members
     double c1 = 0;
-    for (const std::string& s : m.shapes) c1 += lib.shape(s).indexes.c1;
+    for (const std::string& s : m.shapes) c1 += lib.shape(s).indexes().c1;
     EXPECT_NEAR(ix.c1, c1 / 3.0, 1e-12);
   }
 }
@@ -391,7 +391,7 @@ TEST(ShapeLibrary, IndexTableCsv) {
     ASSERT_EQ(f.size(), 4u) << line;
     EXPECT_EQ(f[0], name);
     const bool mixture = name.size() == 1 && std::isupper(static_cast<unsigned char>(name[0]));
-    const ShapeIndexes ix = mixture ? lib.mixture_indexes(lib.mixture(name)) : lib.shape(name).indexes;
+    const ShapeIndexes ix = mixture ? lib.mixture_indexes(lib.mixture(name)) : lib.shape(name).indexes();
     char expect[96];
     std::snprintf(expect, sizeof expect, "%s,%.4f,%.4f,%.4f", name.c_str(), ix.a, ix.c1, ix.c2);
     EXPECT_EQ(line, expect);

@@ -16,7 +16,7 @@ namespace {
 int asymmetric_shape() {
   const auto& shapes = ShapeLibrary::instance().shapes();
   for (std::size_t k = 0; k < shapes.size(); ++k) {
-    const Vec3 m = shapes[k].mass.principal_moments;
+    const Vec3 m = shapes[k].mass().principal_moments;
     if (m[1] - m[0] > 0.05 * m[2] && m[2] - m[1] > 0.05 * m[2]) return static_cast<int>(k);
   }
   return -1;
@@ -115,7 +115,7 @@ TEST(ClusterContacts, MembersOfOneClusterNeverTouchEachOther) {
   EXPECT_EQ(sim.pair_contacts().size(), 0u);  // the six members overlap, yet no pair is a candidate
   EXPECT_EQ(sim.contact_count(), 0u);
   EXPECT_EQ(sim.grain_count(), 1u);
-  EXPECT_NEAR(sim.solid_volume(), ShapeLibrary::instance().shape("C6").mass.volume * std::pow(0.005, 3), 1e-15);
+  EXPECT_NEAR(sim.solid_volume(), ShapeLibrary::instance().shape("C6").mass().volume * std::pow(0.005, 3), 1e-15);
 }
 
 // Two C6 clusters thrown at each other off-centre: they spin up, exchange

@@ -524,14 +524,18 @@ ShapeLibrary::ShapeLibrary() {
                               return p.centre == q.centre && p.radius == q.radius;
                             });
         });
-    if (same != shapes_.begin() + static_cast<std::ptrdiff_t>(k)) {
-      s.mass = same->mass;
-      s.indexes = same->indexes;
-      continue;
-    }
-    s.mass = union_mass_properties(s.members);
-    s.indexes = shape_indexes(s.members, s.mass);
+    if (same != shapes_.begin() + static_cast<std::ptrdiff_t>(k)) s.computed_ = same->computed_;
   }
+}
+
+const UnionMassProperties& ClusterShape::mass() const {
+  std::call_once(computed_->mass_once, [&] { computed_->mass = union_mass_properties(members); });
+  return computed_->mass;
+}
+
+const ShapeIndexes& ClusterShape::indexes() const {
+  std::call_once(computed_->indexes_once, [&] { computed_->indexes = shape_indexes(members, mass()); });
+  return computed_->indexes;
 }
 
 const ShapeLibrary& ShapeLibrary::instance() {
@@ -555,7 +559,7 @@ ShapeIndexes ShapeLibrary::mixture_indexes(const ShapeMixture& m) const {
   ShapeIndexes mean{0, 0, 0};
   if (m.shapes.empty()) return ShapeIndexes{};
   for (const std::string& name : m.shapes) {
-    const ShapeIndexes& ix = shape(name).indexes;
+    const ShapeIndexes& ix = shape(name).indexes();
     mean.a += ix.a;
     mean.c1 += ix.c1;
     mean.c2 += ix.c2;
@@ -574,7 +578,7 @@ std::string ShapeLibrary::index_table_csv() const {
     std::snprintf(buf, sizeof buf, ",%.4f,%.4f,%.4f\n", ix.a, ix.c1, ix.c2);
     out += name + buf;
   };
-  for (const ClusterShape& s : shapes_) row(s.name, s.indexes);
+  for (const ClusterShape& s : shapes_) row(s.name, s.indexes());
   for (const ShapeMixture& m : mixtures_) row(m.name, mixture_indexes(m));
   return out;
 }

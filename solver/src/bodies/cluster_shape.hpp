@@ -9,6 +9,8 @@
 
 #include <string>
 #include <string_view>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "../core_types.hpp"
@@ -93,9 +95,23 @@ struct ClusterShape {
   std::string name;         // "a".."i" (Table I); "C6" is shape c
   std::string description;
   std::vector<MemberSphere> members;
-  UnionMassProperties mass;  // at unit diameter and unit density
-  ShapeIndexes indexes;
   double target_a = 0, target_c1 = 0, target_c2 = 0;  // Table I
+
+  // Computed from the members on first use, once (thread-safe): a scene
+  // pays only for the shapes it uses (all of them cost about 1.5 s, most of
+  // it the convex hulls of the indexes).
+  const UnionMassProperties& mass() const;  // at unit diameter and unit density
+  const ShapeIndexes& indexes() const;
+
+ private:
+  friend class ShapeLibrary;
+  struct Computed {
+    std::once_flag mass_once, indexes_once;
+    UnionMassProperties mass;
+    ShapeIndexes indexes;
+  };
+  // Shared by identical shapes (C6 and c).
+  std::shared_ptr<Computed> computed_ = std::make_shared<Computed>();
 };
 
 struct ShapeMixture {
@@ -105,7 +121,7 @@ struct ShapeMixture {
 };
 
 // The library of solver/shapes/cluster_shapes.yaml, compiled into the
-// solver; mass properties and indexes computed once, on first use.
+// solver; mass properties and indexes computed once per shape, on first use.
 class ShapeLibrary {
  public:
   static const ShapeLibrary& instance();

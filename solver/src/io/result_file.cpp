@@ -276,14 +276,14 @@ void write_shape_library_file(const std::string& path, const ShapeLibrary& lib) 
       std::vector<Vec3> centre;
       std::vector<double> radius;
       for (const MemberSphere& m : s.members) {
-        centre.push_back(s.mass.principal_axes.transpose() * (m.centre - s.mass.centre_of_mass));
+        centre.push_back(s.mass().principal_axes.transpose() * (m.centre - s.mass().centre_of_mass));
         radius.push_back(m.radius);
       }
       h5::write_vectors(g.id(), "centre", centre, "grain diameters");
       h5::write_series(g.id(), "radius", radius, "grain diameters");
       h5::write_attribute(g.id(), "description", s.description);
-      h5::write_attribute(g.id(), "volume", s.mass.volume);
-      h5::write_attribute(g.id(), "indexes_a_c1_c2", std::vector<double>{s.indexes.a, s.indexes.c1, s.indexes.c2});
+      h5::write_attribute(g.id(), "volume", s.mass().volume);
+      h5::write_attribute(g.id(), "indexes_a_c1_c2", std::vector<double>{s.indexes().a, s.indexes().c1, s.indexes().c2});
       h5::write_attribute(g.id(), "table_i_a_c1_c2", std::vector<double>{s.target_a, s.target_c1, s.target_c2});
     }
     h5::Handle mixtures = h5::create_group(f, "mixtures");
