@@ -5,6 +5,8 @@ The output contract (what every result file must hold):
 * root attributes: ``solver_version``, ``git_commit``, ``scene_yaml`` (the full
   scene text), ``scene_file``, ``status`` (str, ``"complete"``); ``seed``,
   ``threads``, ``steps`` (int); ``wall_time_s``, ``time_step_s`` (float);
+  optionally ``scene_changes`` (str: the keys changed when the run was
+  resumed with ``triax run --resume-changed``);
 * ``/series``: 1-D float64 datasets of one common length, each with a string
   attribute ``unit`` (:data:`SERIES_UNITS` lists the required ones; extra
   datasets such as ``D_plastic_slide`` or ``stage`` may exist);

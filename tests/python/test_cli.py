@@ -162,3 +162,44 @@ def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):
     assert float(m.group(1)) == pytest.approx(3.0) and m.group(2) == "3"
     assert float(m.group(3)) > 0 and float(m.group(4)) > float(m.group(3))  # many grains per step
     assert m.group(5) == "0s"
+
+
+def test_a_resumed_run_may_change_only_keys_that_do_not_touch_its_state(tmp_path, tiny_run):
+    """Kill a run that was to stop at 2 %, resume it with the target at 3 %:
+    refused without --resume-changed (naming the key), refused for a key that
+    shaped the state, and with the flag the run goes on to 3 % exactly as the
+    uninterrupted 3 % run (bit for bit) and records what changed."""
+    base = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
+    assert "target_strain: 0.03" in base
+    first = write(tmp_path, base.replace("target_strain: 0.03", "target_strain: 0.02"), "first.yaml")
+    longer = write(tmp_path, base, "longer.yaml")
+    other = write(tmp_path, base.replace("friction_angle_deg: 18", "friction_angle_deg: 20"), "other.yaml")
+    out = tmp_path / "run.h5"
+    proc = subprocess.Popen([triax_bin(), "run", str(first), "-o", str(out), "--threads", "1", "-q"],
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143, err
+    checkpoint = tmp_path / "run.h5.checkpoint"
+    assert checkpoint.exists() and not out.exists()
+
+    r = triax("run", longer, "-o", out, "--threads", "1")
+    assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "checkpoint of another scene (loading.target_strain: 0.02 -> 0.03)" in r.stderr
+    assert "--resume-changed" in r.stderr
+    r = triax("run", other, "-o", out, "--threads", "1", "--resume-changed")
+    assert r.returncode != 0 and "cannot change material.friction_angle_deg (18 -> 20)" in r.stderr, r.stderr
+    assert checkpoint.exists() and not out.exists()  # both refusals left everything as it was
+
+    r = triax("run", longer, "-o", out, "--threads", "1", "--resume-changed")
+    assert r.returncode == 0, r.stderr
+    assert "resuming with scene changes at step" in r.stderr
+    attrs = results.load_attrs(out)
+    assert attrs["scene_changes"].startswith("at step ")
+    assert attrs["scene_changes"].endswith(": loading.target_strain: 0.02 -> 0.03")
+    assert attrs["scene_yaml"] == longer.read_text()
+    assert results.check_contract(out) == []
+    a, b = results.load_series(tiny_run), results.load_series(out)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)

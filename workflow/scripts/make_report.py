@@ -59,6 +59,12 @@ def main(argv=None):
               "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | file |",
               "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
+    changed = [(Path(r), results.load_attrs(Path(r)).get("scene_changes")) for r in sorted(a.results)]
+    changed = [(r, c) for r, c in changed if c]
+    if changed:
+        lines += ["", "Resumed with a changed scene (`triax run --resume-changed`; the file's `scene_yaml` is the "
+                  "last scene):", ""]
+        lines += [f"- {r.parent.parent.name}/{r.parent.name}: {c}" for r, c in changed]
     lines += ["", "## Figures", ""]
     for f in sorted(a.figures):
         rel = os.path.relpath(f, out.parent)

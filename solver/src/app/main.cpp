@@ -25,6 +25,7 @@
 #include <iostream>
 
 #include "io/result_file.hpp"
+#include "io/scene_changes.hpp"
 #include "io/scene.hpp"
 #include "io/xdmf.hpp"
 #include "version.hpp"
@@ -115,7 +116,33 @@ struct RunOptions {
   std::string scene, output, specimen;
   int threads = 0;
   bool no_resume = false, quiet = false, prepare_only = false;
+  bool resume_changed = false;  // accept a checkpoint whose scene differs in keys that may change
 };
+
+// A state file to resume from was written with scene text `saved`. Equal to
+// the scene: nothing to record. Different: refused, naming the first key,
+// unless --resume-changed is given and every changed key is one that may
+// change on resume; then the changes, "at step N: key: old -> new; ...".
+std::string check_resumable(const std::string& file, const std::string& saved, const TriaxialScene& scene,
+                            bool allow_changes, long long step) {
+  if (saved == scene.yaml_text) return "";
+  const std::vector<SceneChange> changes = scene_changes(saved, scene.yaml_text);
+  if (changes.empty()) return "";  // the same keys and values, written differently
+  if (!allow_changes)
+    throw SceneError(file + ": checkpoint of another scene (" + describe({changes.front()}) +
+                     "); delete it, pass --no-resume, or --resume-changed if only output.*, threads, "
+                     "loading.target_strain, preparation.max_time_s or preparation.settle_* differ");
+  for (const SceneChange& c : changes)
+    if (!changeable_on_resume(c.key))
+      throw SceneError(file + ": --resume-changed cannot change " + c.key + " (" + c.old_value + " -> " + c.new_value +
+                       "): it shaped the state reached");
+  return "at step " + std::to_string(step) + ": " + describe(changes);
+}
+
+std::string join_changes(const std::string& earlier, const std::string& now) {
+  if (now.empty()) return earlier;
+  return earlier.empty() ? now : earlier + " | " + now;
+}
 
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
@@ -127,10 +154,13 @@ int run(const RunOptions& o, const std::string& command) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   bool resumed = false;
+  std::string changes_log;  // scene keys changed on resume, carried from state file to state file
   if (!o.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
-    if (st.scene_yaml != scene.yaml_text)
-      throw SceneError(checkpoint + ": checkpoint of another scene; delete it or pass --no-resume");
+    const std::string now = check_resumable(checkpoint, st.scene_yaml, scene, o.resume_changed,
+                                            static_cast<long long>(st.simulation.step));
+    changes_log = join_changes(st.scene_changes, now);
+    if (!now.empty() && !o.quiet) std::fprintf(stderr, "triax: resuming with scene changes %s\n", now.c_str());
     test.restore(st.simulation, st.driver, st.series, st.snapshots);
     progress.add_earlier(st.wall_time_s);
     std::fprintf(stderr, "triax: resuming from %s at step %lld (%s)\n", checkpoint.c_str(),
@@ -175,7 +205,7 @@ int run(const RunOptions& o, const std::string& command) {
         return it == done.end() ? std::nullopt : std::optional<double>(it->second);
       };
       journal.record = [&](double mu, double e, const TriaxialTest& trial, bool best) {
-        if (best) write_state_file(best_file, trial, "search-best", progress.elapsed());
+        if (best) write_state_file(best_file, trial, "search-best", progress.elapsed(), changes_log);
         done[mu] = e;
         const std::string tmp = journal_file + ".tmp";
         {
@@ -191,13 +221,19 @@ int run(const RunOptions& o, const std::string& command) {
         const double since = std::chrono::duration<double>(now - last_trial_checkpoint).count();
         const bool due = g_signal != 0 || (scene.checkpoint_interval_s > 0 && since >= scene.checkpoint_interval_s);
         if (!due || !trial.checkpoint_safe()) return;
-        write_state_file(trial_file, trial, "search-trial", progress.elapsed());
+        write_state_file(trial_file, trial, "search-trial", progress.elapsed(), changes_log);
         last_trial_checkpoint = now;
       };
       journal.resume_trial = [&](double mu) -> std::optional<TriaxialTest> {
         if (o.no_resume || !std::filesystem::exists(trial_file)) return std::nullopt;
         LoadedState st = read_state_file(trial_file);
-        if (st.scene_yaml != scene.yaml_text || st.driver.preparation_friction_deg != mu) return std::nullopt;
+        if (st.driver.preparation_friction_deg != mu) return std::nullopt;
+        // A trial of another scene starts afresh, unless its scene may change on resume.
+        if (st.scene_yaml != scene.yaml_text && !o.resume_changed) return std::nullopt;
+        const std::string now = check_resumable(trial_file, st.scene_yaml, scene, o.resume_changed,
+                                                static_cast<long long>(st.simulation.step));
+        changes_log = join_changes(st.scene_changes, now);
+        if (!now.empty() && !o.quiet) std::fprintf(stderr, "triax: resuming the trial with scene changes %s\n", now.c_str());
         TriaxialTest t(test.trial_scene(mu));
         t.restore(st.simulation, st.driver, st.series, st.snapshots);
         t.stop_after_preparation();
@@ -239,7 +275,7 @@ int run(const RunOptions& o, const std::string& command) {
     const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count();
     if (test.checkpoint_safe() &&
         (interrupted || (scene.checkpoint_interval_s > 0 && since > scene.checkpoint_interval_s))) {
-      write_state_file(checkpoint, test, "checkpoint", progress.elapsed());
+      write_state_file(checkpoint, test, "checkpoint", progress.elapsed(), changes_log);
       last_checkpoint = std::chrono::steady_clock::now();
       if (interrupted) {
         progress.finish();
@@ -257,8 +293,9 @@ int run(const RunOptions& o, const std::string& command) {
   info.wall_time_s = progress.elapsed();
   info.threads = omp_get_max_threads();
   info.command = command;
+  info.scene_changes = changes_log;
   if (o.prepare_only)
-    write_state_file(o.output, test, "specimen", progress.elapsed());
+    write_state_file(o.output, test, "specimen", progress.elapsed(), changes_log);
   else {
     write_result_file(o.output, test, info);
     write_snapshot_xdmf(o.output, test);
@@ -297,6 +334,9 @@ int main(int argc, char** argv) {
     cmd->add_option("-o,--output", o.output, output_what)->required();
     cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
     cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint or search journal");
+    cmd->add_flag("--resume-changed", o.resume_changed,
+                  "resume a checkpoint whose scene differs only in output.*, threads, loading.target_strain, "
+                  "preparation.max_time_s or preparation.settle_* (recorded as the attribute scene_changes)");
     cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
   };
   auto* run_cmd = app.add_subcommand("run", "run a scene and write its result file");

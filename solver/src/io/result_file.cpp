@@ -121,6 +121,7 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
     h5::write_attribute(f, "seed", static_cast<std::int64_t>(test.scene().seed));
     h5::write_attribute(f, "threads", static_cast<std::int64_t>(info.threads));
     h5::write_attribute(f, "wall_time_s", info.wall_time_s);
+    if (!info.scene_changes.empty()) h5::write_attribute(f, "scene_changes", info.scene_changes);
     h5::write_attribute(f, "steps", sim.step_count());
     h5::write_attribute(f, "time_step_s", sim.time_step());
     h5::write_attribute(f, "status", std::string("complete"));
@@ -143,12 +144,13 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
 }
 
 void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
-                      double wall_time_s) {
+                      double wall_time_s, const std::string& scene_changes) {
   write_atomically(path, [&](hid_t f) {
     const SimulationState st = test.simulation().save_state();
     const TriaxialTest::DriverState d = test.driver_state();
     h5::write_attribute(f, "kind", kind);
     h5::write_attribute(f, "wall_time_s", wall_time_s);
+    if (!scene_changes.empty()) h5::write_attribute(f, "scene_changes", scene_changes);
     h5::write_attribute(f, "solver_version", std::string(kVersion));
     h5::write_attribute(f, "scene_yaml", test.scene().yaml_text);
     h5::write_attribute(f, "specimen_key", specimen_key(test.scene()));
@@ -319,6 +321,7 @@ LoadedState read_state_file(const std::string& path) {
   out.scene_yaml = h5::read_string_attribute(f.id(), "scene_yaml");
   out.specimen_key = h5::read_string_attribute(f.id(), "specimen_key");
   out.wall_time_s = wall_time_attribute(f.id());
+  if (H5Aexists(f.id(), "scene_changes") > 0) out.scene_changes = h5::read_string_attribute(f.id(), "scene_changes");
   h5::Handle g = h5::open_group(f.id(), "state");
   SimulationState& st = out.simulation;
   st.position = h5::read_vectors(g.id(), "position");

@@ -16,6 +16,7 @@ struct RunInfo {
   double wall_time_s = 0;
   int threads = 1;
   std::string command;
+  std::string scene_changes;  // keys changed on resume (triax run --resume-changed); "" if none
 };
 
 void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info);
@@ -23,12 +24,15 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
 // State files: `kind` is "checkpoint" or "specimen".
 // wall_time_s: the run's wall time so far (all its processes), so that a
 // resumed run reports the time of the whole run.
+// scene_changes: the keys changed when the run resumed (kept from file to
+// file; not written when empty).
 void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
-                      double wall_time_s = 0);
+                      double wall_time_s = 0, const std::string& scene_changes = "");
 
 struct LoadedState {
   std::string kind, scene_yaml, specimen_key;
   double wall_time_s = 0;  // of the run up to this state (0 in files from before it was kept)
+  std::string scene_changes;  // "" if the scene was never changed on resume
   SimulationState simulation;
   TriaxialTest::DriverState driver;
   SeriesRecorder series;
