@@ -78,7 +78,7 @@ void Simulation::initialise() {
       volume_weight_[i] = clusters.volume[c] / members;
   }
   cluster_damping_work_.assign(clusters.size(), 0.0);
-  neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : 0.5 * spheres.min_radius());
+  neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : settings.skin_fraction * spheres.min_radius());
   neighbors_.set_parallel_minimum(settings.parallel_minimum);
   set_friction_angle(material.friction_angle_deg);
   for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);

@@ -35,7 +35,8 @@ struct SimulationSettings {
   double time_step_safety_factor = 0.3;
   double coordination_bound = 12;  // z in the critical-step estimate
   double damping = 0;              // alpha, local non-viscous damping
-  double skin_m = 0;               // 0: half the smallest radius
+  double skin_m = 0;               // Verlet skin, m; 0: skin_fraction x the smallest sphere radius
+  double skin_fraction = 0.5;      //   (for clusters the smallest member: the contacts are between members)
   bool track_energy = true;        // plastic/damping dissipation every step
   bool track_sphere_orientation = false;  // free spheres' quaternions (no physics needs them)
   double max_overlap_fraction = 0.5;  // of the smaller radius, else unstable

@@ -36,7 +36,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("numerics.max_overlap_fraction", "1", "0.5", 0, 10,
            "an overlap above this fraction of the smaller radius (of the sphere at a wall) stops the run as unstable", true),
       real("numerics.time_step_s", "s", "0", 0, 1, "fixed time step; 0 = from the safety factor"),
-      real("numerics.skin_fraction", "1", "0.5", 0, 10, "Verlet skin as a fraction of the smallest radius (speed only, never results)", true),
+      real("numerics.skin_fraction", "1", "0.5", 0, 10, "Verlet skin as a fraction of the smallest sphere radius, a cluster's smallest member for clusters (speed only, never results)", true),
       {"numerics.energy", KeyType::boolean, "1", "true", 0, 0, "track plastic and damping dissipation every step", {}},
       {"output.sphere_orientations", KeyType::boolean, "1", "false", 0, 0, "integrate the orientation of free spheres (no physics depends on it; off, they stay at identity)", {}},
       {"specimen.grains", KeyType::text, "", "spheres", 0, 0,

@@ -37,7 +37,10 @@ void TriaxialTest::configure_simulation() {
   s.time_step_s = scene_.time_step_s;
   s.track_energy = scene_.track_energy;
   s.track_sphere_orientation = scene_.track_sphere_orientation;
-  s.skin_m = scene_.skin_fraction * 0.5 * scene_.d_min_m;
+  // Of the smallest sphere (a cluster's smallest member, not the cluster):
+  // the candidates are sphere pairs, so that is the scale the skin is for.
+  s.skin_m = 0;
+  s.skin_fraction = scene_.skin_fraction;
   sim_.walls.servo.gain = scene_.servo_gain;
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
 }
