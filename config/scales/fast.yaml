@@ -2,9 +2,10 @@
 # convergence`, README "Speed"): half-size specimens (8x fewer grains, the
 # grains unchanged) at the paper's strain rates, and masses scaled so that each
 # loading runs at an inertial number up to 2e-3 (at most 1000x the density); a
-# faster case keeps its own. In that study (5 cm SM cube) I = 3.6e-3 moved
-# phi_max by 0.24 deg, E by 0.9 % and epsv by 0.2 % RMS, the scatter of a
-# tighter time step; I = 1.1e-2 moved psi by 3.4 deg and E by 14 %. The
+# faster case keeps its own. In that study (5 cm SM cube, against the
+# reference s0p1_v10) I = 3.6e-3 moved phi_max by 0.23 deg, E by 0.8 % and
+# epsv by 0.3-0.4 % RMS, the scatter between time steps of one run;
+# I = 1.1e-2 moved psi by 3.2 deg and E by 14 %. The
 # preparation runs at 10x the density (only the packing at rest matters; the
 # overlap of a collision grows as sqrt(density): at 100x a C6 compaction
 # overran the 50 % overlap limit).
