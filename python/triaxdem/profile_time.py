@@ -35,7 +35,8 @@ class JobTime:
     resumed: bool     # a checkpoint of an earlier process was there (time is a lower bound)
 
 
-def _read_benchmark(path: Path) -> dict[str, float]:
+def read_benchmark(path: Path) -> dict[str, float]:
+    """The last row of a Snakemake benchmark file: `s`, `cpu_time`, `max_rss`."""
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh, delimiter="\t"))
     if not rows:
@@ -66,14 +67,14 @@ def collect(results_dir) -> list[JobTime]:
         raise FileNotFoundError(f"{root}: no such results directory")
     jobs = []
     for path in sorted(root.glob("specimens/*.benchmark.tsv")):
-        b = _read_benchmark(path)
+        b = read_benchmark(path)
         key = path.name[: -len(".benchmark.tsv")]
         jobs.append(JobTime("prepare", key, b["s"], b["cpu_time"], b["max_rss"],
                             _was_resumed(path.with_name(key + ".log"))))
     for path in sorted(root.glob("*/*/benchmark.tsv")):
         if path.parts[-3] == "specimens":
             continue
-        b = _read_benchmark(path)
+        b = read_benchmark(path)
         jobs.append(JobTime("run", f"{path.parts[-3]}/{path.parts[-2]}", b["s"], b["cpu_time"], b["max_rss"],
                             _was_resumed(path.with_name("run.log"))))
     return jobs

@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from cli_helpers import REPO
-from triaxdem import analysis, results, scorecard as S
+from triaxdem import analysis, profile_time, results, scorecard as S
 
 SIGMA_C = 2.0e5
 
@@ -374,6 +374,12 @@ def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, 
     text = "\n".join(lines)
     assert text.index("Reproduction scorecard") < text.index("## Runs") < text.index("## Figures")
     assert "| void_ratio | dense |" in text and "![" in text
+    # Each run's loading CPU time comes from the workflow's benchmark file beside it.
+    row = next(x for x in lines if x.startswith("| void_ratio | dense |")).split("|")
+    header = next(x for x in lines if x.startswith("| study | case |")).split("|")
+    cpu = float(row[header.index(" CPU of the loading job [s] ")])
+    bench = profile_time.read_benchmark(smoke_outputs / "void_ratio" / "dense" / "benchmark.tsv")
+    assert cpu == pytest.approx(bench["cpu_time"], abs=0.5)
     assert (tmp_path / "report_scorecard.csv").exists()
 
 

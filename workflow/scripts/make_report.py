@@ -13,7 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
-from triaxdem import analysis, results, scorecard  # noqa: E402
+from triaxdem import analysis, profile_time, results, scorecard  # noqa: E402
 
 
 def run_row(path: Path, out_dir: Path) -> str:
@@ -28,9 +28,16 @@ def run_row(path: Path, out_dir: Path) -> str:
         psi = "-"
     rel = os.path.relpath(path, out_dir)
     study, case = path.parent.parent.name, path.parent.name
+    # The loading job's CPU time from the workflow's benchmark file beside the
+    # result (wall time counts whatever else the machine did; see profile_time).
+    cpu = "-"
+    try:
+        cpu = f"{profile_time.read_benchmark(path.parent / 'benchmark.tsv')['cpu_time']:.0f}"
+    except (OSError, ValueError):
+        pass
     return (f"| {study} | {case} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
             f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | {int(a['steps'])} | "
-            f"{a['wall_time_s']:.0f} | [h5]({rel}) |")
+            f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |")
 
 
 def main(argv=None):
@@ -56,8 +63,9 @@ def main(argv=None):
         scorecard.write_csv(claims, f"{stem}_claims.csv", scorecard.CLAIM_CSV_COLUMNS)
     lines += ["## Runs", "",
               f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.", "",
-              "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | file |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of the "
+              "loading job [s] | file |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
     changed = [(Path(r), results.load_attrs(Path(r)).get("scene_changes")) for r in sorted(a.results)]
     changed = [(r, c) for r, c in changed if c]
