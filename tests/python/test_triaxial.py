@@ -133,3 +133,42 @@ def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
     a, b = results.load_series(dense), results.load_series(out)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_a_killed_search_resumes_with_a_changed_target_and_records_it(tmp_path, dense):
+    """The same kill during the search, resumed with --resume-changed and the
+    loading cut to 5 %: the search picks up its journal and trial, the run
+    stops at 5 %, every row it records is the uninterrupted 10 % run's, bit
+    for bit, and the change is in the result."""
+    import signal
+    import subprocess
+    import time
+
+    from cli_helpers import triax_bin, triax_env
+
+    text = SCENE.read_text()
+    assert "target_strain: 0.10}" in text
+    shorter = tmp_path / "shorter.yaml"
+    shorter.write_text(text.replace("target_strain: 0.10}", "target_strain: 0.05}"))
+    out = tmp_path / "run.h5"
+    journal = tmp_path / "run.h5.search"
+    proc = subprocess.Popen([triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    deadline = time.time() + 600
+    while not (journal.exists() and journal.read_text().strip()) and time.time() < deadline:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 143, err
+    assert (tmp_path / "run.h5.search-trial").exists()
+    r = triax("run", shorter, "-o", out, "--threads", "2", "--resume-changed")
+    assert r.returncode == 0, r.stderr
+    assert "resuming the preparation search" in r.stderr
+    assert "resuming the trial with scene changes at step" in r.stderr
+    attrs = results.load_attrs(out)
+    assert attrs["scene_changes"].endswith(": loading.target_strain: 0.10 -> 0.05"), attrs["scene_changes"]
+    a, b = results.load_series(dense), results.load_series(out)
+    assert 0.05 <= b["eps1"][-1] < 0.051 and len(b["eps1"]) < len(a["eps1"])
+    n = len(b["eps1"]) - 1  # the last row is the run's end, between two recording strains
+    for k in a:
+        np.testing.assert_array_equal(a[k][:n], b[k][:n], err_msg=k)

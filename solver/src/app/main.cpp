@@ -194,7 +194,10 @@ int run(const RunOptions& o, const std::string& command) {
       } else if (std::ifstream in(journal_file); in) {
         double mu, e;
         while (in >> mu >> e) done[mu] = e;
-        if (!done.empty() && std::filesystem::exists(best_file)) progress.add_earlier(read_state_wall_time(best_file));
+        if (!done.empty() && std::filesystem::exists(best_file)) {
+          progress.add_earlier(read_state_wall_time(best_file));
+          changes_log = read_state_scene_changes(best_file);  // changes made in an earlier process
+        }
         if (!done.empty() && !o.quiet)
           std::fprintf(stderr, "triax: resuming the preparation search from %s (%zu trials done)\n",
                        journal_file.c_str(), done.size());

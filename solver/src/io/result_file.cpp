@@ -313,6 +313,11 @@ double read_state_wall_time(const std::string& path) {
   return wall_time_attribute(f.id());
 }
 
+std::string read_state_scene_changes(const std::string& path) {
+  h5::Handle f = h5::open_file(path);
+  return H5Aexists(f.id(), "scene_changes") > 0 ? h5::read_string_attribute(f.id(), "scene_changes") : "";
+}
+
 LoadedState read_state_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
   LoadedState out;

@@ -41,6 +41,8 @@ struct LoadedState {
 LoadedState read_state_file(const std::string& path);
 // Only the wall time kept in a state file (0 if it has none).
 double read_state_wall_time(const std::string& path);
+// Only its scene changes ("" if it has none).
+std::string read_state_scene_changes(const std::string& path);
 
 // Figure 1's curves from the single-contact driver: /normal, /tangential,
 // /rolling with unit-tagged datasets; stiffnesses and caps as attributes.
