@@ -18,6 +18,17 @@ def write(tmp_path, text, name="scene.yaml"):
     return p
 
 
+def run_and_kill(scene, out, threads, after_s=0.8):
+    """Start `triax run`, send SIGTERM after `after_s` seconds: it must stop
+    with 143 (interrupted, checkpoint written), not finish."""
+    proc = subprocess.Popen([triax_bin(), "run", str(scene), "-o", str(out), "--threads", str(threads), "-q"],
+                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    time.sleep(after_s)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143, err  # interrupted, not finished
+
+
 def test_version_and_help():
     r = triax("--version")
     assert r.returncode == 0 and r.stdout.startswith("triax 0.")
@@ -110,12 +121,7 @@ def test_results_do_not_depend_on_threads_and_survive_kill_and_resume(tmp_path, 
     text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
     p = write(tmp_path, text)
     out = tmp_path / "resumed.h5"
-    proc = subprocess.Popen([triax_bin(), "run", str(p), "-o", str(out), "--threads", "2", "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
-    time.sleep(0.8)
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 143, err  # interrupted, not finished
+    run_and_kill(p, out, threads=2)
     assert (tmp_path / "resumed.h5.checkpoint").exists()
     assert not out.exists()
     with h5py.File(tmp_path / "resumed.h5.checkpoint") as f:
@@ -175,12 +181,7 @@ def test_a_resumed_run_may_change_only_keys_that_do_not_touch_its_state(tmp_path
     longer = write(tmp_path, base, "longer.yaml")
     other = write(tmp_path, base.replace("friction_angle_deg: 18", "friction_angle_deg: 20"), "other.yaml")
     out = tmp_path / "run.h5"
-    proc = subprocess.Popen([triax_bin(), "run", str(first), "-o", str(out), "--threads", "1", "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
-    time.sleep(0.8)
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 143, err
+    run_and_kill(first, out, threads=1)
     checkpoint = tmp_path / "run.h5.checkpoint"
     assert checkpoint.exists() and not out.exists()
 

@@ -97,18 +97,17 @@ def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
     assert "densest reachable" in r.stderr and not (tmp_path / "far.h5").exists()
 
 
-def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
-    """SIGTERM during the second trial of the friction search: the first trial
-    is in the journal, the second is checkpointed where it was; the same
-    command picks both up and gives the uninterrupted result bit for bit."""
+def _kill_after_the_first_trial(out):
+    """Run SCENE's friction search to OUT and send SIGTERM once the first
+    trial is in the journal (the second is then running): it must stop with
+    143, not finish. Its stderr."""
     import signal
     import subprocess
     import time
 
     from cli_helpers import triax_bin, triax_env
 
-    out = tmp_path / "resumed.h5"
-    journal = tmp_path / "resumed.h5.search"
+    journal = out.with_name(out.name + ".search")
     proc = subprocess.Popen([triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
                             stderr=subprocess.PIPE, text=True, env=triax_env())
     deadline = time.time() + 600
@@ -117,6 +116,16 @@ def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=600)
     assert proc.returncode == 143, err
+    return err
+
+
+def test_a_killed_search_resumes_from_its_finished_trials(tmp_path, dense):
+    """SIGTERM during the second trial of the friction search: the first trial
+    is in the journal, the second is checkpointed where it was; the same
+    command picks both up and gives the uninterrupted result bit for bit."""
+    out = tmp_path / "resumed.h5"
+    journal = tmp_path / "resumed.h5.search"
+    err = _kill_after_the_first_trial(out)
     assert "preparation search" in err and journal.exists() and not out.exists()
     assert (tmp_path / "resumed.h5.search-trial").exists()
     with h5py.File(tmp_path / "resumed.h5.search-trial") as f:
@@ -140,26 +149,12 @@ def test_a_killed_search_resumes_with_a_changed_target_and_records_it(tmp_path, 
     loading cut to 5 %: the search picks up its journal and trial, the run
     stops at 5 %, every row it records is the uninterrupted 10 % run's, bit
     for bit, and the change is in the result."""
-    import signal
-    import subprocess
-    import time
-
-    from cli_helpers import triax_bin, triax_env
-
     text = SCENE.read_text()
     assert "target_strain: 0.10}" in text
     shorter = tmp_path / "shorter.yaml"
     shorter.write_text(text.replace("target_strain: 0.10}", "target_strain: 0.05}"))
     out = tmp_path / "run.h5"
-    journal = tmp_path / "run.h5.search"
-    proc = subprocess.Popen([triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
-    deadline = time.time() + 600
-    while not (journal.exists() and journal.read_text().strip()) and time.time() < deadline:
-        time.sleep(0.2)
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=600)
-    assert proc.returncode == 143, err
+    _kill_after_the_first_trial(out)
     assert (tmp_path / "run.h5.search-trial").exists()
     r = triax("run", shorter, "-o", out, "--threads", "2", "--resume-changed")
     assert r.returncode == 0, r.stderr
