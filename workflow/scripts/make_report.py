@@ -67,8 +67,7 @@ def main(argv=None):
               "loading job [s] | file |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
-    changed = [(Path(r), results.load_attrs(Path(r)).get("scene_changes")) for r in sorted(a.results)]
-    changed = [(r, c) for r, c in changed if c]
+    changed = [(Path(r), c) for r in sorted(a.results) if (c := results.load_attrs(Path(r)).get("scene_changes"))]
     if changed:
         lines += ["", "Resumed with a changed scene (`triax run --resume-changed`; the file's `scene_yaml` is the "
                   "last scene):", ""]

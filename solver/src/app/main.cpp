@@ -231,8 +231,9 @@ int run(const RunOptions& o, const std::string& command) {
         if (o.no_resume || !std::filesystem::exists(trial_file)) return std::nullopt;
         LoadedState st = read_state_file(trial_file);
         if (st.driver.preparation_friction_deg != mu) return std::nullopt;
-        // A trial of another scene starts afresh, unless its scene may change on resume.
-        if (st.scene_yaml != scene.yaml_text && !o.resume_changed) return std::nullopt;
+        // A trial of another scene (other keys or values, not just other
+        // layout) starts afresh, unless its scene may change on resume.
+        if (!o.resume_changed && !scene_changes(st.scene_yaml, scene.yaml_text).empty()) return std::nullopt;
         const std::string now = check_resumable(trial_file, st.scene_yaml, scene, o.resume_changed,
                                                 static_cast<long long>(st.simulation.step));
         changes_log = join_changes(st.scene_changes, now);
