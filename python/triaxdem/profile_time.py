@@ -11,10 +11,15 @@ Why CPU time and not `s`: a job's wall time counts whatever else the machine
 did meanwhile (another job on the same core, or a stopped process), its CPU
 time only the job itself. A single-thread job alone on a core takes its CPU
 time in wall time, so N cores working through single-thread jobs need about
-sum(cpu) / N, and never less than the longest job: that is the estimate
+sum(job time) / N, and never less than the longest job: that is the estimate
 printed. A job that was killed and resumed has a benchmark file of its last
 process only (the earlier processes' time is not in it); such jobs are
-counted and reported, as their time is a lower bound.
+counted and reported. For them the solver's own clock is read instead: every
+state and result file carries `wall_time_s`, the wall time of all the
+processes that made it (a checkpoint hands it on), so a resumed job counts as
+max(its last process's CPU time, that total). That total is wall time: stop
+such a run with SIGTERM and start it again (a checkpoint), not SIGSTOP, or the
+pause is counted.
 """
 from __future__ import annotations
 
@@ -32,7 +37,13 @@ class JobTime:
     wall_s: float     # Snakemake's `s`
     cpu_s: float      # Snakemake's `cpu_time`
     max_rss_mb: float
-    resumed: bool     # a checkpoint of an earlier process was there (time is a lower bound)
+    resumed: bool     # a checkpoint of an earlier process was there
+    solver_wall_s: float = 0.0  # the output file's `wall_time_s`: all its processes (0: no output yet)
+
+    @property
+    def time_s(self) -> float:
+        """The job's time: its CPU time, or for a resumed job the solver's total if larger."""
+        return max(self.cpu_s, self.solver_wall_s) if self.resumed else self.cpu_s
 
 
 def read_benchmark(path: Path) -> dict[str, float]:
@@ -61,6 +72,18 @@ def _was_resumed(log: Path) -> bool:
     return "resum" in text
 
 
+def _solver_wall_s(output: Path) -> float:
+    """`wall_time_s` of a state or result file (0 when the job wrote none yet)."""
+    if not output.is_file():
+        return 0.0
+    import h5py
+    try:
+        with h5py.File(output, "r") as f:
+            return float(f.attrs.get("wall_time_s", 0.0))
+    except OSError as e:
+        raise ValueError(f"{output}: not a readable HDF5 file ({e})") from None
+
+
 def collect(results_dir) -> list[JobTime]:
     root = Path(results_dir)
     if not root.is_dir():
@@ -70,21 +93,21 @@ def collect(results_dir) -> list[JobTime]:
         b = read_benchmark(path)
         key = path.name[: -len(".benchmark.tsv")]
         jobs.append(JobTime("prepare", key, b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name(key + ".log"))))
+                            _was_resumed(path.with_name(key + ".log")), _solver_wall_s(path.with_name(key + ".h5"))))
     for path in sorted(root.glob("*/*/benchmark.tsv")):
         if path.parts[-3] == "specimens":
             continue
         b = read_benchmark(path)
         jobs.append(JobTime("run", f"{path.parts[-3]}/{path.parts[-2]}", b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name("run.log"))))
+                            _was_resumed(path.with_name("run.log")), _solver_wall_s(path.with_name("result.h5"))))
     return jobs
 
 
 def estimate_wall_s(jobs: list[JobTime], cores: int) -> float:
-    """sum(cpu) / cores, and at least the longest job."""
+    """sum(job time) / cores, and at least the longest job."""
     if not jobs:
         return 0.0
-    return max(sum(j.cpu_s for j in jobs) / cores, max(j.cpu_s for j in jobs))
+    return max(sum(j.time_s for j in jobs) / cores, max(j.time_s for j in jobs))
 
 
 def _hms(seconds: float) -> str:
@@ -93,15 +116,16 @@ def _hms(seconds: float) -> str:
 
 
 def summary(jobs: list[JobTime], cores: int) -> str:
-    lines = ["| rule | jobs | resumed | CPU time | wall time (as run) | longest job (CPU) |",
+    lines = ["| rule | jobs | resumed | time (CPU; resumed: solver total) | wall time (as run, last process) "
+             "| longest job |",
              "|---|---|---|---|---|---|"]
     for rule in ("prepare", "run"):
         js = [j for j in jobs if j.rule == rule]
         if not js:
             continue
-        longest = max(js, key=lambda j: j.cpu_s)
-        lines.append(f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.cpu_s for j in js))} | "
-                     f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.cpu_s)} ({longest.name}) |")
+        longest = max(js, key=lambda j: j.time_s)
+        lines.append(f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.time_s for j in js))} | "
+                     f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.time_s)} ({longest.name}) |")
     lines.append("")
     lines.append(f"estimated wall time on {cores} cores, one single-thread job per core: "
                  f"{_hms(estimate_wall_s(jobs, cores))}")
@@ -130,9 +154,10 @@ def main(argv=None) -> int:
         tmp = Path(a.csv + ".tmp")
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed"])
+            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed", "solver_wall_s", "time_s"])
             for j in jobs:
-                w.writerow([j.rule, j.name, j.wall_s, j.cpu_s, j.max_rss_mb, int(j.resumed)])
+                w.writerow([j.rule, j.name, j.wall_s, j.cpu_s, j.max_rss_mb, int(j.resumed), j.solver_wall_s,
+                            j.time_s])
         tmp.replace(a.csv)
     return 0
 

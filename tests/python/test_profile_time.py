@@ -1,4 +1,5 @@
 """triaxdem.profile_time: a profile's simulation time from the benchmark files."""
+import h5py
 import pytest
 
 from triaxdem import profile_time
@@ -20,24 +21,41 @@ def results(tmp_path):
     _bench(root / "void_ratio/dense/benchmark.tsv", 300.0, 290.0, rss=80.0)
     _bench(root / "void_ratio/loose/benchmark.tsv", 310.0, 300.0)
     (root / "void_ratio/loose/run.log").write_text("loading: eps1 1 %\n")
+    # Resumed twice: its last process took 100 s of CPU, all three 700 s (the result says so).
+    _bench(root / "damping/a0p50/benchmark.tsv", 110.0, 100.0)
+    (root / "damping/a0p50/run.log").write_text("triax: resuming from results/fast/damping/a0p50/result.h5.checkpoint\n")
+    with h5py.File(root / "damping/a0p50/result.h5", "w") as f:
+        f.attrs["wall_time_s"] = 700.0
+    # A prepared specimen that was not resumed: its CPU time counts, whatever its file says.
+    with h5py.File(root / "specimens/bbb.h5", "w") as f:
+        f.attrs["wall_time_s"] = 9999.0
     return root
 
 
 def test_jobs_are_found_per_rule_with_their_cpu_time(results):
     jobs = {(j.rule, j.name): j for j in profile_time.collect(results)}
     assert set(jobs) == {("prepare", "aaa"), ("prepare", "bbb"), ("run", "void_ratio/dense"),
-                         ("run", "void_ratio/loose")}
+                         ("run", "void_ratio/loose"), ("run", "damping/a0p50")}
     assert jobs["prepare", "aaa"].cpu_s == 400.0 and jobs["prepare", "aaa"].wall_s == 6000.0
     assert jobs["prepare", "aaa"].resumed and not jobs["prepare", "bbb"].resumed
     assert not jobs["run", "void_ratio/loose"].resumed
     assert jobs["run", "void_ratio/dense"].max_rss_mb == 80.0
 
 
+def test_a_resumed_job_counts_the_solver_time_of_all_its_processes(results):
+    jobs = {(j.rule, j.name): j for j in profile_time.collect(results)}
+    resumed = jobs["run", "damping/a0p50"]
+    assert resumed.resumed and resumed.cpu_s == 100.0 and resumed.solver_wall_s == 700.0
+    assert resumed.time_s == 700.0
+    assert jobs["prepare", "bbb"].time_s == 20.0  # not resumed: its CPU time
+    assert jobs["prepare", "aaa"].solver_wall_s == 0.0 and jobs["prepare", "aaa"].time_s == 400.0  # no output yet
+
+
 def test_estimate_is_cpu_over_cores_but_never_below_the_longest_job(results):
     jobs = profile_time.collect(results)
-    assert profile_time.estimate_wall_s(jobs, 2) == pytest.approx((400 + 20 + 290 + 300) / 2)
-    assert profile_time.estimate_wall_s(jobs, 1) == pytest.approx(1010)
-    assert profile_time.estimate_wall_s(jobs, 64) == pytest.approx(400)  # the longest job
+    assert profile_time.estimate_wall_s(jobs, 2) == pytest.approx((400 + 20 + 290 + 300 + 700) / 2)
+    assert profile_time.estimate_wall_s(jobs, 1) == pytest.approx(1710)
+    assert profile_time.estimate_wall_s(jobs, 64) == pytest.approx(700)  # the longest job
     assert profile_time.estimate_wall_s([], 2) == 0.0
 
 
@@ -46,10 +64,10 @@ def test_cli_prints_the_table_and_writes_the_csv(results, tmp_path, capsys):
     assert profile_time.main([str(results), "--cores", "2", "--csv", str(out)]) == 0
     text = capsys.readouterr().out
     assert "| prepare | 2 | 1 | 7 min 00 s |" in text
-    assert "| run | 2 | 0 | 9 min 50 s |" in text
-    assert "on 2 cores, one single-thread job per core: 8 min 25 s" in text
+    assert "| run | 3 | 1 | 21 min 30 s |" in text
+    assert "on 2 cores, one single-thread job per core: 14 min 15 s" in text
     lines = out.read_text().splitlines()
-    assert lines[0] == "rule,name,wall_s,cpu_s,max_rss_mb,resumed" and len(lines) == 5
+    assert lines[0] == "rule,name,wall_s,cpu_s,max_rss_mb,resumed,solver_wall_s,time_s" and len(lines) == 6
     assert not out.with_name(out.name + ".tmp").exists()
 
 
@@ -66,3 +84,9 @@ def test_bad_input_is_one_line_naming_the_file(results, tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "void_ratio/dense/benchmark.tsv: column 's'" in err and len(err.splitlines()) == 1
     assert profile_time.main([str(results), "--cores", "0"]) == 2
+    assert "--cores must be at least 1" in capsys.readouterr().err
+    bad.write_text(HEADER + "1\t0\t1\t1\t1\t1\t0\t0\t50\t1\n")
+    (results / "damping/a0p50/result.h5").write_bytes(b"not hdf5")
+    assert profile_time.main([str(results)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "damping/a0p50/result.h5: not a readable HDF5 file" in err and len(err.splitlines()) == 1
