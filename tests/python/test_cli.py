@@ -204,3 +204,37 @@ def test_a_resumed_run_may_change_only_keys_that_do_not_touch_its_state(tmp_path
     a, b = results.load_series(tiny_run), results.load_series(out)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_loading_damping_applies_to_the_loading_only_and_shares_the_specimen(tmp_path):
+    """loading.local_damping: the same preparation bit for bit (so runs that
+    differ only in it share a specimen), a different loading, more damping
+    dissipation for the larger alpha; equal to numerics.local_damping it
+    changes nothing at all."""
+    text = TINY_SCENE.read_text()
+    plain = write(tmp_path, text, "plain.yaml")
+    same = write(tmp_path, text.replace("  speed_m_s: 0.2\n", "  speed_m_s: 0.2\n  local_damping: 0.08\n"), "same.yaml")
+    heavy = write(tmp_path, text.replace("  speed_m_s: 0.2\n", "  speed_m_s: 0.2\n  local_damping: 0.5\n"), "heavy.yaml")
+    runs = {}
+    for name, scene in (("plain", plain), ("same", same), ("heavy", heavy)):
+        r = triax("run", scene, "-o", tmp_path / f"{name}.h5", "-q", "--threads", "1")
+        assert r.returncode == 0, r.stderr
+        runs[name] = results.load_series(tmp_path / f"{name}.h5")
+    for key in runs["plain"]:
+        assert np.array_equal(runs["plain"][key], runs["same"][key]), key
+    prep = runs["plain"]["stage"] < 2
+    n_prep = int(prep.sum())
+    assert n_prep >= 5 and np.array_equal(runs["heavy"]["stage"][:n_prep], runs["plain"]["stage"][prep])
+    for key in ("void_ratio", "sigma3", "E_kin_trans", "D_damping"):
+        assert np.array_equal(runs["plain"][key][prep], runs["heavy"][key][:n_prep]), key
+    loading = lambda s: s["D_damping"][s["stage"] >= 2]  # noqa: E731
+    gain_plain, gain_heavy = (loading(runs[n])[-1] - loading(runs[n])[0] for n in ("plain", "heavy"))
+    assert gain_heavy > 3 * gain_plain > 0, (gain_heavy, gain_plain)
+    assert not np.array_equal(runs["plain"]["sigma1"][~prep], runs["heavy"]["sigma1"][runs["heavy"]["stage"] >= 2])
+    # One specimen serves both: prepared with the plain scene, loaded with the heavy one.
+    spec = tmp_path / "spec.h5"
+    assert triax("prepare", plain, "-o", spec, "-q").returncode == 0
+    r = triax("run", heavy, "-o", tmp_path / "heavy_from_spec.h5", "--specimen", spec, "-q", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    from_spec = results.load_series(tmp_path / "heavy_from_spec.h5")
+    assert np.array_equal(from_spec["sigma1"][from_spec["stage"] >= 2], runs["heavy"]["sigma1"][runs["heavy"]["stage"] >= 2])

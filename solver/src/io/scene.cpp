@@ -67,6 +67,7 @@ const std::vector<KeySpec>& scene_schema() {
       real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9, "sigma_c, isotropic during preparation, lateral during loading", true),
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100, "rate of shortening of the specimen height (each platen moves at half)", true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
+      real("loading.local_damping", "1", "numerics.local_damping", 0, 0.99, "alpha during the loading (stage 2) only: runs that differ only in it share one prepared specimen"),
       real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100, "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
       real("loading.time_step_safety_factor", "1", "0", 0, 2, "dt during loading = factor x critical estimate; 0 = the preparation's safety factor (the run-time-versus-error study varies it on one specimen)"),
@@ -284,6 +285,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   s.preparation_density_scaling = r.real("preparation.density_scaling", s.preparation_density_scaling);
   s.confining_pressure_Pa = r.real("test.confining_pressure_Pa", s.confining_pressure_Pa);
   s.loading_speed_m_s = r.real("loading.speed_m_s", s.loading_speed_m_s);
+  s.loading_damping = r.real("loading.local_damping", s.local_damping);
   s.loading_time_step_safety_factor = r.real("loading.time_step_safety_factor", s.loading_time_step_safety_factor);
   s.loading_density_scaling = r.real("loading.density_scaling", s.loading_density_scaling);
   s.target_strain = r.real("loading.target_strain", s.target_strain);

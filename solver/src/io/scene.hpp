@@ -37,6 +37,7 @@ struct TriaxialScene {
   double local_damping = 0.08;
   double max_overlap_fraction = 0.5;
   double preparation_damping = 0.08;  // stage 0 only; defaults to local_damping
+  double loading_damping = 0.08;      // stage 2 only; defaults to local_damping
   double time_step_safety_factor = 0.3;
   double coordination_bound = 12;
   double time_step_s = 0;

@@ -286,10 +286,20 @@ bool TriaxialTest::settled() {
 }
 
 // Stage 0 may use its own damping (preparation.local_damping): it only has to
-// bring the packing to rest; stages 1 and 2 use numerics.local_damping.
+// bring the packing to rest; stage 1 uses numerics.local_damping; the loading
+// may use its own (loading.local_damping), so that runs differing only in it
+// start from one specimen.
+double TriaxialTest::stage_damping(TestStage stage) const {
+  switch (stage) {
+    case TestStage::compression: return scene_.preparation_damping;
+    case TestStage::friction_switch: return scene_.local_damping;
+    default: return scene_.loading_damping;
+  }
+}
+
 void TriaxialTest::enter_stage(TestStage stage) {
   stage_ = stage;
-  sim_.settings.damping = stage == TestStage::compression ? scene_.preparation_damping : scene_.local_damping;
+  sim_.settings.damping = stage_damping(stage);
   settle_anchor_time_ = -1;
   settle_void_ratio_steady_ = false;
 }
@@ -523,7 +533,7 @@ void TriaxialTest::restore(const SimulationState& st, const DriverState& d, cons
   loading_start_row_ = d.loading_start_row;
   next_snapshot_ = static_cast<std::size_t>(d.next_snapshot);
   settle_since_step_ = d.settle_since_step;
-  sim_.settings.damping = stage_ == TestStage::compression ? scene_.preparation_damping : scene_.local_damping;
+  sim_.settings.damping = stage_damping(stage_);
   settle_anchor_time_ = d.settle_anchor_time;
   settle_anchor_void_ratio_ = d.settle_anchor_void_ratio;
   settle_void_ratio_steady_ = d.settle_void_ratio_steady != 0;

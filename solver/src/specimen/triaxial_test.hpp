@@ -137,6 +137,7 @@ class TriaxialTest {
   bool settled();
   double wave_crossing_s() const;
   void enter_stage(TestStage stage);  // sets the stage and its damping
+  double stage_damping(TestStage stage) const;  // alpha of each stage (preparation, numerics, loading keys)
   void begin_loading();
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
