@@ -53,6 +53,39 @@ for _scale in SCALES:
             SPECIMEN_OWNER.setdefault((_scale, specimen_id(_study, _case, _scale)), (_study, _case))
 
 
+# Runs whose composed scenes are identical (the base case that several
+# studies share, e.g. void_ratio/dense, damping/a0p08, loading_speed/v10mm_s)
+# are one simulation: the first in study order runs, the others copy its
+# result (rule `run`). The solver is deterministic, so the copy is the result
+# the duplicate would have computed, bit for bit.
+RUN_OWNER = {}  # (scale, study, case) -> (study, case) that runs the scene
+for _scale in SCALES:
+    _first = {}
+    for _study in STUDIES:
+        for _case in STUDY[_study]["cases"]:
+            _key = yaml.safe_dump(compose(_study, _case, _scale), sort_keys=True)
+            RUN_OWNER[(_scale, _study, _case)] = _first.setdefault(_key, (_study, _case))
+
+
+def run_owner(study, case, scale):
+    return RUN_OWNER[(scale, study, case)]
+
+
+def run_inputs(w):
+    """A run's scene and specimen; for a duplicate scene, the owner's result."""
+    owner = run_owner(w.study, w.case, w.scale)
+    if owner != (w.study, w.case):
+        return {"same_as": result_path(w.scale, *owner)}
+    return {"scene": f"results/{w.scale}/{w.study}/{w.case}/scene.yaml",
+            "specimen": f"results/{w.scale}/specimens/{specimen_id(w.study, w.case, w.scale)}.h5"}
+
+
+def run_command(w, input, output, threads):
+    if "same_as" in input.keys():  # atomic copy: no half-written result
+        return f"(echo 'same scene as {input.same_as}: copied' >&2 && cp {input.same_as} {output}.tmp && mv {output}.tmp {output})"
+    return f"{config['triax']} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads}"
+
+
 def result_path(scale, study, case):
     return f"results/{scale}/{study}/{case}/result.h5"
 

@@ -58,8 +58,7 @@ rule run:
     conda:
         "../workflow/envs/solver.yaml"
     input:
-        scene="results/{scale}/{study}/{case}/scene.yaml",
-        specimen=lambda w: f"results/{w.scale}/specimens/{specimen_id(w.study, w.case, w.scale)}.h5",
+        unpack(run_inputs),
     output:
         "results/{scale}/{study}/{case}/result.h5",
     log:
@@ -67,10 +66,10 @@ rule run:
     benchmark:
         "results/{scale}/{study}/{case}/benchmark.tsv"
     params:
-        triax=config["triax"],
+        command=run_command,
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
     shell:
-        "{params.triax} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads} 2> {log}"
+        "{params.command} 2> {log}"

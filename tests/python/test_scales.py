@@ -69,3 +69,12 @@ def test_cluster_sets_settle_by_the_looser_rule_except_in_the_smoke_scale():
         assert "settle_void_ratio_change" not in compose("grain_range", "base", scale)["preparation"]
     smoke = compose("void_ratio", "dense", "smoke")["preparation"]
     assert smoke["settle_void_ratio_change"] == 2e-4 and smoke["settle_kinetic_ratio"] == 1e-2
+
+
+def test_a_scale_may_stop_one_case_earlier():
+    assert FAST["case_target_strain"] == {"loading_speed/v1mm_s": 0.10}
+    assert compose("loading_speed", "v1mm_s", "fast")["loading"]["target_strain"] == 0.10
+    assert compose("loading_speed", "v10mm_s", "fast")["loading"]["target_strain"] == 0.30
+    assert compose("loading_speed", "v1mm_s", "paper")["loading"]["target_strain"] == 0.30
+    # Snapshots past the end are dropped with it.
+    assert max(compose("loading_speed", "v1mm_s", "fast")["output"]["snapshot_strains"]) <= 0.10

@@ -75,3 +75,31 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
         assert f"| {study} | {case} |" in report, (study, case)
     assert report.count("![") >= len(figures) + drawn + 3
     assert "numbers within tolerance" in report and "claims hold" in report  # the scorecard
+
+
+def _composed_scene_groups(scale, runs):
+    """Groups of (study, case) whose composed scenes are identical, as the workflow finds them."""
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    from make_scene import compose
+    groups = {}
+    for study, case in runs:
+        groups.setdefault(yaml.safe_dump(compose(study, case, scale), sort_keys=True), []).append((study, case))
+    return [g for g in groups.values() if len(g) > 1]
+
+
+def test_identical_scenes_run_once_and_the_others_copy_the_result(smoke_outputs):
+    ran = [(p.parts[-3], p.parts[-2]) for p in sorted((REPO / "results/smoke").glob("*/*/result.h5"))]
+    groups = _composed_scene_groups("smoke", ran)
+    assert groups, "the smoke scale has no shared base case to check"
+    for group in groups:
+        files = [REPO / f"results/smoke/{s}/{c}/result.h5" for s, c in group]
+        owner, *copies = files
+        for copy in copies:
+            assert copy.read_bytes() == owner.read_bytes(), (copy, owner)
+            assert "copied" in (copy.parent / "run.log").read_text()
+        assert "copied" not in (owner.parent / "run.log").read_text()
+    # The fast scale's base cases are shared in the same way: one C6 run for four cases.
+    every_case = [(p.stem, c) for p in sorted((REPO / "studies").glob("*.yaml")) if p.stem != "base_sets"
+                  for c in yaml.safe_load(p.read_text())["cases"]]
+    fast = [g for g in _composed_scene_groups("fast", every_case) if ("void_ratio", "dense") in g]
+    assert fast and {("damping", "a0p08"), ("loading_speed", "v10mm_s"), ("contact_modulus", "Ec_0p3GPa")} <= set(fast[0])

@@ -67,6 +67,10 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     load = scene["loading"]
     load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
     load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
+    # A scale may stop one case earlier (the `fast` scale's slowest loading).
+    shorter = (scale.get("case_target_strain") or {}).get(f"{study_name}/{case}")
+    if shorter is not None:
+        load["target_strain"] = min(load["target_strain"], shorter)
     if scale.get("inertial_number_max") and "density_scaling" not in load:
         load["density_scaling"] = density_scaling_for(scene, scale["inertial_number_max"],
                                                       scale.get("density_scaling_max", 1e8))
