@@ -155,6 +155,18 @@ def test_prepared_specimen_is_reused_and_checked(tmp_path):
     other = write(tmp_path, TINY_SCENE.read_text().replace("seed: 5", "seed: 6"))
     r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
     assert r.returncode == 2 and "seed=5" in r.stderr and "seed=6" in r.stderr
+    # Every key that shapes stage 0 is checked, stage 0's damping and masses among them.
+    for extra, named in (("  local_damping: 0.3\n", "preparation.local_damping"),
+                         ("  density_scaling: 10\n", "preparation.density_scaling"),
+                         ("  settle_void_ratio_change: 1.0e-3\n", "preparation.settle_void_ratio_change")):
+        other = write(tmp_path, TINY_SCENE.read_text().replace("preparation:\n", "preparation:\n" + extra))
+        r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
+        assert r.returncode == 2 and named in r.stderr, (extra, r.stderr)
+        assert not (tmp_path / "x.h5").exists()
+    # The loading's own damping is not the specimen's business.
+    other = write(tmp_path, TINY_SCENE.read_text().replace("loading:\n", "loading:\n  local_damping: 0.3\n"))
+    r = triax("run", other, "-o", tmp_path / "y.h5", "--specimen", spec, "-q")
+    assert r.returncode == 0, r.stderr
 
 
 def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):

@@ -91,7 +91,10 @@ std::string specimen_key(const TriaxialScene& s) {
     << "\nmaterial.stiffness_ratio=" << m.stiffness_ratio
     << "\nmaterial.rolling_stiffness_coefficient=" << m.rolling_stiffness_coefficient
     << "\nmaterial.rolling_limit_coefficient=" << m.rolling_limit_coefficient
-    << "\nmaterial.density_kg_m3=" << m.density_kg_m3 << "\nnumerics.local_damping=" << s.local_damping
+    << "\nmaterial.density_kg_m3=" << m.density_kg_m3
+    // Stage 0's alpha (preparation.local_damping, which defaults to
+    // numerics.local_damping): stage 1 and the loading are each run's own.
+    << "\npreparation.local_damping=" << s.preparation_damping
     << "\nnumerics.time_step_safety_factor=" << s.time_step_safety_factor
     << "\nnumerics.coordination_bound=" << s.coordination_bound << "\nnumerics.time_step_s=" << s.time_step_s
     << "\nnumerics.energy=" << s.track_energy << "\nspecimen.grains=" << s.grains << "\nspecimen.side_m=" << s.side_m
@@ -104,6 +107,9 @@ std::string specimen_key(const TriaxialScene& s) {
     << "\npreparation.void_ratio_measure=" << s.void_ratio_measure
     << "\npreparation.wall_speed_m_s=" << s.preparation_wall_speed_m_s << "\npreparation.servo_gain=" << s.servo_gain
     << "\npreparation.settle_kinetic_ratio=" << s.settle_kinetic_ratio
+    << "\npreparation.settle_void_ratio_change=" << s.settle_void_ratio_change
+    << "\npreparation.settle_window_crossings=" << s.settle_window_crossings
+    << "\npreparation.density_scaling=" << s.preparation_density_scaling
     << "\npreparation.settle_stress_tolerance=" << s.settle_stress_tolerance
     << "\ntest.confining_pressure_Pa=" << s.confining_pressure_Pa << "\n";
   return o.str();
