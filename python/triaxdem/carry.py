@@ -4,13 +4,14 @@
     python -m triaxdem.carry restore carry/fast results/fast
     python -m triaxdem.carry list carry/fast
 
-A profile such as `fast` takes longer than one sitting, and a sitting may end on
-a machine the next one does not get. `save` packs everything a stopped
+A profile such as `paper` takes longer than one sitting, and a sitting may end
+on a machine the next one does not get. `save` packs everything a stopped
 workflow leaves under results/<scale> (specimens, results, benchmark files,
 logs, and the checkpoints and search journals of the jobs that were killed)
 into gzip'd tar parts of at most 40 MiB with a manifest (every file's size,
-SHA-256 and modification time, every part's SHA-256, who produced them), so
-the archive can be committed. `restore` checks every part and file against
+SHA-256 and modification time, every part's SHA-256, who produced them), to
+be put on storage the next machine reaches (results are not kept in git).
+`restore` checks every part and file against
 the manifest and puts the files back with their modification times, which is
 what lets Snakemake see them as up to date; a killed job then resumes from its
 checkpoint (`snakemake ... --rerun-incomplete`, the same `triax=` path).
