@@ -1,8 +1,8 @@
-"""Carry a workflow's results from one machine to the next through the repository.
+"""Carry a workflow's results from one machine to the next.
 
-    python -m triaxdem.carry save results/fast carry/fast [--producer TEXT]
-    python -m triaxdem.carry restore carry/fast results/fast
-    python -m triaxdem.carry list carry/fast
+    python -m triaxdem.carry save results/paper ARCHIVE [--producer TEXT]
+    python -m triaxdem.carry restore ARCHIVE results/paper
+    python -m triaxdem.carry list ARCHIVE
 
 A profile such as `paper` takes longer than one sitting, and a sitting may end
 on a machine the next one does not get. `save` packs everything a stopped
@@ -11,8 +11,7 @@ logs, and the checkpoints and search journals of the jobs that were killed)
 into gzip'd tar parts of at most 40 MiB with a manifest (every file's size,
 SHA-256 and modification time, every part's SHA-256, who produced them), to
 be put on storage the next machine reaches (results are not kept in git).
-`restore` checks every part and file against
-the manifest and puts the files back with their modification times, which is
+`restore` checks every part and file against the manifest and puts the files back with their modification times, which is
 what lets Snakemake see them as up to date; a killed job then resumes from its
 checkpoint (`snakemake ... --rerun-incomplete`, the same `triax=` path).
 
