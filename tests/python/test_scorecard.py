@@ -381,6 +381,15 @@ def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, 
     bench = profile_time.read_benchmark(smoke_outputs / "void_ratio" / "dense" / "benchmark.tsv")
     assert cpu == pytest.approx(bench["cpu_time"], abs=0.5)
     assert (tmp_path / "report_scorecard.csv").exists()
+    # Copies of an identical scene are named; the profile's run time is on the page made in place.
+    assert "- void_ratio/dense = contact_modulus/Ec_0p3GPa" in text
+    in_place = smoke_outputs / "report_test.md"
+    try:
+        make_report.main(["--scale", "smoke", "--results", *runs, "-o", str(in_place), "--no-scorecard"])
+        page = in_place.read_text()
+        assert "## Run time" in page and "| prepare |" in page and "estimated wall time on 2 cores" in page
+    finally:
+        in_place.unlink(missing_ok=True)
 
 
 def test_table2_on_the_smoke_results(smoke_outputs, tmp_path):

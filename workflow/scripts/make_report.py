@@ -40,6 +40,18 @@ def run_row(path: Path, out_dir: Path) -> str:
             f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |")
 
 
+def copied_from(path: Path):
+    """study/case whose result this one copies (rule `run`: identical scenes), or None."""
+    try:
+        log = (path.parent / "run.log").read_text(errors="replace")
+    except OSError:
+        return None
+    if not log.startswith("same scene as "):
+        return None
+    owner = Path(log.split()[3].rstrip(":"))
+    return f"{owner.parent.parent.name}/{owner.parent.name}"
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--scale", required=True)
@@ -67,11 +79,24 @@ def main(argv=None):
               "loading job [s] | file |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
+    copies = [(Path(r), o) for r in sorted(a.results) if (o := copied_from(Path(r)))]
+    if copies:
+        lines += ["", "Copies of an identical scene's result (run once; their CPU time is the copy's):", ""]
+        lines += [f"- {r.parent.parent.name}/{r.parent.name} = {o}" for r, o in copies]
     changed = [(Path(r), c) for r in sorted(a.results) if (c := results.load_attrs(Path(r)).get("scene_changes"))]
     if changed:
         lines += ["", "Resumed with a changed scene (`triax run --resume-changed`; the file's `scene_yaml` is the "
                   "last scene):", ""]
         lines += [f"- {r.parent.parent.name}/{r.parent.name}: {c}" for r, c in changed]
+    # The profile's time: every prepare and run job's CPU time (triaxdem.profile_time).
+    try:
+        jobs = profile_time.collect(out.parent)
+    except (OSError, ValueError):
+        jobs = []
+    if jobs:
+        lines += ["", "## Run time", "",
+                  f"`python -m triaxdem.profile_time results/{a.scale}` (copies of identical scenes count their copy):",
+                  "", profile_time.summary(jobs, 2)]
     lines += ["", "## Figures", ""]
     for f in sorted(a.figures):
         rel = os.path.relpath(f, out.parent)
