@@ -78,3 +78,18 @@ def test_a_scale_may_stop_one_case_earlier():
     assert compose("loading_speed", "v1mm_s", "paper")["loading"]["target_strain"] == 0.30
     # Snapshots past the end are dropped with it.
     assert max(compose("loading_speed", "v1mm_s", "fast")["output"]["snapshot_strains"]) <= 0.10
+
+
+def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
+    import make_scene
+    real_read = make_scene._read
+
+    def read(path):
+        data = real_read(path)
+        if path.name == "fast.yaml" and path.parent.name == "scales":
+            data = dict(data, case_target_strain={"loading_speed/v2mm_s": 0.1})
+        return data
+
+    monkeypatch.setattr(make_scene, "_read", read)
+    with pytest.raises(SystemExit, match=r"config/scales/fast.yaml: case_target_strain: 'loading_speed/v2mm_s'"):
+        make_scene.compose("void_ratio", "dense", "fast")

@@ -68,6 +68,12 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
     load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
     # A scale may stop one case earlier (the `fast` scale's slowest loading).
+    for key in scale.get("case_target_strain") or {}:
+        named_study, _, named_case = key.partition("/")
+        named = REPO / "studies" / f"{named_study}.yaml"
+        if not named.exists() or named_case not in (_read(named).get("cases") or {}):
+            raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: case_target_strain: "
+                             f"'{key}' is not a study/case")
     shorter = (scale.get("case_target_strain") or {}).get(f"{study_name}/{case}")
     if shorter is not None:
         load["target_strain"] = min(load["target_strain"], shorter)
