@@ -844,6 +844,28 @@ def tolerance_of(row) -> float:
     return t if row["tolerance_unit"] == "abs" else t * abs(float(row["value"])) / 100.0
 
 
+#: Counts over the whole specimen scale with its grains: a run is set against
+#: the paper's number only at the paper's specimen size (sec. 3.1, fig. 6: the
+#: 10 cm cube). Claims that compare two runs of one scale use them at any size;
+#: the coordination number is the per-grain comparison.
+SPECIMEN_COUNTS = {"n_contacts_at_5pct", "n_contacts_at_25pct"}
+PAPER_COUNT_SIDE_M = 0.10
+
+
+def _check_count_comparable(quantity, entry):
+    if quantity not in SPECIMEN_COUNTS or isinstance(entry, Mapping) or entry is None:
+        return
+    run = _run(entry)
+    try:
+        side = float(run.scene["specimen"]["side_m"])
+    except (KeyError, TypeError, ValueError):
+        raise NotMeasurable(quantity, f"{run.path}: scene_yaml has no specimen.side_m") from None
+    if abs(side - PAPER_COUNT_SIDE_M) > 1e-3 * PAPER_COUNT_SIDE_M:
+        raise NotMeasurable(quantity, f"a count over the whole specimen: the paper's is of its "
+                                      f"{100 * PAPER_COUNT_SIDE_M:g} cm cube, this run's cube is {100 * side:g} cm "
+                                      "(the coordination number compares per grain)")
+
+
 def score_numbers(results_by_study_case, numbers, shape_library=None, studies_dir=STUDIES_DIR,
                   source="paper_numbers.csv") -> list[dict]:
     """Score every reference number against the results.
@@ -861,6 +883,7 @@ def score_numbers(results_by_study_case, numbers, shape_library=None, studies_di
         row = {k: n[k] for k in ("id", "quantity", "unit", "set", "study", "case")}
         row.update(paper=n["value"], tolerance=tolerance_of(n), ours=None, difference=None, within=None, reason="")
         try:
+            _check_count_comparable(n["quantity"], m.results.get((n["study"], n["case"])))
             ours = m.value(n["quantity"], n["study"], n["case"])
         except NotMeasurable as err:
             row["reason"] = err.reason

@@ -22,7 +22,8 @@ SIGMA_C = 2.0e5
 # --------------------------------------------------------------------------- synthetic result files
 
 
-def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=()):
+def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=(),
+                 side_m=0.1):
     """A minimal result file: one stage-1 row, then the loading rows (eps1 as a
     fraction, phi in degrees at constant lateral stress SIGMA_C); snapshots as
     (eps1, positions, radii, box_min, box_max)."""
@@ -47,7 +48,7 @@ def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=Non
     for name in ("E_el_normal", "E_el_shear", "E_el_roll", "E_kin_trans", "E_kin_rot", "D_plastic", "D_damping",
                  "W_boundary"):
         series[name] = col(energies.get(name, zeros))
-    scene = {"specimen": {"d_min_m": 0.5 * d50, "d_max_m": 1.5 * d50}}
+    scene = {"specimen": {"d_min_m": 0.5 * d50, "d_max_m": 1.5 * d50, "side_m": side_m}}
     with h5py.File(path, "w") as f:
         f.attrs.update({"grain_count": 200, "void_ratio_interior_prepared": 0.55, "void_ratio_prepared": 0.7,
                         "wall_time_s": 1.0, "steps": 10, "scene_yaml": yaml.safe_dump(scene), "energy_tracked": 1,
@@ -96,6 +97,19 @@ def test_a_run_too_short_for_the_window_is_not_measurable(tmp_path):
     for q in ("phi_cr", "coordination_end", "ek_mean", "dp_over_e_at_30pct", "n_contacts_at_25pct"):
         with pytest.raises(S.NotMeasurable, match="stops at ε1 = 10.0 %"):
             S.measure(q, path)
+
+
+def test_contact_counts_are_set_against_the_paper_only_at_its_specimen_size(tmp_path):
+    e, phi = peak_curve()
+    paper = write_result(tmp_path / "paper.h5", e, phi)
+    half = write_result(tmp_path / "half.h5", e, phi, side_m=0.05)
+    rows = {r["case"]: r for r in S.score_numbers({("void_ratio", "dense"): paper, ("void_ratio", "loose"): half}, [
+        number("count_paper", 520, 10, "rel_pct", quantity="n_contacts_at_5pct"),
+        number("count_half", 520, 10, "rel_pct", quantity="n_contacts_at_5pct", case="loose")])}
+    assert rows["dense"]["ours"] == pytest.approx(500.0) and rows["dense"]["within"] is True
+    assert rows["loose"]["ours"] is None and "this run's cube is 5 cm" in rows["loose"]["reason"]
+    # A claim comparing two runs of one size still reads the counts.
+    assert S.measure("n_contacts_at_5pct", half) == pytest.approx(500.0)
 
 
 def test_a_friction_angle_still_rising_at_the_end_has_no_peak(tmp_path):
