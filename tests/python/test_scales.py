@@ -44,7 +44,8 @@ def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
         assert 1 <= f <= most, (study, case, f)
         i = inertial_number(scene, f)
         assert i <= bound * 1.002, (study, case, i)
-        if 1 < f < most:
+        own = "density_scaling" in ((FAST.get("case_scene") or {}).get(f"{study}/{case}") or {}).get("loading", {})
+        if 1 < f < most and not own:
             assert i == pytest.approx(bound, rel=2e-3), (study, case)
         seen.add(f)
         assert scene["preparation"]["density_scaling"] == FAST["scene"]["preparation"]["density_scaling"]
@@ -93,3 +94,10 @@ def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
     monkeypatch.setattr(make_scene, "_read", read)
     with pytest.raises(SystemExit, match=r"config/scales/fast.yaml: case_target_strain: 'loading_speed/v2mm_s'"):
         make_scene.compose("void_ratio", "dense", "fast")
+
+
+def test_a_scale_may_set_keys_of_one_case():
+    assert compose("contact_modulus", "Ec_0p03GPa", "fast")["loading"]["density_scaling"] == 1000
+    narrow = compose("grain_range", "narrow", "fast")["preparation"]
+    assert narrow["friction_search"] is False and narrow["friction_angle_deg"] == 0
+    assert compose("grain_range", "narrow", "paper")["preparation"].get("friction_search", True) is True

@@ -74,6 +74,14 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
         if not named.exists() or named_case not in (_read(named).get("cases") or {}):
             raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: case_target_strain: "
                              f"'{key}' is not a study/case")
+    for key in scale.get("case_scene") or {}:
+        named_study, _, named_case = key.partition("/")
+        named = REPO / "studies" / f"{named_study}.yaml"
+        if not named.exists() or named_case not in (_read(named).get("cases") or {}):
+            raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: case_scene: '{key}' is not a study/case")
+    # A scale may set scene keys of one case (what that case needs at this size).
+    scene = deep_merge(scene, (scale.get("case_scene") or {}).get(f"{study_name}/{case}") or {})
+    load = scene["loading"]
     shorter = (scale.get("case_target_strain") or {}).get(f"{study_name}/{case}")
     if shorter is not None:
         load["target_strain"] = min(load["target_strain"], shorter)
