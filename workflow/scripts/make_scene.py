@@ -48,6 +48,16 @@ def density_scaling_for(scene: dict, inertial_number_max: float, density_scaling
     return float(f"{f:.3g}")
 
 
+def _check_case_keys(scale: dict, scale_name: str) -> None:
+    """Every key of a scale's per-case maps names a study/case that exists."""
+    for what in ("case_scene", "case_target_strain"):
+        for key in scale.get(what) or {}:
+            named_study, _, named_case = key.partition("/")
+            named = REPO / "studies" / f"{named_study}.yaml"
+            if not named.exists() or named_case not in (_read(named).get("cases") or {}):
+                raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: {what}: '{key}' is not a study/case")
+
+
 def compose(study_name: str, case: str, scale_name: str) -> dict:
     sets = _read(REPO / "studies" / "base_sets.yaml")
     study = _read(REPO / "studies" / f"{study_name}.yaml")
@@ -67,19 +77,9 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     load = scene["loading"]
     load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
     load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
-    # A scale may stop one case earlier (the `fast` scale's slowest loading).
-    for key in scale.get("case_target_strain") or {}:
-        named_study, _, named_case = key.partition("/")
-        named = REPO / "studies" / f"{named_study}.yaml"
-        if not named.exists() or named_case not in (_read(named).get("cases") or {}):
-            raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: case_target_strain: "
-                             f"'{key}' is not a study/case")
-    for key in scale.get("case_scene") or {}:
-        named_study, _, named_case = key.partition("/")
-        named = REPO / "studies" / f"{named_study}.yaml"
-        if not named.exists() or named_case not in (_read(named).get("cases") or {}):
-            raise SystemExit(f"make_scene: config/scales/{scale_name}.yaml: case_scene: '{key}' is not a study/case")
-    # A scale may set scene keys of one case (what that case needs at this size).
+    # A scale may set scene keys of one case (what that case needs at this size)
+    # and stop one case earlier (the `fast` scale's slowest loading).
+    _check_case_keys(scale, scale_name)
     scene = deep_merge(scene, (scale.get("case_scene") or {}).get(f"{study_name}/{case}") or {})
     load = scene["loading"]
     shorter = (scale.get("case_target_strain") or {}).get(f"{study_name}/{case}")
