@@ -24,17 +24,12 @@ density_scaling_max: 4000
 # the peak and the largest dilatancy, which is what its figure (4) compares.
 case_target_strain:
   loading_speed/v1mm_s: 0.10
-# What two cases need at half size:
-# - the narrow grading cannot reach e0 = 0.53 in a 5 cm cube (frictionless
-#   preparation leaves its interior at 0.554, the densest it gets): it is
-#   prepared frictionless, at that densest state, and says so in its e0;
-# - the softest contacts (Ec = 0.03 GPa, overlaps 10x the base case's) overran
-#   the overlap checks at masses x 3990 (a wall, at 13 % strain) and x 1000
-#   (two members by 100 % of the smaller radius, at 27 %): that case loads at
-#   x 100 (I = 5.7e-4).
+# What a case needs at half size: the narrow grading cannot reach e0 = 0.53 in
+# a 5 cm cube (frictionless preparation leaves its interior at 0.554, the
+# densest it gets): it is prepared frictionless, at that densest state, and
+# says so in its e0.
 case_scene:
   grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}}
-  contact_modulus/Ec_0p03GPa: {loading: {density_scaling: 100}}
 scene:
   preparation: {density_scaling: 10}
   output: {interval_strain: 0.001}

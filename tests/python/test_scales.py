@@ -97,7 +97,6 @@ def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
 
 
 def test_a_scale_may_set_keys_of_one_case():
-    assert compose("contact_modulus", "Ec_0p03GPa", "fast")["loading"]["density_scaling"] == 100
     narrow = compose("grain_range", "narrow", "fast")["preparation"]
     assert narrow["friction_search"] is False and narrow["friction_angle_deg"] == 0
     assert compose("grain_range", "narrow", "paper")["preparation"].get("friction_search", True) is True
