@@ -5,5 +5,10 @@ figures: [fig14, table1, fig15, fig16, fig17]
 cases:
   A: {specimen: {grains: mixture_A}}
   B: {specimen: {grains: mixture_B}}
-  C: {specimen: {grains: mixture_C}}
+  # Mixture C: the friction search's bracket ends at 10 deg, not at the grains'
+  # 30 deg. Frictionless it packs to e0 = 0.471 (C6: 0.476, whose paper-size
+  # search met 0.53 at 3 deg); a 30 deg trial jams near e = 1.2, where the
+  # needle's 0.09 d knobs carry the wall alone: at 5 cm it stopped on the wall
+  # overlap guard after 35 min on one core (2026-12-18).
+  C: {specimen: {grains: mixture_C}, preparation: {search_max_friction_deg: 10}}
 smoke: [B]
