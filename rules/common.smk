@@ -1,7 +1,6 @@
 # Helpers of the workflow: the studies, their cases at each scale, and the
 # specimens that loading runs share.
 import functools
-import hashlib
 import sys
 from pathlib import Path
 
@@ -9,6 +8,8 @@ import yaml
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 from make_scene import compose as _compose, MISSING_FEATURES  # noqa: E402
+sys.path.insert(0, str(Path(workflow.basedir) / "python"))
+from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
 
 # Every target function asks for scenes; compose each (study, case, scale) once.
 # The result is shared: read it, do not change it.
@@ -38,12 +39,8 @@ def runnable(study, scale, case):
 
 
 def specimen_id(study, case, scale):
-    """Runs whose preparation is the same share one specimen: everything but
-    the loading, the walls, the output and the test friction."""
-    scene = compose(study, case, scale)
-    prep = {k: v for k, v in scene.items() if k not in ("loading", "walls", "output")}
-    prep["material"] = {k: v for k, v in prep["material"].items() if k != "friction_angle_deg"}
-    return hashlib.sha1(yaml.safe_dump(prep, sort_keys=True).encode()).hexdigest()[:12]
+    """Runs whose preparation is the same share one specimen (triaxdem.specimen_key)."""
+    return scene_specimen_id(compose(study, case, scale))
 
 
 SPECIMEN_OWNER = {}  # (scale, specimen id) -> (study, case) whose scene prepares it

@@ -20,6 +20,14 @@ processes that made it (a checkpoint hands it on), so a resumed job counts as
 max(its last process's CPU time, that total). That total is wall time: stop
 such a run with SIGTERM and start it again (a checkpoint), not SIGSTOP, or the
 pause is counted.
+
+Which specimens count: those some scene of the profile uses, by the
+workflow's specimen id of each results/<scale>/<study>/<case>/scene.yaml
+(triaxdem.specimen_key). A specimen no scene uses any more (left over from
+earlier settings of a scale) is listed apart and not counted. Without any
+scene.yaml every specimen counts. A run cannot start before its specimen is
+prepared, so the estimate is also never below the longest chain of a
+specimen and one of its runs.
 """
 from __future__ import annotations
 
@@ -39,6 +47,8 @@ class JobTime:
     max_rss_mb: float
     resumed: bool     # a checkpoint of an earlier process was there
     solver_wall_s: float = 0.0  # the output file's `wall_time_s`: all its processes (0: no output yet)
+    specimen: str = ""  # a run: the specimen id its scene needs ("" unknown); a prepare job: its own id
+    used: bool = True   # a prepare job: some scene of the profile uses its specimen
 
     @property
     def time_s(self) -> float:
@@ -84,30 +94,64 @@ def _solver_wall_s(output: Path) -> float:
         raise ValueError(f"{output}: not a readable HDF5 file ({e})") from None
 
 
+def scene_specimens(root: Path) -> dict[str, str]:
+    """study/case -> the specimen id its scene.yaml needs."""
+    import yaml
+
+    from .specimen_key import specimen_id
+
+    out = {}
+    for path in sorted(root.glob("*/*/scene.yaml")):
+        if path.parts[-3] == "specimens":
+            continue
+        try:
+            scene = yaml.safe_load(path.read_text())
+        except (OSError, yaml.YAMLError) as e:
+            raise ValueError(f"{path}: not a readable scene ({e})") from None
+        if not isinstance(scene, dict):
+            raise ValueError(f"{path}: not a scene (a mapping of keys)")
+        out[f"{path.parts[-3]}/{path.parts[-2]}"] = specimen_id(scene)
+    return out
+
+
 def collect(results_dir) -> list[JobTime]:
     root = Path(results_dir)
     if not root.is_dir():
         raise FileNotFoundError(f"{root}: no such results directory")
+    needs = scene_specimens(root)
+    used = set(needs.values())
     jobs = []
     for path in sorted(root.glob("specimens/*.benchmark.tsv")):
         b = read_benchmark(path)
         key = path.name[: -len(".benchmark.tsv")]
         jobs.append(JobTime("prepare", key, b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name(key + ".log")), _solver_wall_s(path.with_name(key + ".h5"))))
+                            _was_resumed(path.with_name(key + ".log")), _solver_wall_s(path.with_name(key + ".h5")),
+                            specimen=key, used=not needs or key in used))
     for path in sorted(root.glob("*/*/benchmark.tsv")):
         if path.parts[-3] == "specimens":
             continue
         b = read_benchmark(path)
-        jobs.append(JobTime("run", f"{path.parts[-3]}/{path.parts[-2]}", b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name("run.log")), _solver_wall_s(path.with_name("result.h5"))))
+        name = f"{path.parts[-3]}/{path.parts[-2]}"
+        jobs.append(JobTime("run", name, b["s"], b["cpu_time"], b["max_rss"],
+                            _was_resumed(path.with_name("run.log")), _solver_wall_s(path.with_name("result.h5")),
+                            specimen=needs.get(name, "")))
     return jobs
 
 
+def counted(jobs: list[JobTime]) -> list[JobTime]:
+    """The jobs of the profile: all but specimens no scene uses."""
+    return [j for j in jobs if j.used]
+
+
 def estimate_wall_s(jobs: list[JobTime], cores: int) -> float:
-    """sum(job time) / cores, and at least the longest job."""
+    """sum(job time) / cores, at least the longest job and the longest chain
+    of a specimen and one of its runs (unused specimens left out)."""
+    jobs = counted(jobs)
     if not jobs:
         return 0.0
-    return max(sum(j.time_s for j in jobs) / cores, max(j.time_s for j in jobs))
+    prepare = {j.specimen: j.time_s for j in jobs if j.rule == "prepare"}
+    chain = max(j.time_s + (prepare.get(j.specimen, 0.0) if j.rule == "run" else 0.0) for j in jobs)
+    return max(sum(j.time_s for j in jobs) / cores, chain)
 
 
 def _hms(seconds: float) -> str:
@@ -120,13 +164,18 @@ def summary(jobs: list[JobTime], cores: int) -> str:
              "| longest job |",
              "|---|---|---|---|---|---|"]
     for rule in ("prepare", "run"):
-        js = [j for j in jobs if j.rule == rule]
+        js = [j for j in counted(jobs) if j.rule == rule]
         if not js:
             continue
         longest = max(js, key=lambda j: j.time_s)
         lines.append(f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.time_s for j in js))} | "
                      f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.time_s)} ({longest.name}) |")
     lines.append("")
+    unused = [j for j in jobs if not j.used]
+    if unused:
+        lines.append(f"not counted: {len(unused)} specimens no scene here uses (left over from earlier settings), "
+                     f"{_hms(sum(j.time_s for j in unused))}: {', '.join(j.name for j in unused)}")
+        lines.append("")
     lines.append(f"estimated wall time on {cores} cores, one single-thread job per core: "
                  f"{_hms(estimate_wall_s(jobs, cores))}")
     return "\n".join(lines)
@@ -154,10 +203,11 @@ def main(argv=None) -> int:
         tmp = Path(a.csv + ".tmp")
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed", "solver_wall_s", "time_s"])
+            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed", "solver_wall_s", "time_s",
+                        "specimen", "counted"])
             for j in jobs:
                 w.writerow([j.rule, j.name, j.wall_s, j.cpu_s, j.max_rss_mb, int(j.resumed), j.solver_wall_s,
-                            j.time_s])
+                            j.time_s, j.specimen, int(j.used)])
         tmp.replace(a.csv)
     return 0
 

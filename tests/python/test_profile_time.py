@@ -1,8 +1,15 @@
 """triaxdem.profile_time: a profile's simulation time from the benchmark files."""
+import sys
+from pathlib import Path
+
 import h5py
 import pytest
+import yaml
 
 from triaxdem import profile_time
+from triaxdem.specimen_key import specimen_id
+
+REPO = Path(__file__).resolve().parents[2]
 
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
 
@@ -67,7 +74,8 @@ def test_cli_prints_the_table_and_writes_the_csv(results, tmp_path, capsys):
     assert "| run | 3 | 1 | 21 min 30 s |" in text
     assert "on 2 cores, one single-thread job per core: 14 min 15 s" in text
     lines = out.read_text().splitlines()
-    assert lines[0] == "rule,name,wall_s,cpu_s,max_rss_mb,resumed,solver_wall_s,time_s" and len(lines) == 6
+    assert lines[0] == "rule,name,wall_s,cpu_s,max_rss_mb,resumed,solver_wall_s,time_s,specimen,counted"
+    assert len(lines) == 6 and lines[1].endswith(",aaa,1")  # no scene.yaml here: every specimen counts
     assert not out.with_name(out.name + ".tmp").exists()
 
 
@@ -90,3 +98,62 @@ def test_bad_input_is_one_line_naming_the_file(results, tmp_path, capsys):
     assert profile_time.main([str(results)]) == 1
     err = capsys.readouterr().err.strip()
     assert "damping/a0p50/result.h5: not a readable HDF5 file" in err and len(err.splitlines()) == 1
+
+
+def _scene(path, void_ratio, speed=0.01):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("# composed by the workflow\n" + yaml.safe_dump(
+        {"seed": 1, "specimen": {"void_ratio": void_ratio}, "material": {"friction_angle_deg": 30, "density_kg_m3": 2600},
+         "loading": {"speed_m_s": speed}}, sort_keys=False))
+    return specimen_id(yaml.safe_load(path.read_text()))
+
+
+def test_only_specimens_a_scene_uses_count_and_a_run_waits_for_its_specimen(tmp_path, capsys):
+    root = tmp_path / "results" / "fast"
+    dense = _scene(root / "void_ratio/dense/scene.yaml", 0.53)
+    slow = _scene(root / "loading_speed/slow/scene.yaml", 0.53, speed=0.001)  # same preparation, other loading
+    loose = _scene(root / "void_ratio/loose/scene.yaml", 0.79)
+    assert dense == slow != loose
+    _bench(root / f"specimens/{dense}.benchmark.tsv", 1000.0, 1000.0)
+    _bench(root / f"specimens/{loose}.benchmark.tsv", 100.0, 100.0)
+    _bench(root / "specimens/0123456789ab.benchmark.tsv", 5000.0, 5000.0)  # prepared under earlier settings
+    _bench(root / "void_ratio/dense/benchmark.tsv", 900.0, 900.0)
+    _bench(root / "loading_speed/slow/benchmark.tsv", 100.0, 100.0)
+    _bench(root / "void_ratio/loose/benchmark.tsv", 100.0, 100.0)
+    jobs = {(j.rule, j.name): j for j in profile_time.collect(root)}
+    assert not jobs["prepare", "0123456789ab"].used and jobs["prepare", dense].used
+    assert jobs["run", "void_ratio/dense"].specimen == dense and jobs["run", "void_ratio/loose"].specimen == loose
+    # Counted: 1000 + 100 + 900 + 100 + 100 = 2200 s, 1100 s on 2 cores; but the
+    # dense specimen and its run are a chain of 1900 s.
+    assert profile_time.estimate_wall_s(list(jobs.values()), 2) == pytest.approx(1900)
+    assert profile_time.estimate_wall_s(list(jobs.values()), 1) == pytest.approx(2200)
+    assert profile_time.main([str(root)]) == 0
+    text = capsys.readouterr().out
+    assert "| prepare | 2 | 0 | 18 min 20 s |" in text
+    assert "not counted: 1 specimens no scene here uses (left over from earlier settings), 1 h 23 min: 0123456789ab" in text
+    assert "one single-thread job per core: 31 min 40 s" in text
+
+
+def test_the_specimen_id_is_the_workflows(tmp_path):
+    # The workflow names specimen files by this id (rules/common.smk uses the same function);
+    # a scene written by the workflow and read back gives the id of the composed scene.
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    from make_scene import compose
+    scene = compose("void_ratio", "dense", "smoke")
+    path = tmp_path / "scene.yaml"
+    path.write_text("# header\n" + yaml.safe_dump(scene, sort_keys=False))
+    assert specimen_id(yaml.safe_load(path.read_text())) == specimen_id(scene)
+    # The loading, walls, output and test friction are not part of the preparation; the rest is.
+    other = dict(scene, loading={"speed_m_s": 1.0}, walls={"top_bottom_friction_deg": 18})
+    other["material"] = dict(scene["material"], friction_angle_deg=5)
+    assert specimen_id(other) == specimen_id(scene)
+    denser = dict(scene, specimen=dict(scene["specimen"], void_ratio=0.5))
+    assert specimen_id(denser) != specimen_id(scene)
+
+
+def test_an_unreadable_scene_is_named(tmp_path, capsys):
+    root = tmp_path / "results" / "fast"
+    _bench(root / "void_ratio/dense/benchmark.tsv", 1.0, 1.0)
+    (root / "void_ratio/dense/scene.yaml").write_text("seed: [1\n")
+    assert profile_time.main([str(root)]) == 1
+    assert "void_ratio/dense/scene.yaml: not a readable scene" in capsys.readouterr().err
