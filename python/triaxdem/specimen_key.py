@@ -1,9 +1,11 @@
 """Which prepared specimen a run's scene needs: the workflow's specimen id.
 
 Runs whose preparation is the same share one specimen: the id hashes
-everything in the scene but the loading, the walls, the output and the test
-friction (the solver's own check, `specimen_key` in solver/src/io, refuses a
-specimen prepared otherwise). The workflow names specimen files after it
+everything in the scene but the loading, the walls, the output, the test
+friction and the overlap guard `numerics.max_overlap_fraction` (it only stops
+a run, and changes no bit of one that it lets finish; the solver's own check,
+`specimen_key` in solver/src/io, leaves it out too and refuses a specimen
+prepared otherwise). The workflow names specimen files after it
 (rules/common.smk) and `triaxdem.profile_time` uses it to tell the specimens
 a profile's scenes use from ones left over from earlier settings.
 """
@@ -21,4 +23,8 @@ def specimen_id(scene: dict) -> str:
     scene, or a scene.yaml the workflow wrote, read back: the same dict)."""
     prep = {k: v for k, v in scene.items() if k not in NOT_PREPARATION}
     prep["material"] = {k: v for k, v in prep.get("material", {}).items() if k != "friction_angle_deg"}
+    if "numerics" in prep:
+        prep["numerics"] = {k: v for k, v in prep["numerics"].items() if k != "max_overlap_fraction"}
+        if not prep["numerics"]:
+            del prep["numerics"]
     return hashlib.sha1(yaml.safe_dump(prep, sort_keys=True).encode()).hexdigest()[:12]

@@ -146,7 +146,10 @@ def test_the_specimen_id_is_the_workflows(tmp_path):
     # The loading, walls, output and test friction are not part of the preparation; the rest is.
     other = dict(scene, loading={"speed_m_s": 1.0}, walls={"top_bottom_friction_deg": 18})
     other["material"] = dict(scene["material"], friction_angle_deg=5)
+    other["numerics"] = dict(scene.get("numerics", {}), max_overlap_fraction=2.0)  # a guard, not the preparation
     assert specimen_id(other) == specimen_id(scene)
+    other["numerics"]["local_damping"] = 0.5
+    assert specimen_id(other) != specimen_id(scene)
     denser = dict(scene, specimen=dict(scene["specimen"], void_ratio=0.5))
     assert specimen_id(denser) != specimen_id(scene)
 
