@@ -3,9 +3,9 @@
 Runs whose preparation is the same share one specimen: the id hashes
 everything in the scene but the loading, the walls, the output, the test
 friction and the overlap guard `numerics.max_overlap_fraction` (it only stops
-a run, and changes no bit of one that it lets finish; the solver's own check,
-`specimen_key` in solver/src/io, leaves it out too and refuses a specimen
-prepared otherwise). The workflow names specimen files after it
+a run, and changes no bit of one that it lets finish). The solver checks the
+same when a run starts from a specimen (`specimen_key` in solver/src/io: the
+guard is not in it either) and refuses a specimen prepared otherwise. The workflow names specimen files after it
 (rules/common.smk) and `triaxdem.profile_time` uses it to tell the specimens
 a profile's scenes use from ones left over from earlier settings.
 """
