@@ -44,8 +44,7 @@ def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
         assert 1 <= f <= most, (study, case, f)
         i = inertial_number(scene, f)
         assert i <= bound * 1.002, (study, case, i)
-        own = "density_scaling" in ((FAST.get("case_scene") or {}).get(f"{study}/{case}") or {}).get("loading", {})
-        if 1 < f < most and not own:
+        if 1 < f < most:
             assert i == pytest.approx(bound, rel=2e-3), (study, case)
         seen.add(f)
         assert scene["preparation"]["density_scaling"] == FAST["scene"]["preparation"]["density_scaling"]
