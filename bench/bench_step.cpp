@@ -31,9 +31,10 @@ TriaxialScene packing_scene(int grains, const std::string& model) {
   s.d_max_m = 0.0075;
   s.void_ratio = 0.53;
   // Edge for `grains` grains of mean volume pi/6 E[d^3] at e0.
-  const double unit_volume = model == "spheres" ? 3.14159265358979 / 6 : ShapeLibrary::instance().shape(model).mass().volume;
-  const double mean_volume = unit_volume * (std::pow(s.d_max_m, 4) - std::pow(s.d_min_m, 4)) /
-                             (4 * (s.d_max_m - s.d_min_m));
+  const double unit_volume =
+      model == "spheres" ? 3.14159265358979 / 6 : ShapeLibrary::instance().shape(model).mass().volume;
+  const double mean_volume =
+      unit_volume * (std::pow(s.d_max_m, 4) - std::pow(s.d_min_m, 4)) / (4 * (s.d_max_m - s.d_min_m));
   if (model != "spheres") {  // set C6: no contact moments, mu = 30 deg
     s.material.friction_angle_deg = 30;
     s.material.rolling_stiffness_coefficient = 0;
@@ -89,7 +90,8 @@ void time_steps(benchmark::State& state, Simulation& sim) {
   for (auto _ : state) sim.step();
   const double steps = static_cast<double>(state.iterations());
   // Where the step goes: microseconds per step in each stage.
-  static const char* stage_name[kStageCount] = {"us_neighbours", "us_contacts", "us_assemble", "us_walls", "us_integrate"};
+  static const char* stage_name[kStageCount] = {"us_neighbours", "us_contacts", "us_assemble", "us_walls",
+                                                "us_integrate"};
   for (int k = 0; k < kStageCount; ++k)
     state.counters[stage_name[k]] = 1e6 * (sim.stage_seconds()[k] - before[k]) / steps;
   state.counters["particle_steps_per_s"] =
@@ -155,8 +157,23 @@ BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicro
 // of minutes), so filter them out for a quick run.
 BENCHMARK(DenseStep)->Args({8000, 1})->Args({8000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(DenseStepC6)->Args({11000, 1})->Args({11000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(FeatureCost)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Args({4, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(FeatureCost)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({3, 1})
+    ->Args({4, 1})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
-BENCHMARK(Skin)->Args({10, 1})->Args({25, 1})->Args({50, 1})->Args({100, 1})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(Skin)
+    ->Args({10, 1})
+    ->Args({25, 1})
+    ->Args({50, 1})
+    ->Args({100, 1})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 BENCHMARK_MAIN();

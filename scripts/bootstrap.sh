@@ -26,7 +26,7 @@ PYTHON="${TRIAX_PYTHON:-python3}"
 APT_PACKAGES=(
   build-essential cmake g++ pkg-config
   libeigen3-dev libhdf5-dev hdf5-tools libgsl-dev libyaml-cpp-dev libqhull-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev clang-format
   git
 )
 if [[ "${TRIAX_WITH_YADE:-0}" == "1" ]]; then

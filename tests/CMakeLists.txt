@@ -37,3 +37,7 @@ add_test(NAME pytest_slurm
          COMMAND ${TRIAX_PYTEST} -rs -m slurm ${CMAKE_CURRENT_SOURCE_DIR}/python/test_slurm.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(pytest_slurm PROPERTIES LABELS "python;slurm" TIMEOUT 1200 ENVIRONMENT "${TRIAX_PYTEST_ENV}")
+
+# Formatting and lint (scripts/lint.sh): a mis-formatted file fails the suite.
+add_test(NAME lint COMMAND ${PROJECT_SOURCE_DIR}/scripts/lint.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint PROPERTIES LABELS "lint")

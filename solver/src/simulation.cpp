@@ -62,7 +62,8 @@ std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, co
 // The critical step of the current bodies (spheres, and clusters if any).
 double Simulation::critical_step() const {
   double dt = critical_time_step(spheres, material, settings.coordination_bound);
-  if (!clusters.empty()) dt = std::min(dt, critical_time_step(clusters, spheres, material, settings.coordination_bound));
+  if (!clusters.empty())
+    dt = std::min(dt, critical_time_step(clusters, spheres, material, settings.coordination_bound));
   return dt;
 }
 
@@ -171,11 +172,11 @@ void Simulation::step() {
 template <bool Rolling, bool Energy>
 void Simulation::step_impl() {
   StageClock clock(stage_seconds_);
-  if (neighbors_.needs_rebuild(neighbors_.max_displacement(spheres), walls))
-    rebuild_neighbors();
+  if (neighbors_.needs_rebuild(neighbors_.max_displacement(spheres), walls)) rebuild_neighbors();
   clock.lap(kNeighbors);
   evaluate_pair_contacts<Rolling, Energy>();
-  const bool wall_friction = std::any_of(walls.wall.begin(), walls.wall.end(), [](const Wall& w) { return w.tan_friction > 0; });
+  const bool wall_friction =
+      std::any_of(walls.wall.begin(), walls.wall.end(), [](const Wall& w) { return w.tan_friction > 0; });
   wall_friction ? evaluate_wall_contacts<Energy, true>() : evaluate_wall_contacts<Energy, false>();
   clock.lap(kContacts);
   assemble_forces<Energy>();
@@ -378,8 +379,8 @@ void Simulation::update_walls() {
         // Move by the fraction `gain` of the displacement that would cancel
         // the force error through the wall's current contact stiffness.
         const double error_N = walls.normal_push(wi) - w.target_stress_Pa * walls.area(wi);
-        double outward = w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt_
-                                                     : -servo.max_speed_m_s;
+        double outward =
+            w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt_ : -servo.max_speed_m_s;
         outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
         w.velocity_m_s = wall_is_min(wi) ? -outward : outward;
         break;
@@ -413,8 +414,7 @@ template <bool Energy, bool Orientation>
     }
     const Vec3 v_new = v[i] + dt * im * fd;
     const Vec3 w_new = w[i] + dt * ii * td;
-    if constexpr (Energy)
-      body_damping_work_[i] = -0.5 * dt * ((fd - f).dot(v[i] + v_new) + (td - t).dot(w[i] + w_new));
+    if constexpr (Energy) body_damping_work_[i] = -0.5 * dt * ((fd - f).dot(v[i] + v_new) + (td - t).dot(w[i] + w_new));
     v[i] = v_new;
     w[i] = w_new;
     x[i] += dt * v_new;
@@ -495,7 +495,8 @@ void Simulation::integrate_clusters() {
       const Vec3 w_new = ClusterStore::angular_velocity(R, inv_i, L_new);
       cluster_damping_work_[k] = -0.5 * dt * ((fd - f).dot(v + v_new) + (td - t).dot(w_old + w_new));
     }
-    const Quat q_half = (rotation(0.5 * dt * ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * td)) * q).normalized();
+    const Quat q_half =
+        (rotation(0.5 * dt * ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * td)) * q).normalized();
     const Mat3 R_half = q_half.toRotationMatrix();
     const Vec3 w_half = ClusterStore::angular_velocity(R_half, inv_i, L_new);
     const Quat q_new = (rotation(dt * w_half) * q).normalized();
@@ -575,7 +576,8 @@ SimulationState Simulation::save_state() const {
 void Simulation::restore_state(const SimulationState& st) {
   spheres = SphereStore{};
   clusters = ClusterStore{};
-  const std::size_t n_free = st.owner.empty() ? st.radius.size() : static_cast<std::size_t>(std::count(st.owner.begin(), st.owner.end(), -1));
+  const std::size_t n_free =
+      st.owner.empty() ? st.radius.size() : static_cast<std::size_t>(std::count(st.owner.begin(), st.owner.end(), -1));
   for (std::size_t i = 0; i < n_free; ++i) spheres.add(st.position[i], st.radius[i], material.density_kg_m3);
   // Clusters are rebuilt from shape and diameter (same properties, bit for
   // bit), then given their saved state.
@@ -622,8 +624,8 @@ EnergySnapshot Simulation::energy_state() const {
     for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::size_t p = static_cast<std::size_t>(entry[k] >> 1);
       if (!pairs_.active[p]) continue;
-      const auto c = contact_elastic_energy(pairs_.history[p],
-                                            pair_stiffness(material, spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]));
+      const auto c = contact_elastic_energy(
+          pairs_.history[p], pair_stiffness(material, spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]));
       e[0] += 0.5 * c.normal;
       e[1] += 0.5 * c.shear;
       e[2] += 0.5 * c.rolling;
@@ -734,9 +736,8 @@ void Simulation::check_stability() const {
     const double overlap = pairs_.history[p].normal_force / pair_stiffness(material, ra, rb).normal;
     if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
       std::ostringstream m;
-      m << "bodies " << pairs_.a[p] << " and " << pairs_.b[p] << " overlap by "
-        << 100.0 * overlap / std::min(ra, rb) << " % of the smaller radius (limit "
-        << 100.0 * settings.max_overlap_fraction << " %)";
+      m << "bodies " << pairs_.a[p] << " and " << pairs_.b[p] << " overlap by " << 100.0 * overlap / std::min(ra, rb)
+        << " % of the smaller radius (limit " << 100.0 * settings.max_overlap_fraction << " %)";
       fail(m.str());
     }
   }

@@ -31,16 +31,16 @@
 namespace triax {
 
 struct SimulationSettings {
-  double time_step_s = 0;          // 0: safety_factor x the critical estimate
+  double time_step_s = 0;  // 0: safety_factor x the critical estimate
   double time_step_safety_factor = 0.3;
-  double coordination_bound = 12;  // z in the critical-step estimate
-  double damping = 0;              // alpha, local non-viscous damping
-  double skin_m = 0;               // Verlet skin, m; 0: skin_fraction x the smallest sphere radius
-  double skin_fraction = 0.5;      //   (for clusters the smallest member: the contacts are between members)
-  bool track_energy = true;        // plastic/damping dissipation every step
+  double coordination_bound = 12;         // z in the critical-step estimate
+  double damping = 0;                     // alpha, local non-viscous damping
+  double skin_m = 0;                      // Verlet skin, m; 0: skin_fraction x the smallest sphere radius
+  double skin_fraction = 0.5;             //   (for clusters the smallest member: the contacts are between members)
+  bool track_energy = true;               // plastic/damping dissipation every step
   bool track_sphere_orientation = false;  // free spheres' quaternions (no physics needs them)
-  double max_overlap_fraction = 0.5;  // of the smaller radius, else unstable
-  int stability_check_interval = 200;  // steps between instability checks
+  double max_overlap_fraction = 0.5;      // of the smaller radius, else unstable
+  int stability_check_interval = 200;     // steps between instability checks
   // Loops over fewer items run on one thread: for a few hundred bodies the
   // fork and barrier cost more than the work. Results do not depend on it.
   std::size_t parallel_minimum = 512;
@@ -121,8 +121,8 @@ class Simulation {
   void set_wall_friction(int w, double degrees);
 
   const EnergyLedger& ledger() const { return ledger_; }
-  EnergySnapshot energy_state() const;  // elastic + kinetic, now
-  double kinetic_energy() const;  // at the time of the last force evaluation
+  EnergySnapshot energy_state() const;                              // elastic + kinetic, now
+  double kinetic_energy() const;                                    // at the time of the last force evaluation
   std::array<double, 2> kinetic_energy_of(std::size_t body) const;  // translation, rotation
 
   std::size_t contact_count() const;       // sphere-sphere contacts touching

@@ -1,7 +1,6 @@
 // Rigid clusters as bodies: free rotation with a full inertia tensor,
 // collisions between clusters, no contacts inside a cluster, state restore.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cmath>
@@ -42,7 +41,8 @@ Simulation empty_scene(double damping = 0.0) {
 
 double rotational_energy(const Simulation& sim, std::size_t c) {
   const ClusterStore& k = sim.clusters;
-  const Vec3 w = ClusterStore::angular_velocity(k.orientation[c], k.inverse_principal_inertia[c], k.angular_momentum[c]);
+  const Vec3 w =
+      ClusterStore::angular_velocity(k.orientation[c], k.inverse_principal_inertia[c], k.angular_momentum[c]);
   return 0.5 * k.angular_momentum[c].dot(w);
 }
 
@@ -67,7 +67,7 @@ TEST(ClusterRotation, TorqueFreeAsymmetricClusterKeepsAngularMomentumAndEnergy) 
     sim.step();
     worst = std::max(worst, std::abs(rotational_energy(sim, 0) / e0 - 1));
     const Vec3 wb = sim.clusters.inverse_principal_inertia[0].cwiseProduct(sim.clusters.orientation[0].conjugate() *
-                                                                          sim.clusters.angular_momentum[0]);
+                                                                           sim.clusters.angular_momentum[0]);
     body_w_min = body_w_min.cwiseMin(wb);
     body_w_max = body_w_max.cwiseMax(wb);
   }

@@ -234,7 +234,7 @@ TEST(WallContact, SmoothWallPathMatchesTheFrictionalLawAtZeroFriction) {
   };
   const Simulation smooth = bounce(0.0), nearly = bounce(1e-9), rough = bounce(30.0);
   EXPECT_NEAR(smooth.spheres.velocity[0].z(), 0.05, 1e-3 * 0.05);  // elastic, reversed
-  EXPECT_DOUBLE_EQ(smooth.spheres.velocity[0].x(), 0.02);           // no tangential force at all
+  EXPECT_DOUBLE_EQ(smooth.spheres.velocity[0].x(), 0.02);          // no tangential force at all
   // 1e-9 deg of friction may take at most tan(1e-9 deg) x |dv_n| = 1.7e-12 m/s.
   EXPECT_NEAR((smooth.spheres.velocity[0] - nearly.spheres.velocity[0]).norm(), 0.0, 1e-10);
   EXPECT_NEAR((smooth.spheres.position[0] - nearly.spheres.position[0]).norm(), 0.0, 1e-12);

@@ -7,12 +7,16 @@
 using namespace triax;
 
 TEST(SceneChanges, FindsChangedAddedAndRemovedKeysButNotRewording) {
-  const std::string a = "seed: 1\nloading: {speed_m_s: 0.01, target_strain: 0.1}\noutput:\n  snapshot_strains: [0, 0.1]\n";
+  const std::string a =
+      "seed: 1\nloading: {speed_m_s: 0.01, target_strain: 0.1}\noutput:\n  snapshot_strains: [0, 0.1]\n";
   // Same keys and values, other layout and comments: no change.
-  EXPECT_TRUE(scene_changes(a, "# note\nseed: 1\nloading:\n  target_strain: 0.1\n  speed_m_s: 0.01\n"
-                               "output: {snapshot_strains: [0, 0.1]}\n").empty());
-  const auto c = scene_changes(a, "seed: 1\nloading: {speed_m_s: 0.02}\noutput:\n  snapshot_strains: [0, 0.2]\n"
-                                  "threads: 2\n");
+  EXPECT_TRUE(scene_changes(a,
+                            "# note\nseed: 1\nloading:\n  target_strain: 0.1\n  speed_m_s: 0.01\n"
+                            "output: {snapshot_strains: [0, 0.1]}\n")
+                  .empty());
+  const auto c = scene_changes(a,
+                               "seed: 1\nloading: {speed_m_s: 0.02}\noutput:\n  snapshot_strains: [0, 0.2]\n"
+                               "threads: 2\n");
   ASSERT_EQ(c.size(), 4u);
   EXPECT_EQ(describe(c),
             "loading.speed_m_s: 0.01 -> 0.02; loading.target_strain: 0.1 -> (absent); "

@@ -16,9 +16,9 @@ const Vec3 kLo(0, 0, 0), kHi(1, 1, 1);
 TEST(SolidVolume, WholeOutsideHalfQuarterEighth) {
   EXPECT_DOUBLE_EQ(sphere_volume_in_box(Vec3(0.5, 0.5, 0.5), kR, kLo, kHi), kFull);
   EXPECT_EQ(sphere_volume_in_box(Vec3(-2 * kR, 0.5, 0.5), kR, kLo, kHi), 0.0);
-  EXPECT_NEAR(sphere_volume_in_box(Vec3(0, 0.5, 0.5), kR, kLo, kHi), kFull / 2, 1e-4 * kFull);    // face
-  EXPECT_NEAR(sphere_volume_in_box(Vec3(0.5, 0, 0), kR, kLo, kHi), kFull / 4, 1e-4 * kFull);      // edge
-  EXPECT_NEAR(sphere_volume_in_box(Vec3(0, 0, 0), kR, kLo, kHi), kFull / 8, 1e-4 * kFull);        // corner
+  EXPECT_NEAR(sphere_volume_in_box(Vec3(0, 0.5, 0.5), kR, kLo, kHi), kFull / 2, 1e-4 * kFull);  // face
+  EXPECT_NEAR(sphere_volume_in_box(Vec3(0.5, 0, 0), kR, kLo, kHi), kFull / 4, 1e-4 * kFull);    // edge
+  EXPECT_NEAR(sphere_volume_in_box(Vec3(0, 0, 0), kR, kLo, kHi), kFull / 8, 1e-4 * kFull);      // corner
 }
 
 TEST(SolidVolume, CapCutByEachFaceMatchesTheCapFormula) {

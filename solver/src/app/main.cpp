@@ -7,26 +7,25 @@
 //   triax contact-law -o F.h5 [--scene S.yaml]   one contact along fig. 1's paths
 // Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
 // (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
-#include <cmath>
+#include <gsl/gsl_errno.h>
 #include <omp.h>
 #include <unistd.h>
-
-#include <gsl/gsl_errno.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
-#include <iostream>
 
 #include "io/result_file.hpp"
-#include "io/scene_changes.hpp"
 #include "io/scene.hpp"
+#include "io/scene_changes.hpp"
 #include "io/xdmf.hpp"
 #include "version.hpp"
 
@@ -77,7 +76,8 @@ class Progress {
       last_progress_ = p;
       last_wall_ = wall;
       const double eta = rate > 0 ? (1 - p) / rate : 0;
-      std::snprintf(line, sizeof line, "loading: eps1 %5.2f %% of %.0f %% | %8.3g steps/s | %8.3g particle-steps/s | ETA %s",
+      std::snprintf(line, sizeof line,
+                    "loading: eps1 %5.2f %% of %.0f %% | %8.3g steps/s | %8.3g particle-steps/s | ETA %s",
                     100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.grain_count(),
                     rate > 0 ? duration_text(eta).c_str() : "?");
     } else {
@@ -157,8 +157,8 @@ int run(const RunOptions& o, const std::string& command) {
   std::string changes_log;  // scene keys changed on resume, carried from state file to state file
   if (!o.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
-    const std::string now = check_resumable(checkpoint, st.scene_yaml, scene, o.resume_changed,
-                                            static_cast<long long>(st.simulation.step));
+    const std::string now =
+        check_resumable(checkpoint, st.scene_yaml, scene, o.resume_changed, static_cast<long long>(st.simulation.step));
     changes_log = join_changes(st.scene_changes, now);
     if (!now.empty() && !o.quiet) std::fprintf(stderr, "triax: resuming with scene changes %s\n", now.c_str());
     test.restore(st.simulation, st.driver, st.series, st.snapshots);
@@ -237,7 +237,8 @@ int run(const RunOptions& o, const std::string& command) {
         const std::string now = check_resumable(trial_file, st.scene_yaml, scene, o.resume_changed,
                                                 static_cast<long long>(st.simulation.step));
         changes_log = join_changes(st.scene_changes, now);
-        if (!now.empty() && !o.quiet) std::fprintf(stderr, "triax: resuming the trial with scene changes %s\n", now.c_str());
+        if (!now.empty() && !o.quiet)
+          std::fprintf(stderr, "triax: resuming the trial with scene changes %s\n", now.c_str());
         TriaxialTest t(test.trial_scene(mu));
         t.restore(st.simulation, st.driver, st.series, st.snapshots);
         t.stop_after_preparation();
@@ -355,7 +356,8 @@ int main(int argc, char** argv) {
   auto* shapes_cmd =
       app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
   std::string shapes_out;
-  shapes_cmd->add_option("-o,--output", shapes_out, "also write each shape's member spheres and indexes to this HDF5 file");
+  shapes_cmd->add_option("-o,--output", shapes_out,
+                         "also write each shape's member spheres and indexes to this HDF5 file");
   auto* law_cmd = app.add_subcommand("contact-law", "drive one contact through the contact law (figure 1), write HDF5");
   std::string law_out, law_scene;
   double law_radius = 0.0025;
@@ -397,7 +399,8 @@ int main(int argc, char** argv) {
     try {
       return run(o, command);
     } catch (const Interrupted&) {
-      std::fprintf(stderr, "\ntriax: interrupted during the preparation search; its finished trials are kept in %s.search "
+      std::fprintf(stderr,
+                   "\ntriax: interrupted during the preparation search; its finished trials are kept in %s.search "
                    "and the trial in progress in %s.search-trial (run the same command to resume)\n",
                    o.output.c_str(), o.output.c_str());
       return 128 + g_signal;

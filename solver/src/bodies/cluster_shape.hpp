@@ -7,10 +7,10 @@
 // means for a cluster); a grain of diameter d scales lengths by d.
 #pragma once
 
-#include <string>
-#include <string_view>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "../core_types.hpp"
@@ -24,11 +24,11 @@ struct MemberSphere {
 
 // Mass properties of the union of the members at unit density.
 struct UnionMassProperties {
-  double volume = 0;           // overlaps counted once
-  Vec3 centre_of_mass;         // in the frame of the given members
-  Mat3 inertia;                // about the centre of mass, unit density
-  Vec3 principal_moments;      // ascending eigenvalues of `inertia`
-  Mat3 principal_axes;         // columns: the eigenvectors, right-handed
+  double volume = 0;       // overlaps counted once
+  Vec3 centre_of_mass;     // in the frame of the given members
+  Mat3 inertia;            // about the centre of mass, unit density
+  Vec3 principal_moments;  // ascending eigenvalues of `inertia`
+  Mat3 principal_axes;     // columns: the eigenvectors, right-handed
 };
 
 // Exact line integrals along z of the union of intervals each member cuts
@@ -92,7 +92,7 @@ Mat3 principal_frame(const std::vector<MemberSphere>& members, const Mat3& inert
 // One shape of the library, normalised: origin at the centre of mass of the
 // union, axes the principal axes, grain (enclosing) diameter 1.
 struct ClusterShape {
-  std::string name;         // "a".."i" (Table I); "C6" is shape c
+  std::string name;  // "a".."i" (Table I); "C6" is shape c
   std::string description;
   std::vector<MemberSphere> members;
   double target_a = 0, target_c1 = 0, target_c2 = 0;  // Table I
@@ -115,8 +115,8 @@ struct ClusterShape {
 };
 
 struct ShapeMixture {
-  std::string name;                 // "A", "B", "C"
-  std::vector<std::string> shapes;  // equal parts by number of grains
+  std::string name;                                   // "A", "B", "C"
+  std::vector<std::string> shapes;                    // equal parts by number of grains
   double target_a = 0, target_c1 = 0, target_c2 = 0;  // Table I mixture rows
 };
 

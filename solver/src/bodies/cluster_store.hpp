@@ -20,9 +20,9 @@ struct ClusterStore {
   std::vector<Vec3> angular_momentum;  // kg m^2/s, global frame, half step
   std::vector<Quat> orientation;       // body (principal) frame to global
   // Properties.
-  std::vector<int> shape;               // index into ShapeLibrary::shapes()
-  std::vector<double> grain_diameter;   // m (enclosing-sphere diameter)
-  std::vector<double> volume;           // m^3, union of the members
+  std::vector<int> shape;              // index into ShapeLibrary::shapes()
+  std::vector<double> grain_diameter;  // m (enclosing-sphere diameter)
+  std::vector<double> volume;          // m^3, union of the members
   std::vector<double> mass, inverse_mass;
   std::vector<Vec3> principal_inertia, inverse_principal_inertia;  // kg m^2, body frame
   std::vector<std::int32_t> member_begin;  // members of c: spheres [member_begin[c], member_begin[c+1])

@@ -22,22 +22,22 @@ inline const char* wall_name(int w) {
 enum class WallControl { fixed, velocity, stress };
 
 struct Wall {
-  double position_m = 0;        // plane coordinate along the wall's axis
-  double velocity_m_s = 0;      // along the axis (+ = toward increasing coordinate)
+  double position_m = 0;    // plane coordinate along the wall's axis
+  double velocity_m_s = 0;  // along the axis (+ = toward increasing coordinate)
   double previous_velocity_m_s = 0;
   WallControl control = WallControl::fixed;
   double target_stress_Pa = 0;  // for stress control, compression positive
   double friction_angle_deg = 0;
   double tan_friction = 0;
   // Measured at the last force evaluation:
-  Vec3 force_N = Vec3::Zero();  // total force exerted by the grains on the wall
+  Vec3 force_N = Vec3::Zero();       // total force exerted by the grains on the wall
   double contact_stiffness_N_m = 0;  // sum of Kn of its contacts (servo gain)
 };
 
 // Servo parameters shared by the stress-controlled walls.
 struct ServoSettings {
-  double gain = 0.05;              // fraction of the stiffness-estimated correction applied per step
-  double max_speed_m_s = 0.5;      // |wall velocity| cap
+  double gain = 0.05;          // fraction of the stiffness-estimated correction applied per step
+  double max_speed_m_s = 0.5;  // |wall velocity| cap
 };
 
 struct WallBox {

@@ -27,9 +27,9 @@ struct alignas(64) BodyLoad {
 
 // Sphere-sphere candidates.
 struct PairContacts {
-  std::vector<BodyId> a, b;                 // a < b
+  std::vector<BodyId> a, b;  // a < b
   std::vector<ContactHistory> history;
-  std::vector<std::uint8_t> active;         // 1 while overlapping
+  std::vector<std::uint8_t> active;  // 1 while overlapping
 
   std::size_t size() const { return a.size(); }
   void resize(std::size_t n) {
@@ -44,7 +44,7 @@ struct PairContacts {
 struct WallResult {
   Vec3 force_on_sphere = Vec3::Zero();   // N; minus the force on the wall
   Vec3 torque_on_sphere = Vec3::Zero();  // N m
-  double dissipation_slide = 0;  // J in the last step
+  double dissipation_slide = 0;          // J in the last step
 };
 
 // Sphere-wall candidates (sorted by sphere, then wall).

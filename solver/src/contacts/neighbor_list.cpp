@@ -130,7 +130,8 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
   body_wall_offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     for (int w = 0; w < kWallCount; ++w) {
-      const double gap = WallBox::inward_sign(w) * (s.position[i][wall_axis(w)] - walls.wall[w].position_m) - s.radius[i];
+      const double gap =
+          WallBox::inward_sign(w) * (s.position[i][wall_axis(w)] - walls.wall[w].position_m) - s.radius[i];
       if (gap < skin_m_) {
         fresh_w.sphere.push_back(static_cast<BodyId>(i));
         fresh_w.wall.push_back(static_cast<std::int8_t>(w));

@@ -145,7 +145,8 @@ std::vector<std::int64_t> read_ints(hid_t parent, const std::string& name) {
 std::vector<Quat> read_quaternions(hid_t parent, const std::string& name) {
   const auto flat = read_doubles(parent, name);
   std::vector<Quat> out(flat.size() / 4);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Quat(flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = Quat(flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]);
   return out;
 }
 

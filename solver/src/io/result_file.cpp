@@ -90,8 +90,8 @@ std::string specimen_key(const TriaxialScene& s) {
   o << "seed=" << s.seed << "\nmaterial.contact_modulus_Pa=" << m.contact_modulus_Pa
     << "\nmaterial.stiffness_ratio=" << m.stiffness_ratio
     << "\nmaterial.rolling_stiffness_coefficient=" << m.rolling_stiffness_coefficient
-    << "\nmaterial.rolling_limit_coefficient=" << m.rolling_limit_coefficient
-    << "\nmaterial.density_kg_m3=" << m.density_kg_m3
+    << "\nmaterial.rolling_limit_coefficient=" << m.rolling_limit_coefficient << "\nmaterial.density_kg_m3="
+    << m.density_kg_m3
     // Stage 0's alpha (preparation.local_damping, which defaults to
     // numerics.local_damping): stage 1 and the loading are each run's own.
     << "\npreparation.local_damping=" << s.preparation_damping
@@ -149,8 +149,8 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
   });
 }
 
-void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
-                      double wall_time_s, const std::string& scene_changes) {
+void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind, double wall_time_s,
+                      const std::string& scene_changes) {
   write_atomically(path, [&](hid_t f) {
     const SimulationState st = test.simulation().save_state();
     const TriaxialTest::DriverState d = test.driver_state();
@@ -216,12 +216,13 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
     // walls: position, velocity, previous velocity, control, target, friction
     std::vector<double> walls;
     for (const Wall& w : st.walls)
-      walls.insert(walls.end(), {w.position_m, w.velocity_m_s, w.previous_velocity_m_s,
-                                 static_cast<double>(static_cast<int>(w.control)), w.target_stress_Pa,
-                                 w.friction_angle_deg});
+      walls.insert(walls.end(),
+                   {w.position_m, w.velocity_m_s, w.previous_velocity_m_s,
+                    static_cast<double>(static_cast<int>(w.control)), w.target_stress_Pa, w.friction_angle_deg});
     h5::write_matrix(g.id(), "walls", walls, 6, "");
-    h5::write_attribute(g.id(), "ledger", std::vector<double>{st.ledger.boundary_work, st.ledger.plastic_slide,
-                                                               st.ledger.plastic_roll, st.ledger.damping});
+    h5::write_attribute(g.id(), "ledger",
+                        std::vector<double>{st.ledger.boundary_work, st.ledger.plastic_slide, st.ledger.plastic_roll,
+                                            st.ledger.damping});
     h5::write_attribute(g.id(), "time", st.time);
     h5::write_attribute(g.id(), "time_step", st.time_step);
     h5::write_attribute(g.id(), "friction_angle_deg", st.friction_angle_deg);
@@ -230,15 +231,24 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
     // driver
     h5::Handle dg = h5::create_group(f, "driver");
     h5::write_attribute(dg.id(), "reals",
-                        std::vector<double>{static_cast<double>(d.stage), d.height0, d.volume0, d.next_output,
-                                            d.strain_path, d.last_eps1, d.prepared_void_ratio,
-                                            d.prepared_void_ratio_interior, d.loading_void_ratio,
+                        std::vector<double>{static_cast<double>(d.stage),
+                                            d.height0,
+                                            d.volume0,
+                                            d.next_output,
+                                            d.strain_path,
+                                            d.last_eps1,
+                                            d.prepared_void_ratio,
+                                            d.prepared_void_ratio_interior,
+                                            d.loading_void_ratio,
                                             static_cast<double>(d.loading_start_row),
                                             static_cast<double>(d.next_snapshot),
                                             static_cast<double>(d.settle_since_step),
-                                            static_cast<double>(d.unload_phase), static_cast<double>(d.grain_count),
-                                            static_cast<double>(d.grid_cells), d.grid_spacing,
-                                            d.preparation_friction_deg, d.settle_anchor_time,
+                                            static_cast<double>(d.unload_phase),
+                                            static_cast<double>(d.grain_count),
+                                            static_cast<double>(d.grid_cells),
+                                            d.grid_spacing,
+                                            d.preparation_friction_deg,
+                                            d.settle_anchor_time,
                                             d.settle_anchor_void_ratio,
                                             static_cast<double>(d.settle_void_ratio_steady)});
     h5::write_attribute(dg.id(), "search_friction_deg", d.search_mu);
@@ -291,7 +301,8 @@ void write_shape_library_file(const std::string& path, const ShapeLibrary& lib) 
       h5::write_series(g.id(), "radius", radius, "grain diameters");
       h5::write_attribute(g.id(), "description", s.description);
       h5::write_attribute(g.id(), "volume", s.mass().volume);
-      h5::write_attribute(g.id(), "indexes_a_c1_c2", std::vector<double>{s.indexes().a, s.indexes().c1, s.indexes().c2});
+      h5::write_attribute(g.id(), "indexes_a_c1_c2",
+                          std::vector<double>{s.indexes().a, s.indexes().c1, s.indexes().c2});
       h5::write_attribute(g.id(), "table_i_a_c1_c2", std::vector<double>{s.target_a, s.target_c1, s.target_c2});
     }
     h5::Handle mixtures = h5::create_group(f, "mixtures");

@@ -31,7 +31,7 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
 
 struct LoadedState {
   std::string kind, scene_yaml, specimen_key;
-  double wall_time_s = 0;  // of the run up to this state (0 in files from before it was kept)
+  double wall_time_s = 0;     // of the run up to this state (0 in files from before it was kept)
   std::string scene_changes;  // "" if the scene was never changed on resume
   SimulationState simulation;
   TriaxialTest::DriverState driver;

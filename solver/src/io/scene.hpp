@@ -52,8 +52,8 @@ struct TriaxialScene {
   double void_ratio = 0.53;   // target e0, sets the grain count
   // preparation
   double preparation_friction_deg = 0;
-  bool preparation_friction_search = true;   // find it so that e0 hits the target
-  double preparation_search_max_deg = 89;    // upper end of the search bracket
+  bool preparation_friction_search = true;  // find it so that e0 hits the target
+  double preparation_search_max_deg = 89;   // upper end of the search bracket
   double void_ratio_tolerance = 0.005;
   std::string void_ratio_measure = "interior";  // or "box": which e the target means
   double preparation_wall_speed_m_s = 0.5;
@@ -72,7 +72,7 @@ struct TriaxialScene {
   double target_strain = 0.3;
   double lateral_max_speed_m_s = 0;  // 0: 2 x loading speed
   double loading_servo_gain = 0.5;
-  double unload_at_strain = 0;     // 0: no unload-reload cycle
+  double unload_at_strain = 0;  // 0: no unload-reload cycle
   double unload_by_strain = 0.001;
   double top_bottom_friction_deg = 0;
   double lateral_friction_deg = 0;

@@ -12,7 +12,8 @@ namespace {
 
 void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>& out) {
   if (node.IsMap()) {
-    for (const auto& kv : node) flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
+    for (const auto& kv : node)
+      flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
     return;
   }
   YAML::Emitter e;
@@ -37,8 +38,10 @@ std::vector<SceneChange> scene_changes(const std::string& old_yaml, const std::s
   std::vector<SceneChange> out;
   for (const auto& [key, value] : a) {
     const auto it = b.find(key);
-    if (it == b.end()) out.push_back({key, value, "(absent)"});
-    else if (it->second != value) out.push_back({key, value, it->second});
+    if (it == b.end())
+      out.push_back({key, value, "(absent)"});
+    else if (it->second != value)
+      out.push_back({key, value, it->second});
   }
   for (const auto& [key, value] : b)
     if (!a.count(key)) out.push_back({key, "(absent)", value});

@@ -24,7 +24,7 @@ ContactLawCurves drive_single_contact(const GrainMaterial& m, double radius, int
   c.stiffness = pair_stiffness(m, radius, radius);
   c.tan_friction = std::tan(degrees_to_radians(m.friction_angle_deg));
   c.rolling_lever_m = m.rolling_limit_coefficient * radius;  // eta (Ra + Rb) / 2
-  const double dt = 1.0;  // the law is rate-independent: velocities are increments
+  const double dt = 1.0;                                     // the law is rate-independent: velocities are increments
   const double u_max = 0.02 * radius;
 
   // Normal: load to u_max, unload to u_max/2, reload, unload into separation.
@@ -69,24 +69,26 @@ ContactLawCurves drive_single_contact(const GrainMaterial& m, double radius, int
   };
   // Sliding of b along y, to three times the elastic range; the force on b
   // resists its displacement, so the spring's reaction is -Fs.
-  reversal(3.0 * c.tan_friction * fn / c.stiffness.shear,
-           [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
-             k.velocity_b = Vec3(0, d / dt, 0);
-             evaluate_contact<false, false>(k, c.stiffness, c.tan_friction, 0, dt, is_new, h);
-             return -h.shear_force.y();
-           },
-           c.tangential_displacement_m, c.tangential_force_N);
+  reversal(
+      3.0 * c.tan_friction * fn / c.stiffness.shear,
+      [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
+        k.velocity_b = Vec3(0, d / dt, 0);
+        evaluate_contact<false, false>(k, c.stiffness, c.tan_friction, 0, dt, is_new, h);
+        return -h.shear_force.y();
+      },
+      c.tangential_displacement_m, c.tangential_force_N);
   // Rolling without slip: the two spheres turn in opposite senses about z.
   if (c.stiffness.rolling > 0)
-    reversal(3.0 * c.rolling_lever_m * fn / c.stiffness.rolling,
-             [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
-               const double w = 0.5 * d / dt;
-               k.angular_velocity_b = Vec3(0, 0, w);
-               k.angular_velocity_a = Vec3(0, 0, -w);
-               evaluate_contact<true, false>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
-               return -h.moment.z();
-             },
-             c.rolling_rotation_rad, c.rolling_moment_Nm);
+    reversal(
+        3.0 * c.rolling_lever_m * fn / c.stiffness.rolling,
+        [&](ContactKinematics& k, double d, bool is_new, ContactHistory& h) {
+          const double w = 0.5 * d / dt;
+          k.angular_velocity_b = Vec3(0, 0, w);
+          k.angular_velocity_a = Vec3(0, 0, -w);
+          evaluate_contact<true, false>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
+          return -h.moment.z();
+        },
+        c.rolling_rotation_rad, c.rolling_moment_Nm);
   return c;
 }
 

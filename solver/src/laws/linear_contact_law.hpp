@@ -14,12 +14,12 @@ namespace triax {
 
 // Material of the grains (one material per scene).
 struct GrainMaterial {
-  double contact_modulus_Pa = 3.0e8;          // Ec
-  double stiffness_ratio = 0.3;               // nu_c = Ks / Kn
-  double friction_angle_deg = 18.0;           // mu (inter-particle)
-  double rolling_stiffness_coefficient = 0;   // beta: Kr = beta Ks Ra Rb
-  double rolling_limit_coefficient = 0;       // eta: |M| <= eta (Ra+Rb)/2 |Fn|
-  double density_kg_m3 = 2600.0;              // rho
+  double contact_modulus_Pa = 3.0e8;         // Ec
+  double stiffness_ratio = 0.3;              // nu_c = Ks / Kn
+  double friction_angle_deg = 18.0;          // mu (inter-particle)
+  double rolling_stiffness_coefficient = 0;  // beta: Kr = beta Ks Ra Rb
+  double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
+  double density_kg_m3 = 2600.0;             // rho
 
   bool has_rolling_resistance() const { return rolling_stiffness_coefficient > 0; }
 };
@@ -54,18 +54,18 @@ struct ContactHistory {
 // middle of the overlap) lies on the line of centres: at lever_a n from the
 // centre of a and at -lever_b n from the centre of b (a wall has lever 0).
 struct ContactKinematics {
-  Vec3 normal;            // unit, from a to b
-  double overlap;         // U > 0
+  Vec3 normal;              // unit, from a to b
+  double overlap;           // U > 0
   double lever_a, lever_b;  // m, Ra - U/2 and Rb - U/2 for two spheres
   Vec3 velocity_a, velocity_b;
   Vec3 angular_velocity_a, angular_velocity_b;
 };
 
 struct ContactResult {
-  Vec3 force_on_b;        // -force_on_a
-  Vec3 moment_on_b;       // -moment_on_a (the contact moment only)
-  double plastic_slide;   // J dissipated by Coulomb slip in this step
-  double plastic_roll;    // J dissipated by rolling beyond the cap in this step
+  Vec3 force_on_b;       // -force_on_a
+  Vec3 moment_on_b;      // -moment_on_a (the contact moment only)
+  double plastic_slide;  // J dissipated by Coulomb slip in this step
+  double plastic_roll;   // J dissipated by rolling beyond the cap in this step
 };
 
 // Torques of one contact about the two centres. Only the shear force has a
@@ -86,13 +86,15 @@ struct ContactTorques {
 // so that the energy balance closes to second order in the time step (a
 // plain F_new . du is first order).
 template <bool TrackEnergy>
-[[gnu::always_inline]] inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double stiffness, double& dissipated) {
+[[gnu::always_inline]] inline Vec3 cap_to_cone(const Vec3& old, const Vec3& trial, double limit, double stiffness,
+                                               double& dissipated) {
   const double n2 = trial.squaredNorm();
   if (n2 <= limit * limit) return trial;
   const double norm = std::sqrt(n2);
   const Vec3 capped = norm > 0 ? Vec3(trial * (limit / norm)) : Vec3(Vec3::Zero());
   if constexpr (TrackEnergy)
-    dissipated += (0.5 * (old + capped).dot(trial - old) - 0.5 * (capped.squaredNorm() - old.squaredNorm())) / stiffness;
+    dissipated +=
+        (0.5 * (old + capped).dot(trial - old) - 0.5 * (capped.squaredNorm() - old.squaredNorm())) / stiffness;
   return capped;
 }
 
@@ -100,8 +102,9 @@ template <bool TrackEnergy>
 //  tan_friction: tan(mu) of this contact (grain or wall friction)
 //  rolling_limit: eta (Ra+Rb)/2, the lever of the rolling cap (m)
 template <bool Rolling, bool TrackEnergy>
-[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s, double tan_friction,
-                                      double rolling_limit, double dt, bool is_new, ContactHistory& h) {
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s,
+                                                             double tan_friction, double rolling_limit, double dt,
+                                                             bool is_new, ContactHistory& h) {
   ContactResult r{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
   const Vec3& n = k.normal;
   if (is_new) {
@@ -131,17 +134,19 @@ template <bool Rolling, bool TrackEnergy>
   // v_b - v_a at the point, with w x (lever n) for the spins: the spin parts
   // are tangent already, so one cross product gives both.
   const Vec3 v_centres = k.velocity_b - k.velocity_a;
-  const Vec3 v_tangent = v_centres - v_centres.dot(n) * n -
-                         (k.lever_a * k.angular_velocity_a + k.lever_b * k.angular_velocity_b).cross(n);
+  const Vec3 v_tangent =
+      v_centres - v_centres.dot(n) * n - (k.lever_a * k.angular_velocity_a + k.lever_b * k.angular_velocity_b).cross(n);
   const Vec3 trial_shear = h.shear_force - s.shear * dt * v_tangent;
-  h.shear_force = cap_to_cone<TrackEnergy>(h.shear_force, trial_shear, tan_friction * h.normal_force, s.shear, r.plastic_slide);
+  h.shear_force =
+      cap_to_cone<TrackEnergy>(h.shear_force, trial_shear, tan_friction * h.normal_force, s.shear, r.plastic_slide);
   r.force_on_b = h.normal_force * n + h.shear_force;
 
   if constexpr (Rolling) {
     // Contact moment from the incremental relative rotation (paper eq. 5).
     const Vec3 relative_rotation = dt * (k.angular_velocity_b - k.angular_velocity_a);
     const Vec3 trial_moment = h.moment - s.rolling * relative_rotation;
-    h.moment = cap_to_cone<TrackEnergy>(h.moment, trial_moment, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
+    h.moment =
+        cap_to_cone<TrackEnergy>(h.moment, trial_moment, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
     r.moment_on_b = h.moment;
   }
   return r;

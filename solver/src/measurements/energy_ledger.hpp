@@ -6,10 +6,10 @@
 namespace triax {
 
 struct EnergyLedger {
-  double boundary_work = 0;     // W: work of the wall forces on the grains, J
-  double plastic_slide = 0;     // Dp, Coulomb slip part, J
-  double plastic_roll = 0;      // Dp, rolling part, J
-  double damping = 0;           // Dn: work removed by local damping, J
+  double boundary_work = 0;  // W: work of the wall forces on the grains, J
+  double plastic_slide = 0;  // Dp, Coulomb slip part, J
+  double plastic_roll = 0;   // Dp, rolling part, J
+  double damping = 0;        // Dn: work removed by local damping, J
   double plastic() const { return plastic_slide + plastic_roll; }
 };
 

@@ -42,7 +42,8 @@ GridSpecimen generate_grid_specimen(Simulation& sim, const Grading& g, const std
     const int k = shapes.empty() ? -1 : shapes[diameters.size() % shapes.size()];
     diameters.push_back(d);
     kind.push_back(k);
-    volume += (k < 0 ? kPi / 6.0 : ShapeLibrary::instance().shapes()[static_cast<std::size_t>(k)].mass().volume) * d * d * d;
+    volume +=
+        (k < 0 ? kPi / 6.0 : ShapeLibrary::instance().shapes()[static_cast<std::size_t>(k)].mass().volume) * d * d * d;
   }
   // Equal parts, in random order (the sizes stay independent of the shapes).
   if (shapes.size() > 1) gsl_ran_shuffle(rng.get(), kind.data(), kind.size(), sizeof(int));
@@ -65,8 +66,8 @@ GridSpecimen generate_grid_specimen(Simulation& sim, const Grading& g, const std
   std::vector<Vec3> enclosing_offset(shapes.empty() ? 0 : ShapeLibrary::instance().shapes().size(), Vec3::Zero());
   for (int k : shapes) {
     const ClusterShape& shape = ShapeLibrary::instance().shapes()[static_cast<std::size_t>(k)];
-    enclosing_offset[k] =
-        shape.mass().principal_axes.transpose() * (enclosing_sphere(shape.members).centre - shape.mass().centre_of_mass);
+    enclosing_offset[k] = shape.mass().principal_axes.transpose() *
+                          (enclosing_sphere(shape.members).centre - shape.mass().centre_of_mass);
   }
   for (std::size_t k = 0; k < diameters.size(); ++k) {
     if (kind[k] < 0) continue;

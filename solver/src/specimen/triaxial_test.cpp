@@ -1,17 +1,16 @@
 #include "triaxial_test.hpp"
 
-#include "../measurements/solid_volume.hpp"
-
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <omp.h>
 
-#include <memory>
-#include <optional>
-
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <sstream>
+
+#include "../measurements/solid_volume.hpp"
 
 namespace triax {
 
@@ -53,8 +52,8 @@ void TriaxialTest::generate(const Observer& observe, const SearchJournal* journa
   preparation_friction_deg_ = scene_.preparation_friction_deg;
   const double solid_volume = std::pow(scene_.side_m, 3) / (1.0 + scene_.void_ratio);
   const double spacing = scene_.grid_spacing_m > 0 ? scene_.grid_spacing_m : scene_.d_min_m + scene_.d_max_m;
-  grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, grain_kinds(scene_.grains), solid_volume,
-                                 spacing, scene_.seed);
+  grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, grain_kinds(scene_.grains),
+                                 solid_volume, spacing, scene_.seed);
   // Stage 0: isotropic compression with the preparation friction; smooth walls.
   sim_.material.friction_angle_deg = preparation_friction_deg_;
   for (auto& w : sim_.walls.wall) {
@@ -72,15 +71,33 @@ void TriaxialTest::generate(const Observer& observe, const SearchJournal* journa
 
 void TriaxialTest::declare_series() {
   const char* columns[][2] = {
-      {"time", "s"},           {"step", "1"},           {"stage", "1"},
-      {"eps1", "1"},           {"epsv", "1"},           {"sigma1", "Pa"},
-      {"sigma2", "Pa"},        {"sigma3", "Pa"},        {"void_ratio", "1"},
-      {"void_ratio_interior", "1"}, {"n_contacts", "1"}, {"n_wall_contacts", "1"},
-      {"coordination", "1"},   {"E_el_normal", "J"},    {"E_el_shear", "J"},
-      {"E_el_roll", "J"},      {"E_kin_trans", "J"},    {"E_kin_rot", "J"},
-      {"D_plastic_slide", "J"}, {"D_plastic_roll", "J"}, {"D_plastic", "J"},
-      {"D_damping", "J"},      {"W_boundary", "J"},     {"box_x", "m"},
-      {"box_y", "m"},          {"box_z", "m"},          {"friction_angle", "deg"},
+      {"time", "s"},
+      {"step", "1"},
+      {"stage", "1"},
+      {"eps1", "1"},
+      {"epsv", "1"},
+      {"sigma1", "Pa"},
+      {"sigma2", "Pa"},
+      {"sigma3", "Pa"},
+      {"void_ratio", "1"},
+      {"void_ratio_interior", "1"},
+      {"n_contacts", "1"},
+      {"n_wall_contacts", "1"},
+      {"coordination", "1"},
+      {"E_el_normal", "J"},
+      {"E_el_shear", "J"},
+      {"E_el_roll", "J"},
+      {"E_kin_trans", "J"},
+      {"E_kin_rot", "J"},
+      {"D_plastic_slide", "J"},
+      {"D_plastic_roll", "J"},
+      {"D_plastic", "J"},
+      {"D_damping", "J"},
+      {"W_boundary", "J"},
+      {"box_x", "m"},
+      {"box_y", "m"},
+      {"box_z", "m"},
+      {"friction_angle", "deg"},
   };
   for (const auto& c : columns) series_.declare(c[0], c[1]);
 }
@@ -176,7 +193,8 @@ void TriaxialTest::search_preparation_friction(const Observer& observe, const Se
   };
   if (std::abs(f_lo) > tol) {
     if (f_lo > 0)
-      report("frictionless preparation already gives e0 = " + std::to_string(f_lo + target) + ", the densest reachable");
+      report("frictionless preparation already gives e0 = " + std::to_string(f_lo + target) +
+             ", the densest reachable");
     double f_hi = trial(hi);
     if (std::abs(f_hi) > tol && f_hi < 0 && hi < scene_.preparation_search_max_deg) {
       lo = hi;
@@ -247,11 +265,11 @@ void TriaxialTest::record_row() {
   const WallBox& b = sim_.walls;
   auto mean_stress = [&](int axis) { return 0.5 * (b.normal_stress(2 * axis) + b.normal_stress(2 * axis + 1)); };
   series_.row()(sim_.time())(static_cast<double>(sim_.step_count()))(static_cast<double>(stage_))(eps1())(epsv())(
-      mean_stress(2))(mean_stress(0))(mean_stress(1))(void_ratio())(void_ratio_interior())(contacts)(
-      static_cast<double>(sim_.wall_contact_count()))(2.0 * contacts / static_cast<double>(sim_.grain_count()))(
-      e.elastic_normal)(e.elastic_shear)(e.elastic_roll)(e.kinetic_trans)(e.kinetic_rot)(l.plastic_slide)(
-      l.plastic_roll)(l.plastic())(l.damping)(l.boundary_work)(b.length(0))(b.length(1))(b.length(2))(
-      sim_.material.friction_angle_deg);
+      mean_stress(2))(mean_stress(0))(mean_stress(1))(void_ratio())(void_ratio_interior())(
+      contacts)(static_cast<double>(sim_.wall_contact_count()))(
+      2.0 * contacts / static_cast<double>(sim_.grain_count()))(e.elastic_normal)(e.elastic_shear)(e.elastic_roll)(
+      e.kinetic_trans)(e.kinetic_rot)(l.plastic_slide)(l.plastic_roll)(l.plastic())(l.damping)(l.boundary_work)(
+      b.length(0))(b.length(1))(b.length(2))(sim_.material.friction_angle_deg);
 }
 
 // Time for a p-wave to cross the specimen (contact modulus, the masses of the
@@ -291,9 +309,12 @@ bool TriaxialTest::settled() {
 // start from one specimen.
 double TriaxialTest::stage_damping(TestStage stage) const {
   switch (stage) {
-    case TestStage::compression: return scene_.preparation_damping;
-    case TestStage::friction_switch: return scene_.local_damping;
-    default: return scene_.loading_damping;
+    case TestStage::compression:
+      return scene_.preparation_damping;
+    case TestStage::friction_switch:
+      return scene_.local_damping;
+    default:
+      return scene_.loading_damping;
   }
 }
 
@@ -439,9 +460,9 @@ bool TriaxialTest::advance(std::int64_t max_steps) {
         } else if (sim_.time() > scene_.preparation_max_time_s) {
           std::ostringstream m;
           const EnergySnapshot e = sim_.energy_state();
-          m << "the " << test_stage_name(stage_) << " stage did not settle within preparation.max_time_s = "
-            << scene_.preparation_max_time_s << " s (E_kin/E_el = " << e.kinetic() / std::max(e.elastic(), 1e-300)
-            << ", wall stresses";
+          m << "the " << test_stage_name(stage_)
+            << " stage did not settle within preparation.max_time_s = " << scene_.preparation_max_time_s
+            << " s (E_kin/E_el = " << e.kinetic() / std::max(e.elastic(), 1e-300) << ", wall stresses";
           for (int w = 0; w < kWallCount; ++w) m << " " << sim_.walls.normal_stress(w);
           m << " Pa)";
           throw SimulationError(m.str());

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../io/scene.hpp"
@@ -34,7 +34,7 @@ struct Snapshot {
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<Quat> orientation;
   std::vector<double> radius;
-  std::vector<std::int64_t> cluster;  // per sphere: its cluster (clusters only)
+  std::vector<std::int64_t> cluster;         // per sphere: its cluster (clusters only)
   std::vector<std::int64_t> contact_bodies;  // pairs; wall w is -1 - w
   std::vector<Vec3> contact_normal_force, contact_shear_force, contact_point;
   // Displacement over the next `fluctuation_steps` steps minus the affine
@@ -136,7 +136,7 @@ class TriaxialTest {
   void record_row();
   bool settled();
   double wave_crossing_s() const;
-  void enter_stage(TestStage stage);  // sets the stage and its damping
+  void enter_stage(TestStage stage);            // sets the stage and its damping
   double stage_damping(TestStage stage) const;  // alpha of each stage (preparation, numerics, loading keys)
   void begin_loading();
   void take_snapshot();
@@ -156,8 +156,8 @@ class TriaxialTest {
   TestStage stage_ = TestStage::compression;
   bool stop_after_preparation_ = false;
   double height0_ = 0, volume0_ = 0;
-  double next_output_ = 0;   // time (preparation) or strain path (loading)
-  double strain_path_ = 0;   // accumulated |d eps1| during loading
+  double next_output_ = 0;  // time (preparation) or strain path (loading)
+  double strain_path_ = 0;  // accumulated |d eps1| during loading
   double last_eps1_ = 0;
   double prepared_void_ratio_ = 0, prepared_void_ratio_interior_ = 0, loading_void_ratio_ = 0;
   std::int64_t loading_start_row_ = -1;
