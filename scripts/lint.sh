@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 fix=0
 [[ "${1:-}" == "--fix" ]] && fix=1
-mapfile -t cxx < <(git ls-files '*.cpp' '*.hpp' '*.h')
+mapfile -t cxx < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h')
 command -v clang-format >/dev/null || { echo "lint: clang-format not found (scripts/bootstrap.sh installs it)" >&2; exit 2; }
 if (( fix )); then
   clang-format -i "${cxx[@]}"

@@ -61,14 +61,22 @@ std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, co
 
 // The critical step of the current bodies (spheres, and clusters if any).
 double Simulation::critical_step() const {
-  double dt = critical_time_step(spheres, material, settings.coordination_bound);
-  if (!clusters.empty())
-    dt = std::min(dt, critical_time_step(clusters, spheres, material, settings.coordination_bound));
-  return dt;
+  return std::visit(
+      [&](const auto& law) {
+        double dt = critical_time_step(spheres, law, settings.coordination_bound);
+        if (!clusters.empty())
+          dt = std::min(dt, critical_time_step(clusters, spheres, law, settings.coordination_bound));
+        return dt;
+      },
+      law_);
 }
 
 void Simulation::initialise() {
   if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
+  if (material.contact_law == ContactLawKind::hertz_mindlin && material.has_rolling_resistance())
+    throw SimulationError("the Hertz-Mindlin law here carries no contact moment: set material.rolling_* to 0");
+  law_ = make_contact_law(material, settings.max_overlap_fraction);
+
   dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * critical_step();
   volume_weight_.assign(spheres.size(), 1.0);
   for (std::size_t c = 0; c < clusters.size(); ++c) {
@@ -82,18 +90,22 @@ void Simulation::initialise() {
   neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : settings.skin_fraction * spheres.min_radius());
   neighbors_.set_parallel_minimum(settings.parallel_minimum);
   set_friction_angle(material.friction_angle_deg);
-  for (int w = 0; w < kWallCount; ++w) set_wall_friction(w, walls.wall[w].friction_angle_deg);
+  for (int w = 0; w < kWallCount; ++w) walls.set_friction(w, walls.wall[w].friction_angle_deg);
   body_damping_work_.assign(spheres.size(), 0.0);
   rebuild_neighbors();
   initialised_ = true;
   // Energy the scene starts with: kinetic plus the elastic energy of any
   // initial overlaps (no contact has been evaluated yet).
   double elastic = 0;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
-    const double u = ra + rb - (spheres.position[pairs_.b[p]] - spheres.position[pairs_.a[p]]).norm();
-    if (u > 0) elastic += 0.5 * pair_stiffness(material, ra, rb).normal * u * u;
-  }
+  std::visit(
+      [&](const auto& law) {
+        for (std::size_t p = 0; p < pairs_.size(); ++p) {
+          const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
+          const double u = ra + rb - (spheres.position[pairs_.b[p]] - spheres.position[pairs_.a[p]]).norm();
+          if (u > 0) elastic += law.normal_energy(ra, rb, u);
+        }
+      },
+      law_);
   energy_supplied_floor_ = elastic + kinetic_energy();
 }
 
@@ -146,52 +158,56 @@ void Simulation::set_friction_angle(double degrees) {
   tan_friction_ = std::tan(degrees_to_radians(degrees));
 }
 
-void Simulation::set_wall_friction(int w, double degrees) {
-  walls.wall[w].friction_angle_deg = degrees;
-  walls.wall[w].tan_friction = std::tan(degrees_to_radians(degrees));
-}
+void Simulation::set_wall_friction(int w, double degrees) { walls.set_friction(w, degrees); }
 
 // The candidate lists and, with them, the per-entry loads (zero until a
 // pair touches: the next contact stage writes every touching pair's).
 void Simulation::rebuild_neighbors() {
-  neighbors_.build(spheres, walls, pairs_, wall_contacts_);
+  neighbors_.build(spheres, pairs_);
+  for (Boundary* b : boundaries()) b->build_candidates(spheres, neighbors_.skin_m());
   pair_load_.assign(neighbors_.body_pair_entry.size(), BodyLoad{});
 }
 
 void Simulation::step() {
   if (!initialised_) initialise();
-  const bool rolling = material.has_rolling_resistance();
-  if (rolling) {
-    settings.track_energy ? step_impl<true, true>() : step_impl<true, false>();
-  } else {
-    settings.track_energy ? step_impl<false, true>() : step_impl<false, false>();
-  }
+  std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        settings.track_energy ? step_impl<Law, true>(law) : step_impl<Law, false>(law);
+      },
+      law_);
   if (settings.stability_check_interval > 0 && step_ % settings.stability_check_interval == 0) check_stability();
 }
 
-template <bool Rolling, bool Energy>
-void Simulation::step_impl() {
+BoundaryStepInputs Simulation::boundary_inputs() const {
+  return {spheres, law_, dt_, settings.track_energy, settings.parallel_minimum};
+}
+
+template <class Law, bool Energy>
+void Simulation::step_impl(const Law& law) {
   StageClock clock(stage_seconds_);
-  if (neighbors_.needs_rebuild(neighbors_.max_displacement(spheres), walls)) rebuild_neighbors();
+  const double moved = neighbors_.max_displacement(spheres);
+  bool rebuild = neighbors_.needs_rebuild(moved);
+  for (const Boundary* b : boundaries()) rebuild = rebuild || b->needs_rebuild(moved, neighbors_.skin_m());
+  if (rebuild) rebuild_neighbors();
   clock.lap(kNeighbors);
-  evaluate_pair_contacts<Rolling, Energy>();
-  const bool wall_friction =
-      std::any_of(walls.wall.begin(), walls.wall.end(), [](const Wall& w) { return w.tan_friction > 0; });
-  wall_friction ? evaluate_wall_contacts<Energy, true>() : evaluate_wall_contacts<Energy, false>();
+  evaluate_pair_contacts<Law, Energy>(law);
+  const BoundaryStepInputs in = boundary_inputs();
+  for (Boundary* b : boundaries()) b->evaluate_contacts(in);
   clock.lap(kContacts);
   assemble_forces<Energy>();
   clock.lap(kAssemble);
-  update_walls<Energy>();
+  for (Boundary* b : boundaries()) b->control(in, ledger_);
   clock.lap(kWalls);
   integrate<Energy>();
-  move_walls();
+  for (Boundary* b : boundaries()) b->advance(dt_);
   clock.lap(kIntegrate);
   time_ += dt_;
   ++step_;
 }
 
-template <bool Rolling, bool Energy>
-[[gnu::flatten]] void Simulation::evaluate_pair_contacts() {
+template <class Law, bool Energy>
+[[gnu::flatten]] void Simulation::evaluate_pair_contacts(const Law& law) {
   const std::size_t np = pairs_.size();
   const auto& x = spheres.position;
   const auto& v = spheres.velocity;
@@ -231,8 +247,8 @@ template <bool Rolling, bool Energy>
     k.angular_velocity_b = w[b];
     const bool is_new = !pairs_.active[p];
     pairs_.active[p] = 1;
-    const ContactResult r = evaluate_contact<Rolling, Energy>(k, pair_stiffness(material, rad[a], rad[b]), tan_mu,
-                                                              eta * 0.5 * reach, dt, is_new, h);
+    const ContactResult r = law.template evaluate<Energy>(k, law.pair_stiffness(rad[a], rad[b], k.overlap), tan_mu,
+                                                          eta * 0.5 * reach, dt, is_new, h);
     const ContactTorques t = contact_torques(k, r);
     BodyLoad& on_a = load[slot[2 * p]];
     BodyLoad& on_b = load[slot[2 * p + 1]];
@@ -247,73 +263,15 @@ template <bool Rolling, bool Energy>
   }
 }
 
-// Frictionless walls (the paper's smooth platens and lateral walls) carry a
-// normal force only: the tangential law would cap every trial force to zero.
-template <bool Energy, bool Friction>
-[[gnu::flatten]] void Simulation::evaluate_wall_contacts() {
-  const std::size_t nw = wall_contacts_.size();
-  const double dt = dt_;
-  const std::size_t parallel_minimum = settings.parallel_minimum;
-#pragma omp parallel for schedule(static) if (nw >= parallel_minimum)
-  for (std::size_t q = 0; q < nw; ++q) {
-    const BodyId i = wall_contacts_.sphere[q];
-    const int wi = wall_contacts_.wall[q];
-    const Wall& wall = walls.wall[wi];
-    const int axis = wall_axis(wi);
-    const double inward = WallBox::inward_sign(wi);
-    const double r = spheres.radius[i];
-    const double overlap = r - inward * (spheres.position[i][axis] - wall.position_m);
-    ContactHistory& h = wall_contacts_.history[q];
-    if (overlap <= 0) {
-      if (wall_contacts_.active[q]) {  // reset once, as for pairs
-        wall_contacts_.active[q] = 0;
-        h.normal_force = 0;
-      }
-      continue;
-    }
-    if constexpr (!Friction) {
-      wall_contacts_.active[q] = 1;
-      const double fn = wall_stiffness(material, r).normal * overlap;
-      h.normal_force = fn;
-      h.shear_force.setZero();
-      h.normal = Vec3::Zero();
-      h.normal[axis] = -inward;
-      WallResult& out = wall_contacts_.result[q];
-      out.force_on_sphere.setZero();
-      out.force_on_sphere[axis] = inward * fn;  // pushed back into the specimen
-      out.torque_on_sphere.setZero();
-      out.dissipation_slide = 0;
-      continue;
-    }
-    ContactKinematics k;
-    k.normal = Vec3::Zero();
-    k.normal[axis] = -inward;  // from the sphere toward the wall
-    k.overlap = overlap;
-    k.lever_a = r - 0.5 * overlap;
-    k.lever_b = 0;
-    k.velocity_a = spheres.velocity[i];
-    k.velocity_b = Vec3::Zero();
-    k.velocity_b[axis] = wall.velocity_m_s;
-    k.angular_velocity_a = spheres.angular_velocity[i];
-    k.angular_velocity_b = Vec3::Zero();
-    const bool is_new = !wall_contacts_.active[q];
-    wall_contacts_.active[q] = 1;
-    // No contact moment at walls: the walls are flat platens, not grains.
-    const ContactResult res =
-        evaluate_contact<false, Energy>(k, wall_stiffness(material, r), wall.tan_friction, 0.0, dt, is_new, h);
-    WallResult& out = wall_contacts_.result[q];
-    out.force_on_sphere = -res.force_on_b;
-    out.torque_on_sphere = contact_torques(k, res).on_a;
-    out.dissipation_slide = Energy ? res.plastic_slide : 0.0;
-  }
-}
-
 template <bool Energy>
 [[gnu::flatten]] void Simulation::assemble_forces() {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;
   const BodyLoad* load = pair_load_.data();
-  const auto& woff = neighbors_.body_wall_offset;
+  // The boundaries' slots as plain arrays, read after the pair loads.
+  std::array<BoundaryLoadView, 2> boundary_load{};
+  int n_boundaries = 0;
+  for (const Boundary* b : boundaries()) boundary_load[n_boundaries++] = b->loads();
   std::vector<double>& slide = body_plastic_slide_;
   std::vector<double>& roll = body_plastic_roll_;
   if constexpr (Energy) {
@@ -334,12 +292,15 @@ template <bool Energy>
         dr += load[e].plastic_roll;
       }
     }
-    for (std::int32_t q = woff[i]; q < woff[i + 1]; ++q) {
-      if (!wall_contacts_.active[q]) continue;
-      const WallResult& r = wall_contacts_.result[q];
-      f += r.force_on_sphere;
-      t += r.torque_on_sphere;
-      if constexpr (Energy) ds += r.dissipation_slide;
+    for (int k = 0; k < n_boundaries; ++k) {
+      const BoundaryLoadView& bl = boundary_load[k];
+      for (std::int32_t q = bl.sphere_offset[i]; q < bl.sphere_offset[i + 1]; ++q) {
+        if (!bl.active[q]) continue;
+        const BoundaryLoad& r = bl.load[q];
+        f += r.force_on_sphere;
+        t += r.torque_on_sphere;
+        if constexpr (Energy) ds += r.dissipation_slide;
+      }
     }
     spheres.force[i] = f;
     spheres.torque[i] = t;
@@ -351,45 +312,6 @@ template <bool Energy>
   if constexpr (Energy) {
     ledger_.plastic_slide += deterministic_sum(n, [&](std::size_t i) { return slide[i]; });
     ledger_.plastic_roll += deterministic_sum(n, [&](std::size_t i) { return roll[i]; });
-  }
-}
-
-template <bool Energy>
-void Simulation::update_walls() {
-  for (auto& w : walls.wall) {
-    w.force_N.setZero();
-    w.contact_stiffness_N_m = 0;
-  }
-  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
-    if (!wall_contacts_.active[q]) continue;
-    Wall& w = walls.wall[wall_contacts_.wall[q]];
-    w.force_N -= wall_contacts_.result[q].force_on_sphere;
-    w.contact_stiffness_N_m += wall_stiffness(material, spheres.radius[wall_contacts_.sphere[q]]).normal;
-  }
-  const ServoSettings& servo = walls.servo;
-  for (int wi = 0; wi < kWallCount; ++wi) {
-    Wall& w = walls.wall[wi];
-    switch (w.control) {
-      case WallControl::fixed:
-        w.velocity_m_s = 0;
-        break;
-      case WallControl::velocity:
-        break;  // set by the test driver
-      case WallControl::stress: {
-        // Move by the fraction `gain` of the displacement that would cancel
-        // the force error through the wall's current contact stiffness.
-        const double error_N = walls.normal_push(wi) - w.target_stress_Pa * walls.area(wi);
-        double outward =
-            w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt_ : -servo.max_speed_m_s;
-        outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
-        w.velocity_m_s = wall_is_min(wi) ? -outward : outward;
-        break;
-      }
-    }
-    // Work of the wall on the grains over this step (force at t, mean of the
-    // velocities before and after t, as the leapfrog kinetic energy counts it).
-    const double mean_velocity = 0.5 * (w.previous_velocity_m_s + w.velocity_m_s);
-    ledger_.boundary_work += -w.force_N[wall_axis(wi)] * mean_velocity * dt_;
   }
 }
 
@@ -536,13 +458,6 @@ void Simulation::place_members(std::size_t k, const Mat3& R_pose, const Mat3& R_
   }
 }
 
-void Simulation::move_walls() {
-  for (auto& w : walls.wall) {
-    w.position_m += dt_ * w.velocity_m_s;
-    w.previous_velocity_m_s = w.velocity_m_s;
-  }
-}
-
 SimulationState Simulation::save_state() const {
   SimulationState st;
   st.position = spheres.position;
@@ -562,7 +477,7 @@ SimulationState Simulation::save_state() const {
   st.cluster_force = clusters.force;
   st.cluster_torque = clusters.torque;
   st.pairs = pairs_;
-  st.wall_contacts = wall_contacts_;
+  st.wall_contacts = walls.contacts();
   st.walls = walls.wall;
   st.ledger = ledger_;
   st.time = time_;
@@ -605,7 +520,7 @@ void Simulation::restore_state(const SimulationState& st) {
   energy_supplied_floor_ = st.energy_supplied_floor;
   set_friction_angle(st.friction_angle_deg);
   pairs_ = st.pairs;
-  wall_contacts_ = st.wall_contacts;
+  walls.set_contacts(st.wall_contacts);
   rebuild_neighbors();
 }
 
@@ -613,36 +528,49 @@ EnergySnapshot Simulation::energy_state() const {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;
   const auto& entry = neighbors_.body_pair_entry;
-  const auto& woff = neighbors_.body_wall_offset;
-  // Per body: half of each of its contacts' energy, in the fixed incidence
-  // order, then a deterministic sum over bodies.
+  // Each boundary's contact energies, read per sphere below.
+  std::array<BoundaryLoadView, 2> boundary_load{};
+  std::array<std::vector<ContactElasticEnergy>, 2> boundary_energy;
+  int n_boundaries = 0;
+  for (const Boundary* b : boundaries()) {
+    boundary_load[n_boundaries] = b->loads();
+    b->contact_elastic_energies(spheres, law_, boundary_energy[n_boundaries]);
+    ++n_boundaries;
+  }
+  // Per body: half of each of its pair contacts' energy and all of its
+  // boundary contacts', in the fixed incidence order, then a deterministic
+  // sum over bodies.
   std::vector<std::array<double, 5>> per_body(n);
   const std::size_t parallel_minimum = settings.parallel_minimum;
+  std::visit(
+      [&](const auto& law) {
 #pragma omp parallel for schedule(static) if (n >= parallel_minimum)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::array<double, 5> e{};
-    for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
-      const std::size_t p = static_cast<std::size_t>(entry[k] >> 1);
-      if (!pairs_.active[p]) continue;
-      const auto c = contact_elastic_energy(
-          pairs_.history[p], pair_stiffness(material, spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]));
-      e[0] += 0.5 * c.normal;
-      e[1] += 0.5 * c.shear;
-      e[2] += 0.5 * c.rolling;
-    }
-    for (std::int32_t q = woff[i]; q < woff[i + 1]; ++q) {
-      if (!wall_contacts_.active[q]) continue;
-      auto s = wall_stiffness(material, spheres.radius[i]);
-      s.rolling = 0;
-      const auto c = contact_elastic_energy(wall_contacts_.history[q], s);
-      e[0] += c.normal;
-      e[1] += c.shear;
-    }
-    const auto k = kinetic_energy_of(i);
-    e[3] = k[0];
-    e[4] = k[1];
-    per_body[i] = e;
-  }
+        for (std::size_t i = 0; i < n; ++i) {
+          std::array<double, 5> e{};
+          for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
+            const std::size_t p = static_cast<std::size_t>(entry[k] >> 1);
+            if (!pairs_.active[p]) continue;
+            const auto c =
+                law.pair_elastic_energy(pairs_.history[p], spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]);
+            e[0] += 0.5 * c.normal;
+            e[1] += 0.5 * c.shear;
+            e[2] += 0.5 * c.rolling;
+          }
+          for (int b = 0; b < n_boundaries; ++b) {
+            const BoundaryLoadView& bl = boundary_load[b];
+            for (std::int32_t q = bl.sphere_offset[i]; q < bl.sphere_offset[i + 1]; ++q) {
+              if (!bl.active[q]) continue;
+              e[0] += boundary_energy[b][q].normal;
+              e[1] += boundary_energy[b][q].shear;
+            }
+          }
+          const auto k = kinetic_energy_of(i);
+          e[3] = k[0];
+          e[4] = k[1];
+          per_body[i] = e;
+        }
+      },
+      law_);
   EnergySnapshot s;
   s.elastic_normal = deterministic_sum(n, [&](std::size_t i) { return per_body[i][0]; });
   s.elastic_shear = deterministic_sum(n, [&](std::size_t i) { return per_body[i][1]; });
@@ -701,25 +629,15 @@ std::size_t Simulation::contact_count() const {
 
 std::size_t Simulation::wall_contact_count() const {
   std::size_t c = 0;
-  for (auto a : wall_contacts_.active) c += a;
+  for (const Boundary* b : boundaries()) c += b->contact_count();
   return c;
-}
-
-std::vector<int> Simulation::contacts_per_sphere() const {
-  std::vector<int> z(spheres.size(), 0);
-  for (std::size_t p = 0; p < pairs_.size(); ++p)
-    if (pairs_.active[p]) {
-      ++z[pairs_.a[p]];
-      ++z[pairs_.b[p]];
-    }
-  return z;
 }
 
 void Simulation::check_stability() const {
   auto fail = [&](const std::string& what) {
     std::ostringstream m;
     m << "unstable at step " << step_ << " (t = " << time_ << " s, dt = " << dt_ << " s): " << what
-      << "; lower time_step.safety_factor or check the stiffness";
+      << "; lower numerics.time_step_safety_factor (or set numerics.time_step_s), or check the stiffness";
     throw SimulationError(m.str());
   };
   for (std::size_t i = 0; i < spheres.size(); ++i) {
@@ -730,23 +648,25 @@ void Simulation::check_stability() const {
   for (std::size_t c = 0; c < clusters.size(); ++c)
     if (!clusters.angular_momentum[c].allFinite() || !clusters.orientation[c].coeffs().allFinite())
       fail("cluster " + std::to_string(c) + " has a non-finite orientation or angular momentum");
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    if (!pairs_.active[p]) continue;
-    const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
-    const double overlap = pairs_.history[p].normal_force / pair_stiffness(material, ra, rb).normal;
-    if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
-      std::ostringstream m;
-      m << "bodies " << pairs_.a[p] << " and " << pairs_.b[p] << " overlap by " << 100.0 * overlap / std::min(ra, rb)
-        << " % of the smaller radius (limit " << 100.0 * settings.max_overlap_fraction << " %)";
-      fail(m.str());
-    }
-  }
-  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
-    if (!wall_contacts_.active[q]) continue;
-    const double r = spheres.radius[wall_contacts_.sphere[q]];
-    if (wall_contacts_.history[q].normal_force / wall_stiffness(material, r).normal > settings.max_overlap_fraction * r)
-      fail("body " + std::to_string(wall_contacts_.sphere[q]) + " penetrates wall " +
-           wall_name(wall_contacts_.wall[q]) + " beyond the overlap limit");
+  std::visit(
+      [&](const auto& law) {
+        for (std::size_t p = 0; p < pairs_.size(); ++p) {
+          if (!pairs_.active[p]) continue;
+          const double ra = spheres.radius[pairs_.a[p]], rb = spheres.radius[pairs_.b[p]];
+          const double overlap = law.pair_overlap(pairs_.history[p].normal_force, ra, rb);
+          if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
+            std::ostringstream m;
+            m << "bodies " << pairs_.a[p] << " and " << pairs_.b[p] << " overlap by "
+              << 100.0 * overlap / std::min(ra, rb) << " % of the smaller radius (limit "
+              << 100.0 * settings.max_overlap_fraction << " %)";
+            fail(m.str());
+          }
+        }
+      },
+      law_);
+  for (const Boundary* b : boundaries()) {
+    const std::string violation = b->overlap_violation(spheres, law_, settings.max_overlap_fraction);
+    if (!violation.empty()) fail(violation);
   }
   // Energy cannot appear from nothing: kinetic energy beyond twice what the
   // scene started with plus the work the walls have done means blow-up.

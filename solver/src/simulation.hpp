@@ -2,17 +2,18 @@
 //
 // A step is a fixed sequence of stages (see ARCHITECTURE.md):
 //   1. neighbours  rebuild the Verlet lists if the skin is used up
-//   2. contacts    evaluate every candidate pair and sphere-wall contact
+//   2. contacts    evaluate every candidate pair, then each boundary's contacts
 //   3. assemble    sum contact forces onto each body, in a fixed order
-//   4. walls       measure wall forces, servo the walls, account their work
+//   4. walls       each boundary's own rule (wall forces, servo) and its work
 //   5. integrate   local damping, kick (velocities), drift (positions) of
 //                  free spheres; rigid clusters: member forces summed onto
 //                  the cluster, then the same for translation and rotation
 //                  (full inertia tensor), members placed from the cluster
-//   6. move walls
-// The features a scene uses (rolling resistance, energy bookkeeping) are
-// chosen once, by instantiating the step for them; no stage tests them per
-// contact.
+//   6. move the boundaries
+// The contact law (laws/contact_law.hpp: a type, with or without a contact
+// moment) and energy bookkeeping are chosen once, by instantiating the step
+// for them; no stage tests them per contact. The boundaries
+// (boundaries/boundary.hpp) are called once per stage.
 #pragma once
 
 #include <array>
@@ -25,7 +26,7 @@
 #include "boundaries/wall_box.hpp"
 #include "contacts/contact_store.hpp"
 #include "contacts/neighbor_list.hpp"
-#include "laws/linear_contact_law.hpp"
+#include "laws/contact_law.hpp"
 #include "measurements/energy_ledger.hpp"
 
 namespace triax {
@@ -65,7 +66,7 @@ struct SimulationState {
   std::vector<Vec3> cluster_position, cluster_velocity, cluster_angular_momentum, cluster_force, cluster_torque;
   std::vector<Quat> cluster_orientation;
   PairContacts pairs;
-  WallContacts wall_contacts;
+  WallContacts wall_contacts;  // the wall box's contacts
   std::array<Wall, kWallCount> walls;
   EnergyLedger ledger;
   double time = 0, time_step = 0, friction_angle_deg = 0, energy_supplied_floor = 0;
@@ -126,12 +127,25 @@ class Simulation {
   std::array<double, 2> kinetic_energy_of(std::size_t body) const;  // translation, rotation
 
   std::size_t contact_count() const;       // sphere-sphere contacts touching
-  std::size_t wall_contact_count() const;  // sphere-wall contacts touching
-  // Number of contacts of each sphere (sphere-sphere only).
-  std::vector<int> contacts_per_sphere() const;
+  std::size_t wall_contact_count() const;  // sphere-boundary contacts touching
+
+  // The boundaries, in the order the step calls them (the wall box first).
+  template <class B>
+  struct BoundaryList {
+    std::array<B*, 2> item{};
+    int size = 0;
+    B* const* begin() const { return item.data(); }
+    B* const* end() const { return item.data() + size; }
+  };
+  BoundaryList<Boundary> boundaries() { return {{&walls}, 1}; }
+  BoundaryList<const Boundary> boundaries() const { return {{&walls}, 1}; }
+  // The boundary whose geometry the test measures (volume, stresses, bounds).
+  const Boundary& specimen_boundary() const { return walls; }
+  // The law the contacts follow (fixed by initialise() from the material).
+  const AnyContactLaw& contact_law() const { return law_; }
 
   const PairContacts& pair_contacts() const { return pairs_; }
-  const WallContacts& wall_contacts() const { return wall_contacts_; }
+  const WallContacts& wall_contacts() const { return walls.contacts(); }
   const NeighborList& neighbor_list() const { return neighbors_; }
   const std::array<double, kStageCount>& stage_seconds() const { return stage_seconds_; }
 
@@ -144,16 +158,13 @@ class Simulation {
   void check_stability() const;
 
  private:
-  template <bool Rolling, bool Energy>
-  void step_impl();
-  template <bool Rolling, bool Energy>
-  void evaluate_pair_contacts();
-  template <bool Energy, bool Friction>
-  void evaluate_wall_contacts();
+  template <class Law, bool Energy>
+  void step_impl(const Law& law);
+  template <class Law, bool Energy>
+  void evaluate_pair_contacts(const Law& law);
   template <bool Energy>
   void assemble_forces();
-  template <bool Energy>
-  void update_walls();
+  BoundaryStepInputs boundary_inputs() const;
   template <bool Energy>
   void integrate();
   template <bool Energy, bool Orientation>
@@ -164,7 +175,6 @@ class Simulation {
   void place_members(std::size_t c, const Quat& q_for_velocity);
   void rebuild_neighbors();
   void place_members(std::size_t c, const Mat3& R_pose, const Mat3& R_velocity, const Vec3& w);
-  void move_walls();
 
   double dt_ = 0;
   double time_ = 0;
@@ -173,10 +183,10 @@ class Simulation {
   double energy_supplied_floor_ = 0;  // initial elastic + kinetic energy
   bool initialised_ = false;
 
+  AnyContactLaw law_{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
   NeighborList neighbors_;
   PairContacts pairs_;
   std::vector<BodyLoad> pair_load_;  // per entry of neighbors_.body_pair_entry
-  WallContacts wall_contacts_;
   EnergyLedger ledger_;
   std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers
   std::vector<double> cluster_damping_work_;

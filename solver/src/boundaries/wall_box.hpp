@@ -1,17 +1,22 @@
 // The six flat walls of the specimen box, each axis-aligned, each driven by
 // its own rule: fixed, prescribed velocity (strain control) or servo-controlled
-// to a target normal stress (stress control).
+// to a target normal stress (stress control). A Boundary: it owns the
+// sphere-wall contacts and evaluates them with the scene's contact law (a
+// wall acts on a sphere as the law's wall contact; no contact moment).
 #pragma once
 
 #include <array>
 #include <string>
 
+#include "../contacts/contact_store.hpp"
 #include "../core_types.hpp"
+#include "boundary.hpp"
 
 namespace triax {
 
 enum class WallId : int { x_min = 0, x_max = 1, y_min = 2, y_max = 3, z_min = 4, z_max = 5 };
 constexpr int kWallCount = 6;
+constexpr int wall_index(WallId w) { return static_cast<int>(w); }
 inline int wall_axis(int w) { return w / 2; }
 inline bool wall_is_min(int w) { return w % 2 == 0; }
 inline const char* wall_name(int w) {
@@ -31,7 +36,25 @@ struct Wall {
   double tan_friction = 0;
   // Measured at the last force evaluation:
   Vec3 force_N = Vec3::Zero();       // total force exerted by the grains on the wall
-  double contact_stiffness_N_m = 0;  // sum of Kn of its contacts (servo gain)
+  double contact_stiffness_N_m = 0;  // sum of dFn/dU of its contacts (servo gain)
+};
+
+// Sphere-wall candidates (sorted by sphere, then wall).
+struct WallContacts {
+  std::vector<BodyId> sphere;
+  std::vector<std::int8_t> wall;
+  std::vector<ContactHistory> history;
+  std::vector<std::uint8_t> active;
+  std::vector<BoundaryLoad> load;  // valid while active
+
+  std::size_t size() const { return sphere.size(); }
+  void resize(std::size_t n) {
+    sphere.resize(n);
+    wall.resize(n);
+    history.resize(n);
+    active.resize(n);
+    load.assign(n, BoundaryLoad{});
+  }
 };
 
 // Servo parameters shared by the stress-controlled walls.
@@ -40,7 +63,8 @@ struct ServoSettings {
   double max_speed_m_s = 0.5;  // |wall velocity| cap
 };
 
-struct WallBox {
+class WallBox final : public Boundary {
+ public:
   std::array<Wall, kWallCount> wall;
   ServoSettings servo;
 
@@ -58,6 +82,44 @@ struct WallBox {
   double normal_stress(int w) const { return normal_push(w) / area(w); }
   // Inward unit normal (pointing into the box) along the axis: +1 or -1.
   static double inward_sign(int w) { return wall_is_min(w) ? 1.0 : -1.0; }
+  void set_friction(int w, double degrees);
+
+  // The sphere-wall contacts (candidates, histories) and, for a restored
+  // state, setting them: the next build_candidates carries their history over.
+  const WallContacts& contacts() const { return contacts_; }
+  void set_contacts(const WallContacts& c) { contacts_ = c; }
+
+  // Boundary
+  const char* name() const override { return "walls"; }
+  bool needs_rebuild(double max_sphere_displacement_m, double skin_m) const override;
+  void build_candidates(const SphereStore& spheres, double skin_m) override;
+  void evaluate_contacts(const BoundaryStepInputs& in) override;
+  BoundaryLoadView loads() const override {
+    return {sphere_offset_.data(), contacts_.active.data(), contacts_.load.data()};
+  }
+  void control(const BoundaryStepInputs& in, EnergyLedger& ledger) override;
+  void advance(double dt) override;
+  std::size_t contact_count() const override;
+  void contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw& law,
+                                std::vector<ContactElasticEnergy>& out) const override;
+  std::string overlap_violation(const SphereStore& spheres, const AnyContactLaw& law,
+                                double max_overlap_fraction) const override;
+  double enclosed_volume_m3() const override { return volume(); }
+  double mean_normal_stress_Pa(int axis) const override {
+    return 0.5 * (normal_stress(2 * axis) + normal_stress(2 * axis + 1));
+  }
+  std::array<Vec3, 2> bounds_m() const override;
+
+ private:
+  template <class Law, bool Energy, bool Friction>
+  void evaluate(const Law& law, const BoundaryStepInputs& in);
+  template <class Law>
+  void measure_forces(const Law& law, const SphereStore& spheres);
+
+  WallContacts contacts_;
+  std::vector<std::int32_t> sphere_offset_;  // contacts of sphere i: [offset[i], offset[i + 1])
+  std::array<double, kWallCount> position_at_build_{};
+  std::size_t builds_ = 0;
 };
 
 }  // namespace triax

@@ -40,29 +40,12 @@ struct PairContacts {
   }
 };
 
-// What one touching sphere-wall contact hands to its sphere.
-struct WallResult {
-  Vec3 force_on_sphere = Vec3::Zero();   // N; minus the force on the wall
+// What one touching boundary contact (boundaries/boundary.hpp) hands to its
+// sphere in a step.
+struct BoundaryLoad {
+  Vec3 force_on_sphere = Vec3::Zero();   // N; minus the force on the boundary
   Vec3 torque_on_sphere = Vec3::Zero();  // N m
-  double dissipation_slide = 0;          // J in the last step
-};
-
-// Sphere-wall candidates (sorted by sphere, then wall).
-struct WallContacts {
-  std::vector<BodyId> sphere;
-  std::vector<std::int8_t> wall;
-  std::vector<ContactHistory> history;
-  std::vector<std::uint8_t> active;
-  std::vector<WallResult> result;  // valid while active
-
-  std::size_t size() const { return sphere.size(); }
-  void resize(std::size_t n) {
-    sphere.resize(n);
-    wall.resize(n);
-    history.resize(n);
-    active.resize(n);
-    result.assign(n, WallResult{});
-  }
+  double dissipation_slide = 0;          // J in the last step (with energy tracking)
 };
 
 }  // namespace triax

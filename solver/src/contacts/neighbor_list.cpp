@@ -3,22 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "merge_history.hpp"
+
 namespace triax {
-
-namespace {
-
-// Copy the history of pairs present in both the old and the new sorted lists.
-template <class KeyOld, class KeyNew, class Copy>
-void merge_history(std::size_t n_old, std::size_t n_new, KeyOld key_old, KeyNew key_new, Copy copy) {
-  std::size_t i = 0;
-  for (std::size_t p = 0; p < n_new && i < n_old; ++p) {
-    const auto k = key_new(p);
-    while (i < n_old && key_old(i) < k) ++i;
-    if (i < n_old && key_old(i) == k) copy(i, p);
-  }
-}
-
-}  // namespace
 
 double NeighborList::max_displacement(const SphereStore& s) const {
   if (reference_position_.size() != s.size()) return 1e300;
@@ -29,19 +16,12 @@ double NeighborList::max_displacement(const SphereStore& s) const {
   return std::sqrt(d2);
 }
 
-bool NeighborList::needs_rebuild(double d_max, const WallBox& walls) const {
-  if (builds_ == 0) return true;
-  double wall_travel = 0;
-  for (int w = 0; w < kWallCount; ++w)
-    wall_travel = std::max(wall_travel, std::abs(walls.wall[w].position_m - reference_wall_position_[w]));
-  return 2.0 * d_max > skin_m_ || d_max + wall_travel > skin_m_;
-}
+bool NeighborList::needs_rebuild(double d_max) const { return builds_ == 0 || 2.0 * d_max > skin_m_; }
 
-void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContacts& pairs, WallContacts& wc) {
+void NeighborList::build(const SphereStore& s, PairContacts& pairs) {
   const std::size_t n = s.size();
   ++builds_;
   reference_position_ = s.position;
-  for (int w = 0; w < kWallCount; ++w) reference_wall_position_[w] = walls.wall[w].position_m;
 
   // --- cell grid over the bounding box of the spheres
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -124,39 +104,6 @@ void NeighborList::build(const SphereStore& s, const WallBox& walls, PairContact
         fresh.active[p] = pairs.active[i];
       });
   pairs = std::move(fresh);
-
-  // --- sphere-wall candidates, sorted by sphere then wall
-  WallContacts fresh_w;
-  body_wall_offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int w = 0; w < kWallCount; ++w) {
-      const double gap =
-          WallBox::inward_sign(w) * (s.position[i][wall_axis(w)] - walls.wall[w].position_m) - s.radius[i];
-      if (gap < skin_m_) {
-        fresh_w.sphere.push_back(static_cast<BodyId>(i));
-        fresh_w.wall.push_back(static_cast<std::int8_t>(w));
-      }
-    }
-    body_wall_offset[i + 1] = static_cast<std::int32_t>(fresh_w.sphere.size());
-  }
-  const std::size_t n_wall = fresh_w.sphere.size();
-  {
-    auto sphere = std::move(fresh_w.sphere);
-    auto wall = std::move(fresh_w.wall);
-    fresh_w.resize(n_wall);
-    fresh_w.sphere = std::move(sphere);
-    fresh_w.wall = std::move(wall);
-  }
-  const auto wkey = [](const WallContacts& c, std::size_t p) {
-    return static_cast<std::uint64_t>(c.sphere[p]) * 8 + static_cast<std::uint64_t>(c.wall[p]);
-  };
-  merge_history(
-      wc.size(), n_wall, [&](std::size_t i) { return wkey(wc, i); }, [&](std::size_t p) { return wkey(fresh_w, p); },
-      [&](std::size_t i, std::size_t p) {
-        fresh_w.history[p] = wc.history[i];
-        fresh_w.active[p] = wc.active[i];
-      });
-  wc = std::move(fresh_w);
 
   // --- incidence of pairs on bodies (increasing pair index per body)
   body_pair_offset.assign(n + 1, 0);

@@ -7,10 +7,13 @@
 
 #include "../bodies/cluster_store.hpp"
 #include "../bodies/sphere_store.hpp"
-#include "../laws/linear_contact_law.hpp"
+#include "../laws/contact_law.hpp"
 
 namespace triax {
 
+// The law's stiffest contact (ContactLaw::stiffest: the linear law's
+// stiffnesses; a nonlinear law's tangent at the largest overlap the guard
+// allows) stands for every contact.
 // For sphere i the stiffest partner is the largest sphere, so its
 // translational stiffness is bounded by z Kn(Ri, Rmax) and its rotational
 // stiffness by z (Ks Ri^2 + Kr) (shear springs on the lever Ri plus the
@@ -18,11 +21,12 @@ namespace triax {
 // z is a bound on the number of simultaneous contacts. A wall contact
 // (Kn = Ec Ri) is never stiffer than Kn(Ri, Rmax). The step is
 // min_i sqrt(m_i/k_i) over both modes.
-inline double critical_time_step(const SphereStore& s, const GrainMaterial& m, double coordination_bound) {
+template <ContactLaw Law>
+double critical_time_step(const SphereStore& s, const Law& law, double coordination_bound) {
   const double r_max = s.max_radius();
   double dt = 1e300;
   for (std::size_t i = 0; i < s.first_member(); ++i) {
-    const ContactStiffness k = pair_stiffness(m, s.radius[i], r_max);
+    const ContactStiffness k = law.stiffest(s.radius[i], r_max);
     const double k_trans = coordination_bound * k.normal;
     const double k_rot = coordination_bound * (k.shear * s.radius[i] * s.radius[i] + k.rolling);
     dt = std::min({dt, std::sqrt(s.mass[i] / k_trans), std::sqrt(s.inertia[i] / k_rot)});
@@ -34,8 +38,8 @@ inline double critical_time_step(const SphereStore& s, const GrainMaterial& m, d
 // stiffer than Kn(r_member_max, Rmax): translation sqrt(m / (z Kn)); rotation
 // sqrt(I_min / (z Kn l^2)) with l the farthest member surface from the centre
 // of mass (normal forces on a cluster have lever arms, unlike on a sphere).
-inline double critical_time_step(const ClusterStore& c, const SphereStore& s, const GrainMaterial& m,
-                                 double coordination_bound) {
+template <ContactLaw Law>
+double critical_time_step(const ClusterStore& c, const SphereStore& s, const Law& law, double coordination_bound) {
   const double r_max = s.max_radius();
   const std::size_t first = c.empty() ? 0 : static_cast<std::size_t>(c.member_begin[0]);
   double dt = 1e300;
@@ -45,7 +49,7 @@ inline double critical_time_step(const ClusterStore& c, const SphereStore& s, co
       r_member = std::max(r_member, s.radius[i]);
       lever = std::max(lever, c.member_offset[i - first].norm() + s.radius[i]);
     }
-    const double kn = coordination_bound * pair_stiffness(m, r_member, r_max).normal;
+    const double kn = coordination_bound * law.stiffest(r_member, r_max).normal;
     const double i_min = c.principal_inertia[k].minCoeff();
     dt = std::min({dt, std::sqrt(c.mass[k] / kn), std::sqrt(i_min / (kn * lever * lever))});
   }

@@ -46,6 +46,17 @@ const std::vector<KeySpec>& scene_schema() {
            "beta: Kr = beta Ks Ra Rb; 0 switches contact moments off"),
       real("material.rolling_limit_coefficient", "1", "0", 0, 10, "eta: |M| <= eta (Ra+Rb)/2 |Fn|"),
       real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true),
+      {"material.contact_law",
+       KeyType::text,
+       "",
+       "linear",
+       0,
+       0,
+       "contact law: linear (the paper's, eqs. 3-5) or hertz_mindlin (no contact moment; contact_modulus_Pa is then "
+       "Young's modulus E of the grains' solid)",
+       {"linear", "hertz_mindlin"}},
+      real("material.poisson_ratio", "1", "0.25", 0, 0.5, "Poisson's ratio of the grains' solid (hertz_mindlin only)",
+           false),
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
       real("numerics.time_step_safety_factor", "1", "0.3", 0, 2,
            "dt = factor x critical estimate (see solver/README.md)", true),
@@ -332,6 +343,12 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   m.rolling_stiffness_coefficient = r.real("material.rolling_stiffness_coefficient", 0);
   m.rolling_limit_coefficient = r.real("material.rolling_limit_coefficient", 0);
   m.density_kg_m3 = r.real("material.density_kg_m3", 2600);
+  m.contact_law = r.text("material.contact_law", "linear") == "hertz_mindlin" ? ContactLawKind::hertz_mindlin
+                                                                              : ContactLawKind::linear;
+  m.poisson_ratio = r.real("material.poisson_ratio", 0.25);
+  if (m.contact_law == ContactLawKind::hertz_mindlin && m.has_rolling_resistance())
+    r.fail("material.contact_law",
+           "hertz_mindlin carries no contact moment: material.rolling_stiffness_coefficient must be 0");
   s.local_damping = r.real("numerics.local_damping", s.local_damping);
   s.time_step_safety_factor = r.real("numerics.time_step_safety_factor", s.time_step_safety_factor);
   s.coordination_bound = r.real("numerics.coordination_bound", s.coordination_bound);

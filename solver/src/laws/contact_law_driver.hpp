@@ -1,5 +1,5 @@
 // A single contact driven along prescribed paths through the solver's own
-// contact law (evaluate_contact), for figure 1 and for checking the law end
+// contact law (the scene's ContactLaw), for figure 1 and for checking the law end
 // to end: normal loading-unloading, tangential load reversal through the
 // Coulomb cap, and rolling reversal through the moment cap.
 #pragma once

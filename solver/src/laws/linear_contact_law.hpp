@@ -12,6 +12,8 @@
 
 namespace triax {
 
+enum class ContactLawKind { linear, hertz_mindlin };
+
 // Material of the grains (one material per scene).
 struct GrainMaterial {
   double contact_modulus_Pa = 3.0e8;         // Ec
@@ -20,6 +22,10 @@ struct GrainMaterial {
   double rolling_stiffness_coefficient = 0;  // beta: Kr = beta Ks Ra Rb
   double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
   double density_kg_m3 = 2600.0;             // rho
+  // Which law the contacts follow (laws/contact_law.hpp): the paper's linear
+  // law, or Hertz-Mindlin (contact_modulus_Pa is then Young's modulus E).
+  ContactLawKind contact_law = ContactLawKind::linear;
+  double poisson_ratio = 0.25;  // nu of the grains' solid (Hertz-Mindlin only)
 
   bool has_rolling_resistance() const { return rolling_stiffness_coefficient > 0; }
 };
@@ -160,5 +166,47 @@ inline ContactElasticEnergy contact_elastic_energy(const ContactHistory& h, cons
   return {0.5 * h.normal_force * h.normal_force / s.normal, 0.5 * h.shear_force.squaredNorm() / s.shear,
           s.rolling > 0 ? 0.5 * h.moment.squaredNorm() / s.rolling : 0.0};
 }
+
+// The paper's law as a contact-law type (the ContactLaw concept of
+// contact_law.hpp). Moment: the scene has rolling resistance, chosen once.
+// The stiffnesses do not depend on the overlap.
+template <bool Moment>
+struct LinearContactLaw {
+  static constexpr const char* kName = "linear";
+  static constexpr bool kHasMoment = Moment;
+  GrainMaterial material;
+
+  LinearContactLaw(const GrainMaterial& m, double /*max_overlap_fraction*/) : material(m) {}
+
+  ContactStiffness pair_stiffness(double ra, double rb, double /*overlap*/) const {
+    return triax::pair_stiffness(material, ra, rb);
+  }
+  ContactStiffness wall_stiffness(double r, double /*overlap*/) const { return triax::wall_stiffness(material, r); }
+  template <bool Energy, bool WithMoment = Moment>
+  [[gnu::always_inline]] ContactResult evaluate(const ContactKinematics& k, const ContactStiffness& s,
+                                                double tan_friction, double rolling_limit, double dt, bool is_new,
+                                                ContactHistory& h) const {
+    return evaluate_contact<WithMoment, Energy>(k, s, tan_friction, rolling_limit, dt, is_new, h);
+  }
+  ContactElasticEnergy pair_elastic_energy(const ContactHistory& h, double ra, double rb) const {
+    return contact_elastic_energy(h, triax::pair_stiffness(material, ra, rb));
+  }
+  ContactElasticEnergy wall_elastic_energy(const ContactHistory& h, double r) const {
+    return contact_elastic_energy(h, triax::wall_stiffness(material, r));
+  }
+  // The overlap that carries normal force fn (for the overlap guard).
+  double pair_overlap(double fn, double ra, double rb) const {
+    return fn / triax::pair_stiffness(material, ra, rb).normal;
+  }
+  double wall_overlap(double fn, double r) const { return fn / triax::wall_stiffness(material, r).normal; }
+  // Elastic energy of an overlap no evaluation has seen yet (a scene's start).
+  double normal_energy(double ra, double rb, double u) const {
+    return 0.5 * triax::pair_stiffness(material, ra, rb).normal * u * u;
+  }
+  // dFn/dU of a wall contact carrying fn: the wall servo's gain.
+  double wall_tangent_stiffness(double r, double /*fn*/) const { return triax::wall_stiffness(material, r).normal; }
+  // The stiffest a contact between radii ra and rb can be (critical step).
+  ContactStiffness stiffest(double ra, double rb) const { return triax::pair_stiffness(material, ra, rb); }
+};
 
 }  // namespace triax
