@@ -77,4 +77,41 @@ inline double energy_total(const Simulation& sim) {
   return e.elastic() + e.kinetic() + sim.ledger().plastic() + sim.ledger().damping;
 }
 
+// One touching contact at rest along +z (the contact-law tests' kinematics).
+inline ContactKinematics resting_contact(double overlap, double ra, double rb) {
+  ContactKinematics k;
+  k.normal = Vec3::UnitZ();
+  k.overlap = overlap;
+  k.lever_a = ra - 0.5 * overlap;
+  k.lever_b = rb - 0.5 * overlap;
+  k.velocity_a = k.velocity_b = k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
+  return k;
+}
+
+// Two equal spheres of radius r, gap 2 `gap` apart, approaching each other
+// at v0 each along x, stepped at `dt` for `steps` steps: how long they
+// touched, the restitution and the worst relative energy error on the way.
+struct HeadOnImpact {
+  double contact_time_s, restitution, worst_energy_error;
+};
+inline HeadOnImpact head_on_impact(Simulation& sim, double r, double gap, double v0, double dt, int steps) {
+  walls_far_away(sim);
+  sim.spheres.add(Vec3(-r - gap, 0, 0), r, sim.material.density_kg_m3);
+  sim.spheres.add(Vec3(r + gap, 0, 0), r, sim.material.density_kg_m3);
+  sim.spheres.velocity[0] = Vec3(v0, 0, 0);
+  sim.spheres.velocity[1] = Vec3(-v0, 0, 0);
+  sim.settings.time_step_s = dt;
+  sim.initialise();
+  const double e0 = sim.kinetic_energy();
+  int contact_steps = 0;
+  double worst = 0;
+  for (int i = 0; i < steps; ++i) {
+    sim.step();
+    contact_steps += static_cast<int>(sim.contact_count());
+    worst = std::max(worst, std::abs(energy_total(sim) - e0) / e0);
+  }
+  return {contact_steps * sim.time_step(), (sim.spheres.velocity[1].x() - sim.spheres.velocity[0].x()) / (2 * v0),
+          worst};
+}
+
 }  // namespace triax::testing

@@ -12,15 +12,7 @@ using namespace triax;
 namespace {
 GrainMaterial paper_sm_material() { return triax::testing::sand_with_moments(); }
 
-ContactKinematics resting(double overlap, double ra, double rb) {
-  ContactKinematics k;
-  k.normal = Vec3::UnitZ();
-  k.overlap = overlap;
-  k.lever_a = ra - 0.5 * overlap;
-  k.lever_b = rb - 0.5 * overlap;
-  k.velocity_a = k.velocity_b = k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
-  return k;
-}
+using triax::testing::resting_contact;
 }  // namespace
 
 TEST(ContactLaw, StiffnessesFollowPaperEquations3And6) {
@@ -39,7 +31,7 @@ TEST(ContactLaw, NormalForceIsLinearInOverlapAndRepulsive) {
   const GrainMaterial m = paper_sm_material();
   const ContactStiffness s = pair_stiffness(m, 2e-3, 2e-3);
   ContactHistory h;
-  const auto r = evaluate_contact<false, true>(resting(1e-5, 2e-3, 2e-3), s, 0.3, 0, 1e-6, true, h);
+  const auto r = evaluate_contact<false, true>(resting_contact(1e-5, 2e-3, 2e-3), s, 0.3, 0, 1e-6, true, h);
   EXPECT_NEAR(r.force_on_b.z(), s.normal * 1e-5, 1e-12);
   EXPECT_GT(r.force_on_b.z(), 0.0);  // pushes b away from a along +n
   EXPECT_NEAR(r.force_on_b.head<2>().norm(), 0.0, 1e-15);
@@ -52,7 +44,7 @@ TEST(ContactLaw, TangentialElasticThenSlidingAtCoulombLimitWithFrictionWork) {
   const double tan_mu = std::tan(degrees_to_radians(18.0));
   const double fn = s.normal * overlap, limit = tan_mu * fn;
   ContactHistory h;
-  ContactKinematics k = resting(overlap, r, r);
+  ContactKinematics k = resting_contact(overlap, r, r);
   k.velocity_b = Vec3(speed, 0, 0);
   double dissipated = 0, displacement = 0;
   bool first = true;
@@ -80,7 +72,7 @@ TEST(ContactLaw, ElasticUnloadingAfterSlip) {
   const ContactStiffness s = pair_stiffness(m, r, r);
   const double tan_mu = 0.3, limit = tan_mu * s.normal * overlap;
   ContactHistory h;
-  ContactKinematics k = resting(overlap, r, r);
+  ContactKinematics k = resting_contact(overlap, r, r);
   k.velocity_b = Vec3(5e-2, 0, 0);
   for (int i = 0; i < 2000; ++i) evaluate_contact<false, true>(k, s, tan_mu, 0, dt, i == 0, h);
   ASSERT_NEAR(h.shear_force.norm(), limit, 1e-12);
@@ -98,7 +90,7 @@ TEST(ContactLaw, RollingMomentElasticBelowCapHeldAtCapBeyondWithWork) {
   const double lever = m.rolling_limit_coefficient * 0.5 * (ra + rb);
   const double cap = lever * s.normal * overlap;
   ContactHistory h;
-  ContactKinematics k = resting(overlap, ra, rb);
+  ContactKinematics k = resting_contact(overlap, ra, rb);
   k.angular_velocity_b = Vec3(omega, 0, 0);
   // Roll without sliding at the contact point: give b the translation that
   // cancels the tangential velocity of its contact point.
@@ -130,7 +122,7 @@ TEST(ContactLaw, StoredShearForceFollowsRotatingFrame) {
   h.shear_force = Vec3(0.5, 0, 0);
   h.normal = Vec3::UnitZ();
   h.normal_force = 1;
-  ContactKinematics k = resting(1e-5, 2e-3, 2e-3);
+  ContactKinematics k = resting_contact(1e-5, 2e-3, 2e-3);
   for (int i = 1; i <= 100; ++i) {
     const double angle = 1e-3 * i;  // about y
     k.normal = Vec3(std::sin(angle), 0, std::cos(angle));

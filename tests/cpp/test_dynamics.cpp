@@ -15,31 +15,17 @@ TEST(Collision, HeadOnDurationAndRestitutionMatchTheLinearSpring) {
   Simulation sim;
   sim.material = sand_with_moments();
   sim.material.contact_modulus_Pa = 1e8;
-  walls_far_away(sim);
+  sim.material.density_kg_m3 = 2600;
   const double r = 1e-3, v0 = 0.05;
-  sim.spheres.add(Vec3(-r - 1e-6, 0, 0), r, 2600);
-  sim.spheres.add(Vec3(r + 1e-6, 0, 0), r, 2600);
-  sim.spheres.velocity[0] = Vec3(v0, 0, 0);
-  sim.spheres.velocity[1] = Vec3(-v0, 0, 0);
-  const double m_eff = 0.5 * sim.spheres.mass[0];
+  const double m_eff = 0.5 * 2600 * 4.0 / 3.0 * kPi * r * r * r;
   const double kn = pair_stiffness(sim.material, r, r).normal;
   const double duration = kPi * std::sqrt(m_eff / kn);
-  sim.settings.time_step_s = duration / 2000;
-  sim.initialise();
-  const double e0 = sim.kinetic_energy();
-  int contact_steps = 0;
-  double worst_energy_error = 0;
-  for (int i = 0; i < 8000; ++i) {
-    sim.step();
-    contact_steps += static_cast<int>(sim.contact_count());
-    worst_energy_error = std::max(worst_energy_error, std::abs(energy_total(sim) - e0) / e0);
-  }
-  const double restitution = (sim.spheres.velocity[1].x() - sim.spheres.velocity[0].x()) / (2 * v0);
+  const HeadOnImpact impact = head_on_impact(sim, r, 1e-6, v0, duration / 2000, 8000);
   std::printf("[ measured ] contact duration error %.3g, restitution error %.3g, worst energy error %.3g\n",
-              contact_steps * sim.time_step() / duration - 1, restitution - 1, worst_energy_error);
-  EXPECT_NEAR(contact_steps * sim.time_step(), duration, 0.01 * duration);
-  EXPECT_NEAR(restitution, 1.0, 1e-3);
-  EXPECT_LT(worst_energy_error, 1e-3);
+              impact.contact_time_s / duration - 1, impact.restitution - 1, impact.worst_energy_error);
+  EXPECT_NEAR(impact.contact_time_s, duration, 0.01 * duration);
+  EXPECT_NEAR(impact.restitution, 1.0, 1e-3);
+  EXPECT_LT(impact.worst_energy_error, 1e-3);
   EXPECT_EQ(sim.ledger().plastic(), 0.0);
 }
 

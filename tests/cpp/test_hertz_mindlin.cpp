@@ -26,15 +26,6 @@ GrainMaterial glass_like() {
 double effective_modulus(const GrainMaterial& m) {
   return m.contact_modulus_Pa / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
 }
-ContactKinematics head_on(double ra, double rb, double overlap) {
-  ContactKinematics k;
-  k.normal = Vec3::UnitX();
-  k.overlap = overlap;
-  k.lever_a = ra - 0.5 * overlap;
-  k.lever_b = rb - 0.5 * overlap;
-  k.velocity_a = k.velocity_b = k.angular_velocity_a = k.angular_velocity_b = Vec3::Zero();
-  return k;
-}
 }  // namespace
 
 TEST(HertzMindlin, NormalForceFollowsTheThreeHalvesPower) {
@@ -43,7 +34,7 @@ TEST(HertzMindlin, NormalForceFollowsTheThreeHalvesPower) {
   const double ra = 2e-3, rb = 3e-3, r_eff = ra * rb / (ra + rb);
   for (double u : {1e-7, 1e-6, 1e-5}) {
     ContactHistory h;
-    law.evaluate<false>(head_on(ra, rb, u), law.pair_stiffness(ra, rb, u), 0.3, 0, 1e-6, true, h);
+    law.evaluate<false>(resting_contact(u, ra, rb), law.pair_stiffness(ra, rb, u), 0.3, 0, 1e-6, true, h);
     const double hertz = 4.0 / 3.0 * effective_modulus(m) * std::sqrt(r_eff) * std::pow(u, 1.5);
     EXPECT_NEAR(h.normal_force, hertz, 1e-12 * hertz) << "U = " << u;
     EXPECT_NEAR(law.pair_overlap(h.normal_force, ra, rb), u, 1e-12 * u);
@@ -64,7 +55,7 @@ TEST(HertzMindlin, StoredEnergyIsTheWorkOfTheNormalForce) {
   ContactHistory h;
   for (int i = 1; i <= n; ++i) {
     const double u = u_max * i / n;
-    law.evaluate<false>(head_on(r, r, u), law.pair_stiffness(r, r, u), 0.3, 0, 1e-6, i == 1, h);
+    law.evaluate<false>(resting_contact(u, r, r), law.pair_stiffness(r, r, u), 0.3, 0, 1e-6, i == 1, h);
     work += 0.5 * (f_prev + h.normal_force) * (u_max / n);
     f_prev = h.normal_force;
   }
@@ -76,32 +67,17 @@ TEST(HertzMindlin, StoredEnergyIsTheWorkOfTheNormalForce) {
 TEST(HertzMindlin, HeadOnImpactLastsAsLongAsHertzSays) {
   Simulation sim;
   sim.material = glass_like();
-  walls_far_away(sim);
   const double r = 1e-3, v0 = 0.1;
-  sim.spheres.add(Vec3(-r - 1e-7, 0, 0), r, sim.material.density_kg_m3);
-  sim.spheres.add(Vec3(r + 1e-7, 0, 0), r, sim.material.density_kg_m3);
-  sim.spheres.velocity[0] = Vec3(v0, 0, 0);
-  sim.spheres.velocity[1] = Vec3(-v0, 0, 0);
   // Hertz: t_c = 2.9432 (5 m* / (4 k))^(2/5) v^(-1/5), F = k U^(3/2).
-  const double m_eff = 0.5 * sim.spheres.mass[0], r_eff = 0.5 * r;
+  const double m_eff = 0.5 * sim.material.density_kg_m3 * 4.0 / 3.0 * kPi * r * r * r, r_eff = 0.5 * r;
   const double k = 4.0 / 3.0 * effective_modulus(sim.material) * std::sqrt(r_eff);
   const double duration = 2.9432 * std::pow(5 * m_eff / (4 * k), 0.4) * std::pow(2 * v0, -0.2);
-  sim.settings.time_step_s = duration / 4000;
-  sim.initialise();
-  const double e0 = sim.kinetic_energy();
-  int contact_steps = 0;
-  double worst_energy_error = 0;
-  for (int i = 0; i < 12000; ++i) {
-    sim.step();
-    contact_steps += static_cast<int>(sim.contact_count());
-    worst_energy_error = std::max(worst_energy_error, std::abs(energy_total(sim) - e0) / e0);
-  }
-  const double restitution = (sim.spheres.velocity[1].x() - sim.spheres.velocity[0].x()) / (2 * v0);
+  const HeadOnImpact impact = head_on_impact(sim, r, 1e-7, v0, duration / 4000, 12000);
   std::printf("[ measured ] Hertz contact duration error %.3g, restitution error %.3g, worst energy error %.3g\n",
-              contact_steps * sim.time_step() / duration - 1, restitution - 1, worst_energy_error);
-  EXPECT_NEAR(contact_steps * sim.time_step(), duration, 0.005 * duration);
-  EXPECT_NEAR(restitution, 1.0, 1e-3);
-  EXPECT_LT(worst_energy_error, 1e-3);
+              impact.contact_time_s / duration - 1, impact.restitution - 1, impact.worst_energy_error);
+  EXPECT_NEAR(impact.contact_time_s, duration, 0.005 * duration);
+  EXPECT_NEAR(impact.restitution, 1.0, 1e-3);
+  EXPECT_LT(impact.worst_energy_error, 1e-3);
 }
 
 TEST(HertzMindlin, CriticalStepUsesTheStiffnessAtTheOverlapGuard) {
