@@ -195,7 +195,8 @@ void Simulation::step_impl(const Law& law) {
   const BoundaryStepInputs in = boundary_inputs();
   for (Boundary* b : boundaries()) b->evaluate_contacts(in);
   clock.lap(kContacts);
-  assemble_forces<Energy>();
+  // The number of boundaries is a compile-time count in the assembly loop.
+  boundaries().size == 1 ? assemble_forces<Energy, 1>() : assemble_forces<Energy, 2>();
   clock.lap(kAssemble);
   for (Boundary* b : boundaries()) b->control(in, ledger_);
   clock.lap(kWalls);
@@ -263,15 +264,14 @@ template <class Law, bool Energy>
   }
 }
 
-template <bool Energy>
+template <bool Energy, int Boundaries>
 [[gnu::flatten]] void Simulation::assemble_forces() {
   const std::size_t n = spheres.size();
   const auto& off = neighbors_.body_pair_offset;
   const BodyLoad* load = pair_load_.data();
   // The boundaries' slots as plain arrays, read after the pair loads.
-  std::array<BoundaryLoadView, 2> boundary_load{};
-  int n_boundaries = 0;
-  for (const Boundary* b : boundaries()) boundary_load[n_boundaries++] = b->loads();
+  std::array<BoundaryLoadView, Boundaries> boundary_load{};
+  for (int k = 0; k < Boundaries; ++k) boundary_load[k] = boundaries().begin()[k]->loads();
   std::vector<double>& slide = body_plastic_slide_;
   std::vector<double>& roll = body_plastic_roll_;
   if constexpr (Energy) {
@@ -292,7 +292,7 @@ template <bool Energy>
         dr += load[e].plastic_roll;
       }
     }
-    for (int k = 0; k < n_boundaries; ++k) {
+    for (int k = 0; k < Boundaries; ++k) {
       const BoundaryLoadView& bl = boundary_load[k];
       for (std::int32_t q = bl.sphere_offset[i]; q < bl.sphere_offset[i + 1]; ++q) {
         if (!bl.active[q]) continue;

@@ -162,7 +162,7 @@ class Simulation {
   void step_impl(const Law& law);
   template <class Law, bool Energy>
   void evaluate_pair_contacts(const Law& law);
-  template <bool Energy>
+  template <bool Energy, int Boundaries>
   void assemble_forces();
   BoundaryStepInputs boundary_inputs() const;
   template <bool Energy>
