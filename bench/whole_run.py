@@ -9,6 +9,7 @@ Each variant is a full `triax run` (preparation, loading, output) of SCENE with
 its particle-steps per second come from the result file (spheres x steps /
 wall time), so neighbour-list rebuilds during a real loading are counted,
 which a bench of the step on a static packing cannot show."""
+
 import argparse
 import subprocess
 import sys
@@ -30,15 +31,25 @@ def run(triax, scene, skin, threads, work):
     variant = work / f"{name}.yaml"
     variant.write_text(yaml.safe_dump(data))
     out = work / f"{name}.h5"
-    r = subprocess.run([triax, "run", str(variant), "-o", str(out), "--threads", str(threads), "-q", "--no-resume"],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [triax, "run", str(variant), "-o", str(out), "--threads", str(threads), "-q", "--no-resume"],
+        capture_output=True,
+        text=True,
+    )
     if r.returncode != 0:
         sys.exit(f"whole_run: {name} failed: {r.stderr.strip()}")
     with h5py.File(out, "r") as f:
         a = f.attrs
         series = {k: f["series"][k][()] for k in f["series"]}
-        return {"name": name, "skin": skin, "threads": threads, "steps": int(a["steps"]),
-                "spheres": int(a["sphere_count"]), "wall_s": float(a["wall_time_s"]), "series": series}
+        return {
+            "name": name,
+            "skin": skin,
+            "threads": threads,
+            "steps": int(a["steps"]),
+            "spheres": int(a["sphere_count"]),
+            "wall_s": float(a["wall_time_s"]),
+            "series": series,
+        }
 
 
 def main(argv=None):
@@ -55,8 +66,10 @@ def main(argv=None):
     for r in rows:
         same = all(np.array_equal(first["series"][k], r["series"][k]) for k in first["series"])
         rate = r["spheres"] * r["steps"] / r["wall_s"]
-        print(f"{r['name']:14} {r['steps']:9d} {r['wall_s']:9.2f} {rate:17.4g} {first['wall_s'] / r['wall_s']:6.2f}  "
-              f"{'yes' if same else 'NO'}")
+        print(
+            f"{r['name']:14} {r['steps']:9d} {r['wall_s']:9.2f} {rate:17.4g} {first['wall_s'] / r['wall_s']:6.2f}  "
+            f"{'yes' if same else 'NO'}"
+        )
 
 
 if __name__ == "__main__":

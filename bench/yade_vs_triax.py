@@ -11,6 +11,7 @@
 Differences that remain (stated, both favour YADE): YADE starts without the
 contact history and does no energy bookkeeping; triax tracks every energy term
 and keeps its six walls servo-controlled."""
+
 import argparse
 import json
 import shutil
@@ -25,11 +26,21 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def triax_throughput(bench, workdir, threads):
-    r = subprocess.run([str(bench), f"--benchmark_filter=^DenseStep/5000/{threads}/", "--benchmark_format=json"],
-                       cwd=workdir, capture_output=True, text=True, check=True)
+    r = subprocess.run(
+        [str(bench), f"--benchmark_filter=^DenseStep/5000/{threads}/", "--benchmark_format=json"],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     b = json.loads(r.stdout)["benchmarks"][0]
-    return {"code": "triax", "spheres": int(b["spheres"]), "contacts": int(b["contacts"]),
-            "particle_steps_per_s": b["particle_steps_per_s"], "seconds_per_step": b["real_time"] * 1e-6}
+    return {
+        "code": "triax",
+        "spheres": int(b["spheres"]),
+        "contacts": int(b["contacts"]),
+        "particle_steps_per_s": b["particle_steps_per_s"],
+        "seconds_per_step": b["real_time"] * 1e-6,
+    }
 
 
 def export_packing(state_file, npz):
@@ -37,9 +48,17 @@ def export_packing(state_file, npz):
         st = f["state"]
         walls = st["walls"][()].reshape(6, 6)[:, 0]  # x_min, x_max, y_min, y_max, z_min, z_max
         material = [3.0e8, 0.3, float(st.attrs["friction_angle_deg"]), 0.7, 0.4, 2600.0, 0.08]
-        np.savez(npz, position=st["position"][()], radius=st["radius"][()], velocity=st["velocity"][()],
-                 angular_velocity=st["angular_velocity"][()], wall_min=walls[0::2], wall_max=walls[1::2],
-                 time_step=float(st.attrs["time_step"]), material=np.array(material))
+        np.savez(
+            npz,
+            position=st["position"][()],
+            radius=st["radius"][()],
+            velocity=st["velocity"][()],
+            angular_velocity=st["angular_velocity"][()],
+            wall_min=walls[0::2],
+            wall_max=walls[1::2],
+            time_step=float(st.attrs["time_step"]),
+            material=np.array(material),
+        )
 
 
 def main(argv=None):
@@ -55,8 +74,11 @@ def main(argv=None):
     ours = triax_throughput(Path(a.bench).resolve(), work, 1)
     npz = work / "packing_for_yade.npz"
     export_packing(work / "bench_packing_spheres_5000.h5", npz)
-    r = subprocess.run(["yade", "-j1", "-n", "-x", str(REPO / "bench" / "yade_sm_step.py"), str(npz), str(a.steps)],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        ["yade", "-j1", "-n", "-x", str(REPO / "bench" / "yade_sm_step.py"), str(npz), str(a.steps)],
+        capture_output=True,
+        text=True,
+    )
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("{")]
     if r.returncode != 0 or not lines:
         sys.exit(f"yade_vs_triax: YADE failed ({r.returncode}): {r.stderr.strip().splitlines()[-1:]}")

@@ -3,6 +3,7 @@ case lookup in the paper's legend order, legends that name the cases a scale
 does not run, the loading-stage energies measured from the start of loading,
 strain rates of energies, snapshot choice, the scene parameters of a run and
 the paper's reference numbers (data-reference/paper_numbers.csv)."""
+
 import csv
 import sys
 from pathlib import Path
@@ -13,8 +14,8 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import style  # noqa: E402
-from style import analysis, results  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
+from style import analysis, results  # noqa: E402
 
 #: The initial void ratio each case of studies/void_ratio.yaml prepares for.
 E0 = {"dense": 0.53, "loose": 0.79}
@@ -179,6 +180,7 @@ def mid_slab(snapshot, thickness, axis_normal=1):
 def specimen_outline(ax, snapshot, scale=1e3, u=0, v=2):
     """The specimen's section (box walls) as a grey rectangle, in mm."""
     from matplotlib.patches import Rectangle
+
     lo, hi = snapshot["box_min"] * scale, snapshot["box_max"] * scale
     ax.add_patch(Rectangle((lo[u], lo[v]), hi[u] - lo[u], hi[v] - lo[v], fill=False, ec="0.5", lw=0.6))
     ax.set_xlim(lo[u] - 0.03 * (hi[u] - lo[u]), hi[u] + 0.03 * (hi[u] - lo[u]))
@@ -220,5 +222,13 @@ def text_box(ax, lines, loc="lower right"):
     """A small boxed text in a corner of a panel."""
     x, ha = (0.98, "right") if "right" in loc else (0.02, "left")
     y, va = (0.03, "bottom") if "lower" in loc else (0.97, "top")
-    ax.text(x, y, "\n".join(lines), transform=ax.transAxes, ha=ha, va=va, fontsize=5.5,
-            bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9))
+    ax.text(
+        x,
+        y,
+        "\n".join(lines),
+        transform=ax.transAxes,
+        ha=ha,
+        va=va,
+        fontsize=5.5,
+        bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9),
+    )

@@ -12,20 +12,37 @@ epsv, each against the steps, the Pareto front drawn through the cases no
 other case beats on both cost and error. A CSV beside the PNG lists every
 number (with the inertial number, the speed-up over the reference in steps,
 and the measured wall time of each case)."""
+
 import argparse
 import csv
 from pathlib import Path
 
 import numpy as np
-import yaml
-
 import style
+import yaml
 from style import analysis, plt, results
 
-COLUMNS = ["case", "safety_factor", "speed_mm_s", "density_scaling", "inertial_number", "loading_steps", "speedup",
-           "wall_time_s",
-           "phi_max", "d_phi_max", "psi_max", "d_psi_max", "phi_cr", "d_phi_cr", "E_MPa", "dE_percent",
-           "rms_stress_ratio", "rms_epsv_percent", "energy_closure"]
+COLUMNS = [
+    "case",
+    "safety_factor",
+    "speed_mm_s",
+    "density_scaling",
+    "inertial_number",
+    "loading_steps",
+    "speedup",
+    "wall_time_s",
+    "phi_max",
+    "d_phi_max",
+    "psi_max",
+    "d_psi_max",
+    "phi_cr",
+    "d_phi_cr",
+    "E_MPa",
+    "dE_percent",
+    "rms_stress_ratio",
+    "rms_epsv_percent",
+    "energy_closure",
+]
 
 
 def case_row(path):
@@ -38,8 +55,8 @@ def case_row(path):
     phi = analysis.mobilised_friction_angle(s["sigma1"], sigma3)
     row = {
         "case": style.study_case(path)[1],
-        "safety_factor": load.get("time_step_safety_factor", 0) or scene.get("numerics", {}).get(
-            "time_step_safety_factor", 0.3),
+        "safety_factor": load.get("time_step_safety_factor", 0)
+        or scene.get("numerics", {}).get("time_step_safety_factor", 0.3),
         "speed_mm_s": 1000 * load.get("speed_m_s", 0.01),
         "density_scaling": load.get("density_scaling", 1),
         "inertial_number": attrs.get("inertial_number", np.nan),
@@ -109,8 +126,10 @@ def make_figure(paths, reference):
     rows = table(paths, reference)
     fig, axes = plt.subplots(1, 2)
     t = np.array([r["loading_steps"] for r in rows], dtype=float)
-    for ax, key, label in ((axes[0], "d_phi_max", r"$|\Delta\phi_{max}|$ [deg]"),
-                           (axes[1], "rms_epsv_percent", r"RMS error of $\varepsilon_v$ [%]")):
+    for ax, key, label in (
+        (axes[0], "d_phi_max", r"$|\Delta\phi_{max}|$ [deg]"),
+        (axes[1], "rms_epsv_percent", r"RMS error of $\varepsilon_v$ [%]"),
+    ):
         err = np.abs(np.array([r[key] for r in rows], dtype=float))
         others = [i for i, r in enumerate(rows) if r["case"] != reference]
         ax.scatter(t[others], err[others], s=12, gid=f"cases_{key}")

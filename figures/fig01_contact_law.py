@@ -4,6 +4,7 @@ through the Coulomb cap and back, (b) normal force against overlap with
 elastic unloading and no tension, (c) contact moment against relative
 rotation through the rolling cap (set SM: Ec = 0.3 GPa, nu_c = 0.3, mu = 18 deg,
 beta = 0.7, eta = 0.4, two spheres of R = 2.5 mm)."""
+
 import argparse
 import sys
 from pathlib import Path
@@ -38,7 +39,9 @@ def main(argv=None):
     ax[1].set(xlabel=r"$U$ [$\mu$m]", ylabel=r"$F_n$ [N]", title="(b) normal")
     ax[2].plot(1e3 * r["rotation"], 1e3 * r["moment"], "k-")
     for s in (1, -1):
-        ax[2].axhline(s * 1e3 * lever * fn, color="r", ls=":", lw=0.8, label=r"$\pm \eta \bar R F_n$" if s > 0 else None)
+        ax[2].axhline(
+            s * 1e3 * lever * fn, color="r", ls=":", lw=0.8, label=r"$\pm \eta \bar R F_n$" if s > 0 else None
+        )
     ax[2].set(xlabel=r"$\theta$ [mrad]", ylabel=r"$M$ [N mm]", title="(c) rolling")
     ax[0].legend(loc="lower right")
     ax[2].legend(loc="lower right")

@@ -8,6 +8,7 @@ runs (data-reference/paper_numbers.csv) are drawn beside the curves: the peak
 angles as slope segments, and a box sets each one against the run's own value.
 The Wu (1992) experiment curves (c, d of the paper) are not data of this
 project; only its scalar numbers appear in the boxes."""
+
 import sys
 from pathlib import Path
 
@@ -75,39 +76,81 @@ def make_figure(paths):
         ax[1].plot(c["eps1"], c["epsv"], color=colour, lw=1.0, label=label, gid=f"epsv:{case}")
         sigma3 = P.confining_pressure(path)
         run = _run_numbers(c)
-        ref = {q: P.reference(STUDY, case, q) for q in (
-            "phi_max", "eps1_at_peak", "phi_cr", "youngs_modulus", "psi_max", "contractancy_angle",
-            "eps1_dilation_onset")}
-        exp = {q: P.reference(STUDY, case, q, "experiment") for q in ("phi_max", "psi_max", "youngs_modulus",
-                                                                     "contractancy_angle")}
+        ref = {
+            q: P.reference(STUDY, case, q)
+            for q in (
+                "phi_max",
+                "eps1_at_peak",
+                "phi_cr",
+                "youngs_modulus",
+                "psi_max",
+                "contractancy_angle",
+                "eps1_dilation_onset",
+            )
+        }
+        exp = {
+            q: P.reference(STUDY, case, q, "experiment")
+            for q in ("phi_max", "psi_max", "youngs_modulus", "contractancy_angle")
+        }
         # (A) the paper's peak and critical state as sigma_1 at this run's sigma_3
         if ref["phi_max"] and ref["eps1_at_peak"]:
             s_peak = P.sigma1_for_phi(ref["phi_max"]["value"], sigma3) / 1e6
-            ds = (P.sigma1_for_phi(ref["phi_max"]["value"] + ref["phi_max"]["tolerance"], sigma3) / 1e6 - s_peak)
-            bar = ax[0].errorbar(ref["eps1_at_peak"]["value"], s_peak, xerr=ref["eps1_at_peak"]["tolerance"],
-                                 yerr=ds, fmt="o", ms=4, mfc="none", color=colour, capsize=2, lw=0.8,
-                                 label=rf"paper ({letter}): $\phi_{{max}}$ at $\varepsilon_1$ of peak")
+            ds = P.sigma1_for_phi(ref["phi_max"]["value"] + ref["phi_max"]["tolerance"], sigma3) / 1e6 - s_peak
+            bar = ax[0].errorbar(
+                ref["eps1_at_peak"]["value"],
+                s_peak,
+                xerr=ref["eps1_at_peak"]["tolerance"],
+                yerr=ds,
+                fmt="o",
+                ms=4,
+                mfc="none",
+                color=colour,
+                capsize=2,
+                lw=0.8,
+                label=rf"paper ({letter}): $\phi_{{max}}$ at $\varepsilon_1$ of peak",
+            )
             bar[0].set_gid(f"ref_peak:{case}")
         if ref["phi_cr"]:
             s_cr = P.sigma1_for_phi(ref["phi_cr"]["value"], sigma3) / 1e6
-            ax[0].plot([25, 30], [s_cr, s_cr], color=colour, lw=3, alpha=0.35,
-                       label=rf"paper ({letter}): $\phi_{{cr}}$")[0].set_gid(f"ref_phi_cr:{case}")
+            ax[0].plot(
+                [25, 30], [s_cr, s_cr], color=colour, lw=3, alpha=0.35, label=rf"paper ({letter}): $\phi_{{cr}}$"
+            )[0].set_gid(f"ref_phi_cr:{case}")
         # (B) the paper's dilatancy / contractancy angles as slopes on the run's curve
         if ref["psi_max"] and "eps1_psi_max" in run:
-            _slope_segment(ax[1], c, run["eps1_psi_max"], ref["psi_max"]["value"], colour,
-                           rf"paper ({letter}): $\psi_{{max}}$ = {ref['psi_max']['value']:g}°")
+            _slope_segment(
+                ax[1],
+                c,
+                run["eps1_psi_max"],
+                ref["psi_max"]["value"],
+                colour,
+                rf"paper ({letter}): $\psi_{{max}}$ = {ref['psi_max']['value']:g}°",
+            )
         if ref["contractancy_angle"] and "eps1_psi_min" in run:
-            _slope_segment(ax[1], c, run["eps1_psi_min"], ref["contractancy_angle"]["value"], colour,
-                           rf"paper ({letter}): $\psi_{{min}}$ = {ref['contractancy_angle']['value']:g}°")
+            _slope_segment(
+                ax[1],
+                c,
+                run["eps1_psi_min"],
+                ref["contractancy_angle"]["value"],
+                colour,
+                rf"paper ({letter}): $\psi_{{min}}$ = {ref['contractancy_angle']['value']:g}°",
+            )
         if ref["eps1_dilation_onset"]:
-            ax[1].axvline(ref["eps1_dilation_onset"]["value"], color=colour, ls=":", lw=0.8,
-                          label=f"paper ({letter}): end of contraction")
+            ax[1].axvline(
+                ref["eps1_dilation_onset"]["value"],
+                color=colour,
+                ls=":",
+                lw=0.8,
+                label=f"paper ({letter}): end of contraction",
+            )
         # the boxes: paper / Wu experiment / this run
         cr_where = "25-30 %" if run["phi_cr_full"] else "last 15 % of run"
         lines_a = [f"({letter}) paper (Wu exp.) | run"]
-        for q, name, unit, fmt in (("phi_max", "φmax", "°", ".1f"), ("eps1_at_peak", "ε1 at peak", " %", ".1f"),
-                                   ("phi_cr", f"φcr ({cr_where})", "°", ".1f"),
-                                   ("youngs_modulus", "E", " MPa", ".0f")):
+        for q, name, unit, fmt in (
+            ("phi_max", "φmax", "°", ".1f"),
+            ("eps1_at_peak", "ε1 at peak", " %", ".1f"),
+            ("phi_cr", f"φcr ({cr_where})", "°", ".1f"),
+            ("youngs_modulus", "E", " MPa", ".0f"),
+        ):
             if ref[q] or exp.get(q):
                 paper = f"{ref[q]['value']:g}" if ref[q] else "–"
                 wu = f" (Wu {exp[q]['value']:g})" if exp.get(q) else ""
@@ -130,8 +173,16 @@ def make_figure(paths):
     P.legend(ax[1], missing, loc="upper left", fontsize=5.5)
     for axis, texts in zip(ax, boxes):
         for i, text in enumerate(texts):  # one box per case, side by side under the panel
-            axis.text(0.52 * i, -0.28, text, transform=axis.transAxes, ha="left", va="top", fontsize=5.5,
-                      bbox=dict(boxstyle="round", fc="white", ec="0.6"))
+            axis.text(
+                0.52 * i,
+                -0.28,
+                text,
+                transform=axis.transAxes,
+                ha="left",
+                va="top",
+                fontsize=5.5,
+                bbox=dict(boxstyle="round", fc="white", ec="0.6"),
+            )
     fig.tight_layout()
     return fig
 

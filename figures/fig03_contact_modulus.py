@@ -6,6 +6,7 @@ analysis.youngs_modulus_loading) and the mean unload-reload modulus
 (analysis.youngs_modulus_unload_reload), run values beside the paper's 67 and
 63 MPa. (B) sigma_1 against epsilon_1 for the contact modulus (a) Ec = 3 GPa,
 (b) 0.3 GPa and (c) 0.03 GPa (study contact_modulus)."""
+
 import sys
 from pathlib import Path
 
@@ -18,8 +19,11 @@ import style  # noqa: E402
 from style import LABEL, analysis, plt  # noqa: E402
 
 CYCLE = ("unload_reload", "cycle")
-MODULUS_ORDER = [("Ec_3GPa", "a", r"$E_c$ = 3 GPa"), ("Ec_0p3GPa", "b", r"$E_c$ = 0.3 GPa"),
-                 ("Ec_0p03GPa", "c", r"$E_c$ = 0.03 GPa")]
+MODULUS_ORDER = [
+    ("Ec_3GPa", "a", r"$E_c$ = 3 GPa"),
+    ("Ec_0p3GPa", "b", r"$E_c$ = 0.3 GPa"),
+    ("Ec_0p03GPa", "c", r"$E_c$ = 0.03 GPa"),
+]
 MODULUS_COLOUR = {"Ec_3GPa": "tab:blue", "Ec_0p3GPa": "k", "Ec_0p03GPa": "tab:red"}
 
 
@@ -36,10 +40,18 @@ def _cycle_panel(ax, path):
     sel = virgin & (rows["eps1"] <= analysis.INITIAL_RANGE[1])
     x0, q0 = rows["eps1"][sel].mean(), (rows["sigma1"] - s3)[sel].mean()
     x = np.array([0.0, analysis.INITIAL_RANGE[1]])
-    ax.plot(100 * x, (q0 + e_load * (x - x0) + s3[sel].mean()) / 1e6, "--", color="tab:blue", lw=0.9,
-            label=rf"loading slope $E$ = {e_load / 1e6:.0f} MPa", gid="slope:loading")
-    lines.append(f"E loading: {ref['value']:g} | {e_load / 1e6:.0f} MPa" if ref else
-                 f"E loading: – | {e_load / 1e6:.0f} MPa")
+    ax.plot(
+        100 * x,
+        (q0 + e_load * (x - x0) + s3[sel].mean()) / 1e6,
+        "--",
+        color="tab:blue",
+        lw=0.9,
+        label=rf"loading slope $E$ = {e_load / 1e6:.0f} MPa",
+        gid="slope:loading",
+    )
+    lines.append(
+        f"E loading: {ref['value']:g} | {e_load / 1e6:.0f} MPa" if ref else f"E loading: – | {e_load / 1e6:.0f} MPa"
+    )
     try:
         i_a, i_b, i_c = analysis.unload_reload_loop(rows["eps1"])
     except ValueError:
@@ -49,11 +61,22 @@ def _cycle_panel(ax, path):
         loop = slice(i_a, i_c + 1)
         x0, q0 = rows["eps1"][loop].mean(), (rows["sigma1"] - s3)[loop].mean()
         x = np.array([rows["eps1"][i_b], rows["eps1"][i_a]])
-        ax.plot(100 * x, (q0 + e_ur * (x - x0) + s3[loop].mean()) / 1e6, "-", color="tab:red", lw=1.6,
-                alpha=0.6, label=rf"unload-reload slope $E$ = {e_ur / 1e6:.0f} MPa", gid="slope:unload_reload")
+        ax.plot(
+            100 * x,
+            (q0 + e_ur * (x - x0) + s3[loop].mean()) / 1e6,
+            "-",
+            color="tab:red",
+            lw=1.6,
+            alpha=0.6,
+            label=rf"unload-reload slope $E$ = {e_ur / 1e6:.0f} MPa",
+            gid="slope:unload_reload",
+        )
         ref = P.reference(*CYCLE, "youngs_modulus_unload_reload")
-        lines.append(f"E unload-reload: {ref['value']:g} | {e_ur / 1e6:.0f} MPa" if ref else
-                     f"E unload-reload: – | {e_ur / 1e6:.0f} MPa")
+        lines.append(
+            f"E unload-reload: {ref['value']:g} | {e_ur / 1e6:.0f} MPa"
+            if ref
+            else f"E unload-reload: – | {e_ur / 1e6:.0f} MPa"
+        )
     P.text_box(ax, lines, "lower right")
     ax.set_xlim(0, 100 * analysis.INITIAL_RANGE[1] * 1.02)
 
@@ -67,8 +90,9 @@ def make_figure(paths):
         _cycle_panel(ax[0], cycle)
         ax[0].legend(loc="upper left", fontsize=6)
     missing = []
-    for (case, path), (_, letter, text) in zip(P.select(paths, "contact_modulus", [c for c, *_ in MODULUS_ORDER]),
-                                                MODULUS_ORDER):
+    for (case, path), (_, letter, text) in zip(
+        P.select(paths, "contact_modulus", [c for c, *_ in MODULUS_ORDER]), MODULUS_ORDER
+    ):
         label = f"({letter}) {text}"
         if path is None:
             missing.append(label)

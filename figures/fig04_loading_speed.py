@@ -3,6 +3,7 @@ epsilon_1 for the dense six-sphere-cluster specimen (set C6, e0 = 0.53):
 (a) v = 100 mm/s, (b) v = 10 mm/s, (c) v = 1 mm/s (study loading_speed).
 The legend gives each run's inertial number I (root attribute
 inertial_number), the measure of how quasi-static the loading is."""
+
 import sys
 from pathlib import Path
 
@@ -13,8 +14,11 @@ import style  # noqa: E402
 from style import LABEL, plt, results  # noqa: E402
 
 STUDY = "loading_speed"
-ORDER = [("v100mm_s", "a", "v = 100 mm/s", "tab:red"), ("v10mm_s", "b", "v = 10 mm/s", "k"),
-         ("v1mm_s", "c", "v = 1 mm/s", "tab:blue")]
+ORDER = [
+    ("v100mm_s", "a", "v = 100 mm/s", "tab:red"),
+    ("v10mm_s", "b", "v = 10 mm/s", "k"),
+    ("v1mm_s", "c", "v = 1 mm/s", "tab:blue"),
+]
 
 
 def make_figure(paths):

@@ -10,6 +10,7 @@ void_ratio_map_stats); a map pixel is d50 wide and sits at its cell's
 centre, inside the grey outline of the specimen (x horizontal, z vertical).
 The paper's range of the map at 25 % and the strain beyond which the dense
 scatter stays above the loose one are drawn in (C)."""
+
 import sys
 from pathlib import Path
 
@@ -41,8 +42,14 @@ def _edges(centres, width):
 
 def make_figure(paths):
     fig = plt.figure(figsize=(7.5, 6.4))
-    grid = fig.add_gridspec(3, len(MAP_STRAINS) + 1, width_ratios=[1] * len(MAP_STRAINS) + [0.08],
-                            height_ratios=[1, 1, 1.1], hspace=0.55, wspace=0.12)
+    grid = fig.add_gridspec(
+        3,
+        len(MAP_STRAINS) + 1,
+        width_ratios=[1] * len(MAP_STRAINS) + [0.08],
+        height_ratios=[1, 1, 1.1],
+        hspace=0.55,
+        wspace=0.12,
+    )
     maps, stats = {}, {}
     for case, _, _ in ROWS:
         path = dict(P.select(paths, STUDY, [case]))[case]
@@ -82,8 +89,16 @@ def make_figure(paths):
                     ax.set_ylabel(P.E0_LABEL[case], fontsize=6)
                 continue
             k, snap, u, v, e, d50 = maps[case, j]
-            mesh = ax.pcolormesh(1e3 * _edges(u, d50), 1e3 * _edges(v, d50), np.ma.masked_invalid(e.T),
-                                 cmap="viridis", vmin=vmin, vmax=vmax, shading="flat", gid=f"map:{case}:{k}")
+            mesh = ax.pcolormesh(
+                1e3 * _edges(u, d50),
+                1e3 * _edges(v, d50),
+                np.ma.masked_invalid(e.T),
+                cmap="viridis",
+                vmin=vmin,
+                vmax=vmax,
+                shading="flat",
+                gid=f"map:{case}:{k}",
+            )
             P.specimen_outline(ax, snap)
             if j:
                 ax.set_yticklabels([])
@@ -109,9 +124,17 @@ def make_figure(paths):
         lo = P.reference(STUDY, case, "void_ratio_midsection_min")
         hi = P.reference(STUDY, case, "void_ratio_midsection_max")
         if lo and hi:
-            axm.errorbar(25 + (0.4 if case == "dense" else -0.4), 0.5 * (lo["value"] + hi["value"]),
-                         yerr=0.5 * (hi["value"] - lo["value"]), fmt="none", color=colour, capsize=3, lw=1.2,
-                         alpha=0.6, label=f"paper ({letter}): range of the map at 25 %")
+            axm.errorbar(
+                25 + (0.4 if case == "dense" else -0.4),
+                0.5 * (lo["value"] + hi["value"]),
+                yerr=0.5 * (hi["value"] - lo["value"]),
+                fmt="none",
+                color=colour,
+                capsize=3,
+                lw=1.2,
+                alpha=0.6,
+                label=f"paper ({letter}): range of the map at 25 %",
+            )
     cross = P.reference(STUDY, "dense", "eps1_std_void_ratio_exceeds_others")
     if cross:
         axs.axvline(cross["value"], color="0.4", ls=":", lw=0.8, label="paper: dense scatter larger beyond")

@@ -9,6 +9,7 @@ plane: red for a normal force of 20 N or more (wider with the force), orange
 for 10-20 N and yellow below 10 N, thinner. The line under each map counts
 the drawn and the red contacts and sets the specimen's grain-grain contact
 count (series n_contacts) beside the paper's."""
+
 import sys
 from pathlib import Path
 
@@ -63,8 +64,9 @@ def draw_network(ax, snap, tag):
             widths = 0.8 + 2.2 * np.clip(over, 0, 1)
         else:
             widths = 0.5 if name == "medium" else 0.3
-        ax.add_collection(LineCollection(1e3 * net.segments[sel], colors=colour, linewidths=widths,
-                                         gid=f"{name}:{tag}", zorder=2 + i))
+        ax.add_collection(
+            LineCollection(1e3 * net.segments[sel], colors=colour, linewidths=widths, gid=f"{name}:{tag}", zorder=2 + i)
+        )
     P.specimen_outline(ax, snap)
     return net, cls
 
@@ -79,24 +81,34 @@ def make_figure(paths):
             axis.grid(False)
             hit = snapshot_for(path, target) if path else None
             if hit is None:
-                axis.set_title(rf"({row_letter}-{col_letter}) {P.E0_LABEL[case]}, "
-                               rf"$\varepsilon_1$ = {100 * target:.0f} %", fontsize=8)
-                style.no_data(axis, "no run of this case at this scale" if path is None
-                              else "no snapshot at this strain")
+                axis.set_title(
+                    rf"({row_letter}-{col_letter}) {P.E0_LABEL[case]}, "
+                    rf"$\varepsilon_1$ = {100 * target:.0f} %",
+                    fontsize=8,
+                )
+                style.no_data(
+                    axis, "no run of this case at this scale" if path is None else "no snapshot at this strain"
+                )
                 continue
             k, eps = hit
-            axis.set_title(f"({row_letter}-{col_letter}) {P.E0_LABEL[case]}, {P.snapshot_title(target, eps)}",
-                           fontsize=7)
+            axis.set_title(
+                f"({row_letter}-{col_letter}) {P.E0_LABEL[case]}, {P.snapshot_title(target, eps)}", fontsize=7
+            )
             net, cls = draw_network(axis, results.load_snapshot(path, k), f"{case}:{k}")
             n_run = float(np.interp(eps, series["eps1"], series["n_contacts"]))
             ref = P.reference(STUDY, case, count_quantity)
-            lines = [f"drawn {int((cls >= 0).sum())}, ≥ {P.STRONG_FORCE_N:g} N: {int((cls == 2).sum())}",
-                     f"contacts in specimen: {n_run:.0f}" + (f" (paper {ref['value']:.0f})" if ref else "")]
+            lines = [
+                f"drawn {int((cls >= 0).sum())}, ≥ {P.STRONG_FORCE_N:g} N: {int((cls == 2).sum())}",
+                f"contacts in specimen: {n_run:.0f}" + (f" (paper {ref['value']:.0f})" if ref else ""),
+            ]
             axis.set_xlabel("x [mm]\n" + "; ".join(lines), fontsize=7)
             axis.set_ylabel("z [mm]")
     handles = [Line2D([], [], color=colour, lw=lw) for (_, colour, _, _), lw in zip(CLASSES, (0.6, 1.0, 2.0))]
-    labels = [rf"0 < $F_n$ < {MEDIUM_FORCE_N:g} N", rf"{MEDIUM_FORCE_N:g} N ≤ $F_n$ < {P.STRONG_FORCE_N:g} N",
-              rf"$F_n$ ≥ {P.STRONG_FORCE_N:g} N"]
+    labels = [
+        rf"0 < $F_n$ < {MEDIUM_FORCE_N:g} N",
+        rf"{MEDIUM_FORCE_N:g} N ≤ $F_n$ < {P.STRONG_FORCE_N:g} N",
+        rf"$F_n$ ≥ {P.STRONG_FORCE_N:g} N",
+    ]
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, frameon=False)
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     return fig

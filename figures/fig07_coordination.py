@@ -5,6 +5,7 @@ coordination; a cluster counts as one grain, wall contacts are left out):
 values at the start of loading (coordination_start, at epsilon_1 = 0) and at
 its end (coordination_end, the mean over 25-30 %) are drawn as markers with
 their tolerance."""
+
 import sys
 from pathlib import Path
 
@@ -32,12 +33,33 @@ def make_figure(paths):
         ax.plot(100 * s["eps1"], s["coordination"], color=colour, lw=1.0, label=label, gid=f"coordination:{case}")
         start, end = P.reference(STUDY, case, "coordination_start"), P.reference(STUDY, case, "coordination_end")
         if start:
-            bar = ax.errorbar(0, start["value"], yerr=start["tolerance"], fmt="s", ms=4, mfc="none", color=colour,
-                              capsize=2, lw=0.8, label=f"paper ({letter}): start")
+            bar = ax.errorbar(
+                0,
+                start["value"],
+                yerr=start["tolerance"],
+                fmt="s",
+                ms=4,
+                mfc="none",
+                color=colour,
+                capsize=2,
+                lw=0.8,
+                label=f"paper ({letter}): start",
+            )
             bar[0].set_gid(f"ref_start:{case}")
         if end:
-            bar = ax.errorbar(27.5, end["value"], xerr=2.5, yerr=end["tolerance"], fmt="o", ms=4, mfc="none",
-                              color=colour, capsize=2, lw=0.8, label=f"paper ({letter}): mean over 25–30 %")
+            bar = ax.errorbar(
+                27.5,
+                end["value"],
+                xerr=2.5,
+                yerr=end["tolerance"],
+                fmt="o",
+                ms=4,
+                mfc="none",
+                color=colour,
+                capsize=2,
+                lw=0.8,
+                label=f"paper ({letter}): mean over 25–30 %",
+            )
             bar[0].set_gid(f"ref_end:{case}")
     ax.set(xlabel=LABEL["eps1"], ylabel="coordination number Z [-]")
     ax.set_title("coordination number", fontsize=8)

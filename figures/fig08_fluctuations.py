@@ -6,6 +6,7 @@ plane through the specimen centre normal to y), drawn at its centre with the
 x and z components of its displacement_fluctuation: the displacement over
 the snapshot's fluctuation_steps time steps minus the affine part of the
 homogeneous strain. Both panels share one arrow scale (the key)."""
+
 import sys
 from pathlib import Path
 
@@ -56,8 +57,9 @@ def make_figure(paths):
         drawn.append((axis, case, k, snap, sel, fl, d50))
         P.panel_title(axis, letter, f"{P.E0_LABEL[case]}, {P.snapshot_title(TARGET, eps)}")
         n = fluctuation_steps(path, k)
-        axis.set(xlabel="x [mm]" + (f"\n{int(sel.sum())} spheres, fluctuation over {n} steps" if n else ""),
-                 ylabel="z [mm]")
+        axis.set(
+            xlabel="x [mm]" + (f"\n{int(sel.sum())} spheres, fluctuation over {n} steps" if n else ""), ylabel="z [mm]"
+        )
     if drawn:
         mags = np.concatenate([np.hypot(fl[:, 0], fl[:, 2]) for *_, fl, _ in drawn])
         ref = float(np.percentile(mags, 99)) if mags.size else 0.0
@@ -67,13 +69,32 @@ def make_figure(paths):
         key = float(f"{1e6 * ref:.1g}")
         for axis, case, k, snap, sel, fl, _ in drawn:
             pos = 1e3 * snap["position"][sel]
-            q = axis.quiver(pos[:, 0], pos[:, 2], 1e6 * fl[:, 0], 1e6 * fl[:, 2], angles="xy", scale_units="xy",
-                            scale=scale, width=0.003, headwidth=3, color="k", gid=f"fluctuation:{case}:{k}")
+            q = axis.quiver(
+                pos[:, 0],
+                pos[:, 2],
+                1e6 * fl[:, 0],
+                1e6 * fl[:, 2],
+                angles="xy",
+                scale_units="xy",
+                scale=scale,
+                width=0.003,
+                headwidth=3,
+                color="k",
+                gid=f"fluctuation:{case}:{k}",
+            )
             P.specimen_outline(axis, snap)
             lo, hi = axis.get_ylim()
             axis.set_ylim(lo, hi + 0.1 * (hi - lo))  # room for the key above the specimen
-            axis.quiverkey(q, 0.1, 0.955, key, f"{key:g} µm (same scale in both panels)", labelpos="E",
-                           coordinates="axes", fontproperties={"size": 6})
+            axis.quiverkey(
+                q,
+                0.1,
+                0.955,
+                key,
+                f"{key:g} µm (same scale in both panels)",
+                labelpos="E",
+                coordinates="axes",
+                fontproperties={"size": 6},
+            )
     fig.tight_layout()
     return fig
 

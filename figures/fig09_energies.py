@@ -8,6 +8,7 @@ dense (e0 = 0.53) and (B) the loose (e0 = 0.79; the paper's caption says
 0.76) specimen of study void_ratio. Row (I) is the wide view; row (II)
 zooms the energy axis onto the three small terms. Every term is measured
 from the start of loading, so all start at 0 at epsilon_1 = 0."""
+
 import sys
 from pathlib import Path
 
@@ -21,8 +22,13 @@ from style import LABEL, plt  # noqa: E402
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
-TERMS = [("E", "a", r"$E$", "k"), ("Dp", "b", r"$D_p$", "tab:red"), ("En", "c", r"$E_n^e$", "tab:blue"),
-         ("Es", "d", r"$E_s^e$", "tab:green"), ("Dn", "e", r"$D_n$", "tab:orange")]
+TERMS = [
+    ("E", "a", r"$E$", "k"),
+    ("Dp", "b", r"$D_p$", "tab:red"),
+    ("En", "c", r"$E_n^e$", "tab:blue"),
+    ("Es", "d", r"$E_s^e$", "tab:green"),
+    ("Dn", "e", r"$D_n$", "tab:orange"),
+]
 SMALL = ("En", "Es", "Dn")
 
 
@@ -31,8 +37,9 @@ def make_figure(paths):
     small = 0.0
     for col, ((case, path), (_, letter)) in enumerate(zip(P.select(paths, STUDY, [c for c, _ in ORDER]), ORDER)):
         for row, view in enumerate(("I", "II")):
-            P.panel_title(ax[row, col], f"{letter}-{view}",
-                          f"{P.E0_LABEL[case]}, " + ("wide view" if view == "I" else "zoom"))
+            P.panel_title(
+                ax[row, col], f"{letter}-{view}", f"{P.E0_LABEL[case]}, " + ("wide view" if view == "I" else "zoom")
+            )
             ax[row, col].set(xlabel=LABEL["eps1"], ylabel="energy [J]" if col == 0 else "")
         if path is None:
             for row in range(2):
@@ -41,8 +48,9 @@ def make_figure(paths):
         e = P.energies(path)
         for row in range(2):
             for key, lt, text, colour in TERMS:
-                ax[row, col].plot(e["eps1"], e[key], color=colour, lw=1.0, label=f"({lt}) {text}",
-                                  gid=f"{key}:{case}:{row}")
+                ax[row, col].plot(
+                    e["eps1"], e[key], color=colour, lw=1.0, label=f"({lt}) {text}", gid=f"{key}:{case}:{row}"
+                )
         small = max([small] + [float(np.nanmax(e[k])) for k in SMALL])
         title = None
         if e["W"][-1] > 0:

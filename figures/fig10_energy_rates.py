@@ -6,6 +6,7 @@ zero for clusters) and (c) dDp/d(epsilon_1) of the plastic dissipation, for
 says 0.76) specimen of study void_ratio. Each rate is the least-squares slope
 over a sliding window of 1 % strain (c6_panels.rate), with epsilon_1 as a
 fraction, so a rate is in J per unit strain."""
+
 import sys
 from pathlib import Path
 
@@ -17,8 +18,11 @@ from style import LABEL, plt  # noqa: E402
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
-RATES = [("E", "a", r"$dE/d\varepsilon_1$", "k"), ("Ee", "b", r"$dE_e/d\varepsilon_1$", "tab:blue"),
-         ("Dp", "c", r"$dD_p/d\varepsilon_1$", "tab:red")]
+RATES = [
+    ("E", "a", r"$dE/d\varepsilon_1$", "k"),
+    ("Ee", "b", r"$dE_e/d\varepsilon_1$", "tab:blue"),
+    ("Dp", "c", r"$dD_p/d\varepsilon_1$", "tab:red"),
+]
 
 
 def energy_rates(path):

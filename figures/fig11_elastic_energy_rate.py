@@ -4,6 +4,7 @@ volumetric strain epsilon_v (%, dilation positive) of the six-sphere-cluster
 specimens (set C6): (a) loose, e0 = 0.79, (b) dense, e0 = 0.53 (study
 void_ratio). The curve runs in the order of loading; dots mark
 epsilon_1 = 1, 5 and 10 % on it."""
+
 import sys
 from pathlib import Path
 
@@ -37,8 +38,14 @@ def make_figure(paths):
             if e["eps1"][-1] >= m:
                 i = int(np.argmin(np.abs(e["eps1"] - m)))
                 ax.plot(e["epsv"][i], dee[i], "o", ms=3, color=colour)
-                ax.annotate(f"{m:g} %", (e["epsv"][i], dee[i]), textcoords="offset points", xytext=(3, 3),
-                            fontsize=5.5, color=colour)
+                ax.annotate(
+                    f"{m:g} %",
+                    (e["epsv"][i], dee[i]),
+                    textcoords="offset points",
+                    xytext=(3, 3),
+                    fontsize=5.5,
+                    color=colour,
+                )
     ax.axhline(0, color="0.5", lw=0.6)
     ax.set(xlabel=LABEL["epsv"], ylabel=r"$dE_e/d\varepsilon_1$ [J]")
     ax.set_title(r"elastic energy rate against $\varepsilon_v$ (dots: $\varepsilon_1$)", fontsize=8)

@@ -5,6 +5,7 @@ caption says 0.76) specimen of study void_ratio (series E_kin_rot,
 E_kin_trans; the state itself, not measured from the start of loading).
 The legend gives the ratio of the mean translational to the mean rotational
 energy over epsilon_1 = 1-30 % (ek_trans_over_rot) beside the paper's value."""
+
 import sys
 from pathlib import Path
 

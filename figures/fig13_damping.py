@@ -5,6 +5,7 @@ the damping parameter (a) alpha = 0.01, (b) 0.04, (c) 0.08, (d) 0.20,
 damping work of the preparation is not part of the test). A second panel
 (not in the paper) gives Dn as a share of the total energy
 E = Ee + Ek + Dp + Dn of the same run, from epsilon_1 = 0.5 % on."""
+
 import sys
 from pathlib import Path
 
@@ -17,8 +18,7 @@ import style  # noqa: E402
 from style import LABEL, plt  # noqa: E402
 
 STUDY = "damping"
-ORDER = [("a0p01", "a", 0.01), ("a0p04", "b", 0.04), ("a0p08", "c", 0.08), ("a0p20", "d", 0.20),
-         ("a0p50", "e", 0.50)]
+ORDER = [("a0p01", "a", 0.01), ("a0p04", "b", 0.04), ("a0p08", "c", 0.08), ("a0p20", "d", 0.20), ("a0p50", "e", 0.50)]
 COLOURS = ["tab:blue", "tab:green", "k", "tab:orange", "tab:red"]
 SHARE_FROM = 0.5  # % strain: below it E is too small for a meaningful share
 
@@ -26,8 +26,7 @@ SHARE_FROM = 0.5  # % strain: below it E is too small for a meaningful share
 def make_figure(paths):
     fig, ax = plt.subplots(1, 2, figsize=(7.0, 2.8))
     missing = []
-    for (case, path), (_, letter, alpha), colour in zip(P.select(paths, STUDY, [o[0] for o in ORDER]), ORDER,
-                                                         COLOURS):
+    for (case, path), (_, letter, alpha), colour in zip(P.select(paths, STUDY, [o[0] for o in ORDER]), ORDER, COLOURS):
         label = rf"({letter}) $\alpha$ = {alpha:.2f}"
         if path is None:
             missing.append(label)

@@ -4,6 +4,7 @@ epsilon_v against the vertical strain epsilon_1; curves a, b, c are the
 mixtures A, B, C (study shape_mixture). Each legend entry gives the run's
 peak friction angle and dilatancy angle beside the paper's. The paper's
 experimental curve d is not drawn (the paper gives no table of it)."""
+
 import sys
 from pathlib import Path
 
@@ -25,7 +26,7 @@ def make_figure(paths):
     sm_panels.panel_title(ax[1], "B")
     fig.tight_layout()
     y = sm_panels.legend_below(fig, ax[0], ncol=1)
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted], y=y)
+    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted], y=y)
     return fig
 
 

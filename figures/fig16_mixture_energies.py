@@ -3,6 +3,7 @@ and (C) (study shape_mixture, clusters without contact moments), as figure 9:
 curves a total energy E = Ee + Ek + Dp + Dn, b plastic dissipation Dp,
 c normal elastic energy En^e, d tangential elastic energy Es^e, e damping
 dissipation Dn against epsilon_1, all counted from the start of loading."""
+
 import sys
 from pathlib import Path
 

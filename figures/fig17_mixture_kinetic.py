@@ -1,6 +1,7 @@
 """Figure 17: kinetic energy of the grains during loading for the grain shape
 mixtures (A), (B) and (C) (study shape_mixture): curve a rotational, curve b
 translational kinetic energy against epsilon_1."""
+
 import sys
 from pathlib import Path
 

@@ -3,6 +3,7 @@ random realisations of the dense SM specimen (spheres with contact moments;
 study realisations, seeds 1-5). A box gives the scatter of the peak friction
 angle and of the strain at the peak over the runs shown, beside the paper's
 (up to 2 deg and 10 %)."""
+
 import sys
 from pathlib import Path
 
@@ -38,12 +39,18 @@ def make_figure(paths):
     if sp is not None:
         p_phi = sm_panels.paper_number(STUDY, "seed1", "phi_max_spread")
         p_eps = sm_panels.paper_number(STUDY, "seed1", "eps1_at_peak_spread")
-        ax.text(0.03, 0.97, f"{sp[2]} runs: φmax range {sp[0]:.1f}° (paper {p_phi:g}°)\n"
-                f"ε1 at peak range {sp[1]:.0f} % of mean (paper {p_eps:g} %)",
-                transform=ax.transAxes, va="top", fontsize=6,
-                bbox=dict(boxstyle="round", fc="white", ec="0.7"))
+        ax.text(
+            0.03,
+            0.97,
+            f"{sp[2]} runs: φmax range {sp[0]:.1f}° (paper {p_phi:g}°)\n"
+            f"ε1 at peak range {sp[1]:.0f} % of mean (paper {p_eps:g} %)",
+            transform=ax.transAxes,
+            va="top",
+            fontsize=6,
+            bbox=dict(boxstyle="round", fc="white", ec="0.7"),
+        )
     fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
+    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
     return fig
 
 

@@ -4,6 +4,7 @@ the grain radii of each run's first snapshot (percent passing by mass, solid;
 by number, dashed), (B) sigma_1 and (C) epsilon_v against epsilon_1; curves
 a 3.75-6.25 mm, b 2.5-7.5 mm, c 1.5-8.5 mm. The paper's experimental curve d
 is not drawn (the paper gives no table of it)."""
+
 import sys
 from pathlib import Path
 
@@ -12,6 +13,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import sm_panels  # noqa: E402
 import style  # noqa: E402
 from style import plt  # noqa: E402
+
 from triaxdem import results  # noqa: E402
 
 STUDY = "grain_range"
@@ -49,7 +51,7 @@ def make_figure(paths):
     for a, letter in zip(ax, "ABC"):
         sm_panels.panel_title(a, letter)
     fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
+    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
     return fig
 
 

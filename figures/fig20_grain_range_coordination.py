@@ -2,6 +2,7 @@
 contacts over the grains) against epsilon_1 for the three grain size ranges
 at d50 = 5 mm (SM; study grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm,
 c 1.5-8.5 mm."""
+
 import sys
 from pathlib import Path
 

@@ -5,6 +5,7 @@ against epsilon_1 for the three grain size ranges at d50 = 5 mm (SM; study
 grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm, c 1.5-8.5 mm. A dotted
 line marks the strain beyond which the paper finds the widest range c the
 most scattered (10 %)."""
+
 import sys
 from pathlib import Path
 
@@ -35,13 +36,19 @@ def make_figure(paths):
         sm_panels.mark_missing(ax, missing)
         crossing = sm_panels.paper_number(STUDY, "wide", "eps1_std_void_ratio_exceeds_others")
         if crossing is not None:
-            ax.axvline(crossing, color="0.5", ls=":", lw=0.8, gid="paper_crossing",
-                       label=f"paper: c largest beyond {crossing:g} %")
+            ax.axvline(
+                crossing,
+                color="0.5",
+                ls=":",
+                lw=0.8,
+                gid="paper_crossing",
+                label=f"paper: c largest beyond {crossing:g} %",
+            )
         ax.legend(fontsize=6)
     else:
         style.no_data(ax)
     fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
+    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
     return fig
 
 

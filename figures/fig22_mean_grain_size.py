@@ -3,6 +3,7 @@
 epsilon_1: curves a d50 = 2.5 mm (1.25-3.75 mm), b d50 = 5 mm (2.5-7.5 mm),
 c d50 = 10 mm (5-15 mm). The paper's experimental curve d is not drawn (the
 paper gives no table of it)."""
+
 import sys
 from pathlib import Path
 
@@ -11,8 +12,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import sm_panels  # noqa: E402
 
 STUDY = "mean_grain_size"
-CASES = [("d50_2p5mm", "a", "d50 = 2.5 mm (1.25–3.75 mm)"), ("d50_5mm", "b", "d50 = 5 mm (2.5–7.5 mm)"),
-         ("d50_10mm", "c", "d50 = 10 mm (5–15 mm)")]
+CASES = [
+    ("d50_2p5mm", "a", "d50 = 2.5 mm (1.25–3.75 mm)"),
+    ("d50_5mm", "b", "d50 = 5 mm (2.5–7.5 mm)"),
+    ("d50_10mm", "c", "d50 = 10 mm (5–15 mm)"),
+]
 
 
 def make_figure(paths):

@@ -1,6 +1,7 @@
 """Figure 23: effect of the specimen size (SM spheres with contact moments,
 d50 = 5 mm; study specimen_size) on (A) sigma_1 and (B) epsilon_v against
 epsilon_1: curve a 10 x 10 x 10 cm3, curve b 5 x 5 x 5 cm3."""
+
 import sys
 from pathlib import Path
 

@@ -12,6 +12,7 @@ Sources: (A) realisations/seed1 (the base scene: seed 1, no change), or else
 the identical base cases grain_range/base, mean_grain_size/d50_5mm,
 specimen_size/cube_10cm; (B) grain_range/wide; (C) mean_grain_size/d50_2p5mm;
 (D) specimen_size/cube_5cm."""
+
 import sys
 from functools import partial
 from pathlib import Path
@@ -23,8 +24,15 @@ import style  # noqa: E402
 
 #: Panel letter -> (title, candidate (study, case) in order of preference).
 PANELS = {
-    "A": ("10 cm, d50 5 mm, 2.5–7.5 mm", [("realisations", "seed1"), ("grain_range", "base"),
-                                         ("mean_grain_size", "d50_5mm"), ("specimen_size", "cube_10cm")]),
+    "A": (
+        "10 cm, d50 5 mm, 2.5–7.5 mm",
+        [
+            ("realisations", "seed1"),
+            ("grain_range", "base"),
+            ("mean_grain_size", "d50_5mm"),
+            ("specimen_size", "cube_10cm"),
+        ],
+    ),
     "B": ("10 cm, d50 5 mm, 1.5–8.5 mm", [("grain_range", "wide")]),
     "C": ("10 cm, d50 2.5 mm, 1.25–3.75 mm", [("mean_grain_size", "d50_2p5mm")]),
     "D": ("5 cm, d50 5 mm, 2.5–7.5 mm", [("specimen_size", "cube_5cm")]),
@@ -47,8 +55,9 @@ def make_figure(paths):
     src = sources(paths)
     found = {letter: s[2] for letter, s in src.items()}
     panels = [(letter, letter, title) for letter, (title, _) in PANELS.items()]
-    fig = sm_panels.panel_grid(found, panels, partial(sm_panels.energy_panel, without_moments=True), ncols=2,
-                               figsize=(7.0, 5.2))
+    fig = sm_panels.panel_grid(
+        found, panels, partial(sm_panels.energy_panel, without_moments=True), ncols=2, figsize=(7.0, 5.2)
+    )
     sm_panels.geometry_note(fig, [(letter, s[0], s[1], s[2]) for letter, s in src.items()])
     return fig
 

@@ -6,6 +6,7 @@ paper's; in (B) dashed and dotted lines in the case's colour mark the paper's
 phi_max and phi_cr. The paper's experimental curve c is not drawn (the paper
 gives no table of it). The solver has no membranes yet, so this script is
 tested on synthetic result files."""
+
 import sys
 from pathlib import Path
 
@@ -22,8 +23,9 @@ CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]
 def make_figure(paths):
     found = style.by_case(paths, STUDY)
     fig, ax = plt.subplots(1, 3, figsize=(7.5, 2.6))
-    plotted, _ = sm_panels.overlay(ax, found, CASES, ["sigma1", "phi", "epsv"],
-                                   label=sm_panels.strength_label(STUDY, CASES))
+    plotted, _ = sm_panels.overlay(
+        ax, found, CASES, ["sigma1", "phi", "epsv"], label=sm_panels.strength_label(STUDY, CASES)
+    )
     for i, (case, _, _) in enumerate(CASES):
         sm_panels.paper_lines(ax[1], STUDY, case, sm_panels.COLOURS[i])
     ax[1].plot([], [], color="0.4", ls="--", lw=0.7, label=r"paper $\phi_{max}$")
@@ -32,7 +34,7 @@ def make_figure(paths):
         sm_panels.panel_title(a, letter)
     fig.tight_layout()
     y = sm_panels.legend_below(fig, ax[1])
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted], y=y)
+    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted], y=y)
     return fig
 
 

@@ -2,6 +2,7 @@
 epsilon_1 with flexible membranes (curve a) and rigid lateral walls (curve b)
 (SM spheres with contact moments; study membranes). The solver has no
 membranes yet, so this script is tested on synthetic result files."""
+
 import sys
 from pathlib import Path
 

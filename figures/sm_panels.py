@@ -24,6 +24,7 @@ run with flexible membranes may hold
 
 Without ``membrane_nodes`` the specimen is drawn from its grains alone.
 """
+
 from __future__ import annotations
 
 import csv
@@ -39,6 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import style  # noqa: E402
 from style import LABEL, plt  # noqa: E402
+
 from triaxdem import analysis, results  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -127,8 +129,7 @@ def legend_below(fig, ax, ncol=2):
     handles, labels = ax.get_legend_handles_labels()
     if not handles:
         return -0.02
-    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=ncol, fontsize=6,
-               frameon=False)
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=ncol, fontsize=6, frameon=False)
     rows = -(-len(handles) // ncol)
     return -0.03 - 0.06 * rows
 
@@ -147,15 +148,22 @@ def geometry_note(fig, plotted, y=-0.02):
             groups.setdefault((describe(run), describe(paper)), []).append(letter)
     if groups:
         text = "; ".join(f"{', '.join(letters)}: {run} (paper: {paper})" for (run, paper), letters in groups.items())
-        fig.text(0.0, y, "runs shrunk at this scale: " + text, fontsize=6, color="0.35", ha="left", va="top",
-                 wrap=True)
+        fig.text(0.0, y, "runs shrunk at this scale: " + text, fontsize=6, color="0.35", ha="left", va="top", wrap=True)
 
 
 def mark_missing(ax, missing):
     """Say which cases the current scale does not run (all of them: style.no_data)."""
     if missing:
-        ax.text(0.98, 0.02, "not run at this scale: " + ", ".join(missing), ha="right", va="bottom",
-                transform=ax.transAxes, fontsize=6, color="0.4")
+        ax.text(
+            0.98,
+            0.02,
+            "not run at this scale: " + ", ".join(missing),
+            ha="right",
+            va="bottom",
+            transform=ax.transAxes,
+            fontsize=6,
+            color="0.4",
+        )
 
 
 def overlay(axes, found, cases, quantities, label=None):
@@ -196,8 +204,7 @@ def series_overlay(ax, found, cases, key, ylabel):
             missing.append(letter)
             continue
         s = results.load_loading(path)
-        ax.plot(100 * s["eps1"], s[key], color=COLOURS[i % len(COLOURS)], lw=0.9, label=f"{letter}: {text}",
-                gid=case)
+        ax.plot(100 * s["eps1"], s[key], color=COLOURS[i % len(COLOURS)], lw=0.9, label=f"{letter}: {text}", gid=case)
         plotted.append((letter, case, path))
     ax.set_xlabel(LABEL["eps1"])
     ax.set_ylabel(ylabel)
@@ -235,29 +242,37 @@ def strength(path):
     s = curves(path)
     e = s["eps1"] / 100
     out = []
-    for f in (lambda: analysis.peak_friction(e, s["phi"]),
-              lambda: (analysis.residual_friction(e, s["phi"]),),
-              lambda: analysis.dilatancy_angle(e, s["epsv"] / 100)):
+    for f in (
+        lambda: analysis.peak_friction(e, s["phi"]),
+        lambda: (analysis.residual_friction(e, s["phi"]),),
+        lambda: analysis.dilatancy_angle(e, s["epsv"] / 100),
+    ):
         try:
             out.append(f())
         except (ValueError, IndexError):
             out.append(None)
     (peak, res, dil) = out
-    return (peak[0] if peak else None, 100 * peak[1] if peak else None,
-            res[0] if res else None, dil[0] if dil else None)
+    return (
+        peak[0] if peak else None,
+        100 * peak[1] if peak else None,
+        res[0] if res else None,
+        dil[0] if dil else None,
+    )
 
 
 def strength_label(study, cases):
     """A legend-text function for overlay(): "letter: text – phi_max, psi of the
     run (paper phi_max, psi)" (the paper's values from paper_numbers.csv)."""
+
     def label(case, path):
-        letter, text = next((l, t) for c, l, t in cases if c == case)
+        letter, text = next((lt, t) for c, lt, t in cases if c == case)
         phi, _, _, psi = strength(path)
         ours = f"φmax {phi:.1f}°" if phi is not None else "φmax –"
         ours += f", ψ {psi:.0f}°" if psi is not None else ""
         p_phi, p_psi = (paper_number(study, case, q) for q in ("phi_max", "psi_max"))
         paper = f" (paper {p_phi:g}°, {p_psi:g}°)" if p_phi is not None and p_psi is not None else ""
         return f"{letter}: {text} – {ours}{paper}"
+
     return label
 
 
@@ -298,8 +313,14 @@ def energies(path, without_moments=False):
         dp = d("D_plastic")
         e = analysis.energy_total(s)
         total = e - e[0]
-    return {"eps1": 100 * s["eps1"], "E": total, "Dp": dp, "En": d("E_el_normal"), "Es": d("E_el_shear"),
-            "Dn": d("D_damping")}
+    return {
+        "eps1": 100 * s["eps1"],
+        "E": total,
+        "Dp": dp,
+        "En": d("E_el_normal"),
+        "Es": d("E_el_shear"),
+        "Dn": d("D_damping"),
+    }
 
 
 def energy_panel(ax, path, without_moments=False):
@@ -316,8 +337,7 @@ def kinetic_panel(ax, path):
     """Curves a (rotational) and b (translational kinetic energy) of one run."""
     s = results.load_loading(path)
     ax.plot(100 * s["eps1"], s["E_kin_rot"], color=COLOURS[0], lw=0.8, label="a: rotational", gid="E_kin_rot")
-    ax.plot(100 * s["eps1"], s["E_kin_trans"], color=COLOURS[1], lw=0.8, label="b: translational",
-            gid="E_kin_trans")
+    ax.plot(100 * s["eps1"], s["E_kin_trans"], color=COLOURS[1], lw=0.8, label="b: translational", gid="E_kin_trans")
     ax.set_xlabel(LABEL["eps1"])
     ax.set_ylabel(r"$E_k$ [J]")
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
@@ -331,8 +351,9 @@ def panel_grid(found, panels, draw, ncols=None, figsize=None, sharey=True):
     n = len(panels)
     ncols = ncols or n
     nrows = int(np.ceil(n / ncols))
-    fig, axes = plt.subplots(nrows, ncols, figsize=figsize or (7.0, 2.6 * nrows), squeeze=False,
-                             sharex=sharey, sharey=sharey)
+    fig, axes = plt.subplots(
+        nrows, ncols, figsize=figsize or (7.0, 2.6 * nrows), squeeze=False, sharex=sharey, sharey=sharey
+    )
     axes = axes.ravel()
     for ax, (case, letter, text) in zip(axes, panels):
         panel_title(ax, letter, text)
@@ -362,7 +383,7 @@ def grading_curve(radii):
     adds its share, so it ends at (d_max, 100 %). Mass is taken as d³ (one density).
     """
     d = np.sort(2000.0 * np.asarray(radii, dtype=float).reshape(-1))
-    mass = d ** 3
+    mass = d**3
     by_mass = 100.0 * np.concatenate(([0.0], np.cumsum(mass) / mass.sum()))
     by_number = 100.0 * np.arange(d.size + 1) / d.size
     return np.concatenate((d[:1], d)), by_mass, by_number
@@ -442,8 +463,11 @@ def draw_specimen(ax, snap, membrane=None, drop_sides=(), elev=20.0, azim=-60.0)
     centre = 0.5 * (lo + hi)
     ax.computed_zorder = False
     ax.view_init(elev=elev, azim=azim)
-    ax.set(xlim=(centre[0] - span / 2, centre[0] + span / 2), ylim=(centre[1] - span / 2, centre[1] + span / 2),
-           zlim=(centre[2] - span / 2, centre[2] + span / 2))
+    ax.set(
+        xlim=(centre[0] - span / 2, centre[0] + span / 2),
+        ylim=(centre[1] - span / 2, centre[1] + span / 2),
+        zlim=(centre[2] - span / 2, centre[2] + span / 2),
+    )
     ax.set_box_aspect((1, 1, 1))
     ax.set_axis_off()
     # marker area in points²: diameter over the plotted span times the axes width in points
@@ -452,9 +476,20 @@ def draw_specimen(ax, snap, membrane=None, drop_sides=(), elev=20.0, azim=-60.0)
     size = (2 * rad / (span * 1.7) * width_pt) ** 2
     cam = camera_direction(elev, azim)
     order = np.argsort(pos @ cam)  # far grains first (mplot3d sorts them again when drawing)
-    grains = ax.scatter(pos[order, 0], pos[order, 1], pos[order, 2], s=size[order], c=pos[order, 2],
-                        cmap="copper", vmin=lo[2], vmax=hi[2], depthshade=False, edgecolors="0.15",
-                        linewidths=0.2, zorder=1)
+    grains = ax.scatter(
+        pos[order, 0],
+        pos[order, 1],
+        pos[order, 2],
+        s=size[order],
+        c=pos[order, 2],
+        cmap="copper",
+        vmin=lo[2],
+        vmax=hi[2],
+        depthshade=False,
+        edgecolors="0.15",
+        linewidths=0.2,
+        zorder=1,
+    )
     grains.set_gid("grains")
     membrane_art = None
     if membrane is not None:
@@ -467,8 +502,9 @@ def draw_specimen(ax, snap, membrane=None, drop_sides=(), elev=20.0, azim=-60.0)
             outward[:, 2] = 0.0
             normal *= np.sign(np.einsum("ij,ij->i", normal, outward))[:, None]
             keep = (np.einsum("ij,j->i", normal, cam) > 0) & ~np.isin(sides, list(drop_sides))
-            membrane_art = Poly3DCollection(tri[keep], facecolor="lightsteelblue", edgecolor="0.45", linewidth=0.2,
-                                            alpha=1.0, zorder=2)
+            membrane_art = Poly3DCollection(
+                tri[keep], facecolor="lightsteelblue", edgecolor="0.45", linewidth=0.2, alpha=1.0, zorder=2
+            )
             membrane_art.set_gid("membrane")
             ax.add_collection3d(membrane_art)
         else:  # nodes without a triangulation: the membrane spheres as markers
@@ -490,7 +526,7 @@ def stress_and_volume_figure(paths, study, cases):
     if plotted:
         ax[0].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
     fig.tight_layout()
-    geometry_note(fig, [(l, study, c, p) for l, c, p in plotted])
+    geometry_note(fig, [(letter, study, c, p) for letter, c, p in plotted])
     return fig
 
 
@@ -498,7 +534,7 @@ def case_panels_figure(paths, study, panels, draw):
     """One panel per case of `study`, drawn by `draw(ax, path)` (figures 16, 17)."""
     found = style.by_case(paths, study)
     fig = panel_grid(found, panels, draw)
-    geometry_note(fig, [(l, study, c, found[c]) for c, l, _ in panels if c in found])
+    geometry_note(fig, [(letter, study, c, found[c]) for c, letter, _ in panels if c in found])
     return fig
 
 
@@ -508,5 +544,5 @@ def coordination_figure(paths, study, cases):
     fig, ax = plt.subplots(figsize=(3.6, 2.8))
     plotted, _ = series_overlay(ax, found, cases, "coordination", "coordination number Z [-]")
     fig.tight_layout()
-    geometry_note(fig, [(l, study, c, p) for l, c, p in plotted])
+    geometry_note(fig, [(letter, study, c, p) for letter, c, p in plotted])
     return fig

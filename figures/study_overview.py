@@ -1,6 +1,7 @@
 """Overview of one study: sigma_1, epsilon_v and the mobilised friction angle
 against epsilon_1 for each of its runs (not a figure of the paper; the paper's
 figures have their own scripts)."""
+
 import argparse
 import sys
 from pathlib import Path
@@ -10,6 +11,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import style  # noqa: E402
 from style import LABEL, plt  # noqa: E402
+
 from triaxdem import analysis, results  # noqa: E402
 
 

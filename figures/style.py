@@ -1,18 +1,21 @@
 """Shared look of every figure: the paper's axes (sigma_1 in MPa, strains in %)."""
+
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-plt.rcParams.update({
-    "figure.figsize": (7.0, 2.6),
-    "figure.dpi": 120,
-    "font.size": 8,
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "legend.fontsize": 7,
-    "savefig.bbox": "tight",
-})
+plt.rcParams.update(
+    {
+        "figure.figsize": (7.0, 2.6),
+        "figure.dpi": 120,
+        "font.size": 8,
+        "axes.grid": True,
+        "grid.alpha": 0.3,
+        "legend.fontsize": 7,
+        "savefig.bbox": "tight",
+    }
+)
 
 LABEL = {
     "eps1": r"$\varepsilon_1$ [%]",

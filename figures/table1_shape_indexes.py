@@ -1,6 +1,7 @@
 """Table I: aspect index a and convexity indexes c1, c2 of the shapes a-i,
 the six-sphere cluster C6 and the mixtures A-C, computed by the solver
 (`triax shapes -o`) beside the paper's values; also written as CSV."""
+
 import argparse
 import csv
 import sys
@@ -36,12 +37,18 @@ def main(argv=None):
         w.writerow(["shape", "a", "c1", "c2", "paper_a", "paper_c1", "paper_c2", "max_rel_diff"])
         for n, got, want in table:
             w.writerow([n, *np.round(got, 4), *want, f"{np.max(np.abs(got / want - 1)):.4f}"])
-    cells = [[n, *(f"{g:.2f} ({w:.2f})" for g, w in zip(got, want)), f"{100 * np.max(np.abs(got / want - 1)):.1f}"]
-             for n, got, want in table]
+    cells = [
+        [n, *(f"{g:.2f} ({w:.2f})" for g, w in zip(got, want)), f"{100 * np.max(np.abs(got / want - 1)):.1f}"]
+        for n, got, want in table
+    ]
     fig, ax = plt.subplots(figsize=(4.6, 0.25 * len(cells) + 0.6))
     ax.set_axis_off()
-    t = ax.table(cellText=cells, colLabels=["shape", "a (paper)", "c1 (paper)", "c2 (paper)", "max diff %"],
-                 loc="center", cellLoc="center")
+    t = ax.table(
+        cellText=cells,
+        colLabels=["shape", "a (paper)", "c1 (paper)", "c2 (paper)", "max diff %"],
+        loc="center",
+        cellLoc="center",
+    )
     t.auto_set_font_size(False)
     t.set_fontsize(7)
     t.scale(1, 1.2)

@@ -15,6 +15,7 @@ empty in the CSV and its reason listed in the CSV column `not_measured`.
 
 writes the PNG, a PDF and a CSV beside it.
 """
+
 import csv
 import sys
 from pathlib import Path
@@ -23,6 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import style  # noqa: E402
 from style import plt  # noqa: E402
+
 from triaxdem import results, scorecard  # noqa: E402
 
 #: (CSV column, table header, scorecard quantity, format of the table cell)
@@ -36,8 +38,11 @@ MEASURED = [
     ("coordination_start", "Z start", "coordination_start", "{:.2f}"),
     ("coordination_end", "Z end", "coordination_end", "{:.2f}"),
 ]
-CSV_COLUMNS = (["study", "case", "grains", "e0_interior", "e0_box"] + [c for c, _, _, _ in MEASURED]
-               + ["wall_time_s", "not_measured"])
+CSV_COLUMNS = (
+    ["study", "case", "grains", "e0_interior", "e0_box"]
+    + [c for c, _, _, _ in MEASURED]
+    + ["wall_time_s", "not_measured"]
+)
 HEADERS = ["study", "case", "grains", "e0"] + [h for _, h, _, _ in MEASURED] + ["wall [s]"]
 
 
@@ -45,9 +50,14 @@ def row(path):
     """The CSV row (a dict) of one result file."""
     study, case = style.study_case(path)
     a = results.load_attrs(path)
-    out = {"study": study, "case": case, "grains": int(a["grain_count"]),
-           "e0_interior": float(a["void_ratio_interior_prepared"]), "e0_box": float(a["void_ratio_prepared"]),
-           "wall_time_s": float(a["wall_time_s"])}
+    out = {
+        "study": study,
+        "case": case,
+        "grains": int(a["grain_count"]),
+        "e0_interior": float(a["void_ratio_interior_prepared"]),
+        "e0_box": float(a["void_ratio_prepared"]),
+        "wall_time_s": float(a["wall_time_s"]),
+    }
     why = []
     for column, _, quantity, _ in MEASURED:
         try:
@@ -61,10 +71,15 @@ def row(path):
 
 def cells(r):
     """The table cells of one row."""
+
     def f(v, fmt):
         return "–" if v is None else fmt.format(v)
-    return ([r["study"], r["case"], str(r["grains"]), f"{r['e0_interior']:.3f}"]
-            + [f(r[c], fmt) for c, _, _, fmt in MEASURED] + [f"{r['wall_time_s']:.0f}"])
+
+    return (
+        [r["study"], r["case"], str(r["grains"]), f"{r['e0_interior']:.3f}"]
+        + [f(r[c], fmt) for c, _, _, fmt in MEASURED]
+        + [f"{r['wall_time_s']:.0f}"]
+    )
 
 
 def write_csv(rows, path):
@@ -72,8 +87,7 @@ def write_csv(rows, path):
         w = csv.writer(fh)
         w.writerow(CSV_COLUMNS)
         for r in rows:
-            w.writerow(["" if r[c] is None else (repr(r[c]) if isinstance(r[c], float) else r[c])
-                        for c in CSV_COLUMNS])
+            w.writerow(["" if r[c] is None else (repr(r[c]) if isinstance(r[c], float) else r[c]) for c in CSV_COLUMNS])
 
 
 def draw(rows, png_path):
@@ -89,8 +103,10 @@ def draw(rows, png_path):
         if i == 0:
             cell.set_text_props(weight="bold")
             cell.set_facecolor("0.9")
-    ax.set_title("Scalar results of the studies (e0: interior void ratio after preparation; "
-                 "–: not measurable from this run)", fontsize=7)
+    ax.set_title(
+        "Scalar results of the studies (e0: interior void ratio after preparation; –: not measurable from this run)",
+        fontsize=7,
+    )
     style.save(fig, png_path)
     plt.close(fig)
 

@@ -2,7 +2,9 @@
 # Style checks that CI enforces (a CTest entry, `lint`, runs this):
 #   clang-format  every tracked C++ file must be formatted as .clang-format says
 #                 (Debian 12's clang-format 14; a newer one may format differently)
-#   ruff          the Python linter and formatter, configured in pyproject.toml
+#   ruff          every tracked Python file must pass `ruff check` and `ruff format --check`
+#                 (the venv's ruff, pinned in requirements.txt; configured in pyproject.toml;
+#                 Snakefile and rules/*.smk are Snakemake, which ruff cannot parse)
 # Fix with: scripts/lint.sh --fix
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -16,3 +18,14 @@ else
   clang-format --dry-run --Werror "${cxx[@]}"
 fi
 echo "lint: clang-format: ${#cxx[@]} C++ files formatted"
+mapfile -t py < <(git ls-files '*.py')
+ruff=.venv/bin/ruff
+[[ -x "$ruff" ]] || { echo "lint: $ruff not found (scripts/bootstrap.sh installs it from requirements.txt)" >&2; exit 2; }
+if (( fix )); then
+  "$ruff" check --fix "${py[@]}"
+  "$ruff" format "${py[@]}"
+else
+  "$ruff" check "${py[@]}"
+  "$ruff" format --check "${py[@]}"
+fi
+echo "lint: ruff: ${#py[@]} Python files checked and formatted"

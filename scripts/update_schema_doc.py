@@ -1,5 +1,6 @@
 """Paste the output of `triax schema` into solver/README.md between the
 schema markers (tests/python/test_docs.py checks that they agree)."""
+
 import re
 import subprocess
 import sys
@@ -10,7 +11,8 @@ triax = sys.argv[1] if len(sys.argv) > 1 else str(REPO / "build" / "solver" / "t
 table = subprocess.run([triax, "schema"], capture_output=True, text=True, check=True).stdout
 readme = REPO / "solver" / "README.md"
 text = readme.read_text()
-new = re.sub(r"(<!-- schema:begin -->\n).*?(<!-- schema:end -->)", lambda m: m.group(1) + table + m.group(2), text,
-             flags=re.S)
+new = re.sub(
+    r"(<!-- schema:begin -->\n).*?(<!-- schema:end -->)", lambda m: m.group(1) + table + m.group(2), text, flags=re.S
+)
 readme.write_text(new)
 print("solver/README.md: schema table", "updated" if new != text else "already current")

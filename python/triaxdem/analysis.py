@@ -267,8 +267,9 @@ def _solid_columns(pos, rad, axis_normal, n_lo, thickness, first_u, first_v, h, 
     cut = np.abs(pos[:, axis_normal] - (n_lo + 0.5 * thickness)) < rad + 0.5 * thickness
 
     def span(centre, r, first, count):  # sample indices whose midpoints may lie within centre ± r
-        return slice(max(0, int(np.floor((centre - r - first) / h))),
-                     min(count, int(np.ceil((centre + r - first) / h)) + 1))
+        return slice(
+            max(0, int(np.floor((centre - r - first) / h))), min(count, int(np.ceil((centre + r - first) / h)) + 1)
+        )
 
     cols, starts, ends = [], [], []
     for c, r in zip(pos[cut], rad[cut]):
@@ -299,8 +300,7 @@ def _solid_columns(pos, rad, axis_normal, n_lo, thickness, first_u, first_v, h, 
     return np.bincount(col, weights=length, minlength=nu * nv).reshape(nu, nv)
 
 
-def void_ratio_map(positions, radii, box_min, box_max, d50, axis_normal=1, cell=5, stride=1,
-                   samples_per_d50=24):
+def void_ratio_map(positions, radii, box_min, box_max, d50, axis_normal=1, cell=5, stride=1, samples_per_d50=24):
     """Void-ratio map of the mid-section: ``(centres_u, centres_v, e_map)``.
 
     The section is a slab of thickness d50 through the specimen centre,
@@ -387,8 +387,9 @@ def force_network(snapshot, slice_thickness=0.02, axis_normal=1):
     index = np.nonzero(keep)[0]
     ends = pos[bodies[index]]  # (K, 2, 3)
     segments = ends[:, :, [au, av]]
-    return ForceNetwork(segments, np.linalg.norm(fn[index], axis=1),
-                        np.linalg.norm(fn[index] + fs[index], axis=1), index)
+    return ForceNetwork(
+        segments, np.linalg.norm(fn[index], axis=1), np.linalg.norm(fn[index] + fs[index], axis=1), index
+    )
 
 
 def coordination_number(n_contacts, n_bodies):
@@ -414,13 +415,25 @@ def inertial_number(strain_rate, d50, density, pressure):
 def energy_total(series):
     """E = Ee + Ek + Dp + Dn from a series dict: elastic (normal + shear +
     rolling), kinetic (translational + rotational), plastic, damping (J)."""
-    s = {k: np.asarray(series[k], dtype=float) for k in (
-        "E_el_normal", "E_el_shear", "E_el_roll", "E_kin_trans", "E_kin_rot", "D_plastic", "D_damping")}
-    return (s["E_el_normal"] + s["E_el_shear"] + s["E_el_roll"] + s["E_kin_trans"] + s["E_kin_rot"]
-            + s["D_plastic"] + s["D_damping"])
+    s = {
+        k: np.asarray(series[k], dtype=float)
+        for k in ("E_el_normal", "E_el_shear", "E_el_roll", "E_kin_trans", "E_kin_rot", "D_plastic", "D_damping")
+    }
+    return (
+        s["E_el_normal"]
+        + s["E_el_shear"]
+        + s["E_el_roll"]
+        + s["E_kin_trans"]
+        + s["E_kin_rot"]
+        + s["D_plastic"]
+        + s["D_damping"]
+    )
 
 
-def energy_closure(series, tiny=np.finfo(float).tiny):
+_TINY = np.finfo(float).tiny
+
+
+def energy_closure(series, tiny=_TINY):
     """Relative energy balance error over time: |W − E| / max(|W|, tiny).
 
     W is the boundary work ``W_boundary``; E = Ee + Ek + Dp + Dn as in

@@ -11,8 +11,9 @@ logs, and the checkpoints and search journals of the jobs that were killed)
 into gzip'd tar parts of at most 40 MiB with a manifest (every file's size,
 SHA-256 and modification time, every part's SHA-256, who produced them), to
 be put on storage the next machine reaches (results are not kept in git).
-`restore` checks every part and file against the manifest and puts the files back with their modification times, which is
-what lets Snakemake see them as up to date; a killed job then resumes from its
+`restore` checks every part and file against the manifest and puts the files
+back with their modification times, which is what lets Snakemake see them as
+up to date; a killed job then resumes from its
 checkpoint (`snakemake ... --rerun-incomplete`, the same `triax=` path).
 
 Nothing is written half: the archive is built in a temporary folder and
@@ -20,6 +21,7 @@ renamed; restored files are written to temporary names and renamed. A file
 already at the destination is kept when identical and refused otherwise
 (`--overwrite` replaces it).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -113,13 +115,16 @@ def save(results_dir, archive_dir, producer: str = "", part_bytes: int = PART_BY
     try:
         entries = []
         writer = _PartWriter(tmp, part_bytes)
-        with io.BufferedWriter(writer, buffer_size=1 << 20) as stream, \
-                tarfile.open(fileobj=stream, mode="w|gz", format=tarfile.PAX_FORMAT) as tar:
+        with (
+            io.BufferedWriter(writer, buffer_size=1 << 20) as stream,
+            tarfile.open(fileobj=stream, mode="w|gz", format=tarfile.PAX_FORMAT) as tar,
+        ):
             for rel in files:
                 p = root / rel
                 st = p.stat()
-                entries.append({"path": rel.as_posix(), "bytes": st.st_size,
-                                "sha256": _sha256_file(p), "mtime_ns": st.st_mtime_ns})
+                entries.append(
+                    {"path": rel.as_posix(), "bytes": st.st_size, "sha256": _sha256_file(p), "mtime_ns": st.st_mtime_ns}
+                )
                 tar.add(p, arcname=rel.as_posix(), recursive=False)
         manifest = {
             "format": FORMAT,
@@ -127,8 +132,9 @@ def save(results_dir, archive_dir, producer: str = "", part_bytes: int = PART_BY
             "source": str(root),
             "producer": producer,
             "files": entries,
-            "parts": [{"name": n, "bytes": (tmp / n).stat().st_size, "sha256": _sha256_file(tmp / n)}
-                      for n in writer.names],
+            "parts": [
+                {"name": n, "bytes": (tmp / n).stat().st_size, "sha256": _sha256_file(tmp / n)} for n in writer.names
+            ],
         }
         (tmp / MANIFEST).write_text(json.dumps(manifest, indent=1) + "\n")
         if dest.exists():
@@ -153,8 +159,10 @@ def read_manifest(archive_dir) -> dict:
     except json.JSONDecodeError as e:
         raise CarryError(f"{path}: not JSON ({e.msg} at line {e.lineno})") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
-        raise CarryError(f"{path}: unknown format {manifest.get('format') if isinstance(manifest, dict) else None!r}"
-                         f" (this reader knows {FORMAT})")
+        raise CarryError(
+            f"{path}: unknown format {manifest.get('format') if isinstance(manifest, dict) else None!r}"
+            f" (this reader knows {FORMAT})"
+        )
     for key in ("files", "parts"):
         if not isinstance(manifest.get(key), list):
             raise CarryError(f"{path}: key {key!r} missing or not a list")
@@ -251,13 +259,17 @@ def main(argv=None) -> int:
     try:
         if a.command == "save":
             m = save(a.results_dir, a.archive_dir, a.producer)
-            print(f"carry: {len(m['files'])} files ({_size(sum(e['bytes'] for e in m['files']))}) -> "
-                  f"{a.archive_dir}: {len(m['parts'])} parts, {_size(sum(p['bytes'] for p in m['parts']))}")
+            print(
+                f"carry: {len(m['files'])} files ({_size(sum(e['bytes'] for e in m['files']))}) -> "
+                f"{a.archive_dir}: {len(m['parts'])} parts, {_size(sum(p['bytes'] for p in m['parts']))}"
+            )
         elif a.command == "restore":
             written = restore(a.archive_dir, a.results_dir, a.overwrite)
             total = len(read_manifest(a.archive_dir)["files"])
-            print(f"carry: {len(written)} files written into {a.results_dir}, "
-                  f"{total - len(written)} were there already, identical")
+            print(
+                f"carry: {len(written)} files written into {a.results_dir}, "
+                f"{total - len(written)} were there already, identical"
+            )
         else:
             m = read_manifest(a.archive_dir)
             print(f"created {m['created_utc']} from {m['source']}; producer: {m['producer'] or '-'}")

@@ -29,6 +29,7 @@ scene.yaml every specimen counts. A run cannot start before its specimen is
 prepared, so the estimate is also never below the longest chain of a
 specimen and one of its runs.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,15 +41,15 @@ from pathlib import Path
 
 @dataclass
 class JobTime:
-    rule: str         # "prepare" or "run"
-    name: str         # specimen key, or study/case
-    wall_s: float     # Snakemake's `s`
-    cpu_s: float      # Snakemake's `cpu_time`
+    rule: str  # "prepare" or "run"
+    name: str  # specimen key, or study/case
+    wall_s: float  # Snakemake's `s`
+    cpu_s: float  # Snakemake's `cpu_time`
     max_rss_mb: float
-    resumed: bool     # a checkpoint of an earlier process was there
+    resumed: bool  # a checkpoint of an earlier process was there
     solver_wall_s: float = 0.0  # the output file's `wall_time_s`: all its processes (0: no output yet)
     specimen: str = ""  # a run: the specimen id its scene needs ("" unknown); a prepare job: its own id
-    used: bool = True   # a prepare job: some scene of the profile uses its specimen
+    used: bool = True  # a prepare job: some scene of the profile uses its specimen
 
     @property
     def time_s(self) -> float:
@@ -87,6 +88,7 @@ def _solver_wall_s(output: Path) -> float:
     if not output.is_file():
         return 0.0
     import h5py
+
     try:
         with h5py.File(output, "r") as f:
             return float(f.attrs.get("wall_time_s", 0.0))
@@ -124,17 +126,36 @@ def collect(results_dir) -> list[JobTime]:
     for path in sorted(root.glob("specimens/*.benchmark.tsv")):
         b = read_benchmark(path)
         key = path.name[: -len(".benchmark.tsv")]
-        jobs.append(JobTime("prepare", key, b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name(key + ".log")), _solver_wall_s(path.with_name(key + ".h5")),
-                            specimen=key, used=not needs or key in used))
+        jobs.append(
+            JobTime(
+                "prepare",
+                key,
+                b["s"],
+                b["cpu_time"],
+                b["max_rss"],
+                _was_resumed(path.with_name(key + ".log")),
+                _solver_wall_s(path.with_name(key + ".h5")),
+                specimen=key,
+                used=not needs or key in used,
+            )
+        )
     for path in sorted(root.glob("*/*/benchmark.tsv")):
         if path.parts[-3] == "specimens":
             continue
         b = read_benchmark(path)
         name = f"{path.parts[-3]}/{path.parts[-2]}"
-        jobs.append(JobTime("run", name, b["s"], b["cpu_time"], b["max_rss"],
-                            _was_resumed(path.with_name("run.log")), _solver_wall_s(path.with_name("result.h5")),
-                            specimen=needs.get(name, "")))
+        jobs.append(
+            JobTime(
+                "run",
+                name,
+                b["s"],
+                b["cpu_time"],
+                b["max_rss"],
+                _was_resumed(path.with_name("run.log")),
+                _solver_wall_s(path.with_name("result.h5")),
+                specimen=needs.get(name, ""),
+            )
+        )
     return jobs
 
 
@@ -160,24 +181,31 @@ def _hms(seconds: float) -> str:
 
 
 def summary(jobs: list[JobTime], cores: int) -> str:
-    lines = ["| rule | jobs | resumed | time (CPU; resumed: solver total) | wall time (as run, last process) "
-             "| longest job |",
-             "|---|---|---|---|---|---|"]
+    lines = [
+        "| rule | jobs | resumed | time (CPU; resumed: solver total) | wall time (as run, last process) "
+        "| longest job |",
+        "|---|---|---|---|---|---|",
+    ]
     for rule in ("prepare", "run"):
         js = [j for j in counted(jobs) if j.rule == rule]
         if not js:
             continue
         longest = max(js, key=lambda j: j.time_s)
-        lines.append(f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.time_s for j in js))} | "
-                     f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.time_s)} ({longest.name}) |")
+        lines.append(
+            f"| {rule} | {len(js)} | {sum(j.resumed for j in js)} | {_hms(sum(j.time_s for j in js))} | "
+            f"{_hms(sum(j.wall_s for j in js))} | {_hms(longest.time_s)} ({longest.name}) |"
+        )
     lines.append("")
     unused = [j for j in jobs if not j.used]
     if unused:
-        lines.append(f"not counted: {len(unused)} specimens no scene here uses (left over from earlier settings), "
-                     f"{_hms(sum(j.time_s for j in unused))}: {', '.join(j.name for j in unused)}")
+        lines.append(
+            f"not counted: {len(unused)} specimens no scene here uses (left over from earlier settings), "
+            f"{_hms(sum(j.time_s for j in unused))}: {', '.join(j.name for j in unused)}"
+        )
         lines.append("")
-    lines.append(f"estimated wall time on {cores} cores, one single-thread job per core: "
-                 f"{_hms(estimate_wall_s(jobs, cores))}")
+    lines.append(
+        f"estimated wall time on {cores} cores, one single-thread job per core: {_hms(estimate_wall_s(jobs, cores))}"
+    )
     return "\n".join(lines)
 
 
@@ -203,11 +231,35 @@ def main(argv=None) -> int:
         tmp = Path(a.csv + ".tmp")
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["rule", "name", "wall_s", "cpu_s", "max_rss_mb", "resumed", "solver_wall_s", "time_s",
-                        "specimen", "counted"])
+            w.writerow(
+                [
+                    "rule",
+                    "name",
+                    "wall_s",
+                    "cpu_s",
+                    "max_rss_mb",
+                    "resumed",
+                    "solver_wall_s",
+                    "time_s",
+                    "specimen",
+                    "counted",
+                ]
+            )
             for j in jobs:
-                w.writerow([j.rule, j.name, j.wall_s, j.cpu_s, j.max_rss_mb, int(j.resumed), j.solver_wall_s,
-                            j.time_s, j.specimen, int(j.used)])
+                w.writerow(
+                    [
+                        j.rule,
+                        j.name,
+                        j.wall_s,
+                        j.cpu_s,
+                        j.max_rss_mb,
+                        int(j.resumed),
+                        j.solver_wall_s,
+                        j.time_s,
+                        j.specimen,
+                        int(j.used),
+                    ]
+                )
         tmp.replace(a.csv)
     return 0
 

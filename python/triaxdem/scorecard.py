@@ -69,17 +69,17 @@ QUANTITIES_FILE = REFERENCE_DIR / "quantities.yaml"
 STRAIN_SLACK = 1e-4
 #: A snapshot is "at" strain x if its ε1 is within this of x (0.25 % strain).
 SNAPSHOT_SLACK = 2.5e-3
-LATE_WINDOW = (0.25, 0.30)          # φcr, Z end, series "mean over 25-30 %"
+LATE_WINDOW = (0.25, 0.30)  # φcr, Z end, series "mean over 25-30 %"
 END_OF_LOADING = 0.30
-KINETIC_WINDOW = (0.01, 0.30)       # ek_*, ees_over_een
-RATIO_WINDOW = (0.05, 0.30)         # *_dense_over_loose
-FLUCTUATION_WINDOW = (0.10, 0.30)   # phi_fluctuation
-FLUCTUATION_AVERAGE = 0.02          # moving average of φ for the fluctuation
-ENERGY_RATE_SMOOTHING = 0.01        # energies smoothed over 1 % strain before a rate
-DISSIPATION_SHARE = 0.9             # eps1_dissipation_dominant
-MAP_STRAIN = 0.25                   # void_ratio_midsection_min/max
-LATE_MAP_STRAIN = 0.15              # std_void_ratio_midsection_late
-WAVE_DENSITY = 2600.0               # kg/m3, for youngs_modulus_wave
+KINETIC_WINDOW = (0.01, 0.30)  # ek_*, ees_over_een
+RATIO_WINDOW = (0.05, 0.30)  # *_dense_over_loose
+FLUCTUATION_WINDOW = (0.10, 0.30)  # phi_fluctuation
+FLUCTUATION_AVERAGE = 0.02  # moving average of φ for the fluctuation
+ENERGY_RATE_SMOOTHING = 0.01  # energies smoothed over 1 % strain before a rate
+DISSIPATION_SHARE = 0.9  # eps1_dissipation_dominant
+MAP_STRAIN = 0.25  # void_ratio_midsection_min/max
+LATE_MAP_STRAIN = 0.15  # std_void_ratio_midsection_late
+WAVE_DENSITY = 2600.0  # kg/m3, for youngs_modulus_wave
 
 STATUS_HOLDS, STATUS_FAILS, STATUS_UNCHECKABLE = "holds", "fails", "not checkable"
 NO_RUN = "case not run at this scale"
@@ -109,8 +109,19 @@ def load_quantities(path=QUANTITIES_FILE) -> dict:
     return data["quantities"]
 
 
-NUMBER_COLUMNS = ("id", "quantity", "value", "unit", "set", "study", "case", "source", "tolerance",
-                  "tolerance_unit", "tolerance_reason")
+NUMBER_COLUMNS = (
+    "id",
+    "quantity",
+    "value",
+    "unit",
+    "set",
+    "study",
+    "case",
+    "source",
+    "tolerance",
+    "tolerance_unit",
+    "tolerance_reason",
+)
 
 
 def _number_row(row, source) -> dict:
@@ -125,8 +136,9 @@ def _number_row(row, source) -> dict:
         except (TypeError, ValueError):
             raise ValueError(f"{source}: row {rid!r}: column {col!r} is not a number ({row[col]!r})") from None
     if out["tolerance_unit"] not in ("abs", "rel_pct"):
-        raise ValueError(f"{source}: row {rid!r}: column 'tolerance_unit' is {out['tolerance_unit']!r}, "
-                         "expected 'abs' or 'rel_pct'")
+        raise ValueError(
+            f"{source}: row {rid!r}: column 'tolerance_unit' is {out['tolerance_unit']!r}, expected 'abs' or 'rel_pct'"
+        )
     return out
 
 
@@ -307,8 +319,11 @@ class Run:
 
     def need(self, quantity, strain, why=""):
         if not self.reaches(strain):
-            raise NotMeasurable(quantity, f"the run stops at ε1 = {100 * self.e_max:.1f} %, "
-                                          f"{why or 'the quantity needs'} ε1 = {100 * strain:g} %")
+            raise NotMeasurable(
+                quantity,
+                f"the run stops at ε1 = {100 * self.e_max:.1f} %, "
+                f"{why or 'the quantity needs'} ε1 = {100 * strain:g} %",
+            )
 
     def series(self, name, quantity):
         if name not in self.rows:
@@ -348,8 +363,16 @@ class Run:
         if not int(self.attrs.get("energy_tracked", 1)):
             raise NotMeasurable(quantity, "the run did not track energies (energy_tracked = 0)")
         r = self.rows
-        need = ("E_el_normal", "E_el_shear", "E_el_roll", "E_kin_trans", "E_kin_rot", "D_plastic", "D_damping",
-                "W_boundary")
+        need = (
+            "E_el_normal",
+            "E_el_shear",
+            "E_el_roll",
+            "E_kin_trans",
+            "E_kin_rot",
+            "D_plastic",
+            "D_damping",
+            "W_boundary",
+        )
         missing = [n for n in need if n not in r]
         if missing:
             raise NotMeasurable(quantity, f"{self.path}: no dataset /series/{missing[0]}")
@@ -358,9 +381,18 @@ class Run:
         dp = (r["D_plastic"] - r["D_plastic"][0])[self.inc]
         dn = (r["D_damping"] - r["D_damping"][0])[self.inc]
         w = (r["W_boundary"] - r["W_boundary"][0])[self.inc]
-        return {"Ee": ee, "Ek": ek, "Dp": dp, "Dn": dn, "W": w, "E": ee + ek + dp + dn,
-                "Ees": r["E_el_shear"][self.inc], "Een": r["E_el_normal"][self.inc],
-                "Ek_trans": r["E_kin_trans"][self.inc], "Ek_rot": r["E_kin_rot"][self.inc]}
+        return {
+            "Ee": ee,
+            "Ek": ek,
+            "Dp": dp,
+            "Dn": dn,
+            "W": w,
+            "E": ee + ek + dp + dn,
+            "Ees": r["E_el_shear"][self.inc],
+            "Een": r["E_el_normal"][self.inc],
+            "Ek_trans": r["E_kin_trans"][self.inc],
+            "Ek_rot": r["E_kin_rot"][self.inc],
+        }
 
     def share(self, quantity, part, strain):
         en = self.energies(quantity)
@@ -377,8 +409,9 @@ class Run:
             snap = results.load_snapshot(self.path, k)
             d50 = self.d50(quantity)
             try:
-                self._maps[k] = analysis.void_ratio_map(snap["position"], snap["radius"], snap["box_min"],
-                                                        snap["box_max"], d50)[2]
+                self._maps[k] = analysis.void_ratio_map(
+                    snap["position"], snap["radius"], snap["box_min"], snap["box_max"], d50
+                )[2]
             except ValueError as err:
                 raise NotMeasurable(quantity, f"snapshot {k}: {err}") from None
         return self._maps[k]
@@ -411,6 +444,7 @@ def _scalar(*names):
         for n in names:
             _SCALARS[n] = fn
         return fn
+
     return register
 
 
@@ -418,8 +452,9 @@ def _scalar(*names):
 def _peak(run, q):
     phi_max, at = analysis.peak_friction(run.eps1, run.phi)
     if at >= run.e_max - 0.5 * analysis.PEAK_SMOOTHING_WINDOW:
-        raise NotMeasurable(q, f"no peak: φ still rises at the end of the run (ε1 = {100 * run.e_max:.1f} %, "
-                               f"φ = {phi_max:.1f}°)")
+        raise NotMeasurable(
+            q, f"no peak: φ still rises at the end of the run (ε1 = {100 * run.e_max:.1f} %, φ = {phi_max:.1f}°)"
+        )
     return phi_max if q == "phi_max" else 100.0 * at
 
 
@@ -485,8 +520,9 @@ def _youngs_ur(run, q):
     try:
         i_a, _, _ = analysis.unload_reload_loop(run.eps1)
         if run.eps1[i_a] > analysis.INITIAL_RANGE[1] + STRAIN_SLACK:
-            raise NotMeasurable(q, f"the unload-reload loop starts at ε1 = {100 * run.eps1[i_a]:.2f} %, "
-                                   "outside 0–0.7 %")
+            raise NotMeasurable(
+                q, f"the unload-reload loop starts at ε1 = {100 * run.eps1[i_a]:.2f} %, outside 0–0.7 %"
+            )
         return analysis.youngs_modulus_unload_reload(run.eps1, run.rows["sigma1"], run.sigma3) / 1e6
     except ValueError as err:
         raise NotMeasurable(q, f"no unload-reload loop ({err})") from None
@@ -535,8 +571,11 @@ def _std_late(run, q):
     e, std = run.std_void_ratio(q)
     sel = e >= LATE_MAP_STRAIN - SNAPSHOT_SLACK
     if not np.any(sel):
-        raise NotMeasurable(q, f"no snapshot at ε1 ≥ {100 * LATE_MAP_STRAIN:g} % "
-                               f"(snapshots at {', '.join(f'{100 * x:.1f}' for x in e)} %)")
+        raise NotMeasurable(
+            q,
+            f"no snapshot at ε1 ≥ {100 * LATE_MAP_STRAIN:g} % "
+            f"(snapshots at {', '.join(f'{100 * x:.1f}' for x in e)} %)",
+        )
     return float(np.mean(std[sel]))
 
 
@@ -579,8 +618,12 @@ def _ratio(q, num, den, what):
 @_scalar("ees_over_een")
 def _ees_over_een(run, q):
     en = run.energies(q)
-    return _ratio(q, run.window_mean(q, en["Ees"], KINETIC_WINDOW), run.window_mean(q, en["Een"], KINETIC_WINDOW),
-                  "mean normal elastic energy over ε1 = 1–30 %")
+    return _ratio(
+        q,
+        run.window_mean(q, en["Ees"], KINETIC_WINDOW),
+        run.window_mean(q, en["Een"], KINETIC_WINDOW),
+        "mean normal elastic energy over ε1 = 1–30 %",
+    )
 
 
 @_scalar("eps1_elastic_energy_peak")
@@ -589,7 +632,7 @@ def _ee_peak(run, q):
     rising = np.nonzero(r > 0)[0]
     if rising.size == 0:
         raise NotMeasurable(q, "Ee never rises")
-    falls = np.nonzero(r[rising[0]:] <= 0)[0]
+    falls = np.nonzero(r[rising[0] :] <= 0)[0]
     if falls.size == 0:
         raise NotMeasurable(q, f"dEe/dε1 stays positive to the end of the run (ε1 = {100 * run.e_max:.1f} %)")
     i = rising[0] + int(falls[0])
@@ -605,8 +648,9 @@ def _dissipation_dominant(run, q):
         return 100.0 * float(run.x[0])
     j = int(bad[-1])
     if j == g.size - 1:
-        raise NotMeasurable(q, f"d(Dp + Dn)/dε1 is below 0.9·dW/dε1 at the end of the run "
-                               f"(ε1 = {100 * run.e_max:.1f} %)")
+        raise NotMeasurable(
+            q, f"d(Dp + Dn)/dε1 is below 0.9·dW/dε1 at the end of the run (ε1 = {100 * run.e_max:.1f} %)"
+        )
     return 100.0 * _crossing(run.x, g, j)
 
 
@@ -624,15 +668,20 @@ def _ek_trans(run, q):
 @_scalar("ek_trans_over_rot")
 def _ek_ratio(run, q):
     en = run.energies(q)
-    return _ratio(q, run.window_mean(q, en["Ek_trans"], KINETIC_WINDOW),
-                  run.window_mean(q, en["Ek_rot"], KINETIC_WINDOW), "mean rotational kinetic energy over ε1 = 1–30 %")
+    return _ratio(
+        q,
+        run.window_mean(q, en["Ek_trans"], KINETIC_WINDOW),
+        run.window_mean(q, en["Ek_rot"], KINETIC_WINDOW),
+        "mean rotational kinetic energy over ε1 = 1–30 %",
+    )
 
 
 _SERIES = {
     "coordination": lambda run, q: (100.0 * run.x, run.series("coordination", q)),
     "n_contacts": lambda run, q: (100.0 * run.x, run.series("n_contacts", q)),
     "std_void_ratio_midsection": lambda run, q: tuple(
-        (100.0 * a if i == 0 else a) for i, a in enumerate(run.std_void_ratio(q))),
+        (100.0 * a if i == 0 else a) for i, a in enumerate(run.std_void_ratio(q))
+    ),
 }
 
 #: Quantities that need several runs; score_numbers computes them from results_by_study_case.
@@ -654,15 +703,20 @@ NOT_FROM_RUNS = {
     "wave_speed": "the solver has no wave-propagation test; no result records a wave speed",
     "youngs_modulus_wave": "needs wave_speed, which no result records",
     "d50_over_h_size_effect_limit": "a threshold the paper states, not a measurement",
-    "grain_d50": _REAL_SAND, "grain_d_min": _REAL_SAND, "grain_d_max": _REAL_SAND,
-    "uniformity_coefficient": _REAL_SAND, "dry_unit_weight_max": _REAL_SAND, "dry_unit_weight_min": _REAL_SAND,
-    "void_ratio_min": _REAL_SAND, "void_ratio_max": _REAL_SAND,
+    "grain_d50": _REAL_SAND,
+    "grain_d_min": _REAL_SAND,
+    "grain_d_max": _REAL_SAND,
+    "uniformity_coefficient": _REAL_SAND,
+    "dry_unit_weight_max": _REAL_SAND,
+    "dry_unit_weight_min": _REAL_SAND,
+    "void_ratio_min": _REAL_SAND,
+    "void_ratio_max": _REAL_SAND,
 }
 
 
 def wave_modulus(wave_speed, poisson, density=WAVE_DENSITY):
     """E = v²·ρ·(1 + ν)(1 − 2ν)/(1 − ν) in MPa (v in m/s, ρ in kg/m³)."""
-    return wave_speed ** 2 * density * (1 + poisson) * (1 - 2 * poisson) / (1 - poisson) / 1e6
+    return wave_speed**2 * density * (1 + poisson) * (1 - 2 * poisson) / (1 - poisson) / 1e6
 
 
 _RUNS = {}
@@ -815,8 +869,12 @@ class Measurer:
             means = [run.window_mean(quantity, run.energies(quantity)[part], RATIO_WINDOW) for run in runs]
             return _ratio(quantity, means[0], means[1], "loose case's mean over ε1 = 5–30 %")
         if quantity == "ek_c6_dense_over_ek":
-            return _ratio(quantity, self.value("ek_mean", "void_ratio", "dense"), self.value("ek_mean", study, case),
-                          f"ek_mean of {study}/{case}")
+            return _ratio(
+                quantity,
+                self.value("ek_mean", "void_ratio", "dense"),
+                self.value("ek_mean", study, case),
+                f"ek_mean of {study}/{case}",
+            )
         if quantity == "eps1_std_void_ratio_exceeds_others":
             cases = self._all_cases(quantity, study)
             mine = self.series("std_void_ratio_midsection", study, case)
@@ -861,13 +919,17 @@ def _check_count_comparable(quantity, entry):
     except (KeyError, TypeError, ValueError):
         raise NotMeasurable(quantity, f"{run.path}: scene_yaml has no specimen.side_m") from None
     if abs(side - PAPER_COUNT_SIDE_M) > 1e-3 * PAPER_COUNT_SIDE_M:
-        raise NotMeasurable(quantity, f"a count over the whole specimen: the paper's is of its "
-                                      f"{100 * PAPER_COUNT_SIDE_M:g} cm cube, this run's cube is {100 * side:g} cm "
-                                      "(the coordination number compares per grain)")
+        raise NotMeasurable(
+            quantity,
+            f"a count over the whole specimen: the paper's is of its "
+            f"{100 * PAPER_COUNT_SIDE_M:g} cm cube, this run's cube is {100 * side:g} cm "
+            "(the coordination number compares per grain)",
+        )
 
 
-def score_numbers(results_by_study_case, numbers, shape_library=None, studies_dir=STUDIES_DIR,
-                  source="paper_numbers.csv") -> list[dict]:
+def score_numbers(
+    results_by_study_case, numbers, shape_library=None, studies_dir=STUDIES_DIR, source="paper_numbers.csv"
+) -> list[dict]:
     """Score every reference number against the results.
 
     Returns one dict per number: id, quantity, unit, set, study, case, paper,
@@ -875,8 +937,11 @@ def score_numbers(results_by_study_case, numbers, shape_library=None, studies_di
     half width, in the unit), within (True/False, None if not measured) and
     reason (why not measurable, else "").
     """
-    m = results_by_study_case if isinstance(results_by_study_case, Measurer) else \
-        Measurer(results_by_study_case, shape_library, studies_dir)
+    m = (
+        results_by_study_case
+        if isinstance(results_by_study_case, Measurer)
+        else Measurer(results_by_study_case, shape_library, studies_dir)
+    )
     rows = []
     for raw in numbers:
         n = _number_row(raw, source)
@@ -889,8 +954,7 @@ def score_numbers(results_by_study_case, numbers, shape_library=None, studies_di
             row["reason"] = err.reason
         else:
             diff = ours - n["value"]
-            row.update(ours=ours, difference=diff,
-                       within=bool(abs(diff) <= row["tolerance"] * (1 + 1e-12) + 1e-300))
+            row.update(ours=ours, difference=diff, within=bool(abs(diff) <= row["tolerance"] * (1 + 1e-12) + 1e-300))
         rows.append(row)
     return rows
 
@@ -939,10 +1003,16 @@ def _verdict(claim, checks, missing, known=()):
     else:
         status = STATUS_HOLDS
     reason = "; ".join(f"missing {label} ({why})" for label, why in missing)
-    return {"id": claim["id"], "kind": claim["kind"], "text": claim.get("text", ""), "status": status,
-            "numbers": "; ".join(t for _, t in checks) or "; ".join(f"{lab} = {_fmt(v)}" for lab, v in known),
-            "reason": reason, "missing": [lab for lab, _ in missing],
-            "checks": [{"ok": ok, "text": t} for ok, t in checks]}
+    return {
+        "id": claim["id"],
+        "kind": claim["kind"],
+        "text": claim.get("text", ""),
+        "status": status,
+        "numbers": "; ".join(t for _, t in checks) or "; ".join(f"{lab} = {_fmt(v)}" for lab, v in known),
+        "reason": reason,
+        "missing": [lab for lab, _ in missing],
+        "checks": [{"ok": ok, "text": t} for ok, t in checks],
+    }
 
 
 def _check_binary(claim, m):
@@ -973,8 +1043,9 @@ def _check_binary(claim, m):
                 d = abs(va - vb)
                 ok = d <= float(claim["tol"]) * (1 + 1e-12)
                 other = _fmt(vb) if "b" not in claim else f"{lb} {_fmt(vb)}"
-                checks.append((ok, f"|{la} {_fmt(va)} − {other}| = {_fmt(d)} {'≤' if ok else '>'} "
-                                   f"tol {_fmt(claim['tol'])}"))
+                checks.append(
+                    (ok, f"|{la} {_fmt(va)} − {other}| = {_fmt(d)} {'≤' if ok else '>'} tol {_fmt(claim['tol'])}")
+                )
             elif kind == "below":
                 ok = va < vb
                 checks.append((ok, f"{la} {_fmt(va)} {'<' if ok else '≥'} {_fmt(vb)}"))
@@ -1025,8 +1096,9 @@ def _check_series(claim, m):
     return _verdict(claim, checks, missing)
 
 
-def check_claims(results_by_study_case, claims, shape_library=None, studies_dir=STUDIES_DIR,
-                 source="claims.yaml") -> list[dict]:
+def check_claims(
+    results_by_study_case, claims, shape_library=None, studies_dir=STUDIES_DIR, source="claims.yaml"
+) -> list[dict]:
     """Evaluate every claim: one dict per claim with id, kind, text, status
     ("holds", "fails" or "not checkable"), numbers (the comparisons made),
     reason (the missing operands and why) and missing (their labels).
@@ -1036,8 +1108,11 @@ def check_claims(results_by_study_case, claims, shape_library=None, studies_dir=
     made and holds; otherwise it is not checkable.
     """
     validate_claims(list(claims), source)
-    m = results_by_study_case if isinstance(results_by_study_case, Measurer) else \
-        Measurer(results_by_study_case, shape_library, studies_dir)
+    m = (
+        results_by_study_case
+        if isinstance(results_by_study_case, Measurer)
+        else Measurer(results_by_study_case, shape_library, studies_dir)
+    )
     out = []
     for claim in claims:
         kind = claim["kind"]
@@ -1060,10 +1135,12 @@ def summary_line(number_rows, claim_rows) -> str:
     within = sum(1 for r in measured if r["within"])
     checkable = [r for r in claim_rows if r["status"] != STATUS_UNCHECKABLE]
     holds = sum(1 for r in checkable if r["status"] == STATUS_HOLDS)
-    return (f"{within} of {len(measured)} numbers within tolerance "
-            f"({len(number_rows) - len(measured)} not measurable at this scale); "
-            f"{holds} of {len(checkable)} checkable claims hold "
-            f"({len(claim_rows) - len(checkable)} not checkable)")
+    return (
+        f"{within} of {len(measured)} numbers within tolerance "
+        f"({len(number_rows) - len(measured)} not measurable at this scale); "
+        f"{holds} of {len(checkable)} checkable claims hold "
+        f"({len(claim_rows) - len(checkable)} not checkable)"
+    )
 
 
 def _cell(text):
@@ -1074,50 +1151,85 @@ def markdown_section(number_rows, claim_rows, scale=None, heading="##") -> str:
     """The scorecard as Markdown: the summary line first, then the tables."""
     sub = heading + "#"
     title = f"{heading} Reproduction scorecard" + (f" (scale `{scale}`)" if scale else "")
-    lines = [title, "", f"**{summary_line(number_rows, claim_rows)}**", "",
-             "Paper values from `data-reference/paper_numbers.csv` and claims from `data-reference/claims.yaml`, "
-             "measured as `data-reference/quantities.yaml` defines them (`python -m triaxdem.scorecard`). "
-             "A number is within tolerance if |ours − paper| ≤ tol. Energies of the loading stage count work "
-             "and dissipation from ε1 = 0; contact counts are member–member contact points (two clusters touching "
-             "at two points count twice). Rows of set `experiment` are Wu's (1992) tests: comparison targets, "
-             "not pass marks.", ""]
+    lines = [
+        title,
+        "",
+        f"**{summary_line(number_rows, claim_rows)}**",
+        "",
+        "Paper values from `data-reference/paper_numbers.csv` and claims from `data-reference/claims.yaml`, "
+        "measured as `data-reference/quantities.yaml` defines them (`python -m triaxdem.scorecard`). "
+        "A number is within tolerance if |ours − paper| ≤ tol. Energies of the loading stage count work "
+        "and dissipation from ε1 = 0; contact counts are member–member contact points (two clusters touching "
+        "at two points count twice). Rows of set `experiment` are Wu's (1992) tests: comparison targets, "
+        "not pass marks.",
+        "",
+    ]
     measured = [r for r in number_rows if r["ours"] is not None]
     unmeasured = [r for r in number_rows if r["ours"] is None]
     sets = {}
     for r in measured:
         sets.setdefault(r["set"], []).append(bool(r["within"]))
     if sets:
-        lines += ["Within tolerance by set (`none`: the Table I shapes): " + "; ".join(
-            f"{name} {sum(v)} of {len(v)}" for name, v in sets.items()) + ".", ""]
+        lines += [
+            "Within tolerance by set (`none`: the Table I shapes): "
+            + "; ".join(f"{name} {sum(v)} of {len(v)}" for name, v in sets.items())
+            + ".",
+            "",
+        ]
     lines += [f"{sub} Numbers measured ({len(measured)})", ""]
     if measured:
-        lines += ["| id | quantity | study/case | set | paper | ours | ours − paper | ± tol | within |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+        lines += [
+            "| id | quantity | study/case | set | paper | ours | ours − paper | ± tol | within |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
         for r in measured:
             unit = "" if r["unit"] == "1" else f" {r['unit']}"
-            lines.append(f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {r['set']} | "
-                         f"{_fmt(r['paper'])}{unit} | {_fmt(r['ours'])} | {_fmt(r['difference'])} | "
-                         f"{_fmt(r['tolerance'])} | {'yes' if r['within'] else '**no**'} |")
+            lines.append(
+                f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {r['set']} | "
+                f"{_fmt(r['paper'])}{unit} | {_fmt(r['ours'])} | {_fmt(r['difference'])} | "
+                f"{_fmt(r['tolerance'])} | {'yes' if r['within'] else '**no**'} |"
+            )
     else:
         lines.append("No number could be measured.")
-    lines += ["", f"{sub} Claims", "",
-              "| id | kind | claim | status | numbers | missing |", "|---|---|---|---|---|---|"]
+    lines += [
+        "",
+        f"{sub} Claims",
+        "",
+        "| id | kind | claim | status | numbers | missing |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in claim_rows:
         status = {STATUS_HOLDS: "holds", STATUS_FAILS: "**fails**"}.get(r["status"], "not checkable")
-        lines.append(f"| {r['id']} | {r['kind']} | {_cell(r['text'])} | {status} | {_cell(r['numbers']) or '–'} | "
-                     f"{_cell(r['reason']) or '–'} |")
+        lines.append(
+            f"| {r['id']} | {r['kind']} | {_cell(r['text'])} | {status} | {_cell(r['numbers']) or '–'} | "
+            f"{_cell(r['reason']) or '–'} |"
+        )
     lines += ["", f"{sub} Numbers not measured ({len(unmeasured)})", ""]
     if unmeasured:
         lines += ["| id | quantity | study/case | paper | why not |", "|---|---|---|---|---|"]
         for r in unmeasured:
             unit = "" if r["unit"] == "1" else f" {r['unit']}"
-            lines.append(f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {_fmt(r['paper'])}{unit} | "
-                         f"{_cell(r['reason'])} |")
+            lines.append(
+                f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {_fmt(r['paper'])}{unit} | "
+                f"{_cell(r['reason'])} |"
+            )
     return "\n".join(lines) + "\n"
 
 
-NUMBER_CSV_COLUMNS = ("id", "quantity", "unit", "set", "study", "case", "paper", "ours", "difference", "tolerance",
-                      "within", "reason")
+NUMBER_CSV_COLUMNS = (
+    "id",
+    "quantity",
+    "unit",
+    "set",
+    "study",
+    "case",
+    "paper",
+    "ours",
+    "difference",
+    "tolerance",
+    "within",
+    "reason",
+)
 CLAIM_CSV_COLUMNS = ("id", "kind", "status", "numbers", "reason", "text")
 
 
@@ -1137,8 +1249,13 @@ def write_csv(number_rows, path, columns=NUMBER_CSV_COLUMNS):
             w.writerow([_csv_value(r[c]) for c in columns])
 
 
-def build(results_by_study_case, shape_library=None, numbers_path=NUMBERS_FILE, claims_path=CLAIMS_FILE,
-          studies_dir=STUDIES_DIR):
+def build(
+    results_by_study_case,
+    shape_library=None,
+    numbers_path=NUMBERS_FILE,
+    claims_path=CLAIMS_FILE,
+    studies_dir=STUDIES_DIR,
+):
     """(number rows, claim rows) of the reference files against the results."""
     m = Measurer(results_by_study_case, shape_library, studies_dir)
     number_rows = score_numbers(m, load_numbers(numbers_path), source=str(numbers_path))
@@ -1151,10 +1268,14 @@ def write_outputs(number_rows, claim_rows, output, scale=None):
     out = Path(output)
     stem = out.with_suffix("")
     paths = (out, Path(f"{stem}.csv"), Path(f"{stem}_claims.csv"))
-    for p, write in zip(paths, (
+    for p, write in zip(
+        paths,
+        (
             lambda p: p.write_text(markdown_section(number_rows, claim_rows, scale)),
             lambda p: write_csv(number_rows, p),
-            lambda p: write_csv(claim_rows, p, CLAIM_CSV_COLUMNS))):
+            lambda p: write_csv(claim_rows, p, CLAIM_CSV_COLUMNS),
+        ),
+    ):
         tmp = p.with_name(p.name + ".tmp")
         write(tmp)
         os.replace(tmp, p)
@@ -1165,8 +1286,11 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m triaxdem.scorecard", description=__doc__.split("\n")[0])
     p.add_argument("--scale", default=None, help="scale name shown in the heading (smoke, fast, paper)")
     p.add_argument("--results", required=True, help="directory results/<scale> holding <study>/<case>/result.h5")
-    p.add_argument("--shape-library", default=None,
-                   help="shape library for the Table I indexes (default: RESULTS/figures/shape_library.h5 if present)")
+    p.add_argument(
+        "--shape-library",
+        default=None,
+        help="shape library for the Table I indexes (default: RESULTS/figures/shape_library.h5 if present)",
+    )
     p.add_argument("--numbers", default=str(NUMBERS_FILE), help="paper_numbers.csv")
     p.add_argument("--claims", default=str(CLAIMS_FILE), help="claims.yaml")
     p.add_argument("-o", "--output", required=True, help="Markdown file (CSVs are written beside it)")

@@ -56,40 +56,59 @@ FAMILIES = {
     # reaching x = 2
     "b": dict(
         to_entry=lambda p: dict(x1=(2 - p[1]) / 2, r1=p[0], x2=2 - p[1], r2=p[1]),
-        p0=[0.7, 0.4], lb=[0.05, 0.05], ub=[1.0, 1.0], fit_a=False,
+        p0=[0.7, 0.4],
+        lb=[0.05, 0.05],
+        ub=[1.0, 1.0],
+        fit_a=False,
     ),
     # planar cross: four arms of radius r at distance r (they all touch the centre), hub r0
     "d": dict(
         to_entry=lambda p: dict(r0=p[1], s=p[0], r=p[0]),
-        p0=[1.05, 0.8], lb=[0.5, 0.3], ub=[1.5, 1.5], fit_a=False,
+        p0=[1.05, 0.8],
+        lb=[0.5, 0.3],
+        ub=[1.5, 1.5],
+        fit_a=False,
     ),
     # chain of 3 along x reaching x = 2 (end spheres rx) plus a flat quad of 4 spheres of the
     # same radius at (+-sx/2, +-v, 0)
     "e": dict(
         to_entry=lambda p: dict(sx=2 - p[0], rx=p[0], u=(2 - p[0]) / 2, v=p[1], rq=p[0]),
-        p0=[0.9, 0.4], lb=[0.5, 0.0], ub=[1.0, 1.0], fit_a=False,
+        p0=[0.9, 0.4],
+        lb=[0.5, 0.0],
+        ub=[1.0, 1.0],
+        fit_a=False,
     ),
     # oblate lens: hub 1 and two staggered rings of 6 spheres inscribed in a spheroid (A, 1)
     "f": dict(
-        to_entry=lambda p: dict(
-            s1=p[1], r1=_inscribed_radius(p[1], p[0]), s2=p[2], r2=_inscribed_radius(p[2], p[0])
-        ),
-        p0=[2.35, 0.94, 1.16], lb=[2.0, 0.2, 0.5], ub=[2.6, 1.5, 2.0], fit_a=True,
+        to_entry=lambda p: dict(s1=p[1], r1=_inscribed_radius(p[1], p[0]), s2=p[2], r2=_inscribed_radius(p[2], p[0])),
+        p0=[2.35, 0.94, 1.16],
+        lb=[2.0, 0.2, 0.5],
+        ub=[2.6, 1.5, 2.0],
+        fit_a=True,
     ),
     # flat cross with x arms reaching x = 1.75 and shorter y arms, all arms of radius rx
     "g": dict(
         to_entry=lambda p: dict(sx=1.75 - p[0], rx=p[0], sy=p[1], ry=p[0]),
-        p0=[0.75, 0.6], lb=[0.3, 0.01], ub=[1.0, 1.0], fit_a=False,
+        p0=[0.75, 0.6],
+        lb=[0.3, 0.01],
+        ub=[1.0, 1.0],
+        fit_a=False,
     ),
     # hub r0 with six unit knobs at +-s on the three axes
     "h": dict(
         to_entry=lambda p: dict(s=p[0], r0=p[1]),
-        p0=[2.5, 2.5], lb=[0.5, 0.05], ub=[6.0, 6.0], fit_a=False,
+        p0=[2.5, 2.5],
+        lb=[0.5, 0.05],
+        ub=[6.0, 6.0],
+        fit_a=False,
     ),
     # tapered chain of 5 evenly spaced along x reaching x = 2.7
     "i": dict(
         to_entry=lambda p: dict(x1=(2.7 - p[1]) / 2, r1=p[0], x2=2.7 - p[1], r2=p[1]),
-        p0=[0.6, 0.4], lb=[0.05, 0.05], ub=[1.0, 1.0], fit_a=False,
+        p0=[0.6, 0.4],
+        lb=[0.05, 0.05],
+        ub=[1.0, 1.0],
+        fit_a=False,
     ),
 }
 
@@ -114,14 +133,22 @@ def fit(name, verbose=True):
 
     t0 = time.time()
     res = least_squares(
-        residual, fam["p0"], bounds=(fam["lb"], fam["ub"]), diff_step=1e-3,
-        xtol=1e-7, ftol=1e-9, max_nfev=80,
+        residual,
+        fam["p0"],
+        bounds=(fam["lb"], fam["ub"]),
+        diff_step=1e-3,
+        xtol=1e-7,
+        ftol=1e-9,
+        max_nfev=80,
     )
     entry = {k: round(float(v), 5) for k, v in fam["to_entry"](res.x).items()}
     if verbose:
         err = 100 * (np.exp(residual(res.x)) - 1)
-        print(f"{name}: {entry}  search-accuracy error % {np.round(err, 3)}  "
-              f"({res.nfev} evaluations, {time.time() - t0:.1f} s)", flush=True)
+        print(
+            f"{name}: {entry}  search-accuracy error % {np.round(err, 3)}  "
+            f"({res.nfev} evaluations, {time.time() - t0:.1f} s)",
+            flush=True,
+        )
     return entry
 
 
@@ -157,12 +184,13 @@ def _f(v, nd=6):
 def yaml_text():
     """The data file ``solver/shapes/cluster_shapes.yaml`` as text (geometries of triaxdem.shapes)."""
     out = [
-        "# Rigid clusters of overlapping spheres (\"model 1\" grains): the shapes a-i and mixtures",
+        '# Rigid clusters of overlapping spheres ("model 1" grains): the shapes a-i and mixtures',
         "# A-C of Kozicki, Tejchman & Muehlhaus (2014), Table I / Figure 14, and the six-sphere",
         "# cluster C6 of their section 3.1 (identical to shape c).",
         "# GENERATED from python/triaxdem/shapes.py (geometries, rules and accuracy are documented",
         "# there) by",
-        "#   PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search --write-yaml solver/shapes/cluster_shapes.yaml",
+        "#   PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search"
+        " --write-yaml solver/shapes/cluster_shapes.yaml",
         "# Do not edit by hand.",
         "#",
         "# Units and frame: lengths in units of the GRAIN DIAMETER d, defined as the diameter of the",
@@ -198,7 +226,7 @@ def yaml_text():
         mom = np.diag(ix.inertia) / ix.volume  # the body axes are principal (tested)
         ext = S.extents(x, r, np.eye(3))
         out.append(f"  {name}:")
-        out.append(f"    description: \"{S.DESCRIPTIONS[name]}\"")
+        out.append(f'    description: "{S.DESCRIPTIONS[name]}"')
         out.append(f"    n_spheres: {len(r)}")
         out.append("    spheres:")
         for xi, ri in zip(x, r):

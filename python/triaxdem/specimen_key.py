@@ -9,6 +9,7 @@ guard is not in it either) and refuses a specimen prepared otherwise. The workfl
 (rules/common.smk) and `triaxdem.profile_time` uses it to tell the specimens
 a profile's scenes use from ones left over from earlier settings.
 """
+
 from __future__ import annotations
 
 import hashlib

@@ -5,6 +5,7 @@ start and end of loading, the worst energy closure and lateral-stress error.
 
     PYTHONPATH=python .venv/bin/python -m triaxdem.summary result.h5
 """
+
 import argparse
 
 import numpy as np
@@ -22,9 +23,11 @@ def summary(path) -> str:
     s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
     phi = analysis.mobilised_friction_angle(s["sigma1"][load], s3)
     phi_max, at = analysis.peak_friction(e1, phi)
-    lines = [f"grains {int(a['grain_count'])} (spheres {int(a.get('sphere_count', a['grain_count']))}), "
-             f"e0 interior {a['void_ratio_interior_prepared']:.4f}, box {a['void_ratio_prepared']:.4f}, "
-             f"mu_prep {a['preparation_friction_deg']:.3f} deg"]
+    lines = [
+        f"grains {int(a['grain_count'])} (spheres {int(a.get('sphere_count', a['grain_count']))}), "
+        f"e0 interior {a['void_ratio_interior_prepared']:.4f}, box {a['void_ratio_prepared']:.4f}, "
+        f"mu_prep {a['preparation_friction_deg']:.3f} deg"
+    ]
     mu = np.atleast_1d(a.get("preparation_search_friction_deg", []))
     if mu.size:
         e = np.atleast_1d(a["preparation_search_void_ratio"])
@@ -36,13 +39,17 @@ def summary(path) -> str:
         lines.append(f"psi {analysis.dilatancy_angle(e1, ev)[0]:.2f} deg")
     except ValueError:
         pass
-    lines.append(f"E {analysis.youngs_modulus_loading(e1, s['sigma1'][load], s3) / 1e6:.1f} MPa, "
-                 f"nu {analysis.poisson_ratio(e1, ev):.3f}")
+    lines.append(
+        f"E {analysis.youngs_modulus_loading(e1, s['sigma1'][load], s3) / 1e6:.1f} MPa, "
+        f"nu {analysis.poisson_ratio(e1, ev):.3f}"
+    )
     lines.append(f"coordination {s['coordination'][load][0]:.2f} -> {s['coordination'][load][-1]:.2f}")
     lines.append(f"energy closure max {analysis.energy_closure(s)[load].max():.2e}")
     after = e1 > START_UP_STRAIN
     if after.any():
-        dev = max(np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max())
+        dev = max(
+            np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max()
+        )
         lines.append(f"lateral stress within {100 * dev:.3f} % of sigma_c after {100 * START_UP_STRAIN:.1f} % strain")
     lines.append(f"steps {int(a['steps'])}, wall {a['wall_time_s']:.0f} s, eps1 reached {100 * e1[-1]:.1f} %")
     return "\n".join(lines)

@@ -1,4 +1,5 @@
 """Shared helpers for tests that run the `triax` executable."""
+
 import os
 import shutil
 import subprocess
@@ -21,8 +22,9 @@ def triax_env():
 
 
 def triax(*args, check=False, **kw):
-    return subprocess.run([triax_bin(), *map(str, args)], capture_output=True, text=True, check=check,
-                          env=triax_env(), **kw)
+    return subprocess.run(
+        [triax_bin(), *map(str, args)], capture_output=True, text=True, check=check, env=triax_env(), **kw
+    )
 
 
 def run_scene(tmp_path_factory, name, scene, threads=2):
@@ -36,15 +38,31 @@ def run_scene(tmp_path_factory, name, scene, threads=2):
 def snakemake_smoke(*extra):
     """Run the workflow's smoke target with this checkout's triax."""
     import sys
+
     snakemake = str(Path(sys.executable).parent / "snakemake")
-    return subprocess.run([snakemake, "smoke", *extra, "--cores", "2", "--config", f"triax={triax_bin()}"], cwd=REPO,
-                          capture_output=True, text=True, env=triax_env())
+    return subprocess.run(
+        [snakemake, "smoke", *extra, "--cores", "2", "--config", f"triax={triax_bin()}"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        env=triax_env(),
+    )
 
 
 # What a copy of the workflow leaves behind: build products, results and
 # Snakemake's own state of this checkout.
-NOT_COPIED = {".git", ".venv", "build", "results", ".snakemake", ".pytest_cache", "logs", "benchmarks",
-              "__pycache__", "bench_run"}
+NOT_COPIED = {
+    ".git",
+    ".venv",
+    "build",
+    "results",
+    ".snakemake",
+    ".pytest_cache",
+    "logs",
+    "benchmarks",
+    "__pycache__",
+    "bench_run",
+}
 
 
 def workflow_copy(dest):

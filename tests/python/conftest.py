@@ -9,8 +9,11 @@ if str(PYTHON_DIR) not in sys.path:
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "slurm: runs the workflow through a real SLURM on localhost "
-                                       "(scripts/slurm_localhost.sh); deselect with -m 'not slurm'")
+    config.addinivalue_line(
+        "markers",
+        "slurm: runs the workflow through a real SLURM on localhost "
+        "(scripts/slurm_localhost.sh); deselect with -m 'not slurm'",
+    )
 
 
 import pytest  # noqa: E402
@@ -21,9 +24,11 @@ def smoke_outputs():
     """results/smoke of this checkout, made by the workflow's smoke target
     (the first test that asks runs it; later ones find it up to date)."""
     import os
+
     if os.environ.get("TRIAX_SMOKE_RESULTS"):  # development only: reuse a finished smoke directory
         return Path(os.environ["TRIAX_SMOKE_RESULTS"])
     from cli_helpers import snakemake_smoke
+
     r = snakemake_smoke()
     assert r.returncode == 0, r.stderr[-3000:]
     return Path(__file__).resolve().parents[2] / "results" / "smoke"
@@ -33,4 +38,5 @@ def smoke_outputs():
 def workflow_dir(tmp_path_factory):
     """A copy of the workflow for dry runs (cli_helpers.workflow_copy)."""
     from cli_helpers import workflow_copy
+
     return workflow_copy(tmp_path_factory.mktemp("workflow"))

@@ -79,8 +79,9 @@ def test_residual_friction_window_and_fallback():
 def epsv_piecewise(eps1):
     """εv (dilation positive): slope −tan 10° to 3 %, tan 40° to 10 %, then 0."""
     s1, s2 = -np.tan(np.radians(10)), np.tan(np.radians(40))
-    return np.where(eps1 < 0.03, s1 * eps1,
-                    np.where(eps1 < 0.10, s1 * 0.03 + s2 * (eps1 - 0.03), s1 * 0.03 + s2 * 0.07))
+    return np.where(
+        eps1 < 0.03, s1 * eps1, np.where(eps1 < 0.10, s1 * 0.03 + s2 * (eps1 - 0.03), s1 * 0.03 + s2 * 0.07)
+    )
 
 
 def test_dilatancy_and_contractancy_angles():
@@ -116,12 +117,14 @@ def loading_with_loop(hysteresis=5e3):
         s = (0.005 - e) / 0.002
         return hysteresis * 4 * s * (1 - s)
 
-    q = np.concatenate([
-        E_LOAD * up,
-        q_a - E_UR * (0.005 - down) + bump(down),
-        q_a - E_UR * (0.005 - back) - bump(back),
-        q_a + np.where(on <= 0.007, E_LOAD * (on - 0.005), E_LOAD * 0.002 + 30e6 * (on - 0.007)),
-    ])
+    q = np.concatenate(
+        [
+            E_LOAD * up,
+            q_a - E_UR * (0.005 - down) + bump(down),
+            q_a - E_UR * (0.005 - back) - bump(back),
+            q_a + np.where(on <= 0.007, E_LOAD * (on - 0.005), E_LOAD * 0.002 + 30e6 * (on - 0.007)),
+        ]
+    )
     return np.concatenate([up, down, back, on]), SIGMA3 + q
 
 
@@ -203,8 +206,7 @@ def test_void_ratio_map_cuts_a_sphere_by_the_slab(axis_normal):
     assert 1 + e[7, 7] == pytest.approx(1 + e_exact, rel=0.005)
     assert np.isinf(e[0, 0])  # far from the sphere: no solid
     # a duplicate sphere overlaps completely and is counted once
-    e2 = A.void_ratio_map(np.vstack([pos, pos]), [r, r], [0, 0, 0], [0.1, 0.1, 0.1], D50,
-                          axis_normal=axis_normal)[2]
+    e2 = A.void_ratio_map(np.vstack([pos, pos]), [r, r], [0, 0, 0], [0.1, 0.1, 0.1], D50, axis_normal=axis_normal)[2]
     assert e2[7, 7] == pytest.approx(e[7, 7], rel=1e-12)
     assert A.void_ratio_map_stats(e)[0] == pytest.approx(np.mean(e[np.isfinite(e)]))
 
@@ -215,8 +217,9 @@ def test_force_network_keeps_body_contacts_in_the_mid_slice():
         "box_max": np.full(3, 0.1),
         "position": np.array([[0.040, 0.050, 0.020], [0.045, 0.052, 0.030], [0.060, 0.090, 0.050]]),
         "contact_bodies": np.array([[0, 1], [1, 2], [0, -3], [2, 0]]),
-        "contact_point": np.array([[0.0425, 0.051, 0.025], [0.05, 0.071, 0.04],
-                                   [0.04, 0.05, 0.0], [0.05, 0.045, 0.035]]),
+        "contact_point": np.array(
+            [[0.0425, 0.051, 0.025], [0.05, 0.071, 0.04], [0.04, 0.05, 0.0], [0.05, 0.045, 0.035]]
+        ),
         "contact_normal_force": np.array([[3.0, 4.0, 0.0], [1.0, 0, 0], [9.0, 0, 0], [0, 0, 20.0]]),
         "contact_shear_force": np.array([[0.0, 0.0, 12.0], [0, 0, 0], [0, 0, 0], [0, 0, 0]]),
     }
@@ -239,8 +242,15 @@ def test_coordination_and_inertial_number():
 
 def test_energy_closure():
     w = np.linspace(0.0, 10.0, 11)
-    parts = dict(E_el_normal=0.1 * w, E_el_shear=0.05 * w, E_el_roll=0.0 * w, E_kin_trans=0.01 * w,
-                 E_kin_rot=0.002 * w, D_plastic=0.788 * w, D_damping=0.05 * w)
+    parts = dict(
+        E_el_normal=0.1 * w,
+        E_el_shear=0.05 * w,
+        E_el_roll=0.0 * w,
+        E_kin_trans=0.01 * w,
+        E_kin_rot=0.002 * w,
+        D_plastic=0.788 * w,
+        D_damping=0.05 * w,
+    )
     series = dict(parts, W_boundary=w)
     assert np.allclose(A.energy_closure(series), 0.0, atol=1e-12)
     series["D_damping"] = 0.0 * w  # 5 % of the work unaccounted

@@ -1,4 +1,5 @@
 """Carrying a workflow's results through the repository (triaxdem.carry)."""
+
 import json
 import os
 import subprocess

@@ -1,5 +1,6 @@
 """The `triax` command line: validation errors, output contract, failure modes,
 kill-and-resume, thread determinism."""
+
 import signal
 import subprocess
 import time
@@ -7,8 +8,8 @@ import time
 import h5py
 import numpy as np
 import pytest
-
 from cli_helpers import TINY_SCENE, triax, triax_bin, triax_env
+
 from triaxdem import results
 
 
@@ -21,8 +22,12 @@ def write(tmp_path, text, name="scene.yaml"):
 def run_and_kill(scene, out, threads, after_s=0.8):
     """Start `triax run`, send SIGTERM after `after_s` seconds: it must stop
     with 143 (interrupted, checkpoint written), not finish."""
-    proc = subprocess.Popen([triax_bin(), "run", str(scene), "-o", str(out), "--threads", str(threads), "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(scene), "-o", str(out), "--threads", str(threads), "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
     time.sleep(after_s)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
@@ -156,9 +161,11 @@ def test_prepared_specimen_is_reused_and_checked(tmp_path):
     r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
     assert r.returncode == 2 and "seed=5" in r.stderr and "seed=6" in r.stderr
     # Every key that shapes stage 0 is checked, stage 0's damping and masses among them.
-    for extra, named in (("  local_damping: 0.3\n", "preparation.local_damping"),
-                         ("  density_scaling: 10\n", "preparation.density_scaling"),
-                         ("  settle_void_ratio_change: 1.0e-3\n", "preparation.settle_void_ratio_change")):
+    for extra, named in (
+        ("  local_damping: 0.3\n", "preparation.local_damping"),
+        ("  density_scaling: 10\n", "preparation.density_scaling"),
+        ("  settle_void_ratio_change: 1.0e-3\n", "preparation.settle_void_ratio_change"),
+    ):
         other = write(tmp_path, TINY_SCENE.read_text().replace("preparation:\n", "preparation:\n" + extra))
         r = triax("run", other, "-o", tmp_path / "x.h5", "--specimen", spec)
         assert r.returncode == 2 and named in r.stderr, (extra, r.stderr)
@@ -171,11 +178,14 @@ def test_prepared_specimen_is_reused_and_checked(tmp_path):
 
 def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):
     import re
+
     r = triax("run", TINY_SCENE, "-o", tmp_path / "p.h5", "--threads", "1")
     assert r.returncode == 0, r.stderr
     last = [line for line in r.stderr.splitlines() if line.startswith("loading:")][-1]
-    m = re.match(r"loading: eps1 +([\d.]+) % of (\d+) % \| +([\d.e+]+) steps/s \| +([\d.e+]+) particle-steps/s \| ETA (\S+)",
-                 last)
+    m = re.match(
+        r"loading: eps1 +([\d.]+) % of (\d+) % \| +([\d.e+]+) steps/s \| +([\d.e+]+) particle-steps/s \| ETA (\S+)",
+        last,
+    )
     assert m, last
     assert float(m.group(1)) == pytest.approx(3.0) and m.group(2) == "3"
     assert float(m.group(3)) > 0 and float(m.group(4)) > float(m.group(3))  # many grains per step
@@ -226,7 +236,9 @@ def test_loading_damping_applies_to_the_loading_only_and_shares_the_specimen(tmp
     text = TINY_SCENE.read_text()
     plain = write(tmp_path, text, "plain.yaml")
     same = write(tmp_path, text.replace("  speed_m_s: 0.2\n", "  speed_m_s: 0.2\n  local_damping: 0.08\n"), "same.yaml")
-    heavy = write(tmp_path, text.replace("  speed_m_s: 0.2\n", "  speed_m_s: 0.2\n  local_damping: 0.5\n"), "heavy.yaml")
+    heavy = write(
+        tmp_path, text.replace("  speed_m_s: 0.2\n", "  speed_m_s: 0.2\n  local_damping: 0.5\n"), "heavy.yaml"
+    )
     runs = {}
     for name, scene in (("plain", plain), ("same", same), ("heavy", heavy)):
         r = triax("run", scene, "-o", tmp_path / f"{name}.h5", "-q", "--threads", "1")
@@ -249,4 +261,6 @@ def test_loading_damping_applies_to_the_loading_only_and_shares_the_specimen(tmp
     r = triax("run", heavy, "-o", tmp_path / "heavy_from_spec.h5", "--specimen", spec, "-q", "--threads", "1")
     assert r.returncode == 0, r.stderr
     from_spec = results.load_series(tmp_path / "heavy_from_spec.h5")
-    assert np.array_equal(from_spec["sigma1"][from_spec["stage"] >= 2], runs["heavy"]["sigma1"][runs["heavy"]["stage"] >= 2])
+    assert np.array_equal(
+        from_spec["sigma1"][from_spec["stage"] >= 2], runs["heavy"]["sigma1"][runs["heavy"]["stage"] >= 2]
+    )

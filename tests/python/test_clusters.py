@@ -1,22 +1,32 @@
 """Rigid clusters through the command line: the shape index table of
 `triax shapes` against Table I, and a small dense C6 specimen (about 400
 six-sphere clusters, tests/data/small_c6.yaml) loaded to 10 %."""
+
 import csv
 import io
 
 import numpy as np
 import pytest
-
 from cli_helpers import REPO, run_scene, triax
+
 from triaxdem import analysis, results
 
 SCENE = REPO / "tests" / "data" / "small_c6.yaml"
 # Table I of the paper (a, c1, c2); C6 from its section 3.1.
 TABLE_I = {
-    "a": (1.0, 1.0, 1.0), "b": (2.0, 4.15, 1.04), "c": (1.0, 1.67, 1.14), "d": (2.0, 2.26, 1.15),
-    "e": (2.0, 2.95, 1.05), "f": (2.0, 2.08, 1.03), "g": (1.75, 2.81, 1.11), "h": (1.0, 2.35, 1.2),
-    "i": (2.7, 11.93, 1.3), "C6": (1.0, 1.67, 1.14),
-    "A": (1.33, 2.27, 1.06), "B": (2.0, 2.43, 1.08), "C": (1.81, 5.69, 1.2),
+    "a": (1.0, 1.0, 1.0),
+    "b": (2.0, 4.15, 1.04),
+    "c": (1.0, 1.67, 1.14),
+    "d": (2.0, 2.26, 1.15),
+    "e": (2.0, 2.95, 1.05),
+    "f": (2.0, 2.08, 1.03),
+    "g": (1.75, 2.81, 1.11),
+    "h": (1.0, 2.35, 1.2),
+    "i": (2.7, 11.93, 1.3),
+    "C6": (1.0, 1.67, 1.14),
+    "A": (1.33, 2.27, 1.06),
+    "B": (2.0, 2.43, 1.08),
+    "C": (1.81, 5.69, 1.2),
 }
 
 
@@ -52,7 +62,7 @@ def test_dense_c6_contracts_then_dilates(c6):
     s = loading(c6)
     i_min = np.argmin(s["epsv"])
     assert s["epsv"][i_min] < 0 and s["eps1"][i_min] < 0.04  # contraction first
-    assert s["epsv"][-1] > s["epsv"][i_min] + 0.005          # then dilation
+    assert s["epsv"][-1] > s["epsv"][i_min] + 0.005  # then dilation
     phi = analysis.mobilised_friction_angle(s["sigma1"], 0.5 * (s["sigma2"] + s["sigma3"]))
     phi_max, _ = analysis.peak_friction(s["eps1"], phi)
     assert 25 < phi_max < 60

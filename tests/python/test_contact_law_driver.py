@@ -1,12 +1,12 @@
 """Figure 1's data come from the solver's own contact law: `triax
 contact-law` drives one contact of two 2.5 mm spheres (set SM) and the
 curves must show the law's stiffnesses and caps (paper eqs. 1-6)."""
+
 import subprocess
 
 import h5py
 import numpy as np
 import pytest
-
 from cli_helpers import REPO, triax
 
 EC, NU_C, MU_DEG, BETA, ETA, R = 3.0e8, 0.3, 18.0, 0.7, 0.4, 0.0025
@@ -19,7 +19,8 @@ def curves(tmp_path_factory):
     assert r.returncode == 0, r.stderr
     with h5py.File(out) as f:
         return {g: {k: np.asarray(f[g][k]) for k in f[g]} for g in ("normal", "tangential", "rolling")} | {
-            "attrs": dict(f.attrs)}
+            "attrs": dict(f.attrs)
+        }
 
 
 def test_normal_force_is_linear_elastic_without_tension(curves):
@@ -27,7 +28,7 @@ def test_normal_force_is_linear_elastic_without_tension(curves):
     u, f = curves["normal"]["overlap"], curves["normal"]["force"]
     touching = u > 0
     assert np.allclose(f[touching], kn * u[touching], rtol=1e-12)  # loading and unloading on one line
-    assert np.all(f[~touching] == 0)                                  # no tension
+    assert np.all(f[~touching] == 0)  # no tension
     assert curves["attrs"]["normal_stiffness_N_m"] == pytest.approx(kn)
 
 
@@ -63,7 +64,10 @@ def test_figure_one_script_draws_png_and_pdf(tmp_path):
     law = tmp_path / "law.h5"
     assert triax("contact-law", "-o", law).returncode == 0
     png = tmp_path / "fig01_contact_law.png"
-    r = subprocess.run([str(REPO / ".venv/bin/python"), str(REPO / "figures/fig01_contact_law.py"), str(law), "-o",
-                        str(png)], capture_output=True, text=True)
+    r = subprocess.run(
+        [str(REPO / ".venv/bin/python"), str(REPO / "figures/fig01_contact_law.py"), str(law), "-o", str(png)],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 10_000 and png.with_suffix(".pdf").stat().st_size > 5_000

@@ -17,18 +17,29 @@ N_SAMPLES, N_BODIES, N_CONTACTS = 6, 4, 3
 def write_valid(path, n=N_SAMPLES):
     rng = np.random.default_rng(0)
     with h5py.File(path, "w") as f:
-        f.attrs.update(dict(
-            solver_version="0.1.0", git_commit="0123abc", scene_yaml="specimen: {size: 0.1}\n",
-            scene_file="scenes/test.yaml", seed=7, threads=2, wall_time_s=1.5, steps=500,
-            time_step_s=1e-6, status="complete"))
+        f.attrs.update(
+            dict(
+                solver_version="0.1.0",
+                git_commit="0123abc",
+                scene_yaml="specimen: {size: 0.1}\n",
+                scene_file="scenes/test.yaml",
+                seed=7,
+                threads=2,
+                wall_time_s=1.5,
+                steps=500,
+                time_step_s=1e-6,
+                status="complete",
+            )
+        )
         series = f.create_group("series")
         for name, unit in R.SERIES_UNITS.items():
             series.create_dataset(name, data=np.linspace(0.0, 1.0, n)).attrs["unit"] = unit
         series.create_dataset("D_plastic_slide", data=np.zeros(n)).attrs["unit"] = "J"  # optional extra
         for k in range(2):
             g = f.create_group(f"snapshots/{k}")
-            g.attrs.update(dict(eps1=0.05 * k, time=0.5 * k, step=100 * k,
-                                box_min=np.zeros(3), box_max=np.full(3, 0.1)))
+            g.attrs.update(
+                dict(eps1=0.05 * k, time=0.5 * k, step=100 * k, box_min=np.zeros(3), box_max=np.full(3, 0.1))
+            )
             g["position"] = rng.uniform(0, 0.1, (N_BODIES, 3))
             g["radius"] = np.full(N_BODIES, 0.0025)
             g["velocity"] = np.zeros((N_BODIES, 3))
@@ -114,20 +125,23 @@ def _bad_body_id(f):
     f["snapshots/1/contact_bodies"][2, 1] = -7
 
 
-@pytest.mark.parametrize("breakage, where, words", [
-    (_missing_dataset, "/series/E_kin_rot:", "missing"),
-    (_missing_unit, "/series/sigma1:", "unit"),
-    (_wrong_unit, "/series/sigma3:", "kPa"),
-    (_nan, "/series/epsv:", "non-finite"),
-    (_unequal_length, "/series/void_ratio:", "length"),
-    (_missing_attr, "/:", "'seed'"),
-    (_wrong_attr_kind, "/:", "'threads'"),
-    (_incomplete, "/:", "running"),
-    (_snapshot_shape, "/snapshots/1/position:", "shape"),
-    (_snapshot_contact_rows, "/snapshots/0/contact_point:", "shape"),
-    (_snapshot_attr, "/snapshots/0:", "'box_max'"),
-    (_bad_body_id, "/snapshots/1/contact_bodies:", "ids"),
-])
+@pytest.mark.parametrize(
+    "breakage, where, words",
+    [
+        (_missing_dataset, "/series/E_kin_rot:", "missing"),
+        (_missing_unit, "/series/sigma1:", "unit"),
+        (_wrong_unit, "/series/sigma3:", "kPa"),
+        (_nan, "/series/epsv:", "non-finite"),
+        (_unequal_length, "/series/void_ratio:", "length"),
+        (_missing_attr, "/:", "'seed'"),
+        (_wrong_attr_kind, "/:", "'threads'"),
+        (_incomplete, "/:", "running"),
+        (_snapshot_shape, "/snapshots/1/position:", "shape"),
+        (_snapshot_contact_rows, "/snapshots/0/contact_point:", "shape"),
+        (_snapshot_attr, "/snapshots/0:", "'box_max'"),
+        (_bad_body_id, "/snapshots/1/contact_bodies:", "ids"),
+    ],
+)
 def test_each_breakage_is_reported_by_name(valid, breakage, where, words):
     with h5py.File(valid, "r+") as f:
         breakage(f)
@@ -152,8 +166,12 @@ def test_command_line_exit_status(tmp_path, valid):
     env = dict(os.environ, PYTHONPATH=str(Path(R.__file__).resolve().parents[1]))
 
     def run(*files):
-        return subprocess.run([sys.executable, "-m", "triaxdem.results", "check", *map(str, files)],
-                              capture_output=True, text=True, env=env)
+        return subprocess.run(
+            [sys.executable, "-m", "triaxdem.results", "check", *map(str, files)],
+            capture_output=True,
+            text=True,
+            env=env,
+        )
 
     ok = run(valid)
     assert ok.returncode == 0 and "ok" in ok.stdout

@@ -3,14 +3,15 @@ specimen loaded with another time-step safety factor or with density scaling,
 the critical step grows by the square root of the mass factor while the energy
 ledger still closes, and the Pareto script compares the cases with the
 reference; the `convergence` target plans one shared specimen for all cases."""
+
 import csv
 import subprocess
 
 import numpy as np
 import pytest
 import yaml
-
 from cli_helpers import REPO, TINY_SCENE, triax, triax_bin
+
 from triaxdem import analysis, results
 
 FIGURES = REPO / "figures"
@@ -39,9 +40,12 @@ def ladder(tmp_path_factory):
     r = triax("prepare", TINY_SCENE, "-o", specimen, "--threads", "1", "-q")
     assert r.returncode == 0, r.stderr
     runs = {}
-    for name, loading in {"s0p1": {"time_step_safety_factor": 0.1}, "s0p3": {"time_step_safety_factor": 0.3},
-                          "s0p3_m100": {"time_step_safety_factor": 0.3, "density_scaling": 100.0},
-                          "m100": {"density_scaling": 100.0}}.items():
+    for name, loading in {
+        "s0p1": {"time_step_safety_factor": 0.1},
+        "s0p3": {"time_step_safety_factor": 0.3},
+        "s0p3_m100": {"time_step_safety_factor": 0.3, "density_scaling": 100.0},
+        "m100": {"density_scaling": 100.0},
+    }.items():
         scene, out = loading_variant(tmp, name, **loading)
         r = triax("run", scene, "-o", out, "--specimen", specimen, "--threads", "1", "-q")
         assert r.returncode == 0, (name, r.stderr)
@@ -74,8 +78,19 @@ def test_safety_factor_sets_the_loading_step_on_a_shared_specimen(ladder):
 
 def test_pareto_script_compares_every_case_with_the_reference(tmp_path, ladder):
     png = tmp_path / "pareto.png"
-    r = subprocess.run([str(REPO / ".venv/bin/python"), str(FIGURES / "convergence_pareto.py"), "--reference", "s0p1",
-                        "-o", str(png), *map(str, ladder.values())], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(REPO / ".venv/bin/python"),
+            str(FIGURES / "convergence_pareto.py"),
+            "--reference",
+            "s0p1",
+            "-o",
+            str(png),
+            *map(str, ladder.values()),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 5000 and png.with_suffix(".pdf").stat().st_size > 1000
     rows = {row["case"]: row for row in csv.DictReader(open(png.with_suffix(".csv")))}
@@ -92,20 +107,45 @@ def test_pareto_script_compares_every_case_with_the_reference(tmp_path, ladder):
 
 
 def test_a_missing_reference_is_an_error(tmp_path, ladder):
-    r = subprocess.run([str(REPO / ".venv/bin/python"), str(FIGURES / "convergence_pareto.py"), "--reference", "nope",
-                        "-o", str(tmp_path / "p.png"), str(ladder["s0p3"])], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(REPO / ".venv/bin/python"),
+            str(FIGURES / "convergence_pareto.py"),
+            "--reference",
+            "nope",
+            "-o",
+            str(tmp_path / "p.png"),
+            str(ladder["s0p3"]),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode != 0 and "reference case 'nope'" in r.stderr
 
 
 def test_convergence_target_plans_one_specimen_for_every_case(workflow_dir):
-    r = subprocess.run([str(REPO / ".venv/bin/snakemake"), "-n", "--forceall", "--ignore-incomplete", "convergence", "--cores", "2",
-                        "--config", f"triax={triax_bin()}"], cwd=workflow_dir, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(REPO / ".venv/bin/snakemake"),
+            "-n",
+            "--forceall",
+            "--ignore-incomplete",
+            "convergence",
+            "--cores",
+            "2",
+            "--config",
+            f"triax={triax_bin()}",
+        ],
+        cwd=workflow_dir,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, (r.stdout + r.stderr)[-2000:]
     study = yaml.safe_load((REPO / "studies/convergence.yaml").read_text())
     for case in study["cases"]:
         assert f"results/paper/convergence/{case}/result.h5" in r.stdout, case
     assert "results/paper/figures/convergence_pareto.png" in r.stdout
-    stats = r.stdout[r.stdout.index("Job stats"):]
+    stats = r.stdout[r.stdout.index("Job stats") :]
     prepare = [line.split() for line in stats.splitlines() if line.startswith("prepare")]
     assert prepare and prepare[0][1] == "1", stats
 
@@ -118,7 +158,6 @@ def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
     import time
 
     import h5py
-
     from cli_helpers import triax_env
 
     specimen = tmp_path / "specimen.h5"
@@ -130,8 +169,12 @@ def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
     scene.write_text(yaml.safe_dump(data))  # (the checkpoint interval changes no result)
     out = tmp_path / "resumed.h5"
     checkpoint = tmp_path / "resumed.h5.checkpoint"
-    proc = subprocess.Popen([triax_bin(), "run", str(scene), "-o", str(out), "--specimen", str(specimen),
-                             "--threads", "1", "-q"], stderr=subprocess.PIPE, text=True, env=triax_env())
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(scene), "-o", str(out), "--specimen", str(specimen), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
     # Kill once a checkpoint shows the loading stage (stage 2 in /series).
     while proc.poll() is None:
         time.sleep(0.05)
@@ -207,8 +250,12 @@ def test_a_density_scaled_preparation_survives_kill_and_resume(tmp_path):
     scene.write_text(yaml.safe_dump(data))  # (the checkpoint interval changes no result)
     out = tmp_path / "resumed.h5"
     checkpoint = tmp_path / "resumed.h5.checkpoint"
-    proc = subprocess.Popen([triax_bin(), "prepare", str(scene), "-o", str(out), "--threads", "1", "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    proc = subprocess.Popen(
+        [triax_bin(), "prepare", str(scene), "-o", str(out), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
     while proc.poll() is None and not checkpoint.exists():
         time.sleep(0.02)
     proc.send_signal(signal.SIGTERM)

@@ -20,8 +20,19 @@ REPO = Path(__file__).resolve().parents[2]
 REF = REPO / "data-reference"
 STUDIES_DIR = REPO / "studies"
 
-COLUMNS = ["id", "quantity", "value", "unit", "set", "study", "case", "source",
-           "tolerance", "tolerance_unit", "tolerance_reason"]
+COLUMNS = [
+    "id",
+    "quantity",
+    "value",
+    "unit",
+    "set",
+    "study",
+    "case",
+    "source",
+    "tolerance",
+    "tolerance_unit",
+    "tolerance_reason",
+]
 SETS = {"C6", "MIX", "SM", "experiment", "none"}
 TOLERANCE_UNITS = {"abs", "rel_pct"}
 QUANTITY_KINDS = {"scalar", "series"}
@@ -88,8 +99,7 @@ def claims():
 @pytest.fixture(scope="module")
 def values(rows):
     """(study, case, quantity) -> value, for the paper's own runs (not experiments)."""
-    return {(r["study"], r["case"], r["quantity"]): float(r["value"])
-            for r in rows if r["set"] != "experiment"}
+    return {(r["study"], r["case"], r["quantity"]): float(r["value"]) for r in rows if r["set"] != "experiment"}
 
 
 def _row(rows, row_id):
@@ -194,11 +204,19 @@ def test_csv_tolerances_are_consistent_per_quantity(rows):
         units.setdefault(r["quantity"], set()).add(r["tolerance_unit"])
     for q, u in units.items():
         assert len(u) == 1, f"{q}: mixed tolerance units {u}"
-    rule = {"phi_max": (2, "abs"), "phi_cr": (2, "abs"), "psi_max": (3, "abs"),
-            "contractancy_angle": (3, "abs"), "youngs_modulus": (20, "rel_pct"),
-            "youngs_modulus_loading": (20, "rel_pct"), "youngs_modulus_unload_reload": (20, "rel_pct"),
-            "youngs_modulus_wave": (20, "rel_pct"), "aspect_index": (3, "rel_pct"),
-            "convexity_c1": (3, "rel_pct"), "convexity_c2": (3, "rel_pct")}
+    rule = {
+        "phi_max": (2, "abs"),
+        "phi_cr": (2, "abs"),
+        "psi_max": (3, "abs"),
+        "contractancy_angle": (3, "abs"),
+        "youngs_modulus": (20, "rel_pct"),
+        "youngs_modulus_loading": (20, "rel_pct"),
+        "youngs_modulus_unload_reload": (20, "rel_pct"),
+        "youngs_modulus_wave": (20, "rel_pct"),
+        "aspect_index": (3, "rel_pct"),
+        "convexity_c1": (3, "rel_pct"),
+        "convexity_c2": (3, "rel_pct"),
+    }
     for r in rows:
         if r["quantity"] in rule:
             tol, unit = rule[r["quantity"]]
@@ -214,24 +232,27 @@ def test_csv_min_max_pairs_are_ordered(values):
 # --------------------------------------------------------------------------- key values
 
 
-@pytest.mark.parametrize("row_id, value", [
-    ("c6_dense_phi_max", 43.1),
-    ("c6_dense_psi_max", 40),
-    ("c6_dense_youngs_modulus", 65),
-    ("c6_dense_n_contacts_at_5pct", 36751),
-    ("c6_loose_n_contacts_at_25pct", 25713),
-    ("c6_dense_coordination_start", 8.5),
-    ("c6_loose_contractancy_angle", -10),
-    ("mix_c_phi_max", 49),
-    ("mix_a_phi_cr", 26),
-    ("sm_rough_phi_max", 54),
-    ("sm_membranes_psi_max", 33.5),
-    ("sm_rigid_youngs_modulus", 78),
-    ("wu_dense_psi_max", 28.5),
-    ("table1_shape_i_c1", 11.93),
-    ("table1_mixture_c_c1", 5.69),
-    ("c6_cluster_c2", 1.14),
-])
+@pytest.mark.parametrize(
+    "row_id, value",
+    [
+        ("c6_dense_phi_max", 43.1),
+        ("c6_dense_psi_max", 40),
+        ("c6_dense_youngs_modulus", 65),
+        ("c6_dense_n_contacts_at_5pct", 36751),
+        ("c6_loose_n_contacts_at_25pct", 25713),
+        ("c6_dense_coordination_start", 8.5),
+        ("c6_loose_contractancy_angle", -10),
+        ("mix_c_phi_max", 49),
+        ("mix_a_phi_cr", 26),
+        ("sm_rough_phi_max", 54),
+        ("sm_membranes_psi_max", 33.5),
+        ("sm_rigid_youngs_modulus", 78),
+        ("wu_dense_psi_max", 28.5),
+        ("table1_shape_i_c1", 11.93),
+        ("table1_mixture_c_c1", 5.69),
+        ("c6_cluster_c2", 1.14),
+    ],
+)
 def test_key_values_are_pinned(rows, row_id, value):
     assert float(_row(rows, row_id)["value"]) == value
 
@@ -250,9 +271,12 @@ def test_c6_cluster_is_table1_shape_c(rows):
 def test_table1_mixture_means_match_their_shapes(values):
     """Each mixture index is the mean over its three shapes, to one unit of the
     printed last digit; no other triple of shapes fits (the deduced membership)."""
+
     def fits(mixture, shapes):
-        return all(abs(sum(values[("table1", s, q)] for s in shapes) / 3
-                       - values[("table1", mixture, q)]) <= 0.0101 for q in TABLE1_INDEXES)
+        return all(
+            abs(sum(values[("table1", s, q)] for s in shapes) / 3 - values[("table1", mixture, q)]) <= 0.0101
+            for q in TABLE1_INDEXES
+        )
 
     for mixture, shapes in MIXTURE_SHAPES.items():
         fitting = [c for c in itertools.combinations(TABLE1_SHAPES, 3) if fits(mixture, c)]
@@ -366,6 +390,7 @@ def test_claims_cover_every_study(claims, studies):
 def _holds(c, values):
     """Evaluate a claim on the paper's own CSV values: True/False, or None when
     some operand has no paper value (series claims are never evaluable here)."""
+
     def get(study, case, q):
         return values.get((study, case, q))
 

@@ -1,4 +1,5 @@
 """The documentation keeps up with the code."""
+
 import re
 
 from cli_helpers import REPO, triax
@@ -21,6 +22,7 @@ def test_every_series_dataset_is_documented(tmp_path):
 
 def test_every_committed_scene_passes_the_solvers_check():
     from cli_helpers import REPO, triax
+
     scenes = sorted((REPO / "scenes").rglob("*.yaml")) + sorted((REPO / "bench" / "scenes").glob("*.yaml"))
     assert scenes
     for scene in scenes:

@@ -1,10 +1,10 @@
 """Every paper figure (1-28) and Table I has a workflow target, every study
 family feeds at least one, and a dry run of each figure target resolves."""
+
 import re
 import subprocess
 
 import yaml
-
 from cli_helpers import REPO
 
 SNAKEMAKE = REPO / ".venv" / "bin" / "snakemake"
@@ -32,8 +32,22 @@ def test_every_figure_and_table_is_a_target_of_the_workflow(workflow_dir):
 
 
 def test_table1_dry_run_plans_the_shape_table(workflow_dir):
-    r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "1", "table1", "--config", "scale=smoke"],
-                       cwd=workflow_dir, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(SNAKEMAKE),
+            "-n",
+            "--forceall",
+            "--ignore-incomplete",
+            "--cores",
+            "1",
+            "table1",
+            "--config",
+            "scale=smoke",
+        ],
+        cwd=workflow_dir,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
 
@@ -45,8 +59,22 @@ def test_snakemake_lint_passes(workflow_dir):
 
 def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
     for scale in ("smoke", "fast", "paper"):
-        r = subprocess.run([str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", "2", "all", "--config", f"scale={scale}"],
-                           cwd=workflow_dir, capture_output=True, text=True)
+        r = subprocess.run(
+            [
+                str(SNAKEMAKE),
+                "-n",
+                "--forceall",
+                "--ignore-incomplete",
+                "--cores",
+                "2",
+                "all",
+                "--config",
+                f"scale={scale}",
+            ],
+            cwd=workflow_dir,
+            capture_output=True,
+            text=True,
+        )
         assert r.returncode == 0, (scale, (r.stdout + r.stderr)[-2000:])
         for path in sorted((REPO / "studies").glob("*.yaml")):
             if path.stem == "base_sets":

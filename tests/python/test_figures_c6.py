@@ -3,9 +3,10 @@ drawn from the smoke results: every script writes a PNG and a PDF, works
 with a case missing (or none at all), and plots the data of the result files
 (checked against the HDF5 series and snapshots through triaxdem.results and
 triaxdem.analysis, not through the scripts' own helpers where avoidable)."""
+
 import importlib.util
 import sys
-from functools import lru_cache
+from functools import cache
 
 import matplotlib
 import numpy as np
@@ -14,19 +15,30 @@ import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from cli_helpers import REPO  # noqa: E402
 from matplotlib.collections import LineCollection, QuadMesh  # noqa: E402
 from matplotlib.quiver import Quiver  # noqa: E402
 
-from cli_helpers import REPO  # noqa: E402
 from triaxdem import analysis, results  # noqa: E402
 
 FIGURES = REPO / "figures"
-SCRIPTS = ["fig02_void_ratio", "fig03_contact_modulus", "fig04_loading_speed", "fig05_void_ratio_maps",
-           "fig06_force_network", "fig07_coordination", "fig08_fluctuations", "fig09_energies",
-           "fig10_energy_rates", "fig11_elastic_energy_rate", "fig12_kinetic_energy", "fig13_damping"]
+SCRIPTS = [
+    "fig02_void_ratio",
+    "fig03_contact_modulus",
+    "fig04_loading_speed",
+    "fig05_void_ratio_maps",
+    "fig06_force_network",
+    "fig07_coordination",
+    "fig08_fluctuations",
+    "fig09_energies",
+    "fig10_energy_rates",
+    "fig11_elastic_energy_rate",
+    "fig12_kinetic_energy",
+    "fig13_damping",
+]
 
 
-@lru_cache(maxsize=None)
+@cache
 def script(name):
     if str(FIGURES) not in sys.path:
         sys.path.insert(0, str(FIGURES))
@@ -139,8 +151,10 @@ def test_fig03_cycle_curve_and_its_slopes(smoke, close_figures):
     np.testing.assert_allclose(by_gid(fig, "sigma1:cycle").get_ydata(), s["sigma1"] / 1e6)
     assert s["eps1"].max() <= 0.0071 and np.any(np.diff(s["eps1"]) < 0)  # the panel holds the unload branch
     s3 = 0.5 * (s["sigma2"] + s["sigma3"])
-    for gid, modulus in (("slope:loading", analysis.youngs_modulus_loading(s["eps1"], s["sigma1"], s3)),
-                         ("slope:unload_reload", analysis.youngs_modulus_unload_reload(s["eps1"], s["sigma1"], s3))):
+    for gid, modulus in (
+        ("slope:loading", analysis.youngs_modulus_loading(s["eps1"], s["sigma1"], s3)),
+        ("slope:unload_reload", analysis.youngs_modulus_unload_reload(s["eps1"], s["sigma1"], s3)),
+    ):
         x, y = by_gid(fig, gid).get_data()
         slope = (y[1] - y[0]) / (x[1] - x[0])  # MPa per % strain
         np.testing.assert_allclose(slope, modulus / 1e6 / 100, rtol=1e-9)
@@ -172,7 +186,7 @@ def test_fig05_maps_and_their_statistics(smoke, close_figures):
     d50 = 0.5 * (spec["d_min_m"] + spec["d_max_m"])
     snaps = results.list_snapshots(path)
     means, stds = [], []
-    for k, eps in snaps:
+    for k, _ in snaps:
         snap = results.load_snapshot(path, k)
         u, v, e = analysis.void_ratio_map(snap["position"], snap["radius"], snap["box_min"], snap["box_max"], d50)
         mean, std = analysis.void_ratio_map_stats(e)
@@ -193,8 +207,8 @@ def test_fig06_red_segments_are_the_contacts_of_20_N_or_more(smoke, close_figure
     path = smoke / "void_ratio" / "dense" / "result.h5"
     fig = script("fig06_force_network").make_figure([str(path)])
     drawn = 0
-    for k, eps in results.list_snapshots(path):
-        red = fig.findobj(lambda a: a.get_gid() == f"strong:dense:{k}")
+    for k, _ in results.list_snapshots(path):
+        red = fig.findobj(lambda a, k=k: a.get_gid() == f"strong:dense:{k}")
         if not red:
             continue
         drawn += 1
@@ -202,8 +216,9 @@ def test_fig06_red_segments_are_the_contacts_of_20_N_or_more(smoke, close_figure
         strong = net.force_normal >= 20.0
         assert isinstance(red[0], LineCollection)
         assert len(red[0].get_segments()) == int(strong.sum())
-        np.testing.assert_allclose(np.array(red[0].get_segments()).reshape(-1, 2, 2),
-                                   1e3 * net.segments[strong].reshape(-1, 2, 2))
+        np.testing.assert_allclose(
+            np.array(red[0].get_segments()).reshape(-1, 2, 2), 1e3 * net.segments[strong].reshape(-1, 2, 2)
+        )
         total = sum(len(by_gid(fig, f"{c}:dense:{k}").get_segments()) for c in ("weak", "medium", "strong"))
         assert total == int((net.force_normal > 0).sum())
     assert drawn == 2  # 5 % and, for 25 %, the last smoke snapshot (10 %)
@@ -253,7 +268,7 @@ def test_fig09_energies_start_at_zero_and_are_the_series_increments(smoke, close
 def test_rate_is_the_exact_slope_of_a_quadratic():
     c6_panels = script("c6_panels")
     x = np.linspace(0, 0.1, 101)
-    r = c6_panels.rate(x, 3 * x ** 2 + 2 * x, window=0.01)
+    r = c6_panels.rate(x, 3 * x**2 + 2 * x, window=0.01)
     inner = (x >= 0.005 + 1e-12) & (x <= 0.095 - 1e-12)
     np.testing.assert_allclose(r[inner], 6 * x[inner] + 2, rtol=1e-9)
     assert np.isnan(c6_panels.rate(np.zeros(5), np.arange(5.0))).all()
@@ -264,14 +279,18 @@ def test_fig10_rates_integrate_to_the_energy_gained(smoke, close_figures):
     fig = script("fig10_energy_rates").make_figure([str(path)])
     s = loading(path)
     x = s["eps1"]
-    gained = {"E": analysis.energy_total(s), "Dp": s["D_plastic"],
-              "Ee": s["E_el_normal"] + s["E_el_shear"] + s["E_el_roll"]}
+    gained = {
+        "E": analysis.energy_total(s),
+        "Dp": s["D_plastic"],
+        "Ee": s["E_el_normal"] + s["E_el_shear"] + s["E_el_roll"],
+    }
     for key, series in gained.items():
         rate = by_gid(fig, f"rate_{key}:dense").get_ydata()
         assert np.isfinite(rate).all()
         # a centred slope loses a little at the two ends only: the integral is the gain to a few %
-        np.testing.assert_allclose(np.trapezoid(rate, x), series[-1] - series[0],
-                                   rtol=0.05, atol=0.02 * abs(series[-1] - series[0]))
+        np.testing.assert_allclose(
+            np.trapezoid(rate, x), series[-1] - series[0], rtol=0.05, atol=0.02 * abs(series[-1] - series[0])
+        )
     assert "no run of this case at this scale" in [t.get_text() for t in fig.axes[1].texts]
 
 
@@ -306,8 +325,19 @@ def test_fig13_damping_dissipation_from_the_start_of_loading(smoke, close_figure
 def test_command_line_as_the_workflow_calls_it(smoke, tmp_path):
     """python figures/figNN_x.py -o OUT.png RESULT.h5 ... from the repository (rule paper_figure)."""
     import subprocess
+
     png = tmp_path / "fig07_coordination.png"
-    r = subprocess.run([sys.executable, "figures/fig07_coordination.py", "-o", str(png),
-                        *map(str, smoke_inputs(smoke, "fig07_coordination"))], cwd=REPO, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "figures/fig07_coordination.py",
+            "-o",
+            str(png),
+            *map(str, smoke_inputs(smoke, "fig07_coordination")),
+        ],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 5_000 and png.with_suffix(".pdf").exists()

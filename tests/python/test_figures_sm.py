@@ -4,6 +4,7 @@ its studies (synthetic membrane results for figures 26-28, which the solver
 cannot run yet), and its make_figure() plots the data it should: the HDF5
 curves, grading curves ending at 0 % and 100 %, the void-ratio map std, the
 energies without the rolling parts, the membrane drawn or left out."""
+
 import importlib
 import shutil
 import sys
@@ -11,7 +12,6 @@ import sys
 import h5py
 import numpy as np
 import pytest
-
 from cli_helpers import REPO
 
 sys.path.insert(0, str(REPO / "figures"))
@@ -39,6 +39,7 @@ MEMBRANE_SCRIPTS = ["fig26_membranes", "fig27_membrane_coordination", "fig28_mem
 def close_figures():
     yield
     import matplotlib.pyplot as plt
+
     plt.close("all")
 
 
@@ -107,8 +108,7 @@ def make_membrane_results(root, smoke, with_membrane=True, with_side=True):
                 if with_membrane:
                     for k in f["snapshots"]:
                         g = f["snapshots"][k]
-                        nodes, faces, side = membrane_grid(g.attrs["box_min"], g.attrs["box_max"],
-                                                           bulge=0.001 * int(k))
+                        nodes, faces, side = membrane_grid(g.attrs["box_min"], g.attrs["box_max"], bulge=0.001 * int(k))
                         g["membrane_nodes"] = nodes
                         g["membrane_faces"] = faces
                         if with_side:
@@ -135,9 +135,15 @@ def test_script_writes_png_and_pdf(name, smoke_outputs, tmp_path):
 def test_script_runs_as_the_workflow_calls_it(smoke_outputs, tmp_path):
     """python figures/figNN_x.py -o OUT.png RESULT.h5 ... from the repository (rule paper_figure)."""
     import subprocess
+
     png = tmp_path / "fig25_wall_roughness.png"
-    r = subprocess.run([sys.executable, "figures/fig25_wall_roughness.py", "-o", str(png)]
-                       + smoke_paths(smoke_outputs, ["wall_roughness"]), cwd=REPO, capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "figures/fig25_wall_roughness.py", "-o", str(png)]
+        + smoke_paths(smoke_outputs, ["wall_roughness"]),
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert_outputs(png)
 
@@ -162,11 +168,13 @@ def test_synthetic_membrane_results_keep_the_contract(membrane_runs):
 
 def test_loading_curves_are_the_hdf5_series(smoke_outputs):
     """sigma1 [MPa] and epsv [%] of figs 15, 18, 19, 22, 23 are the loading rows of the file."""
-    for name, study, panels in (("fig15_mixtures", "shape_mixture", ("sigma1", "epsv")),
-                                ("fig18_realisations", "realisations", ("sigma1",)),
-                                ("fig19_grain_range", "grain_range", (None, "sigma1", "epsv")),
-                                ("fig22_mean_grain_size", "mean_grain_size", ("sigma1", "epsv")),
-                                ("fig23_specimen_size", "specimen_size", ("sigma1", "epsv"))):
+    for name, study, panels in (
+        ("fig15_mixtures", "shape_mixture", ("sigma1", "epsv")),
+        ("fig18_realisations", "realisations", ("sigma1",)),
+        ("fig19_grain_range", "grain_range", (None, "sigma1", "epsv")),
+        ("fig22_mean_grain_size", "mean_grain_size", ("sigma1", "epsv")),
+        ("fig23_specimen_size", "specimen_size", ("sigma1", "epsv")),
+    ):
         paths = smoke_paths(smoke_outputs, [study])
         fig = script(name).make_figure(paths)
         for path in paths:
@@ -176,7 +184,7 @@ def test_loading_curves_are_the_hdf5_series(smoke_outputs):
             for ax, q in zip(fig.axes, panels):
                 if q is None:
                     continue
-                line = next(l for l in ax.get_lines() if l.get_gid() == case)
+                line = next(ln for ln in ax.get_lines() if ln.get_gid() == case)
                 np.testing.assert_allclose(line.get_xdata(), 100 * s["eps1"])
                 np.testing.assert_allclose(line.get_ydata(), expected[q])
 
@@ -218,13 +226,13 @@ def test_grading_curves_run_from_0_to_100_percent(smoke_outputs):
         case = path.split("/")[-2]
         radius = results.load_snapshot(path, 0)["radius"]
         for gid in (case, f"{case}_number"):
-            line = next(l for l in ax.get_lines() if l.get_gid() == gid)
+            line = next(ln for ln in ax.get_lines() if ln.get_gid() == gid)
             d, passing = line.get_xdata(), line.get_ydata()
             assert d[0] == pytest.approx(2000 * radius.min()) and passing[0] == 0
             assert d[-1] == pytest.approx(2000 * radius.max()) and passing[-1] == pytest.approx(100)
             assert np.all(np.diff(passing) >= 0) and np.all(np.diff(d) >= 0)
     # the wide range spreads over more diameters than the narrow one
-    spans = {l.get_gid(): np.ptp(l.get_xdata()) for l in ax.get_lines()}
+    spans = {ln.get_gid(): np.ptp(ln.get_xdata()) for ln in ax.get_lines()}
     assert spans["wide"] > spans["narrow"]
 
 
@@ -241,6 +249,7 @@ def test_void_ratio_std_is_the_map_statistic(smoke_outputs):
     lines = lines_by_gid(script("fig21_grain_range_void_std").make_figure([path]))
     scene = results.load_attrs(path)["scene_yaml"]
     import yaml
+
     sp = yaml.safe_load(scene)["specimen"]
     d50 = 0.5 * (sp["d_min_m"] + sp["d_max_m"])
     eps, std = [], []
@@ -267,7 +276,7 @@ def test_sm_energies_leave_out_the_rolling_parts(smoke_outputs):
     assert not axes["C"].get_lines()
     for letter in "ABD":
         s = results.load_loading(src[letter][2])
-        lines = {l.get_gid(): l for l in axes[letter].get_lines()}
+        lines = {ln.get_gid(): ln for ln in axes[letter].get_lines()}
         d = {k: s[k] - s[k][0] for k in s}
         full = analysis.energy_total(s)
         expected_e = full - full[0] - d["E_el_roll"] - d["D_plastic_roll"]
@@ -293,9 +302,9 @@ def test_membrane_figures_plot_both_cases(membrane_runs):
     fig = script("fig26_membranes").make_figure(paths)
     for case, path in membrane_runs.items():
         s = results.load_loading(path)
-        line = next(l for l in fig.axes[0].get_lines() if l.get_gid() == case)
+        line = next(ln for ln in fig.axes[0].get_lines() if ln.get_gid() == case)
         np.testing.assert_allclose(line.get_ydata(), s["sigma1"] / 1e6)
-    phi_lines = {l.get_gid() for l in fig.axes[1].get_lines()}
+    phi_lines = {ln.get_gid() for ln in fig.axes[1].get_lines()}
     assert {"membranes", "rigid", "paper_phi_max_membranes", "paper_phi_cr_rigid"} <= phi_lines
     lines = lines_by_gid(script("fig27_membrane_coordination").make_figure(paths))
     assert lines["membranes"].get_ydata().mean() < lines["rigid"].get_ydata().mean()

@@ -1,4 +1,5 @@
 """triaxdem.profile_time: a profile's simulation time from the benchmark files."""
+
 import sys
 from pathlib import Path
 
@@ -30,7 +31,9 @@ def results(tmp_path):
     (root / "void_ratio/loose/run.log").write_text("loading: eps1 1 %\n")
     # Resumed twice: its last process took 100 s of CPU, all three 700 s (the result says so).
     _bench(root / "damping/a0p50/benchmark.tsv", 110.0, 100.0)
-    (root / "damping/a0p50/run.log").write_text("triax: resuming from results/fast/damping/a0p50/result.h5.checkpoint\n")
+    (root / "damping/a0p50/run.log").write_text(
+        "triax: resuming from results/fast/damping/a0p50/result.h5.checkpoint\n"
+    )
     with h5py.File(root / "damping/a0p50/result.h5", "w") as f:
         f.attrs["wall_time_s"] = 700.0
     # A prepared specimen that was not resumed: its CPU time counts, whatever its file says.
@@ -41,8 +44,13 @@ def results(tmp_path):
 
 def test_jobs_are_found_per_rule_with_their_cpu_time(results):
     jobs = {(j.rule, j.name): j for j in profile_time.collect(results)}
-    assert set(jobs) == {("prepare", "aaa"), ("prepare", "bbb"), ("run", "void_ratio/dense"),
-                         ("run", "void_ratio/loose"), ("run", "damping/a0p50")}
+    assert set(jobs) == {
+        ("prepare", "aaa"),
+        ("prepare", "bbb"),
+        ("run", "void_ratio/dense"),
+        ("run", "void_ratio/loose"),
+        ("run", "damping/a0p50"),
+    }
     assert jobs["prepare", "aaa"].cpu_s == 400.0 and jobs["prepare", "aaa"].wall_s == 6000.0
     assert jobs["prepare", "aaa"].resumed and not jobs["prepare", "bbb"].resumed
     assert not jobs["run", "void_ratio/loose"].resumed
@@ -102,9 +110,18 @@ def test_bad_input_is_one_line_naming_the_file(results, tmp_path, capsys):
 
 def _scene(path, void_ratio, speed=0.01):
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("# composed by the workflow\n" + yaml.safe_dump(
-        {"seed": 1, "specimen": {"void_ratio": void_ratio}, "material": {"friction_angle_deg": 30, "density_kg_m3": 2600},
-         "loading": {"speed_m_s": speed}}, sort_keys=False))
+    path.write_text(
+        "# composed by the workflow\n"
+        + yaml.safe_dump(
+            {
+                "seed": 1,
+                "specimen": {"void_ratio": void_ratio},
+                "material": {"friction_angle_deg": 30, "density_kg_m3": 2600},
+                "loading": {"speed_m_s": speed},
+            },
+            sort_keys=False,
+        )
+    )
     return specimen_id(yaml.safe_load(path.read_text()))
 
 
@@ -130,7 +147,10 @@ def test_only_specimens_a_scene_uses_count_and_a_run_waits_for_its_specimen(tmp_
     assert profile_time.main([str(root)]) == 0
     text = capsys.readouterr().out
     assert "| prepare | 2 | 0 | 18 min 20 s |" in text
-    assert "not counted: 1 specimens no scene here uses (left over from earlier settings), 1 h 23 min: 0123456789ab" in text
+    assert (
+        "not counted: 1 specimens no scene here uses (left over from earlier settings), 1 h 23 min: 0123456789ab"
+        in text
+    )
     assert "one single-thread job per core: 31 min 40 s" in text
 
 
@@ -139,6 +159,7 @@ def test_the_specimen_id_is_the_workflows(tmp_path):
     # a scene written by the workflow and read back gives the id of the composed scene.
     sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     from make_scene import compose
+
     scene = compose("void_ratio", "dense", "smoke")
     path = tmp_path / "scene.yaml"
     path.write_text("# header\n" + yaml.safe_dump(scene, sort_keys=False))

@@ -1,11 +1,11 @@
 """The workflow's scales (config/scales/): the `fast` scale's masses are
 scaled so every loading runs at an inertial number up to its bound, a case's
 own density scaling is kept, and `paper` leaves the masses alone."""
+
 import sys
 
 import pytest
 import yaml
-
 from cli_helpers import REPO
 
 sys.path.insert(0, str(REPO / "workflow" / "scripts"))
@@ -24,9 +24,12 @@ def runnable_cases():
 
 
 def test_inertial_number_is_rate_times_d50_times_root_density_over_pressure():
-    scene = {"specimen": {"side_m": 0.1, "d_min_m": 0.0025, "d_max_m": 0.0075},
-             "loading": {"speed_m_s": 0.01}, "material": {"density_kg_m3": 2600},
-             "test": {"confining_pressure_Pa": "2.0e5"}}  # (a string, as YAML 1.1 reads it)
+    scene = {
+        "specimen": {"side_m": 0.1, "d_min_m": 0.0025, "d_max_m": 0.0075},
+        "loading": {"speed_m_s": 0.01},
+        "material": {"density_kg_m3": 2600},
+        "test": {"confining_pressure_Pa": "2.0e5"},
+    }  # (a string, as YAML 1.1 reads it)
     assert inertial_number(scene) == pytest.approx(0.1 * 0.005 * (2600 / 2e5) ** 0.5, rel=1e-12)
     assert inertial_number(scene, 100) == pytest.approx(10 * inertial_number(scene), rel=1e-12)
     # Up to I = 2e-3 but at most 1000x; never below 1 (a fast case keeps its I).
@@ -82,6 +85,7 @@ def test_a_scale_may_stop_one_case_earlier():
 
 def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
     import make_scene
+
     real_read = make_scene._read
 
     def read(path):

@@ -2,6 +2,7 @@
 data that satisfies it and fails on data that violates it; numbers outside
 their tolerance are not within; missing cases are not measurable, not failures;
 the CLI, the report page and Table 2 on the smoke results."""
+
 import csv
 import math
 import os
@@ -12,9 +13,10 @@ import h5py
 import numpy as np
 import pytest
 import yaml
-
 from cli_helpers import REPO
-from triaxdem import analysis, profile_time, results, scorecard as S
+
+from triaxdem import analysis, profile_time, results
+from triaxdem import scorecard as S
 
 SIGMA_C = 2.0e5
 
@@ -22,8 +24,7 @@ SIGMA_C = 2.0e5
 # --------------------------------------------------------------------------- synthetic result files
 
 
-def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=(),
-                 side_m=0.1):
+def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=(), side_m=0.1):
     """A minimal result file: one stage-1 row, then the loading rows (eps1 as a
     fraction, phi in degrees at constant lateral stress SIGMA_C); snapshots as
     (eps1, positions, radii, box_min, box_max)."""
@@ -38,21 +39,42 @@ def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=Non
     zeros = np.zeros(n)
     energies = energies or {}
     series = {
-        "stage": col(np.full(n, 2.0), 1.0), "time": col(np.arange(1, n + 1) * 1e-3), "step": col(np.arange(1, n + 1)),
-        "eps1": col(eps1), "epsv": col(zeros if epsv is None else epsv),
-        "sigma1": col(sigma1, SIGMA_C), "sigma2": col(np.full(n, SIGMA_C), SIGMA_C),
+        "stage": col(np.full(n, 2.0), 1.0),
+        "time": col(np.arange(1, n + 1) * 1e-3),
+        "step": col(np.arange(1, n + 1)),
+        "eps1": col(eps1),
+        "epsv": col(zeros if epsv is None else epsv),
+        "sigma1": col(sigma1, SIGMA_C),
+        "sigma2": col(np.full(n, SIGMA_C), SIGMA_C),
         "sigma3": col(np.full(n, SIGMA_C), SIGMA_C),
         "n_contacts": col(np.full(n, 500.0)),
         "coordination": col(np.full(n, 5.0) if coordination is None else coordination),
     }
-    for name in ("E_el_normal", "E_el_shear", "E_el_roll", "E_kin_trans", "E_kin_rot", "D_plastic", "D_damping",
-                 "W_boundary"):
+    for name in (
+        "E_el_normal",
+        "E_el_shear",
+        "E_el_roll",
+        "E_kin_trans",
+        "E_kin_rot",
+        "D_plastic",
+        "D_damping",
+        "W_boundary",
+    ):
         series[name] = col(energies.get(name, zeros))
     scene = {"specimen": {"d_min_m": 0.5 * d50, "d_max_m": 1.5 * d50, "side_m": side_m}}
     with h5py.File(path, "w") as f:
-        f.attrs.update({"grain_count": 200, "void_ratio_interior_prepared": 0.55, "void_ratio_prepared": 0.7,
-                        "wall_time_s": 1.0, "steps": 10, "scene_yaml": yaml.safe_dump(scene), "energy_tracked": 1,
-                        "status": "complete"})
+        f.attrs.update(
+            {
+                "grain_count": 200,
+                "void_ratio_interior_prepared": 0.55,
+                "void_ratio_prepared": 0.7,
+                "wall_time_s": 1.0,
+                "steps": 10,
+                "scene_yaml": yaml.safe_dump(scene),
+                "energy_tracked": 1,
+                "status": "complete",
+            }
+        )
         g = f.create_group("series")
         for name, values in series.items():
             g.create_dataset(name, data=values).attrs["unit"] = "1"
@@ -61,8 +83,15 @@ def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=Non
             g = snaps.create_group(str(k))
             g.create_dataset("position", data=np.asarray(pos, dtype=float))
             g.create_dataset("radius", data=np.asarray(rad, dtype=float))
-            g.attrs.update({"eps1": e, "time": e, "step": k, "box_min": np.asarray(lo, dtype=float),
-                            "box_max": np.asarray(hi, dtype=float)})
+            g.attrs.update(
+                {
+                    "eps1": e,
+                    "time": e,
+                    "step": k,
+                    "box_min": np.asarray(lo, dtype=float),
+                    "box_max": np.asarray(hi, dtype=float),
+                }
+            )
     return path
 
 
@@ -103,9 +132,16 @@ def test_contact_counts_are_set_against_the_paper_only_at_its_specimen_size(tmp_
     e, phi = peak_curve()
     paper = write_result(tmp_path / "paper.h5", e, phi)
     half = write_result(tmp_path / "half.h5", e, phi, side_m=0.05)
-    rows = {r["case"]: r for r in S.score_numbers({("void_ratio", "dense"): paper, ("void_ratio", "loose"): half}, [
-        number("count_paper", 520, 10, "rel_pct", quantity="n_contacts_at_5pct"),
-        number("count_half", 520, 10, "rel_pct", quantity="n_contacts_at_5pct", case="loose")])}
+    rows = {
+        r["case"]: r
+        for r in S.score_numbers(
+            {("void_ratio", "dense"): paper, ("void_ratio", "loose"): half},
+            [
+                number("count_paper", 520, 10, "rel_pct", quantity="n_contacts_at_5pct"),
+                number("count_half", 520, 10, "rel_pct", quantity="n_contacts_at_5pct", case="loose"),
+            ],
+        )
+    }
     assert rows["dense"]["ours"] == pytest.approx(500.0) and rows["dense"]["within"] is True
     assert rows["loose"]["ours"] is None and "this run's cube is 5 cm" in rows["loose"]["reason"]
     # A claim comparing two runs of one size still reads the counts.
@@ -133,7 +169,7 @@ def test_series_study_level_and_unknown_quantities(run30):
 
 
 def test_every_quantity_of_the_vocabulary_is_handled(run30):
-    for name, entry in S.load_quantities().items():
+    for name in S.load_quantities():
         try:
             v = S.measure(name, run30)
         except S.NotMeasurable as err:
@@ -144,8 +180,12 @@ def test_every_quantity_of_the_vocabulary_is_handled(run30):
 
 def test_energy_shares_count_dissipation_from_the_start_of_loading(tmp_path):
     e = np.linspace(0, 0.30, 301)
-    en = {"E_el_normal": 100 * e, "D_plastic": 5.0 + 300 * e, "D_damping": np.full(e.size, 7.0),
-          "W_boundary": 20.0 + 400 * e}
+    en = {
+        "E_el_normal": 100 * e,
+        "D_plastic": 5.0 + 300 * e,
+        "D_damping": np.full(e.size, 7.0),
+        "W_boundary": 20.0 + 400 * e,
+    }
     path = write_result(tmp_path / "energy.h5", e, peak_curve()[1], energies=en)
     assert S.measure("ee_over_e_at_1pct", path) == pytest.approx(25.0)  # 1/(1 + 3), the offsets 5 and 7 removed
     assert S.measure("dp_over_e_at_30pct", path) == pytest.approx(75.0)
@@ -192,36 +232,77 @@ SERIES_DOWN = (np.linspace(0, 30, 31), np.linspace(8, 5, 31))
 
 # (claim, values that satisfy it, values that violate it); values: {case: {quantity: value}}
 KIND_CASES = [
-    ({"kind": "greater", "a": op("dense"), "b": op("loose")},
-     {"dense": {"phi_max": 45}, "loose": {"phi_max": 40}}, {"dense": {"phi_max": 40}, "loose": {"phi_max": 40}}),
-    ({"kind": "greater", "a": op("dense"), "b": op("loose"), "factor": 1.5},
-     {"dense": {"phi_max": 10}, "loose": {"phi_max": 6}}, {"dense": {"phi_max": 10}, "loose": {"phi_max": 7}}),
-    ({"kind": "less", "a": op("dense"), "b": op("loose")},
-     {"dense": {"phi_max": 30}, "loose": {"phi_max": 40}}, {"dense": {"phi_max": 41}, "loose": {"phi_max": 40}}),
-    ({"kind": "less", "a": op("dense"), "b": op("loose"), "factor": 0.5},
-     {"dense": {"phi_max": 19}, "loose": {"phi_max": 40}}, {"dense": {"phi_max": 21}, "loose": {"phi_max": 40}}),
-    ({"kind": "within", "a": op("dense"), "b": op("loose"), "tol": 2},
-     {"dense": {"phi_max": 41.5}, "loose": {"phi_max": 40}}, {"dense": {"phi_max": 42.5}, "loose": {"phi_max": 40}}),
-    ({"kind": "within", "a": op("dense"), "value": 5, "tol": 2},
-     {"dense": {"phi_max": 3.5}}, {"dense": {"phi_max": 7.5}}),
-    ({"kind": "within", "a": op("dense"), "b": op(["loose", "medium"]), "tol": 1},
-     {"dense": {"phi_max": 40}, "loose": {"phi_max": 40.5}, "medium": {"phi_max": 39.5}},
-     {"dense": {"phi_max": 40}, "loose": {"phi_max": 40.5}, "medium": {"phi_max": 38.5}}),
-    ({"kind": "monotone_increasing", "study": "void_ratio", "cases": ["loose", "medium", "dense"],
-      "quantity": "phi_max"},
-     {"loose": {"phi_max": 1}, "medium": {"phi_max": 2}, "dense": {"phi_max": 3}},
-     {"loose": {"phi_max": 1}, "medium": {"phi_max": 2}, "dense": {"phi_max": 2}}),
-    ({"kind": "monotone_decreasing", "study": "void_ratio", "cases": ["loose", "medium", "dense"],
-      "quantity": "phi_max"},
-     {"loose": {"phi_max": 3}, "medium": {"phi_max": 2}, "dense": {"phi_max": 1}},
-     {"loose": {"phi_max": 3}, "medium": {"phi_max": 1}, "dense": {"phi_max": 2}}),
-    ({"kind": "below", "a": op(["dense", "loose"]), "bound": 10},
-     {"dense": {"phi_max": 9}, "loose": {"phi_max": 1}}, {"dense": {"phi_max": 9}, "loose": {"phi_max": 10}}),
+    (
+        {"kind": "greater", "a": op("dense"), "b": op("loose")},
+        {"dense": {"phi_max": 45}, "loose": {"phi_max": 40}},
+        {"dense": {"phi_max": 40}, "loose": {"phi_max": 40}},
+    ),
+    (
+        {"kind": "greater", "a": op("dense"), "b": op("loose"), "factor": 1.5},
+        {"dense": {"phi_max": 10}, "loose": {"phi_max": 6}},
+        {"dense": {"phi_max": 10}, "loose": {"phi_max": 7}},
+    ),
+    (
+        {"kind": "less", "a": op("dense"), "b": op("loose")},
+        {"dense": {"phi_max": 30}, "loose": {"phi_max": 40}},
+        {"dense": {"phi_max": 41}, "loose": {"phi_max": 40}},
+    ),
+    (
+        {"kind": "less", "a": op("dense"), "b": op("loose"), "factor": 0.5},
+        {"dense": {"phi_max": 19}, "loose": {"phi_max": 40}},
+        {"dense": {"phi_max": 21}, "loose": {"phi_max": 40}},
+    ),
+    (
+        {"kind": "within", "a": op("dense"), "b": op("loose"), "tol": 2},
+        {"dense": {"phi_max": 41.5}, "loose": {"phi_max": 40}},
+        {"dense": {"phi_max": 42.5}, "loose": {"phi_max": 40}},
+    ),
+    (
+        {"kind": "within", "a": op("dense"), "value": 5, "tol": 2},
+        {"dense": {"phi_max": 3.5}},
+        {"dense": {"phi_max": 7.5}},
+    ),
+    (
+        {"kind": "within", "a": op("dense"), "b": op(["loose", "medium"]), "tol": 1},
+        {"dense": {"phi_max": 40}, "loose": {"phi_max": 40.5}, "medium": {"phi_max": 39.5}},
+        {"dense": {"phi_max": 40}, "loose": {"phi_max": 40.5}, "medium": {"phi_max": 38.5}},
+    ),
+    (
+        {
+            "kind": "monotone_increasing",
+            "study": "void_ratio",
+            "cases": ["loose", "medium", "dense"],
+            "quantity": "phi_max",
+        },
+        {"loose": {"phi_max": 1}, "medium": {"phi_max": 2}, "dense": {"phi_max": 3}},
+        {"loose": {"phi_max": 1}, "medium": {"phi_max": 2}, "dense": {"phi_max": 2}},
+    ),
+    (
+        {
+            "kind": "monotone_decreasing",
+            "study": "void_ratio",
+            "cases": ["loose", "medium", "dense"],
+            "quantity": "phi_max",
+        },
+        {"loose": {"phi_max": 3}, "medium": {"phi_max": 2}, "dense": {"phi_max": 1}},
+        {"loose": {"phi_max": 3}, "medium": {"phi_max": 1}, "dense": {"phi_max": 2}},
+    ),
+    (
+        {"kind": "below", "a": op(["dense", "loose"]), "bound": 10},
+        {"dense": {"phi_max": 9}, "loose": {"phi_max": 1}},
+        {"dense": {"phi_max": 9}, "loose": {"phi_max": 10}},
+    ),
     ({"kind": "above", "a": op("dense"), "bound": 0}, {"dense": {"phi_max": 0.1}}, {"dense": {"phi_max": 0}}),
-    ({"kind": "falls_during_loading", "a": op("dense", "coordination")},
-     {"dense": {"coordination": SERIES_DOWN}}, {"dense": {"coordination": SERIES_UP}}),
-    ({"kind": "rises_during_loading", "a": op("dense", "coordination")},
-     {"dense": {"coordination": SERIES_UP}}, {"dense": {"coordination": SERIES_DOWN}}),
+    (
+        {"kind": "falls_during_loading", "a": op("dense", "coordination")},
+        {"dense": {"coordination": SERIES_DOWN}},
+        {"dense": {"coordination": SERIES_UP}},
+    ),
+    (
+        {"kind": "rises_during_loading", "a": op("dense", "coordination")},
+        {"dense": {"coordination": SERIES_UP}},
+        {"dense": {"coordination": SERIES_DOWN}},
+    ),
 ]
 
 
@@ -229,8 +310,9 @@ def given(values, study="void_ratio"):
     return {(study, case): v for case, v in values.items()}
 
 
-@pytest.mark.parametrize("claim,good,bad", KIND_CASES,
-                         ids=[f"{c['kind']}-{i}" for i, (c, _, _) in enumerate(KIND_CASES)])
+@pytest.mark.parametrize(
+    "claim,good,bad", KIND_CASES, ids=[f"{c['kind']}-{i}" for i, (c, _, _) in enumerate(KIND_CASES)]
+)
 def test_each_claim_kind_holds_and_fails(claim, good, bad):
     claim = {"id": "x", "text": "t", **claim}
     [row] = S.check_claims(given(good), [claim])
@@ -257,11 +339,17 @@ def test_a_missing_operand_makes_a_claim_not_checkable_and_names_it():
     [row] = S.check_claims(given({"dense": {"phi_max": 45}}), [claim])
     assert row["status"] == S.STATUS_FAILS
     # a monotone claim with a gap: the available cases already out of order fail it
-    claim = {"id": "z", "kind": "monotone_increasing", "study": "void_ratio", "cases": ["a", "b", "c"],
-             "quantity": "phi_max"}
+    claim = {
+        "id": "z",
+        "kind": "monotone_increasing",
+        "study": "void_ratio",
+        "cases": ["a", "b", "c"],
+        "quantity": "phi_max",
+    }
     assert S.check_claims(given({"a": {"phi_max": 3}, "c": {"phi_max": 1}}), [claim])[0]["status"] == S.STATUS_FAILS
-    assert S.check_claims(given({"a": {"phi_max": 1}, "c": {"phi_max": 3}}), [claim])[0]["status"] == \
-        S.STATUS_UNCHECKABLE
+    assert (
+        S.check_claims(given({"a": {"phi_max": 1}, "c": {"phi_max": 3}}), [claim])[0]["status"] == S.STATUS_UNCHECKABLE
+    )
 
 
 def test_a_series_claim_needs_the_late_window(tmp_path):
@@ -277,8 +365,10 @@ def test_malformed_claims_are_reported_with_file_claim_and_key(tmp_path):
     for claim, message in [
         ({"id": "c1", "kind": "bigger", "a": op("dense"), "b": op("loose")}, r"claim 'c1': unknown kind 'bigger'"),
         ({"id": "c2", "kind": "greater", "a": op("dense")}, r"claim 'c2': kind 'greater' needs key 'b'"),
-        ({"id": "c3", "kind": "above", "a": {"study": "void_ratio", "quantity": "phi_max"}, "bound": 0},
-         r"claim 'c3'.a: missing key 'case'"),
+        (
+            {"id": "c3", "kind": "above", "a": {"study": "void_ratio", "quantity": "phi_max"}, "bound": 0},
+            r"claim 'c3'.a: missing key 'case'",
+        ),
         ({"id": "c4", "kind": "within", "a": op("dense"), "tol": 1}, r"claim 'c4': kind 'within' needs exactly one"),
         ({"id": "c5", "kind": "above", "a": op("dense", "phi_mux"), "bound": 0}, r"unknown quantity 'phi_mux'"),
         ({"id": "c6", "kind": "rises_during_loading", "a": op("dense", "phi_max")}, r"needs a series"),
@@ -293,16 +383,33 @@ def test_malformed_claims_are_reported_with_file_claim_and_key(tmp_path):
 
 
 def number(id, value, tol, unit="abs", quantity="phi_max", study="void_ratio", case="dense"):
-    return {"id": id, "quantity": quantity, "value": str(value), "unit": "deg", "set": "C6", "study": study,
-            "case": case, "source": "test", "tolerance": str(tol), "tolerance_unit": unit, "tolerance_reason": "test"}
+    return {
+        "id": id,
+        "quantity": quantity,
+        "value": str(value),
+        "unit": "deg",
+        "set": "C6",
+        "study": study,
+        "case": case,
+        "source": "test",
+        "tolerance": str(tol),
+        "tolerance_unit": unit,
+        "tolerance_reason": "test",
+    }
 
 
 def test_score_numbers_within_outside_and_missing(run30):
-    rows = S.score_numbers({("void_ratio", "dense"): run30}, [
-        number("far", 43.1, 2), number("near", 40.5, 2), number("rel", 44, 5, "rel_pct"),
-        number("rel_ok", 41, 5, "rel_pct"), number("gone", 30, 2, case="loose"),
-        number("no_loop", 30, 2, quantity="youngs_modulus_unload_reload"),
-    ])
+    rows = S.score_numbers(
+        {("void_ratio", "dense"): run30},
+        [
+            number("far", 43.1, 2),
+            number("near", 40.5, 2),
+            number("rel", 44, 5, "rel_pct"),
+            number("rel_ok", 41, 5, "rel_pct"),
+            number("gone", 30, 2, case="loose"),
+            number("no_loop", 30, 2, quantity="youngs_modulus_unload_reload"),
+        ],
+    )
     by = {r["id"]: r for r in rows}
     assert by["far"]["within"] is False and by["far"]["difference"] == pytest.approx(40 - 43.1, abs=0.05)
     assert by["near"]["within"] is True
@@ -311,18 +418,24 @@ def test_score_numbers_within_outside_and_missing(run30):
     for rid in ("gone", "no_loop"):
         assert by[rid]["ours"] is None and by[rid]["within"] is None and by[rid]["reason"]
     assert S.NO_RUN in by["gone"]["reason"]
-    assert S.summary_line(rows, []) == ("2 of 4 numbers within tolerance (2 not measurable at this scale); "
-                                        "0 of 0 checkable claims hold (0 not checkable)")
+    assert S.summary_line(rows, []) == (
+        "2 of 4 numbers within tolerance (2 not measurable at this scale); "
+        "0 of 0 checkable claims hold (0 not checkable)"
+    )
 
 
 def test_study_level_quantities_need_every_case():
     seeds = {f"seed{i}": {"phi_max": 40.0 + i} for i in range(1, 6)}
-    rows = S.score_numbers(given(seeds, "realisations"), [
-        number("spread", 4, 0.1, quantity="phi_max_spread", study="realisations", case="seed1")])
+    rows = S.score_numbers(
+        given(seeds, "realisations"),
+        [number("spread", 4, 0.1, quantity="phi_max_spread", study="realisations", case="seed1")],
+    )
     assert rows[0]["ours"] == pytest.approx(4.0) and rows[0]["within"]
     del seeds["seed4"]
-    rows = S.score_numbers(given(seeds, "realisations"), [
-        number("spread", 4, 0.1, quantity="phi_max_spread", study="realisations", case="seed1")])
+    rows = S.score_numbers(
+        given(seeds, "realisations"),
+        [number("spread", 4, 0.1, quantity="phi_max_spread", study="realisations", case="seed1")],
+    )
     assert rows[0]["ours"] is None and "seed4" in rows[0]["reason"]
 
 
@@ -357,9 +470,23 @@ def env_with_python_path():
 
 def test_scorecard_cli_on_the_smoke_results(smoke_outputs, tmp_path):
     out = tmp_path / "scorecard.md"
-    r = subprocess.run([sys.executable, "-m", "triaxdem.scorecard", "--scale", "smoke", "--results",
-                        str(smoke_outputs), "-o", str(out)], capture_output=True, text=True, cwd=REPO,
-                       env=env_with_python_path())
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "triaxdem.scorecard",
+            "--scale",
+            "smoke",
+            "--results",
+            str(smoke_outputs),
+            "-o",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        env=env_with_python_path(),
+    )
     assert r.returncode == 0, r.stderr
     line = r.stdout.strip()
     assert "numbers within tolerance" in line and "checkable claims hold" in line, line
@@ -377,11 +504,24 @@ def test_scorecard_cli_on_the_smoke_results(smoke_outputs, tmp_path):
 def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, tmp_path):
     sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     import make_report
+
     runs = sorted(str(p) for p in smoke_outputs.glob("*/*/result.h5"))
     figs = sorted(str(p) for p in (smoke_outputs / "figures").glob("*.png"))[:2]
     out = tmp_path / "report.md"
-    make_report.main(["--scale", "smoke", "--results", *runs, "--figures", *figs, "-o", str(out),
-                      "--shape-library", str(smoke_outputs / "figures" / "shape_library.h5")])
+    make_report.main(
+        [
+            "--scale",
+            "smoke",
+            "--results",
+            *runs,
+            "--figures",
+            *figs,
+            "-o",
+            str(out),
+            "--shape-library",
+            str(smoke_outputs / "figures" / "shape_library.h5"),
+        ]
+    )
     lines = out.read_text().splitlines()
     body = [x for x in lines[1:] if x.strip() and not x.startswith("#")]
     assert "numbers within tolerance" in body[0]
@@ -409,8 +549,12 @@ def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, 
 def test_table2_on_the_smoke_results(smoke_outputs, tmp_path):
     runs = sorted(str(p) for p in smoke_outputs.glob("*/*/result.h5"))
     png = tmp_path / "table2_study_results.png"
-    r = subprocess.run([sys.executable, str(REPO / "figures" / "table2_study_results.py"), "-o", str(png), *runs],
-                       capture_output=True, text=True, cwd=REPO)
+    r = subprocess.run(
+        [sys.executable, str(REPO / "figures" / "table2_study_results.py"), "-o", str(png), *runs],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+    )
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 5000
     assert png.with_suffix(".pdf").stat().st_size > 1000

@@ -113,8 +113,12 @@ def test_enclosing_sphere_of_balls_is_minimal():
     assert (np.linalg.norm(x - c, axis=1) + r).max() == pytest.approx(R, rel=1e-12)
     from scipy.optimize import minimize
 
-    nm = minimize(lambda cc: (np.linalg.norm(x - cc, axis=1) + r).max(), x.mean(0),
-                  method="Nelder-Mead", options={"xatol": 1e-12, "fatol": 1e-14, "maxiter": 40000})
+    nm = minimize(
+        lambda cc: (np.linalg.norm(x - cc, axis=1) + r).max(),
+        x.mean(0),
+        method="Nelder-Mead",
+        options={"xatol": 1e-12, "fatol": 1e-14, "maxiter": 40000},
+    )
     assert R <= nm.fun + 1e-9
     # a small ball inside a big one does not matter
     c, R = S.enclosing_sphere([[0, 0, 0], [0.2, 0.1, 0]], [1.0, 0.3])

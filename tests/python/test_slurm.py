@@ -8,6 +8,7 @@ what is missing with apt-get and needs root. Where it cannot, the test is
 skipped with the script's reason, or fails if TRIAX_REQUIRE_SLURM=1. A cluster
 this test started is stopped afterwards; one that was already running stays.
 Deselect with `-m "not slurm"`."""
+
 import os
 import re
 import shutil
@@ -15,9 +16,9 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
 from cli_helpers import REPO, triax_bin, workflow_copy
 from test_workflow import SNAKEMAKE, runnable_smoke_cases
+
 from triaxdem import results
 
 PROFILE = REPO / "profiles" / "slurm"
@@ -47,9 +48,24 @@ def _dry_run_env(tmp_path, **extra):
 
 
 def _dry_run(env, workdir):
-    return subprocess.run([SNAKEMAKE, "--profile", str(PROFILE), "-n", "smoke", "--forceall", "--ignore-incomplete",
-                           "--config", f"triax={triax_bin()}"],
-                          cwd=workdir, capture_output=True, text=True, env=env, timeout=300)
+    return subprocess.run(
+        [
+            SNAKEMAKE,
+            "--profile",
+            str(PROFILE),
+            "-n",
+            "smoke",
+            "--forceall",
+            "--ignore-incomplete",
+            "--config",
+            f"triax={triax_bin()}",
+        ],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
 
 
 def test_profile_dry_run_needs_no_slurm(tmp_path, workflow_dir):
@@ -70,8 +86,9 @@ def test_profile_dry_run_needs_no_slurm(tmp_path, workflow_dir):
 def test_profile_takes_partition_and_account_from_the_environment(tmp_path, workflow_dir):
     r = _dry_run(_dry_run_env(tmp_path, TRIAX_SLURM_PARTITION="compute", TRIAX_SLURM_ACCOUNT="proj123"), workflow_dir)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
-    assert re.search(r"rule prepare:(?:\n .*)*\n +resources: .*slurm_partition=compute, slurm_account=proj123",
-                     r.stdout)
+    assert re.search(
+        r"rule prepare:(?:\n .*)*\n +resources: .*slurm_partition=compute, slurm_account=proj123", r.stdout
+    )
 
 
 @pytest.fixture(scope="module")
@@ -88,8 +105,10 @@ def slurm_cluster():
         if os.environ.get("TRIAX_REQUIRE_SLURM") == "1":
             pytest.fail(f"no SLURM on localhost: {why}")
         pytest.skip(f"no SLURM on localhost: {why}")
-    conf = re.search(r"SLURM_CONF=(\S+)", subprocess.run(["bash", str(SCRIPT), "env"], capture_output=True,
-                                                          text=True, check=True).stdout).group(1)
+    conf = re.search(
+        r"SLURM_CONF=(\S+)",
+        subprocess.run(["bash", str(SCRIPT), "env"], capture_output=True, text=True, check=True).stdout,
+    ).group(1)
     yield conf
     if not was_running:
         subprocess.run(["bash", str(SCRIPT), "stop"], capture_output=True, text=True, timeout=300)
@@ -113,10 +132,25 @@ def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
     env = _env(SLURM_CONF=slurm_cluster, TRIAX_SLURM_ACCOUNT="triax")
     # A fresh copy: its results/ and .snakemake/ are its own, so the normal
     # smoke results of the work tree stay as they are.
-    r = subprocess.run([SNAKEMAKE, "--profile", "profiles/slurm", *targets, "--config", f"triax={triax}", "scale=smoke",
-                        # a localhost cluster answers at once: poll sooner than on a real one
-                        "--slurm-init-seconds-before-status-checks", "5"],
-                       cwd=work, capture_output=True, text=True, env=env, timeout=1800)
+    r = subprocess.run(
+        [
+            SNAKEMAKE,
+            "--profile",
+            "profiles/slurm",
+            *targets,
+            "--config",
+            f"triax={triax}",
+            "scale=smoke",
+            # a localhost cluster answers at once: poll sooner than on a real one
+            "--slurm-init-seconds-before-status-checks",
+            "5",
+        ],
+        cwd=work,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=1800,
+    )
     log = r.stdout + r.stderr
     assert r.returncode == 0, log[-5000:]
 
@@ -129,8 +163,13 @@ def test_smoke_through_slurm_on_localhost(slurm_cluster, tmp_path):
 
     # ... and slurmdbd accounted each: completed, in the account given, with
     # the srun step that the job step executor starts inside the batch script.
-    acct = subprocess.run(["sacct", "-n", "-P", "-j", ",".join(job_ids), "-o", "JobID,JobName,Account,State,ExitCode"],
-                          capture_output=True, text=True, env=env, check=True).stdout
+    acct = subprocess.run(
+        ["sacct", "-n", "-P", "-j", ",".join(job_ids), "-o", "JobID,JobName,Account,State,ExitCode"],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=True,
+    ).stdout
     rows = [line.split("|") for line in acct.splitlines() if line]
     jobs = {row[0]: row for row in rows if "." not in row[0]}
     assert set(jobs) == set(job_ids), acct

@@ -1,13 +1,14 @@
 """The triaxial test on a small dense specimen of spheres with moments (about
 500 grains, tests/data/small_dense.yaml), prepared by the friction search and
 loaded to 10 %; and a loose preparation. Physical checks with stated bounds."""
+
 import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
 import pytest
-
 from cli_helpers import REPO, run_scene, triax
+
 from triaxdem import analysis, results
 
 SCENE = REPO / "tests" / "data" / "small_dense.yaml"
@@ -43,7 +44,7 @@ def test_dense_sand_contracts_then_dilates_with_a_realistic_peak(dense):
     s = loading(dense)
     i_min = np.argmin(s["epsv"])
     assert s["epsv"][i_min] < 0 and s["eps1"][i_min] < 0.03  # contraction first
-    assert s["epsv"][-1] > s["epsv"][i_min] + 0.01             # then dilation
+    assert s["epsv"][-1] > s["epsv"][i_min] + 0.01  # then dilation
     phi = analysis.mobilised_friction_angle(s["sigma1"], 0.5 * (s["sigma2"] + s["sigma3"]))
     phi_max, _ = analysis.peak_friction(s["eps1"], phi)
     assert 30 < phi_max < 55
@@ -108,8 +109,12 @@ def _kill_after_the_first_trial(out):
     from cli_helpers import triax_bin, triax_env
 
     journal = out.with_name(out.name + ".search")
-    proc = subprocess.Popen([triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
-                            stderr=subprocess.PIPE, text=True, env=triax_env())
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(SCENE), "-o", str(out), "--threads", "2", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
     deadline = time.time() + 600
     while not (journal.exists() and journal.read_text().strip()) and time.time() < deadline:
         time.sleep(0.2)

@@ -1,13 +1,14 @@
 """The Snakemake workflow: dry runs list the expected jobs, and the smoke
 reproduction runs for real and writes results that keep the HDF5 contract."""
+
 import os
 import subprocess
 import sys
 from pathlib import Path
 
 import yaml
-
 from cli_helpers import REPO, triax_bin
+
 from triaxdem import results
 
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
@@ -15,8 +16,13 @@ SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
 def snakemake(*args):
     env = dict(os.environ)
-    return subprocess.run([SNAKEMAKE, *args, "--cores", "2", "--config", f"triax={triax_bin()}"], cwd=REPO,
-                          capture_output=True, text=True, env=env)
+    return subprocess.run(
+        [SNAKEMAKE, *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        env=env,
+    )
 
 
 def runnable_smoke_cases(bases=("SM", "C6", "MIX")):
@@ -59,8 +65,11 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
     runnable_studies = {study for study, _ in runnable_smoke_cases()}
     drawn = 0
     for script in sorted((REPO / "figures").glob("fig[0-9][0-9]_*.py")):
-        feeding = [p.stem for p in (REPO / "studies").glob("*.yaml")
-                   if script.stem[:5] in (yaml.safe_load(p.read_text()) or {}).get("figures", [])]
+        feeding = [
+            p.stem
+            for p in (REPO / "studies").glob("*.yaml")
+            if script.stem[:5] in (yaml.safe_load(p.read_text()) or {}).get("figures", [])
+        ]
         if not set(feeding) & runnable_studies:
             continue  # membranes (figures 26-28): their scripts are tested on synthetic data
         for ext in ("png", "pdf"):
@@ -81,6 +90,7 @@ def _composed_scene_groups(scale, runs):
     """Groups of (study, case) whose composed scenes are identical, as the workflow finds them."""
     sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     from make_scene import compose
+
     groups = {}
     for study, case in runs:
         groups.setdefault(yaml.safe_dump(compose(study, case, scale), sort_keys=True), []).append((study, case))
@@ -99,7 +109,13 @@ def test_identical_scenes_run_once_and_the_others_copy_the_result(smoke_outputs)
             assert "copied" in (copy.parent / "run.log").read_text()
         assert "copied" not in (owner.parent / "run.log").read_text()
     # The fast scale's base cases are shared in the same way: one C6 run for four cases.
-    every_case = [(p.stem, c) for p in sorted((REPO / "studies").glob("*.yaml")) if p.stem != "base_sets"
-                  for c in yaml.safe_load(p.read_text())["cases"]]
+    every_case = [
+        (p.stem, c)
+        for p in sorted((REPO / "studies").glob("*.yaml"))
+        if p.stem != "base_sets"
+        for c in yaml.safe_load(p.read_text())["cases"]
+    ]
     fast = [g for g in _composed_scene_groups("fast", every_case) if ("void_ratio", "dense") in g]
-    assert fast and {("damping", "a0p08"), ("loading_speed", "v10mm_s"), ("contact_modulus", "Ec_0p3GPa")} <= set(fast[0])
+    assert fast and {("damping", "a0p08"), ("loading_speed", "v10mm_s"), ("contact_modulus", "Ec_0p3GPa")} <= set(
+        fast[0]
+    )

@@ -6,6 +6,7 @@ HDF5 results, the shape library (Table I indexes; by default
 results/<scale>/figures/shape_library.h5 if it exists) and the figure files.
 The scorecard's tables are also written as CSV beside the page
 (report_scorecard.csv, report_scorecard_claims.csv)."""
+
 import argparse
 import os
 import sys
@@ -35,9 +36,11 @@ def run_row(path: Path, out_dir: Path) -> str:
         cpu = f"{profile_time.read_benchmark(path.parent / 'benchmark.tsv')['cpu_time']:.0f}"
     except (OSError, ValueError):
         pass
-    return (f"| {study} | {case} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
-            f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | {int(a['steps'])} | "
-            f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |")
+    return (
+        f"| {study} | {case} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
+        f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | {int(a['steps'])} | "
+        f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |"
+    )
 
 
 def copied_from(path: Path):
@@ -58,9 +61,11 @@ def main(argv=None):
     p.add_argument("--results", nargs="*", default=[])
     p.add_argument("--figures", nargs="*", default=[])
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--shape-library", default=None,
-                   help="shape library for the Table I indexes (default: figures/shape_library.h5 beside the page, "
-                        "if present)")
+    p.add_argument(
+        "--shape-library",
+        default=None,
+        help="shape library for the Table I indexes (default: figures/shape_library.h5 beside the page, if present)",
+    )
     p.add_argument("--no-scorecard", action="store_true", help="leave the scorecard out")
     a = p.parse_args(argv)
     out = Path(a.output)
@@ -73,11 +78,15 @@ def main(argv=None):
         stem = out.with_name(out.stem + "_scorecard")
         scorecard.write_csv(numbers, f"{stem}.csv")
         scorecard.write_csv(claims, f"{stem}_claims.csv", scorecard.CLAIM_CSV_COLUMNS)
-    lines += ["## Runs", "",
-              f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.", "",
-              "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of the "
-              "loading job [s] | file |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [
+        "## Runs",
+        "",
+        f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.",
+        "",
+        "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of the "
+        "loading job [s] | file |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
     copies = [(Path(r), o) for r in sorted(a.results) if (o := copied_from(Path(r)))]
     if copies:
@@ -85,8 +94,11 @@ def main(argv=None):
         lines += [f"- {r.parent.parent.name}/{r.parent.name} = {o}" for r, o in copies]
     changed = [(Path(r), c) for r in sorted(a.results) if (c := results.load_attrs(Path(r)).get("scene_changes"))]
     if changed:
-        lines += ["", "Resumed with a changed scene (`triax run --resume-changed`; the file's `scene_yaml` is the "
-                  "last scene):", ""]
+        lines += [
+            "",
+            "Resumed with a changed scene (`triax run --resume-changed`; the file's `scene_yaml` is the last scene):",
+            "",
+        ]
         lines += [f"- {r.parent.parent.name}/{r.parent.name}: {c}" for r, c in changed]
     # The profile's time: every prepare and run job's CPU time (triaxdem.profile_time).
     try:
@@ -94,9 +106,14 @@ def main(argv=None):
     except (OSError, ValueError):
         jobs = []
     if jobs:
-        lines += ["", "## Run time", "",
-                  f"`python -m triaxdem.profile_time results/{a.scale}` (copies of identical scenes count their copy):",
-                  "", profile_time.summary(jobs, 2)]
+        lines += [
+            "",
+            "## Run time",
+            "",
+            f"`python -m triaxdem.profile_time results/{a.scale}` (copies of identical scenes count their copy):",
+            "",
+            profile_time.summary(jobs, 2),
+        ]
     lines += ["", "## Figures", ""]
     for f in sorted(a.figures):
         rel = os.path.relpath(f, out.parent)

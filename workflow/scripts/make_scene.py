@@ -1,5 +1,6 @@
 """Compose the scene file of one run: common keys, the study's parameter set,
 the case's overrides, then the scale's reductions (see config/scales/)."""
+
 import argparse
 import copy
 import functools
@@ -21,7 +22,7 @@ def deep_merge(base: dict, over: dict) -> dict:
     return out
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _read(path: Path) -> dict:
     """A YAML file, parsed once per process (the workflow composes every case
     of every study at every scale when it starts). Callers must not mutate it."""
@@ -86,8 +87,9 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     if shorter is not None:
         load["target_strain"] = min(load["target_strain"], shorter)
     if scale.get("inertial_number_max") and "density_scaling" not in load:
-        load["density_scaling"] = density_scaling_for(scene, scale["inertial_number_max"],
-                                                      scale.get("density_scaling_max", 1e8))
+        load["density_scaling"] = density_scaling_for(
+            scene, scale["inertial_number_max"], scale.get("density_scaling_max", 1e8)
+        )
     scene = deep_merge(scene, scale.get("scene") or {})
     strains = scene["output"].get("snapshot_strains", [])
     scene["output"]["snapshot_strains"] = [e for e in strains if e <= load["target_strain"] + 1e-12]
@@ -103,8 +105,10 @@ def main(argv=None):
     a = p.parse_args(argv)
     study = yaml.safe_load((REPO / "studies" / f"{a.study}.yaml").read_text())
     if study.get("requires") in MISSING_FEATURES:
-        raise SystemExit(f"make_scene: study '{a.study}' needs {MISSING_FEATURES[study['requires']]}, "
-                         "which the solver does not have yet")
+        raise SystemExit(
+            f"make_scene: study '{a.study}' needs {MISSING_FEATURES[study['requires']]}, "
+            "which the solver does not have yet"
+        )
     scene = compose(a.study, a.case, a.scale)
     header = f"# {a.study}/{a.case} at scale {a.scale}: composed by workflow/scripts/make_scene.py\n"
     out = Path(a.output)
