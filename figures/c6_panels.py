@@ -38,6 +38,37 @@ def select(paths, study, order):
     return [(case, found.get(case)) for case in order]
 
 
+def void_ratio_runs(paths, study, order, missing):
+    """(case, letter, label, colour, path) of each void-ratio case of `order`
+    [(case, letter)] that this scale runs, in that order; label is
+    "(letter) e0 = ...", colour the case's. The labels of the cases not run
+    are appended to `missing` (for legend)."""
+    for case, letter in order:
+        path = dict(select(paths, study, [case]))[case]
+        label = f"({letter}) {E0_LABEL[case]}"
+        if path is None:
+            missing.append(label)
+            continue
+        yield case, letter, label, CASE_COLOUR[case], path
+
+
+def paper_marker(ax, x, y, yerr, colour, label, gid, xerr=None, fmt="o"):
+    """One of the paper's values as an open marker with its error bars; the
+    marker's line gets `gid`."""
+    bar = ax.errorbar(
+        x, y, yerr=yerr, xerr=xerr, fmt=fmt, ms=4, mfc="none", color=colour, capsize=2, lw=0.8, label=label
+    )
+    bar[0].set_gid(gid)
+    return bar
+
+
+def finish(fig, ax, missing=(), **kw):
+    """The legend of ax (see legend, `kw` go to it), the layout; returns fig."""
+    legend(ax, missing, **kw)
+    fig.tight_layout()
+    return fig
+
+
 def legend(ax, missing=(), **kw):
     """Legend of the plotted curves, plus one line per case not run at this
     scale; a panel with nothing plotted is marked with style.no_data."""

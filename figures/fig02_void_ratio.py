@@ -64,13 +64,7 @@ def _slope_segment(ax, curve, eps1_at, angle_deg, colour, label):
 def make_figure(paths):
     fig, ax = plt.subplots(1, 2, figsize=(7.0, 3.0))
     missing, boxes = [], ([], [])
-    for case, letter in ORDER:
-        path = dict(P.select(paths, STUDY, [case]))[case]
-        label = f"({letter}) {P.E0_LABEL[case]}"
-        if path is None:
-            missing.append(label)
-            continue
-        colour = P.CASE_COLOUR[case]
+    for case, letter, label, colour, path in P.void_ratio_runs(paths, STUDY, ORDER, missing):
         c = style.loading_curves(path)
         ax[0].plot(c["eps1"], c["sigma1"], color=colour, lw=1.0, label=label, gid=f"sigma1:{case}")
         ax[1].plot(c["eps1"], c["epsv"], color=colour, lw=1.0, label=label, gid=f"epsv:{case}")
@@ -96,44 +90,26 @@ def make_figure(paths):
         if ref["phi_max"] and ref["eps1_at_peak"]:
             s_peak = P.sigma1_for_phi(ref["phi_max"]["value"], sigma3) / 1e6
             ds = P.sigma1_for_phi(ref["phi_max"]["value"] + ref["phi_max"]["tolerance"], sigma3) / 1e6 - s_peak
-            bar = ax[0].errorbar(
+            P.paper_marker(
+                ax[0],
                 ref["eps1_at_peak"]["value"],
                 s_peak,
+                ds,
+                colour,
+                rf"paper ({letter}): $\phi_{{max}}$ at $\varepsilon_1$ of peak",
+                f"ref_peak:{case}",
                 xerr=ref["eps1_at_peak"]["tolerance"],
-                yerr=ds,
-                fmt="o",
-                ms=4,
-                mfc="none",
-                color=colour,
-                capsize=2,
-                lw=0.8,
-                label=rf"paper ({letter}): $\phi_{{max}}$ at $\varepsilon_1$ of peak",
             )
-            bar[0].set_gid(f"ref_peak:{case}")
         if ref["phi_cr"]:
             s_cr = P.sigma1_for_phi(ref["phi_cr"]["value"], sigma3) / 1e6
             ax[0].plot(
                 [25, 30], [s_cr, s_cr], color=colour, lw=3, alpha=0.35, label=rf"paper ({letter}): $\phi_{{cr}}$"
             )[0].set_gid(f"ref_phi_cr:{case}")
         # (B) the paper's dilatancy / contractancy angles as slopes on the run's curve
-        if ref["psi_max"] and "eps1_psi_max" in run:
-            _slope_segment(
-                ax[1],
-                c,
-                run["eps1_psi_max"],
-                ref["psi_max"]["value"],
-                colour,
-                rf"paper ({letter}): $\psi_{{max}}$ = {ref['psi_max']['value']:g}°",
-            )
-        if ref["contractancy_angle"] and "eps1_psi_min" in run:
-            _slope_segment(
-                ax[1],
-                c,
-                run["eps1_psi_min"],
-                ref["contractancy_angle"]["value"],
-                colour,
-                rf"paper ({letter}): $\psi_{{min}}$ = {ref['contractancy_angle']['value']:g}°",
-            )
+        for quantity, at, name in (("psi_max", "eps1_psi_max", "max"), ("contractancy_angle", "eps1_psi_min", "min")):
+            if ref[quantity] and at in run:
+                angle = ref[quantity]["value"]
+                _slope_segment(ax[1], c, run[at], angle, colour, rf"paper ({letter}): $\psi_{{{name}}}$ = {angle:g}°")
         if ref["eps1_dilation_onset"]:
             ax[1].axvline(
                 ref["eps1_dilation_onset"]["value"],
@@ -187,9 +163,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

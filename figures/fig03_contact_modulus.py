@@ -27,6 +27,18 @@ MODULUS_ORDER = [
 MODULUS_COLOUR = {"Ec_3GPa": "tab:blue", "Ec_0p3GPa": "k", "Ec_0p03GPa": "tab:red"}
 
 
+def _slope_line(ax, rows, s3, samples, modulus, x, fmt, **kw):
+    """A line of slope `modulus` in (eps1, sigma1 - sigma3) through the mean of
+    the fitted `samples`, over x (fractions), drawn in (eps1 %, sigma1 MPa)."""
+    x0, q0 = rows["eps1"][samples].mean(), (rows["sigma1"] - s3)[samples].mean()
+    ax.plot(100 * x, (q0 + modulus * (x - x0) + s3[samples].mean()) / 1e6, fmt, **kw)
+
+
+def _modulus_line(name, ref, modulus):
+    """A line of the text box: the paper's E | the run's E (Pa) in MPa."""
+    return f"E {name}: {ref['value']:g} | {modulus / 1e6:.0f} MPa" if ref else f"E {name}: – | {modulus / 1e6:.0f} MPa"
+
+
 def _cycle_panel(ax, path):
     c = style.loading_curves(path)
     rows = c["rows"]
@@ -38,20 +50,10 @@ def _cycle_panel(ax, path):
     # the loading slope drawn through the mean of the fitted samples (virgin path, 0-0.7 %)
     virgin = rows["eps1"] >= np.maximum.accumulate(rows["eps1"])
     sel = virgin & (rows["eps1"] <= analysis.INITIAL_RANGE[1])
-    x0, q0 = rows["eps1"][sel].mean(), (rows["sigma1"] - s3)[sel].mean()
     x = np.array([0.0, analysis.INITIAL_RANGE[1]])
-    ax.plot(
-        100 * x,
-        (q0 + e_load * (x - x0) + s3[sel].mean()) / 1e6,
-        "--",
-        color="tab:blue",
-        lw=0.9,
-        label=rf"loading slope $E$ = {e_load / 1e6:.0f} MPa",
-        gid="slope:loading",
-    )
-    lines.append(
-        f"E loading: {ref['value']:g} | {e_load / 1e6:.0f} MPa" if ref else f"E loading: – | {e_load / 1e6:.0f} MPa"
-    )
+    label = rf"loading slope $E$ = {e_load / 1e6:.0f} MPa"
+    _slope_line(ax, rows, s3, sel, e_load, x, "--", color="tab:blue", lw=0.9, label=label, gid="slope:loading")
+    lines.append(_modulus_line("loading", ref, e_load))
     try:
         i_a, i_b, i_c = analysis.unload_reload_loop(rows["eps1"])
     except ValueError:
@@ -59,24 +61,11 @@ def _cycle_panel(ax, path):
     else:
         e_ur = analysis.youngs_modulus_unload_reload(rows["eps1"], rows["sigma1"], s3)
         loop = slice(i_a, i_c + 1)
-        x0, q0 = rows["eps1"][loop].mean(), (rows["sigma1"] - s3)[loop].mean()
         x = np.array([rows["eps1"][i_b], rows["eps1"][i_a]])
-        ax.plot(
-            100 * x,
-            (q0 + e_ur * (x - x0) + s3[loop].mean()) / 1e6,
-            "-",
-            color="tab:red",
-            lw=1.6,
-            alpha=0.6,
-            label=rf"unload-reload slope $E$ = {e_ur / 1e6:.0f} MPa",
-            gid="slope:unload_reload",
-        )
-        ref = P.reference(*CYCLE, "youngs_modulus_unload_reload")
-        lines.append(
-            f"E unload-reload: {ref['value']:g} | {e_ur / 1e6:.0f} MPa"
-            if ref
-            else f"E unload-reload: – | {e_ur / 1e6:.0f} MPa"
-        )
+        label = rf"unload-reload slope $E$ = {e_ur / 1e6:.0f} MPa"
+        kw = dict(color="tab:red", lw=1.6, alpha=0.6, label=label, gid="slope:unload_reload")
+        _slope_line(ax, rows, s3, loop, e_ur, x, "-", **kw)
+        lines.append(_modulus_line("unload-reload", P.reference(*CYCLE, "youngs_modulus_unload_reload"), e_ur))
     P.text_box(ax, lines, "lower right")
     ax.set_xlim(0, 100 * analysis.INITIAL_RANGE[1] * 1.02)
 
@@ -108,9 +97,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -36,14 +36,10 @@ def make_figure(paths):
         ax.plot(c["eps1"], c["sigma1"], color=colour, lw=1.0, label=label, gid=f"sigma1:{case}")
     ax.set(xlabel=LABEL["eps1"], ylabel=LABEL["sigma1"])
     ax.set_title("loading speed", fontsize=8)
-    P.legend(ax, missing, loc="lower right")
-    fig.tight_layout()
-    return fig
+    return P.finish(fig, ax, missing, loc="lower right")
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

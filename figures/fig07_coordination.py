@@ -22,55 +22,38 @@ ORDER = [("dense", "a"), ("loose", "b")]
 def make_figure(paths):
     fig, ax = plt.subplots(figsize=(3.6, 2.8))
     missing = []
-    for case, letter in ORDER:
-        path = dict(P.select(paths, STUDY, [case]))[case]
-        label = f"({letter}) {P.E0_LABEL[case]}"
-        colour = P.CASE_COLOUR[case]
-        if path is None:
-            missing.append(label)
-            continue
+    for case, letter, label, colour, path in P.void_ratio_runs(paths, STUDY, ORDER, missing):
         s = results.load_loading(path)
         ax.plot(100 * s["eps1"], s["coordination"], color=colour, lw=1.0, label=label, gid=f"coordination:{case}")
         start, end = P.reference(STUDY, case, "coordination_start"), P.reference(STUDY, case, "coordination_end")
         if start:
-            bar = ax.errorbar(
+            P.paper_marker(
+                ax,
                 0,
                 start["value"],
-                yerr=start["tolerance"],
+                start["tolerance"],
+                colour,
+                f"paper ({letter}): start",
+                f"ref_start:{case}",
                 fmt="s",
-                ms=4,
-                mfc="none",
-                color=colour,
-                capsize=2,
-                lw=0.8,
-                label=f"paper ({letter}): start",
             )
-            bar[0].set_gid(f"ref_start:{case}")
         if end:
-            bar = ax.errorbar(
+            P.paper_marker(
+                ax,
                 27.5,
                 end["value"],
+                end["tolerance"],
+                colour,
+                f"paper ({letter}): mean over 25–30 %",
+                f"ref_end:{case}",
                 xerr=2.5,
-                yerr=end["tolerance"],
-                fmt="o",
-                ms=4,
-                mfc="none",
-                color=colour,
-                capsize=2,
-                lw=0.8,
-                label=f"paper ({letter}): mean over 25–30 %",
             )
-            bar[0].set_gid(f"ref_end:{case}")
     ax.set(xlabel=LABEL["eps1"], ylabel="coordination number Z [-]")
     ax.set_title("coordination number", fontsize=8)
-    P.legend(ax, missing, loc="upper right")
-    fig.tight_layout()
-    return fig
+    return P.finish(fig, ax, missing, loc="upper right")
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

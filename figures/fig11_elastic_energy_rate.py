@@ -24,13 +24,7 @@ MARKS = (1.0, 5.0, 10.0)  # % strain
 def make_figure(paths):
     fig, ax = plt.subplots(figsize=(3.6, 2.8))
     missing = []
-    for case, letter in ORDER:
-        path = dict(P.select(paths, STUDY, [case]))[case]
-        label = f"({letter}) {P.E0_LABEL[case]}"
-        if path is None:
-            missing.append(label)
-            continue
-        colour = P.CASE_COLOUR[case]
+    for case, _, label, colour, path in P.void_ratio_runs(paths, STUDY, ORDER, missing):
         e = P.energies(path)
         dee = P.rate(e["eps1"] / 100, e["Ee"])
         ax.plot(e["epsv"], dee, color=colour, lw=1.0, label=label, gid=f"rate_Ee:{case}")
@@ -49,14 +43,10 @@ def make_figure(paths):
     ax.axhline(0, color="0.5", lw=0.6)
     ax.set(xlabel=LABEL["epsv"], ylabel=r"$dE_e/d\varepsilon_1$ [J]")
     ax.set_title(r"elastic energy rate against $\varepsilon_v$ (dots: $\varepsilon_1$)", fontsize=8)
-    P.legend(ax, missing, loc="upper right")
-    fig.tight_layout()
-    return fig
+    return P.finish(fig, ax, missing, loc="upper right")
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

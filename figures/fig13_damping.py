@@ -47,9 +47,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

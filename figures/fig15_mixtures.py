@@ -24,14 +24,10 @@ def make_figure(paths):
     plotted, _ = sm_panels.overlay(ax, found, CASES, ["sigma1", "epsv"], label=sm_panels.strength_label(STUDY, CASES))
     sm_panels.panel_title(ax[0], "A")
     sm_panels.panel_title(ax[1], "B")
-    fig.tight_layout()
-    y = sm_panels.legend_below(fig, ax[0], ncol=1)
-    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted], y=y)
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted, legend_ax=ax[0], ncol=1)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
+import style  # noqa: E402
 
 STUDY = "shape_mixture"
 PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]
@@ -17,8 +18,7 @@ def make_figure(paths):
     return sm_panels.case_panels_figure(paths, STUDY, PANELS, sm_panels.kinetic_panel)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -50,13 +50,10 @@ def make_figure(paths):
         ax[1].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
     for a, letter in zip(ax, "ABC"):
         sm_panels.panel_title(a, letter)
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
+import style  # noqa: E402
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]
@@ -18,8 +19,7 @@ def make_figure(paths):
     return sm_panels.coordination_figure(paths, STUDY, CASES)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -47,13 +47,10 @@ def make_figure(paths):
         ax.legend(fontsize=6)
     else:
         style.no_data(ax)
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

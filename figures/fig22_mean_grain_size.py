@@ -10,6 +10,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sm_panels  # noqa: E402
+import style  # noqa: E402
 
 STUDY = "mean_grain_size"
 CASES = [
@@ -23,8 +24,7 @@ def make_figure(paths):
     return sm_panels.stress_and_volume_figure(paths, STUDY, CASES)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

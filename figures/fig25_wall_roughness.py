@@ -26,13 +26,10 @@ def make_figure(paths):
     ax.plot([], [], color="0.4", ls="--", lw=0.7, label=r"paper $\phi_{max}$")
     ax.plot([], [], color="0.4", ls=":", lw=0.7, label=r"paper $\phi_{cr}$")
     ax.legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted])
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

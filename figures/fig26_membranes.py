@@ -32,14 +32,10 @@ def make_figure(paths):
     ax[1].plot([], [], color="0.4", ls=":", lw=0.7, label=r"paper $\phi_{cr}$")
     for a, letter in zip(ax, "ABC"):
         sm_panels.panel_title(a, letter)
-    fig.tight_layout()
-    y = sm_panels.legend_below(fig, ax[1])
-    sm_panels.geometry_note(fig, [(letter, STUDY, c, p) for letter, c, p in plotted], y=y)
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted, legend_ax=ax[1])
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -57,8 +57,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -68,14 +68,6 @@ FRONT_SIDE = 2  # -y: the side facing the default camera (azim -60 deg)
 # --------------------------------------------------------------------------- runs and cases
 
 
-def figure_main(doc, make_figure, argv=None):
-    """The command line of every script: ``script -o OUT.png RESULT.h5 ...``."""
-    a = style.figure_arguments(doc, argv)
-    fig = make_figure(a.results)
-    style.save(fig, a.output)
-    plt.close(fig)
-
-
 @functools.lru_cache(maxsize=64)
 def _curves(path):
     return style.loading_curves(path)
@@ -151,6 +143,16 @@ def geometry_note(fig, plotted, y=-0.02):
         fig.text(0.0, y, "runs shrunk at this scale: " + text, fontsize=6, color="0.35", ha="left", va="top", wrap=True)
 
 
+def finish(fig, study, plotted, legend_ax=None, ncol=2):
+    """Lay the figure out, put the legend of `legend_ax` under it (if given;
+    see legend_below) and then the geometry note of the plotted cases
+    [(letter, case, path)] of `study`; returns fig."""
+    fig.tight_layout()
+    y = -0.02 if legend_ax is None else legend_below(fig, legend_ax, ncol=ncol)
+    geometry_note(fig, [(letter, study, c, p) for letter, c, p in plotted], y=y)
+    return fig
+
+
 def mark_missing(ax, missing):
     """Say which cases the current scale does not run (all of them: style.no_data)."""
     if missing:
@@ -166,6 +168,18 @@ def mark_missing(ax, missing):
         )
 
 
+def _found(found, cases, missing):
+    """(colour, case, letter, text, path) of each of `cases` [(case, letter, text)]
+    that is in `found` {case: path}, in order; the colour is the case's place in
+    `cases`. The letters of the others are appended to `missing`."""
+    for i, (case, letter, text) in enumerate(cases):
+        path = found.get(case)
+        if path is None:
+            missing.append(letter)
+        else:
+            yield COLOURS[i % len(COLOURS)], case, letter, text, path
+
+
 def overlay(axes, found, cases, quantities, label=None):
     """Curves of several cases, one per case, on each of `axes` (one per quantity
     of style.loading_curves: 'sigma1', 'epsv', 'phi' against eps1).
@@ -175,15 +189,11 @@ def overlay(axes, found, cases, quantities, label=None):
     Returns (plotted [(letter, case, path)], missing letters).
     """
     plotted, missing = [], []
-    for i, (case, letter, text) in enumerate(cases):
-        path = found.get(case)
-        if path is None:
-            missing.append(letter)
-            continue
+    for colour, case, letter, text, path in _found(found, cases, missing):
         c = curves(path)
         lab = label(case, path) if label else f"{letter}: {text}"
         for ax, q in zip(axes, quantities):
-            ax.plot(c["eps1"], c[q], color=COLOURS[i % len(COLOURS)], lw=0.9, label=lab, gid=case)
+            ax.plot(c["eps1"], c[q], color=colour, lw=0.9, label=lab, gid=case)
         plotted.append((letter, case, path))
     for ax, q in zip(axes, quantities):
         ax.set_xlabel(LABEL["eps1"])
@@ -198,13 +208,9 @@ def overlay(axes, found, cases, quantities, label=None):
 def series_overlay(ax, found, cases, key, ylabel):
     """One loading-stage series of /series (e.g. 'coordination') per case against eps1 [%]."""
     plotted, missing = [], []
-    for i, (case, letter, text) in enumerate(cases):
-        path = found.get(case)
-        if path is None:
-            missing.append(letter)
-            continue
+    for colour, case, letter, text, path in _found(found, cases, missing):
         s = results.load_loading(path)
-        ax.plot(100 * s["eps1"], s[key], color=COLOURS[i % len(COLOURS)], lw=0.9, label=f"{letter}: {text}", gid=case)
+        ax.plot(100 * s["eps1"], s[key], color=colour, lw=0.9, label=f"{letter}: {text}", gid=case)
         plotted.append((letter, case, path))
     ax.set_xlabel(LABEL["eps1"])
     ax.set_ylabel(ylabel)
@@ -525,9 +531,7 @@ def stress_and_volume_figure(paths, study, cases):
     panel_title(ax[1], "B")
     if plotted:
         ax[0].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
-    fig.tight_layout()
-    geometry_note(fig, [(letter, study, c, p) for letter, c, p in plotted])
-    return fig
+    return finish(fig, study, plotted)
 
 
 def case_panels_figure(paths, study, panels, draw):
@@ -543,6 +547,4 @@ def coordination_figure(paths, study, cases):
     found = style.by_case(paths, study)
     fig, ax = plt.subplots(figsize=(3.6, 2.8))
     plotted, _ = series_overlay(ax, found, cases, "coordination", "coordination number Z [-]")
-    fig.tight_layout()
-    geometry_note(fig, [(letter, study, c, p) for letter, c, p in plotted])
-    return fig
+    return finish(fig, study, plotted)

@@ -51,6 +51,19 @@ def figure_arguments(doc, argv=None):
     return p.parse_args(argv)
 
 
+def command(doc, make_figure):
+    """The `main(argv=None)` of a run-fed figure script: ``script -o OUT.png
+    RESULT.h5 ...`` draws make_figure(results) and saves it (style.save)."""
+
+    def main(argv=None):
+        a = figure_arguments(doc, argv)
+        fig = make_figure(a.results)
+        save(fig, a.output)
+        plt.close(fig)
+
+    return main
+
+
 def study_case(path):
     """(study, case) of results/<scale>/<study>/<case>/result.h5."""
     p = Path(path)

@@ -174,11 +174,18 @@ def _check_root(f, out: list[str]) -> None:
         out.append(f"/: root attribute 'status' is '{status}', expected 'complete'")
 
 
+def _group(f, name, out: list[str]):
+    """The root group `name`, or None after noting that it is missing."""
+    if name not in f or not isinstance(f[name], h5py.Group):
+        out.append(f"/{name}: missing group")
+        return None
+    return f[name]
+
+
 def _check_series(f, out: list[str]) -> None:
-    if "series" not in f or not isinstance(f["series"], h5py.Group):
-        out.append("/series: missing group")
+    group = _group(f, "series", out)
+    if group is None:
         return
-    group = f["series"]
     for name in SERIES_UNITS:
         if name not in group:
             out.append(f"/series/{name}: missing dataset")
@@ -263,10 +270,9 @@ def _check_snapshot(group, where: str, out: list[str]) -> None:
 
 
 def _check_snapshots(f, out: list[str]) -> None:
-    if "snapshots" not in f or not isinstance(f["snapshots"], h5py.Group):
-        out.append("/snapshots: missing group")
+    group = _group(f, "snapshots", out)
+    if group is None:
         return
-    group = f["snapshots"]
     names = list(group)
     odd = [n for n in names if not n.isdigit()]
     if odd:

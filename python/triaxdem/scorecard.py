@@ -79,7 +79,6 @@ ENERGY_RATE_SMOOTHING = 0.01  # energies smoothed over 1 % strain before a rate
 DISSIPATION_SHARE = 0.9  # eps1_dissipation_dominant
 MAP_STRAIN = 0.25  # void_ratio_midsection_min/max
 LATE_MAP_STRAIN = 0.15  # std_void_ratio_midsection_late
-WAVE_DENSITY = 2600.0  # kg/m3, for youngs_modulus_wave
 
 STATUS_HOLDS, STATUS_FAILS, STATUS_UNCHECKABLE = "holds", "fails", "not checkable"
 NO_RUN = "case not run at this scale"
@@ -464,11 +463,17 @@ def _phi_cr(run, q):
     return analysis.residual_friction(run.eps1, run.phi, LATE_WINDOW)
 
 
-def _psi_curve(run, q):
+def _measured(q, fn, *args):
+    """fn(*args); a ValueError of the analysis (too few samples, no loop, ...)
+    becomes NotMeasurable(q, its message)."""
     try:
-        return analysis.dilatancy_curve(run.eps1, run.rows["epsv"])
+        return fn(*args)
     except ValueError as err:
         raise NotMeasurable(q, str(err)) from None
+
+
+def _psi_curve(run, q):
+    return _measured(q, analysis.dilatancy_curve, run.eps1, run.rows["epsv"])
 
 
 @_scalar("psi_max")
@@ -509,10 +514,7 @@ def _phi_fluctuation(run, q):
 @_scalar("youngs_modulus", "youngs_modulus_loading")
 def _youngs(run, q):
     run.need(q, analysis.INITIAL_RANGE[1], "the initial range 0–0.7 % needs")
-    try:
-        return analysis.youngs_modulus_loading(run.eps1, run.rows["sigma1"], run.sigma3) / 1e6
-    except ValueError as err:
-        raise NotMeasurable(q, str(err)) from None
+    return _measured(q, analysis.youngs_modulus_loading, run.eps1, run.rows["sigma1"], run.sigma3) / 1e6
 
 
 @_scalar("youngs_modulus_unload_reload")
@@ -531,10 +533,7 @@ def _youngs_ur(run, q):
 @_scalar("poisson_ratio")
 def _poisson(run, q):
     run.need(q, analysis.INITIAL_RANGE[1], "the initial range 0–0.7 % needs")
-    try:
-        return analysis.poisson_ratio(run.eps1, run.rows["epsv"])
-    except ValueError as err:
-        raise NotMeasurable(q, str(err)) from None
+    return _measured(q, analysis.poisson_ratio, run.eps1, run.rows["epsv"])
 
 
 @_scalar("coordination_start")
@@ -712,11 +711,6 @@ NOT_FROM_RUNS = {
     "void_ratio_min": _REAL_SAND,
     "void_ratio_max": _REAL_SAND,
 }
-
-
-def wave_modulus(wave_speed, poisson, density=WAVE_DENSITY):
-    """E = v²·ρ·(1 + ν)(1 − 2ν)/(1 − ν) in MPa (v in m/s, ρ in kg/m³)."""
-    return wave_speed**2 * density * (1 + poisson) * (1 - 2 * poisson) / (1 - poisson) / 1e6
 
 
 _RUNS = {}

@@ -31,23 +31,14 @@ def test_every_figure_and_table_is_a_target_of_the_workflow(workflow_dir):
     assert not missing, missing
 
 
+def dry_run(workflow_dir, target, scale, cores):
+    """`snakemake -n --forceall` of one target at one scale (the plan, nothing runs)."""
+    cmd = [str(SNAKEMAKE), "-n", "--forceall", "--ignore-incomplete", "--cores", str(cores), target]
+    return subprocess.run([*cmd, "--config", f"scale={scale}"], cwd=workflow_dir, capture_output=True, text=True)
+
+
 def test_table1_dry_run_plans_the_shape_table(workflow_dir):
-    r = subprocess.run(
-        [
-            str(SNAKEMAKE),
-            "-n",
-            "--forceall",
-            "--ignore-incomplete",
-            "--cores",
-            "1",
-            "table1",
-            "--config",
-            "scale=smoke",
-        ],
-        cwd=workflow_dir,
-        capture_output=True,
-        text=True,
-    )
+    r = dry_run(workflow_dir, "table1", "smoke", 1)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
 
@@ -59,22 +50,7 @@ def test_snakemake_lint_passes(workflow_dir):
 
 def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
     for scale in ("smoke", "fast", "paper"):
-        r = subprocess.run(
-            [
-                str(SNAKEMAKE),
-                "-n",
-                "--forceall",
-                "--ignore-incomplete",
-                "--cores",
-                "2",
-                "all",
-                "--config",
-                f"scale={scale}",
-            ],
-            cwd=workflow_dir,
-            capture_output=True,
-            text=True,
-        )
+        r = dry_run(workflow_dir, "all", scale, 2)
         assert r.returncode == 0, (scale, (r.stdout + r.stderr)[-2000:])
         for path in sorted((REPO / "studies").glob("*.yaml")):
             if path.stem == "base_sets":
