@@ -5,17 +5,13 @@ strain rates of energies, snapshot choice, the scene parameters of a run and
 the paper's reference numbers (data-reference/paper_numbers.csv)."""
 
 import csv
-import sys
-from pathlib import Path
 
 import numpy as np
 import yaml
+from matplotlib.lines import Line2D
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from style import analysis, results  # noqa: E402
+import style
+from style import analysis, results
 
 #: The initial void ratio each case of studies/void_ratio.yaml prepares for.
 E0 = {"dense": 0.53, "loose": 0.79}

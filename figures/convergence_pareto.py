@@ -18,8 +18,9 @@ import csv
 from pathlib import Path
 
 import numpy as np
-import style
 import yaml
+
+import style
 from style import analysis, plt, results
 
 COLUMNS = [

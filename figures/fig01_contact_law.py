@@ -6,16 +6,12 @@ rotation through the rolling cap (set SM: Ec = 0.3 GPa, nu_c = 0.3, mu = 18 deg,
 beta = 0.7, eta = 0.4, two spheres of R = 2.5 mm)."""
 
 import argparse
-import sys
-from pathlib import Path
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import style
+from style import plt
 
 
 def main(argv=None):

@@ -9,16 +9,11 @@ angles as slope segments, and a box sets each one against the run's own value.
 The Wu (1992) experiment curves (c, d of the paper) are not data of this
 project; only its scalar numbers appear in the boxes."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, analysis, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, analysis, plt
 
 STUDY = "void_ratio"
 ORDER = [("loose", "a"), ("dense", "b")]

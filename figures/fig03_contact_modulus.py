@@ -7,16 +7,11 @@ analysis.youngs_modulus_loading) and the mean unload-reload modulus
 63 MPa. (B) sigma_1 against epsilon_1 for the contact modulus (a) Ec = 3 GPa,
 (b) 0.3 GPa and (c) 0.03 GPa (study contact_modulus)."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, analysis, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, analysis, plt
 
 CYCLE = ("unload_reload", "cycle")
 MODULUS_ORDER = [

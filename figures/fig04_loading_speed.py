@@ -4,14 +4,9 @@ epsilon_1 for the dense six-sphere-cluster specimen (set C6, e0 = 0.53):
 The legend gives each run's inertial number I (root attribute
 inertial_number), the measure of how quasi-static the loading is."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt, results  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt, results
 
 STUDY = "loading_speed"
 ORDER = [

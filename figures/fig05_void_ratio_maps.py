@@ -11,16 +11,11 @@ centre, inside the grey outline of the specimen (x horizontal, z vertical).
 The paper's range of the map at 25 % and the strain beyond which the dense
 scatter stays above the loose one are drawn in (C)."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, analysis, plt, results  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, analysis, plt, results
 
 STUDY = "void_ratio"
 ROWS = [("loose", "A", "a"), ("dense", "B", "b")]  # map row, letter of the curve in (C)

@@ -10,18 +10,13 @@ for 10-20 N and yellow below 10 N, thinner. The line under each map counts
 the drawn and the red contacts and sets the specimen's grain-grain contact
 count (series n_contacts) beside the paper's."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import analysis, plt, results  # noqa: E402
+import c6_panels as P
+import style
+from style import analysis, plt, results
 
 STUDY = "void_ratio"
 ROWS = [("loose", "A"), ("dense", "B")]

@@ -6,14 +6,9 @@ values at the start of loading (coordination_start, at epsilon_1 = 0) and at
 its end (coordination_end, the mean over 25-30 %) are drawn as markers with
 their tolerance."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt, results  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt, results
 
 STUDY = "void_ratio"
 ORDER = [("dense", "a"), ("loose", "b")]

@@ -7,17 +7,12 @@ x and z components of its displacement_fluctuation: the displacement over
 the snapshot's fluctuation_steps time steps minus the affine part of the
 homogeneous strain. Both panels share one arrow scale (the key)."""
 
-import sys
-from pathlib import Path
-
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import plt, results  # noqa: E402
+import c6_panels as P
+import style
+from style import plt, results
 
 STUDY = "void_ratio"
 ORDER = [("loose", "a"), ("dense", "b")]

@@ -9,16 +9,11 @@ dense (e0 = 0.53) and (B) the loose (e0 = 0.79; the paper's caption says
 zooms the energy axis onto the three small terms. Every term is measured
 from the start of loading, so all start at 0 at epsilon_1 = 0."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]

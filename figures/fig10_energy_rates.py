@@ -7,14 +7,9 @@ says 0.76) specimen of study void_ratio. Each rate is the least-squares slope
 over a sliding window of 1 % strain (c6_panels.rate), with epsilon_1 as a
 fraction, so a rate is in J per unit strain."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]

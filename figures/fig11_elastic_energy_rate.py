@@ -5,16 +5,11 @@ specimens (set C6): (a) loose, e0 = 0.79, (b) dense, e0 = 0.53 (study
 void_ratio). The curve runs in the order of loading; dots mark
 epsilon_1 = 1, 5 and 10 % on it."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("loose", "a"), ("dense", "b")]

@@ -6,16 +6,11 @@ E_kin_trans; the state itself, not measured from the start of loading).
 The legend gives the ratio of the mean translational to the mean rotational
 energy over epsilon_1 = 1-30 % (ek_trans_over_rot) beside the paper's value."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]

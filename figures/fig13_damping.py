@@ -6,16 +6,11 @@ damping work of the preparation is not part of the test). A second panel
 (not in the paper) gives Dn as a share of the total energy
 E = Ee + Ek + Dp + Dn of the same run, from epsilon_1 = 0.5 % on."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "damping"
 ORDER = [("a0p01", "a", 0.01), ("a0p04", "b", 0.04), ("a0p08", "c", 0.08), ("a0p20", "d", 0.20), ("a0p50", "e", 0.50)]

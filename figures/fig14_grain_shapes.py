@@ -4,16 +4,12 @@ frame), grouped as the mixtures A, B and C, with their computed (a, c1, c2).
 Reads the HDF5 of `triax shapes -o`."""
 
 import argparse
-import sys
-from pathlib import Path
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import style
+from style import plt
 
 
 def draw_cluster(ax, centres, radii, n=16):

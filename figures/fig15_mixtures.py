@@ -5,14 +5,9 @@ mixtures A, B, C (study shape_mixture). Each legend entry gives the run's
 peak friction angle and dilatancy angle beside the paper's. The paper's
 experimental curve d is not drawn (the paper gives no table of it)."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "shape_mixture"
 CASES = [("A", "a", "mixture A"), ("B", "b", "mixture B"), ("C", "c", "mixture C")]

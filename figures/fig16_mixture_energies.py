@@ -4,13 +4,8 @@ curves a total energy E = Ee + Ek + Dp + Dn, b plastic dissipation Dp,
 c normal elastic energy En^e, d tangential elastic energy Es^e, e damping
 dissipation Dn against epsilon_1, all counted from the start of loading."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "shape_mixture"
 PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]

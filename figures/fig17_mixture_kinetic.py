@@ -2,13 +2,8 @@
 mixtures (A), (B) and (C) (study shape_mixture): curve a rotational, curve b
 translational kinetic energy against epsilon_1."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "shape_mixture"
 PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]

@@ -4,16 +4,11 @@ study realisations, seeds 1-5). A box gives the scatter of the peak friction
 angle and of the strain at the peak over the runs shown, beside the paper's
 (up to 2 deg and 10 %)."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "realisations"
 CASES = [(f"seed{i}", str(i), f"realisation {i}") for i in range(1, 6)]

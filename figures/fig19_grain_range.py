@@ -5,16 +5,10 @@ by number, dashed), (B) sigma_1 and (C) epsilon_v against epsilon_1; curves
 a 3.75-6.25 mm, b 2.5-7.5 mm, c 1.5-8.5 mm. The paper's experimental curve d
 is not drawn (the paper gives no table of it)."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
-
-from triaxdem import results  # noqa: E402
+import sm_panels
+import style
+from style import plt
+from triaxdem import results
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]

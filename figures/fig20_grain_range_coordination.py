@@ -3,13 +3,8 @@ contacts over the grains) against epsilon_1 for the three grain size ranges
 at d50 = 5 mm (SM; study grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm,
 c 1.5-8.5 mm."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]

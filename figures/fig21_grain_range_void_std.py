@@ -6,14 +6,9 @@ grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm, c 1.5-8.5 mm. A dotted
 line marks the strain beyond which the paper finds the widest range c the
 most scattered (10 %)."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import sm_panels
+import style
+from style import LABEL, plt
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]

@@ -4,13 +4,8 @@ epsilon_1: curves a d50 = 2.5 mm (1.25-3.75 mm), b d50 = 5 mm (2.5-7.5 mm),
 c d50 = 10 mm (5-15 mm). The paper's experimental curve d is not drawn (the
 paper gives no table of it)."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "mean_grain_size"
 CASES = [

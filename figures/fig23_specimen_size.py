@@ -2,13 +2,8 @@
 d50 = 5 mm; study specimen_size) on (A) sigma_1 and (B) epsilon_v against
 epsilon_1: curve a 10 x 10 x 10 cm3, curve b 5 x 5 x 5 cm3."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "specimen_size"
 CASES = [("cube_10cm", "a", "10×10×10 cm³"), ("cube_5cm", "b", "5×5×5 cm³")]

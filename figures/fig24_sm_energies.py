@@ -13,14 +13,10 @@ the identical base cases grain_range/base, mean_grain_size/d50_5mm,
 specimen_size/cube_10cm; (B) grain_range/wide; (C) mean_grain_size/d50_2p5mm;
 (D) specimen_size/cube_5cm."""
 
-import sys
 from functools import partial
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 #: Panel letter -> (title, candidate (study, case) in order of preference).
 PANELS = {

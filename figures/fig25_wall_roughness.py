@@ -4,14 +4,9 @@ contact moments; study wall_roughness): curve a rough platens (wall friction
 18 deg), curve b smooth platens (0 deg). Dashed and dotted lines in the
 case's colour mark the paper's phi_max and phi_cr of that case."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "wall_roughness"
 CASES = [("rough", "a", "rough platens (18°)"), ("smooth", "b", "smooth platens (0°)")]

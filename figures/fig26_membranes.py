@@ -7,14 +7,9 @@ phi_max and phi_cr. The paper's experimental curve c is not drawn (the paper
 gives no table of it). The solver has no membranes yet, so this script is
 tested on synthetic result files."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "membranes"
 CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]

@@ -3,13 +3,8 @@ epsilon_1 with flexible membranes (curve a) and rigid lateral walls (curve b)
 (SM spheres with contact moments; study membranes). The solver has no
 membranes yet, so this script is tested on synthetic result files."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "membranes"
 CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]

@@ -9,16 +9,10 @@ drawn from its grains alone. Study membranes, case membranes (or else the
 first run given). The solver has no membranes yet, so this script is tested
 on synthetic result files."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
-
-from triaxdem import results  # noqa: E402
+import sm_panels
+import style
+from style import plt
+from triaxdem import results
 
 STUDY = "membranes"
 TARGET_STRAIN = 0.30

@@ -29,19 +29,15 @@ from __future__ import annotations
 
 import csv
 import functools
-import sys
 from pathlib import Path
 
 import h5py
 import numpy as np
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
-
-from triaxdem import analysis, results  # noqa: E402
+import style
+from style import LABEL, plt
+from triaxdem import analysis, results
 
 REPO = Path(__file__).resolve().parents[1]
 STUDIES_DIR = REPO / "studies"

@@ -3,16 +3,11 @@ against epsilon_1 for each of its runs (not a figure of the paper; the paper's
 figures have their own scripts)."""
 
 import argparse
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
-
-from triaxdem import analysis, results  # noqa: E402
+import style
+from style import LABEL, plt
+from triaxdem import analysis, results
 
 
 def main(argv=None):

@@ -1,9 +1,14 @@
 """Shared look of every figure: the paper's axes (sigma_1 in MPa, strains in %)."""
 
+import argparse
+from pathlib import Path
+
 import matplotlib
 
+from triaxdem import analysis, results
+
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 plt.rcParams.update(
     {
@@ -32,13 +37,6 @@ def save(fig, png_path):
 
 
 # ---------------------------------------------------------------- shared by the figure scripts
-import argparse  # noqa: E402
-import sys  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from triaxdem import analysis, results  # noqa: E402
-
 REFERENCE_DIR = Path(__file__).resolve().parents[1] / "data-reference"
 
 

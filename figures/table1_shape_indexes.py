@@ -4,16 +4,12 @@ the six-sphere cluster C6 and the mixtures A-C, computed by the solver
 
 import argparse
 import csv
-import sys
-from pathlib import Path
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import style
+from style import plt
 
 
 def rows(library):

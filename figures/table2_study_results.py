@@ -17,15 +17,11 @@ writes the PNG, a PDF and a CSV beside it.
 """
 
 import csv
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import plt  # noqa: E402
-
-from triaxdem import results, scorecard  # noqa: E402
+import style
+from style import plt
+from triaxdem import results, scorecard
 
 #: (CSV column, table header, scorecard quantity, format of the table cell)
 MEASURED = [

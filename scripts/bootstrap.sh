@@ -3,7 +3,12 @@
 #
 #   1. Debian packages needed to build the C++ solver (apt, only if missing).
 #   2. A Python virtual environment at <repo>/.venv built from
-#      <repo>/requirements.txt (pip runs only when requirements.txt changed).
+#      <repo>/requirements.txt, a lock with hashes compiled from
+#      requirements.in (pip runs only when requirements.txt changed).
+#   3. The `triaxdem` package (python/triaxdem, pyproject.toml) installed
+#      editable into that venv, without dependencies (requirements.txt holds
+#      them); pip runs only when pyproject.toml changed or the venv's triaxdem
+#      is not this checkout's.
 #
 # Idempotent; a second run with nothing to do takes well under a second.
 # Works from any cwd.
@@ -21,6 +26,7 @@ REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$REPO_ROOT/.venv"
 REQS="$REPO_ROOT/requirements.txt"
 STAMP="$VENV/.requirements.sha256"
+PKG_STAMP="$VENV/.triaxdem.sha256"
 PYTHON="${TRIAX_PYTHON:-python3}"
 
 APT_PACKAGES=(
@@ -90,30 +96,50 @@ fi
 
 if [[ -x "$VENV/bin/python" && -f "$STAMP" && "$(cat "$STAMP")" == "$REQS_SHA" ]]; then
   log "venv up to date ($VENV, requirements sha256 ${REQS_SHA:0:12})"
-  exit 0
-fi
-
-if [[ ! -x "$VENV/bin/python" ]]; then
-  # Debian's system python ships venv/ensurepip separately (python3-venv).
-  if ! "$PYTHON" -c 'import venv, ensurepip' >/dev/null 2>&1; then
-    log "'$PYTHON -m venv' is unavailable; python3-venv is needed"
-    apt_install python3-venv
-  fi
-  log "creating venv at $VENV with $("$PYTHON" --version 2>&1)"
-  if ! "$PYTHON" -m venv "$VENV"; then
-    rm -rf "$VENV"
-    if [[ "$(missing_debs python3-venv)" == "python3-venv" ]]; then
+else
+  if [[ ! -x "$VENV/bin/python" ]]; then
+    # Debian's system python ships venv/ensurepip separately (python3-venv).
+    if ! "$PYTHON" -c 'import venv, ensurepip' >/dev/null 2>&1; then
+      log "'$PYTHON -m venv' is unavailable; python3-venv is needed"
       apt_install python3-venv
-      "$PYTHON" -m venv "$VENV" || { rm -rf "$VENV"; die "'$PYTHON -m venv' failed"; }
-    else
-      die "'$PYTHON -m venv $VENV' failed"
+    fi
+    log "creating venv at $VENV with $("$PYTHON" --version 2>&1)"
+    if ! "$PYTHON" -m venv "$VENV"; then
+      rm -rf "$VENV"
+      if [[ "$(missing_debs python3-venv)" == "python3-venv" ]]; then
+        apt_install python3-venv
+        "$PYTHON" -m venv "$VENV" || { rm -rf "$VENV"; die "'$PYTHON -m venv' failed"; }
+      else
+        die "'$PYTHON -m venv $VENV' failed"
+      fi
     fi
   fi
+  log "installing Python requirements (requirements.txt changed or new venv)"
+  rm -f "$STAMP" "$PKG_STAMP"
+  # requirements.txt is a lock (pip-compile from requirements.in): every
+  # package, pip and setuptools included, pinned with its hashes.
+  "$VENV/bin/python" -m pip install --no-input --require-hashes -r "$REQS"
+  printf '%s\n' "$REQS_SHA" > "$STAMP"
+  log "venv ready: $("$VENV/bin/python" --version 2>&1), snakemake $("$VENV/bin/snakemake" --version 2>/dev/null || echo '?')"
 fi
 
-log "installing Python requirements (requirements.txt changed or new venv)"
-rm -f "$STAMP"
-"$VENV/bin/python" -m pip install --no-input --quiet --upgrade pip
-"$VENV/bin/python" -m pip install --no-input -r "$REQS"
-printf '%s\n' "$REQS_SHA" > "$STAMP"
-log "venv ready: $("$VENV/bin/python" --version 2>&1), snakemake $("$VENV/bin/snakemake" --version 2>/dev/null || echo '?')"
+# ------------------------------------------------------------ 3. triaxdem ---
+# Editable: the venv's triaxdem is python/triaxdem of this checkout, so a
+# change to its code needs no reinstall; only pyproject.toml (its metadata)
+# does. Checked from / with no PYTHONPATH, so that only the install counts.
+PKG_SHA="$(sha256sum "$REPO_ROOT/pyproject.toml" | cut -d' ' -f1)"
+installed_at() {
+  (cd / && env -u PYTHONPATH "$VENV/bin/python" -c 'import triaxdem; print(triaxdem.__file__)' 2>/dev/null) || true
+}
+if [[ -f "$PKG_STAMP" && "$(cat "$PKG_STAMP")" == "$PKG_SHA" \
+      && "$(installed_at)" == "$REPO_ROOT/python/triaxdem/__init__.py" ]]; then
+  log "triaxdem up to date (editable from $REPO_ROOT/python)"
+else
+  log "installing triaxdem (editable, from $REPO_ROOT)"
+  rm -f "$PKG_STAMP"
+  "$VENV/bin/python" -m pip install --no-input --quiet --no-deps --no-build-isolation -e "$REPO_ROOT"
+  [[ "$(installed_at)" == "$REPO_ROOT/python/triaxdem/__init__.py" ]] \
+    || die "triaxdem does not import from $REPO_ROOT/python after the install"
+  printf '%s\n' "$PKG_SHA" > "$PKG_STAMP"
+  log "triaxdem installed: $(installed_at)"
+fi

@@ -15,7 +15,8 @@ set(TRIAX_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 set(TRIAX_SMOKE_TESTS python/test_workflow.py python/test_figures_c6.py python/test_figures_sm.py
     python/test_scorecard.py)
 set(TRIAX_PYTEST ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider --durations=8)
-set(TRIAX_PYTEST_ENV "TRIAX_BIN=$<TARGET_FILE:triax>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+# triaxdem is the editable install scripts/bootstrap.sh makes in the venv (no PYTHONPATH).
+set(TRIAX_PYTEST_ENV "TRIAX_BIN=$<TARGET_FILE:triax>;OMP_WAIT_POLICY=PASSIVE")
 set(TRIAX_PYTEST_IGNORE "")
 foreach(t ${TRIAX_SMOKE_TESTS})
   list(APPEND TRIAX_PYTEST_IGNORE "--ignore=${CMAKE_CURRENT_SOURCE_DIR}/${t}")

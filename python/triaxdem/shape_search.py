@@ -12,10 +12,10 @@ random numbers), so a rerun reproduces the numbers; the result is printed
 as the ``SHAPE_PARAMS`` literal that :mod:`triaxdem.shapes` holds, and the
 indexes are re-evaluated at full accuracy.
 
-    PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search            # fit all, print
-    PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search --only b i
-    PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search --report      # stored shapes only
-    PYTHONPATH=python .venv/bin/python -m triaxdem.shape_search --write-yaml solver/shapes/cluster_shapes.yaml
+    .venv/bin/python -m triaxdem.shape_search            # fit all, print
+    .venv/bin/python -m triaxdem.shape_search --only b i
+    .venv/bin/python -m triaxdem.shape_search --report      # stored shapes only
+    .venv/bin/python -m triaxdem.shape_search --write-yaml solver/shapes/cluster_shapes.yaml
 
 ``--write-yaml`` fits nothing: it writes the data file for the C++ solver
 from the geometries already in :mod:`triaxdem.shapes`.

@@ -3,7 +3,7 @@ grains, e0 reached (interior and box), the preparation search, phi_max and its
 strain, phi_cr (if the run reached 30 %), psi, E, nu, coordination at the
 start and end of loading, the worst energy closure and lateral-stress error.
 
-    PYTHONPATH=python .venv/bin/python -m triaxdem.summary result.h5
+    .venv/bin/python -m triaxdem.summary result.h5
 """
 
 import argparse

@@ -1,11 +1,10 @@
-"""Make the ``triaxdem`` package under <repo>/python importable in the tests."""
+"""Shared fixtures. ``triaxdem`` is the package scripts/bootstrap.sh installs
+(editable) into the venv; the figure and workflow scripts the tests import are
+on the path by pyproject.toml's [tool.pytest.ini_options] pythonpath."""
 
-import sys
 from pathlib import Path
 
-PYTHON_DIR = Path(__file__).resolve().parents[2] / "python"
-if str(PYTHON_DIR) not in sys.path:
-    sys.path.insert(0, str(PYTHON_DIR))
+import pytest
 
 
 def pytest_configure(config):
@@ -14,9 +13,6 @@ def pytest_configure(config):
         "slurm: runs the workflow through a real SLURM on localhost "
         "(scripts/slurm_localhost.sh); deselect with -m 'not slurm'",
     )
-
-
-import pytest  # noqa: E402
 
 
 @pytest.fixture(scope="session")

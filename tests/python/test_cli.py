@@ -8,8 +8,8 @@ import time
 import h5py
 import numpy as np
 import pytest
-from cli_helpers import TINY_SCENE, triax, triax_bin, triax_env
 
+from cli_helpers import TINY_SCENE, triax, triax_bin, triax_env
 from triaxdem import results
 
 

@@ -7,6 +7,7 @@ import subprocess
 import h5py
 import numpy as np
 import pytest
+
 from cli_helpers import REPO, triax
 
 EC, NU_C, MU_DEG, BETA, ETA, R = 3.0e8, 0.3, 18.0, 0.7, 0.4, 0.0025

@@ -10,8 +10,8 @@ import subprocess
 import numpy as np
 import pytest
 import yaml
-from cli_helpers import REPO, TINY_SCENE, triax, triax_bin
 
+from cli_helpers import REPO, TINY_SCENE, triax, triax_bin
 from triaxdem import analysis, results
 
 FIGURES = REPO / "figures"
@@ -158,6 +158,7 @@ def test_a_density_scaled_loading_survives_kill_and_resume(tmp_path):
     import time
 
     import h5py
+
     from cli_helpers import triax_env
 
     specimen = tmp_path / "specimen.h5"

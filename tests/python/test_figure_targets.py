@@ -5,6 +5,7 @@ import re
 import subprocess
 
 import yaml
+
 from cli_helpers import REPO
 
 SNAKEMAKE = REPO / ".venv" / "bin" / "snakemake"

@@ -14,12 +14,12 @@ import pytest
 import yaml
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from cli_helpers import REPO  # noqa: E402
-from matplotlib.collections import LineCollection, QuadMesh  # noqa: E402
-from matplotlib.quiver import Quiver  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.collections import LineCollection, QuadMesh
+from matplotlib.quiver import Quiver
 
-from triaxdem import analysis, results  # noqa: E402
+from cli_helpers import REPO
+from triaxdem import analysis, results
 
 FIGURES = REPO / "figures"
 SCRIPTS = [
@@ -40,8 +40,6 @@ SCRIPTS = [
 
 @cache
 def script(name):
-    if str(FIGURES) not in sys.path:
-        sys.path.insert(0, str(FIGURES))
     spec = importlib.util.spec_from_file_location(name, FIGURES / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -12,11 +12,9 @@ import sys
 import h5py
 import numpy as np
 import pytest
+
 from cli_helpers import REPO
-
-sys.path.insert(0, str(REPO / "figures"))
-
-from triaxdem import analysis, results  # noqa: E402
+from triaxdem import analysis, results
 
 # script -> the studies whose smoke results it is given (as the workflow does)
 SCRIPTS = {

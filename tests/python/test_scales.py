@@ -2,14 +2,11 @@
 scaled so every loading runs at an inertial number up to its bound, a case's
 own density scaling is kept, and `paper` leaves the masses alone."""
 
-import sys
-
 import pytest
 import yaml
-from cli_helpers import REPO
 
-sys.path.insert(0, str(REPO / "workflow" / "scripts"))
-from make_scene import compose, density_scaling_for, inertial_number  # noqa: E402
+from cli_helpers import REPO
+from make_scene import compose, density_scaling_for, inertial_number
 
 FAST = yaml.safe_load((REPO / "config/scales/fast.yaml").read_text())
 

@@ -13,8 +13,8 @@ import h5py
 import numpy as np
 import pytest
 import yaml
-from cli_helpers import REPO
 
+from cli_helpers import REPO
 from triaxdem import analysis, profile_time, results
 from triaxdem import scorecard as S
 
@@ -502,7 +502,6 @@ def test_scorecard_cli_on_the_smoke_results(smoke_outputs, tmp_path):
 
 
 def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, tmp_path):
-    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     import make_report
 
     runs = sorted(str(p) for p in smoke_outputs.glob("*/*/result.h5"))

@@ -16,9 +16,9 @@ import subprocess
 from pathlib import Path
 
 import pytest
+
 from cli_helpers import REPO, triax_bin, workflow_copy
 from test_workflow import SNAKEMAKE, runnable_smoke_cases
-
 from triaxdem import results
 
 PROFILE = REPO / "profiles" / "slurm"

@@ -7,8 +7,8 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 import pytest
-from cli_helpers import REPO, run_scene, triax
 
+from cli_helpers import REPO, run_scene, triax
 from triaxdem import analysis, results
 
 SCENE = REPO / "tests" / "data" / "small_dense.yaml"

@@ -7,8 +7,8 @@ import sys
 from pathlib import Path
 
 import yaml
-from cli_helpers import REPO, triax_bin
 
+from cli_helpers import REPO, triax_bin
 from triaxdem import results
 
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
@@ -88,7 +88,6 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
 
 def _composed_scene_groups(scale, runs):
     """Groups of (study, case) whose composed scenes are identical, as the workflow finds them."""
-    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     from make_scene import compose
 
     groups = {}

@@ -9,4 +9,3 @@ dependencies:
   - matplotlib=3.11.2
   - pyyaml=6.0.4
   - scipy=1.17.1
-  - pandas=3.1.2

@@ -9,12 +9,9 @@ The scorecard's tables are also written as CSV beside the page
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-
-from triaxdem import analysis, profile_time, results, scorecard  # noqa: E402
+from triaxdem import analysis, profile_time, results, scorecard
 
 
 def run_row(path: Path, out_dir: Path) -> str:
