@@ -3,18 +3,15 @@ case lookup in the paper's legend order, legends that name the cases a scale
 does not run, the loading-stage energies measured from the start of loading,
 strain rates of energies, snapshot choice, the scene parameters of a run and
 the paper's reference numbers (data-reference/paper_numbers.csv)."""
+
 import csv
-import sys
-from pathlib import Path
 
 import numpy as np
 import yaml
+from matplotlib.lines import Line2D
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import style  # noqa: E402
-from style import analysis, results  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
+import style
+from style import analysis, results
 
 #: The initial void ratio each case of studies/void_ratio.yaml prepares for.
 E0 = {"dense": 0.53, "loose": 0.79}
@@ -35,6 +32,37 @@ def select(paths, study, order):
     """[(case, path or None)] of a study in the given (legend) order."""
     found = style.by_case(paths, study)
     return [(case, found.get(case)) for case in order]
+
+
+def void_ratio_runs(paths, study, order, missing):
+    """(case, letter, label, colour, path) of each void-ratio case of `order`
+    [(case, letter)] that this scale runs, in that order; label is
+    "(letter) e0 = ...", colour the case's. The labels of the cases not run
+    are appended to `missing` (for legend)."""
+    for case, letter in order:
+        path = dict(select(paths, study, [case]))[case]
+        label = f"({letter}) {E0_LABEL[case]}"
+        if path is None:
+            missing.append(label)
+            continue
+        yield case, letter, label, CASE_COLOUR[case], path
+
+
+def paper_marker(ax, x, y, yerr, colour, label, gid, xerr=None, fmt="o"):
+    """One of the paper's values as an open marker with its error bars; the
+    marker's line gets `gid`."""
+    bar = ax.errorbar(
+        x, y, yerr=yerr, xerr=xerr, fmt=fmt, ms=4, mfc="none", color=colour, capsize=2, lw=0.8, label=label
+    )
+    bar[0].set_gid(gid)
+    return bar
+
+
+def finish(fig, ax, missing=(), **kw):
+    """The legend of ax (see legend, `kw` go to it), the layout; returns fig."""
+    legend(ax, missing, **kw)
+    fig.tight_layout()
+    return fig
 
 
 def legend(ax, missing=(), **kw):
@@ -179,6 +207,7 @@ def mid_slab(snapshot, thickness, axis_normal=1):
 def specimen_outline(ax, snapshot, scale=1e3, u=0, v=2):
     """The specimen's section (box walls) as a grey rectangle, in mm."""
     from matplotlib.patches import Rectangle
+
     lo, hi = snapshot["box_min"] * scale, snapshot["box_max"] * scale
     ax.add_patch(Rectangle((lo[u], lo[v]), hi[u] - lo[u], hi[v] - lo[v], fill=False, ec="0.5", lw=0.6))
     ax.set_xlim(lo[u] - 0.03 * (hi[u] - lo[u]), hi[u] + 0.03 * (hi[u] - lo[u]))
@@ -220,5 +249,13 @@ def text_box(ax, lines, loc="lower right"):
     """A small boxed text in a corner of a panel."""
     x, ha = (0.98, "right") if "right" in loc else (0.02, "left")
     y, va = (0.03, "bottom") if "lower" in loc else (0.97, "top")
-    ax.text(x, y, "\n".join(lines), transform=ax.transAxes, ha=ha, va=va, fontsize=5.5,
-            bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9))
+    ax.text(
+        x,
+        y,
+        "\n".join(lines),
+        transform=ax.transAxes,
+        ha=ha,
+        va=va,
+        fontsize=5.5,
+        bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.9),
+    )

@@ -6,19 +6,18 @@ zero for clusters) and (c) dDp/d(epsilon_1) of the plastic dissipation, for
 says 0.76) specimen of study void_ratio. Each rate is the least-squares slope
 over a sliding window of 1 % strain (c6_panels.rate), with epsilon_1 as a
 fraction, so a rate is in J per unit strain."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
-RATES = [("E", "a", r"$dE/d\varepsilon_1$", "k"), ("Ee", "b", r"$dE_e/d\varepsilon_1$", "tab:blue"),
-         ("Dp", "c", r"$dD_p/d\varepsilon_1$", "tab:red")]
+RATES = [
+    ("E", "a", r"$dE/d\varepsilon_1$", "k"),
+    ("Ee", "b", r"$dE_e/d\varepsilon_1$", "tab:blue"),
+    ("Dp", "c", r"$dD_p/d\varepsilon_1$", "tab:red"),
+]
 
 
 def energy_rates(path):
@@ -45,9 +44,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

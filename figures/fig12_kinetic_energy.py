@@ -5,16 +5,12 @@ caption says 0.76) specimen of study void_ratio (series E_kin_rot,
 E_kin_trans; the state itself, not measured from the start of loading).
 The legend gives the ratio of the mean translational to the mean rotational
 energy over epsilon_1 = 1-30 % (ek_trans_over_rot) beside the paper's value."""
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import c6_panels as P  # noqa: E402
-import style  # noqa: E402
-from style import LABEL, plt  # noqa: E402
+import c6_panels as P
+import style
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
@@ -45,9 +41,7 @@ def make_figure(paths):
     return fig
 
 
-def main(argv=None):
-    a = style.figure_arguments(__doc__, argv)
-    style.save(make_figure(a.results), a.output)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -4,14 +4,10 @@ epsilon_v against the vertical strain epsilon_1; curves a, b, c are the
 mixtures A, B, C (study shape_mixture). Each legend entry gives the run's
 peak friction angle and dilatancy angle beside the paper's. The paper's
 experimental curve d is not drawn (the paper gives no table of it)."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "shape_mixture"
 CASES = [("A", "a", "mixture A"), ("B", "b", "mixture B"), ("C", "c", "mixture C")]
@@ -23,14 +19,10 @@ def make_figure(paths):
     plotted, _ = sm_panels.overlay(ax, found, CASES, ["sigma1", "epsv"], label=sm_panels.strength_label(STUDY, CASES))
     sm_panels.panel_title(ax[0], "A")
     sm_panels.panel_title(ax[1], "B")
-    fig.tight_layout()
-    y = sm_panels.legend_below(fig, ax[0], ncol=1)
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted], y=y)
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted, legend_ax=ax[0], ncol=1)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

@@ -3,12 +3,9 @@ and (C) (study shape_mixture, clusters without contact moments), as figure 9:
 curves a total energy E = Ee + Ek + Dp + Dn, b plastic dissipation Dp,
 c normal elastic energy En^e, d tangential elastic energy Es^e, e damping
 dissipation Dn against epsilon_1, all counted from the start of loading."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "shape_mixture"
 PANELS = [("A", "A", "mixture A"), ("B", "B", "mixture B"), ("C", "C", "mixture C")]
@@ -18,8 +15,7 @@ def make_figure(paths):
     return sm_panels.case_panels_figure(paths, STUDY, PANELS, sm_panels.energy_panel)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

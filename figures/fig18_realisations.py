@@ -3,16 +3,12 @@ random realisations of the dense SM specimen (spheres with contact moments;
 study realisations, seeds 1-5). A box gives the scatter of the peak friction
 angle and of the strain at the peak over the runs shown, beside the paper's
 (up to 2 deg and 10 %)."""
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
+import sm_panels
+import style
+from style import plt
 
 STUDY = "realisations"
 CASES = [(f"seed{i}", str(i), f"realisation {i}") for i in range(1, 6)]
@@ -38,17 +34,20 @@ def make_figure(paths):
     if sp is not None:
         p_phi = sm_panels.paper_number(STUDY, "seed1", "phi_max_spread")
         p_eps = sm_panels.paper_number(STUDY, "seed1", "eps1_at_peak_spread")
-        ax.text(0.03, 0.97, f"{sp[2]} runs: φmax range {sp[0]:.1f}° (paper {p_phi:g}°)\n"
-                f"ε1 at peak range {sp[1]:.0f} % of mean (paper {p_eps:g} %)",
-                transform=ax.transAxes, va="top", fontsize=6,
-                bbox=dict(boxstyle="round", fc="white", ec="0.7"))
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
-    return fig
+        ax.text(
+            0.03,
+            0.97,
+            f"{sp[2]} runs: φmax range {sp[0]:.1f}° (paper {p_phi:g}°)\n"
+            f"ε1 at peak range {sp[1]:.0f} % of mean (paper {p_eps:g} %)",
+            transform=ax.transAxes,
+            va="top",
+            fontsize=6,
+            bbox=dict(boxstyle="round", fc="white", ec="0.7"),
+        )
+    return sm_panels.finish(fig, STUDY, plotted)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

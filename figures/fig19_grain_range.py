@@ -4,15 +4,11 @@ the grain radii of each run's first snapshot (percent passing by mass, solid;
 by number, dashed), (B) sigma_1 and (C) epsilon_v against epsilon_1; curves
 a 3.75-6.25 mm, b 2.5-7.5 mm, c 1.5-8.5 mm. The paper's experimental curve d
 is not drawn (the paper gives no table of it)."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
-import style  # noqa: E402
-from style import plt  # noqa: E402
-from triaxdem import results  # noqa: E402
+import sm_panels
+import style
+from style import plt
+from triaxdem import results
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]
@@ -48,13 +44,10 @@ def make_figure(paths):
         ax[1].legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
     for a, letter in zip(ax, "ABC"):
         sm_panels.panel_title(a, letter)
-    fig.tight_layout()
-    sm_panels.geometry_note(fig, [(l, STUDY, c, p) for l, c, p in plotted])
-    return fig
+    return sm_panels.finish(fig, STUDY, plotted)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

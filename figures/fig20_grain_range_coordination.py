@@ -2,12 +2,9 @@
 contacts over the grains) against epsilon_1 for the three grain size ranges
 at d50 = 5 mm (SM; study grain_range): curves a 3.75-6.25 mm, b 2.5-7.5 mm,
 c 1.5-8.5 mm."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "grain_range"
 CASES = [("narrow", "a", "3.75–6.25 mm"), ("base", "b", "2.5–7.5 mm"), ("wide", "c", "1.5–8.5 mm")]
@@ -17,8 +14,7 @@ def make_figure(paths):
     return sm_panels.coordination_figure(paths, STUDY, CASES)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

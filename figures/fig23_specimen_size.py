@@ -1,12 +1,9 @@
 """Figure 23: effect of the specimen size (SM spheres with contact moments,
 d50 = 5 mm; study specimen_size) on (A) sigma_1 and (B) epsilon_v against
 epsilon_1: curve a 10 x 10 x 10 cm3, curve b 5 x 5 x 5 cm3."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "specimen_size"
 CASES = [("cube_10cm", "a", "10×10×10 cm³"), ("cube_5cm", "b", "5×5×5 cm³")]
@@ -16,8 +13,7 @@ def make_figure(paths):
     return sm_panels.stress_and_volume_figure(paths, STUDY, CASES)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

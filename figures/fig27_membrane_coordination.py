@@ -2,12 +2,9 @@
 epsilon_1 with flexible membranes (curve a) and rigid lateral walls (curve b)
 (SM spheres with contact moments; study membranes). The solver has no
 membranes yet, so this script is tested on synthetic result files."""
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import sm_panels  # noqa: E402
+import sm_panels
+import style
 
 STUDY = "membranes"
 CASES = [("membranes", "a", "membranes"), ("rigid", "b", "rigid walls")]
@@ -17,8 +14,7 @@ def make_figure(paths):
     return sm_panels.coordination_figure(paths, STUDY, CASES)
 
 
-def main(argv=None):
-    sm_panels.figure_main(__doc__, make_figure, argv)
+main = style.command(__doc__, make_figure)
 
 
 if __name__ == "__main__":

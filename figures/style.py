@@ -1,18 +1,26 @@
 """Shared look of every figure: the paper's axes (sigma_1 in MPa, strains in %)."""
+
+import argparse
+from pathlib import Path
+
 import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from triaxdem import analysis, results
 
-plt.rcParams.update({
-    "figure.figsize": (7.0, 2.6),
-    "figure.dpi": 120,
-    "font.size": 8,
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "legend.fontsize": 7,
-    "savefig.bbox": "tight",
-})
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+plt.rcParams.update(
+    {
+        "figure.figsize": (7.0, 2.6),
+        "figure.dpi": 120,
+        "font.size": 8,
+        "axes.grid": True,
+        "grid.alpha": 0.3,
+        "legend.fontsize": 7,
+        "savefig.bbox": "tight",
+    }
+)
 
 LABEL = {
     "eps1": r"$\varepsilon_1$ [%]",
@@ -29,13 +37,6 @@ def save(fig, png_path):
 
 
 # ---------------------------------------------------------------- shared by the figure scripts
-import argparse  # noqa: E402
-import sys  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
-from triaxdem import analysis, results  # noqa: E402
-
 REFERENCE_DIR = Path(__file__).resolve().parents[1] / "data-reference"
 
 
@@ -46,6 +47,19 @@ def figure_arguments(doc, argv=None):
     p.add_argument("results", nargs="*", help="result files; study and case are read from their paths")
     p.add_argument("-o", "--output", required=True, help="PNG path (a PDF is written beside it)")
     return p.parse_args(argv)
+
+
+def command(doc, make_figure):
+    """The `main(argv=None)` of a run-fed figure script: ``script -o OUT.png
+    RESULT.h5 ...`` draws make_figure(results) and saves it (style.save)."""
+
+    def main(argv=None):
+        a = figure_arguments(doc, argv)
+        fig = make_figure(a.results)
+        save(fig, a.output)
+        plt.close(fig)
+
+    return main
 
 
 def study_case(path):

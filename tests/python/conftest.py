@@ -1,19 +1,18 @@
-"""Make the ``triaxdem`` package under <repo>/python importable in the tests."""
+"""Shared fixtures. ``triaxdem`` is the package scripts/bootstrap.sh installs
+(editable) into the venv; the figure and workflow scripts the tests import are
+on the path by pyproject.toml's [tool.pytest.ini_options] pythonpath."""
 
-import sys
 from pathlib import Path
 
-PYTHON_DIR = Path(__file__).resolve().parents[2] / "python"
-if str(PYTHON_DIR) not in sys.path:
-    sys.path.insert(0, str(PYTHON_DIR))
+import pytest
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "slurm: runs the workflow through a real SLURM on localhost "
-                                       "(scripts/slurm_localhost.sh); deselect with -m 'not slurm'")
-
-
-import pytest  # noqa: E402
+    config.addinivalue_line(
+        "markers",
+        "slurm: runs the workflow through a real SLURM on localhost "
+        "(scripts/slurm_localhost.sh); deselect with -m 'not slurm'",
+    )
 
 
 @pytest.fixture(scope="session")
@@ -21,9 +20,11 @@ def smoke_outputs():
     """results/smoke of this checkout, made by the workflow's smoke target
     (the first test that asks runs it; later ones find it up to date)."""
     import os
+
     if os.environ.get("TRIAX_SMOKE_RESULTS"):  # development only: reuse a finished smoke directory
         return Path(os.environ["TRIAX_SMOKE_RESULTS"])
     from cli_helpers import snakemake_smoke
+
     r = snakemake_smoke()
     assert r.returncode == 0, r.stderr[-3000:]
     return Path(__file__).resolve().parents[2] / "results" / "smoke"
@@ -33,4 +34,5 @@ def smoke_outputs():
 def workflow_dir(tmp_path_factory):
     """A copy of the workflow for dry runs (cli_helpers.workflow_copy)."""
     from cli_helpers import workflow_copy
+
     return workflow_copy(tmp_path_factory.mktemp("workflow"))
