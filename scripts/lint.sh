@@ -18,7 +18,7 @@ else
   clang-format --dry-run --Werror "${cxx[@]}"
 fi
 echo "lint: clang-format: ${#cxx[@]} C++ files formatted"
-mapfile -t py < <(git ls-files '*.py')
+mapfile -t py < <(git ls-files --cached --others --exclude-standard '*.py')
 ruff=.venv/bin/ruff
 [[ -x "$ruff" ]] || { echo "lint: $ruff not found (scripts/bootstrap.sh installs it from requirements.txt)" >&2; exit 2; }
 if (( fix )); then
