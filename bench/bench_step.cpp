@@ -21,7 +21,7 @@ using namespace triax;
 namespace {
 
 TriaxialScene packing_scene(int grains, const std::string& model) {
-  TriaxialScene s;
+  TriaxialScene s = parse_scene("", "bench_step.cpp");  // the schema defaults
   s.seed = 17;
   s.grains = model;
   s.material.friction_angle_deg = 18;
@@ -61,23 +61,23 @@ TriaxialScene packing_scene(int grains, const std::string& model) {
 }
 
 // A dense packing at the end of preparation (all six walls servo-controlled).
-const TriaxialTest& packing(int grains, const std::string& model = "spheres") {
-  static std::map<std::pair<int, std::string>, TriaxialTest> cache;
+const TriaxialDriver& packing(int grains, const std::string& model = "spheres") {
+  static std::map<std::pair<int, std::string>, TriaxialDriver> cache;
   if (auto it = cache.find({grains, model}); it != cache.end()) return it->second;
   const TriaxialScene scene = packing_scene(grains, model);
-  TriaxialTest test(scene);
+  TriaxialDriver test(scene);
   const std::string file = "bench_packing_" + model + "_" + std::to_string(grains) + ".h5";
   if (std::filesystem::exists(file)) {
     LoadedState st = read_state_file(file);
     test.restore_prepared(st.simulation, st.driver);
   } else {
     test.stop_after_preparation();
-    test.generate();
+    test.start();
     while (test.advance(10000)) {
     }
     write_state_file(file, test, "specimen");
     LoadedState st = read_state_file(file);
-    TriaxialTest fresh(scene);
+    TriaxialDriver fresh(scene);
     fresh.restore_prepared(st.simulation, st.driver);
     test = fresh;
   }

@@ -3,8 +3,8 @@
 
 #include <gsl/gsl_rng.h>
 
+#include "preparation/grid_generator.hpp"
 #include "simulation.hpp"
-#include "specimen/grid_generator.hpp"
 
 namespace triax::testing {
 

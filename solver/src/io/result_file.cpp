@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 #include "hdf5_file.hpp"
 #include "version.hpp"
@@ -84,38 +85,13 @@ void write_series_group(hid_t file, const SeriesRecorder& series) {
 }  // namespace
 
 std::string specimen_key(const TriaxialScene& s) {
-  std::ostringstream o;
-  o.precision(17);
-  const GrainMaterial& m = s.material;
-  o << "seed=" << s.seed << "\nmaterial.contact_modulus_Pa=" << m.contact_modulus_Pa
-    << "\nmaterial.stiffness_ratio=" << m.stiffness_ratio
-    << "\nmaterial.rolling_stiffness_coefficient=" << m.rolling_stiffness_coefficient
-    << "\nmaterial.rolling_limit_coefficient=" << m.rolling_limit_coefficient << "\nmaterial.density_kg_m3="
-    << m.density_kg_m3
-    // Stage 0's alpha (preparation.local_damping, which defaults to
-    // numerics.local_damping): stage 1 and the loading are each run's own.
-    << "\npreparation.local_damping=" << s.preparation_damping
-    << "\nnumerics.time_step_safety_factor=" << s.time_step_safety_factor
-    << "\nnumerics.coordination_bound=" << s.coordination_bound << "\nnumerics.time_step_s=" << s.time_step_s
-    << "\nnumerics.energy=" << s.track_energy << "\nspecimen.grains=" << s.grains << "\nspecimen.side_m=" << s.side_m
-    << "\nspecimen.d_min_m=" << s.d_min_m << "\nspecimen.d_max_m=" << s.d_max_m
-    << "\nspecimen.grid_spacing_m=" << s.grid_spacing_m << "\nspecimen.void_ratio=" << s.void_ratio
-    << "\npreparation.friction_angle_deg=" << s.preparation_friction_deg
-    << "\npreparation.friction_search=" << s.preparation_friction_search
-    << "\npreparation.search_max_friction_deg=" << s.preparation_search_max_deg
-    << "\npreparation.void_ratio_tolerance=" << s.void_ratio_tolerance
-    << "\npreparation.void_ratio_measure=" << s.void_ratio_measure
-    << "\npreparation.wall_speed_m_s=" << s.preparation_wall_speed_m_s << "\npreparation.servo_gain=" << s.servo_gain
-    << "\npreparation.settle_kinetic_ratio=" << s.settle_kinetic_ratio
-    << "\npreparation.settle_void_ratio_change=" << s.settle_void_ratio_change
-    << "\npreparation.settle_window_crossings=" << s.settle_window_crossings
-    << "\npreparation.density_scaling=" << s.preparation_density_scaling
-    << "\npreparation.settle_stress_tolerance=" << s.settle_stress_tolerance
-    << "\ntest.confining_pressure_Pa=" << s.confining_pressure_Pa << "\n";
-  return o.str();
+  std::string out;
+  for (const KeySpec& k : scene_schema())
+    if (k.shapes_specimen) out += k.path + "=" + scene_value_text(s, k.path) + "\n";
+  return out;
 }
 
-void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info) {
+void write_result_file(const std::string& path, const TriaxialDriver& test, const RunInfo& info) {
   write_atomically(path, [&](hid_t f) {
     const Simulation& sim = test.simulation();
     h5::write_attribute(f, "solver_version", std::string(kVersion));
@@ -137,8 +113,8 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
     h5::write_attribute(f, "void_ratio_interior_prepared", test.prepared_void_ratio_interior());
     h5::write_attribute(f, "void_ratio_loading_start", test.loading_start_void_ratio());
     h5::write_attribute(f, "preparation_friction_deg", test.preparation_friction_deg());
-    h5::write_attribute(f, "preparation_search_friction_deg", test.search_log().first);
-    h5::write_attribute(f, "preparation_search_void_ratio", test.search_log().second);
+    h5::write_attribute(f, "preparation_search_friction_deg", test.search_log().friction_deg);
+    h5::write_attribute(f, "preparation_search_void_ratio", test.search_log().void_ratio);
     h5::write_attribute(f, "loading_start_row", test.loading_start_row());
     h5::write_attribute(f, "inertial_number", test.inertial_number());
     h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
@@ -149,11 +125,11 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
   });
 }
 
-void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind, double wall_time_s,
+void write_state_file(const std::string& path, const TriaxialDriver& test, const std::string& kind, double wall_time_s,
                       const std::string& scene_changes) {
   write_atomically(path, [&](hid_t f) {
     const SimulationState st = test.simulation().save_state();
-    const TriaxialTest::DriverState d = test.driver_state();
+    DriverState d = test.driver_state();
     h5::write_attribute(f, "kind", kind);
     h5::write_attribute(f, "wall_time_s", wall_time_s);
     if (!scene_changes.empty()) h5::write_attribute(f, "scene_changes", scene_changes);
@@ -230,29 +206,9 @@ void write_state_file(const std::string& path, const TriaxialTest& test, const s
     h5::write_attribute(g.id(), "step", st.step);
     // driver
     h5::Handle dg = h5::create_group(f, "driver");
-    h5::write_attribute(dg.id(), "reals",
-                        std::vector<double>{static_cast<double>(d.stage),
-                                            d.height0,
-                                            d.volume0,
-                                            d.next_output,
-                                            d.strain_path,
-                                            d.last_eps1,
-                                            d.prepared_void_ratio,
-                                            d.prepared_void_ratio_interior,
-                                            d.loading_void_ratio,
-                                            static_cast<double>(d.loading_start_row),
-                                            static_cast<double>(d.next_snapshot),
-                                            static_cast<double>(d.settle_since_step),
-                                            static_cast<double>(d.unload_phase),
-                                            static_cast<double>(d.grain_count),
-                                            static_cast<double>(d.grid_cells),
-                                            d.grid_spacing,
-                                            d.preparation_friction_deg,
-                                            d.settle_anchor_time,
-                                            d.settle_anchor_void_ratio,
-                                            static_cast<double>(d.settle_void_ratio_steady)});
-    h5::write_attribute(dg.id(), "search_friction_deg", d.search_mu);
-    h5::write_attribute(dg.id(), "search_void_ratio", d.search_e);
+    DriverState::fields(d.scalars, [&](const char* name, auto& value) { h5::write_attribute(dg.id(), name, value); });
+    h5::write_attribute(dg.id(), "search_friction_deg", d.search.friction_deg);
+    h5::write_attribute(dg.id(), "search_void_ratio", d.search.void_ratio);
     write_series_group(f, test.series());
     h5::Handle snaps = h5::create_group(f, "snapshots");
     for (std::size_t k = 0; k < test.snapshots().size(); ++k)
@@ -414,33 +370,22 @@ LoadedState read_state_file(const std::string& path) {
   st.step = h5::read_int_attribute(g.id(), "step");
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
-    const auto r = h5::read_doubles_attribute(dg.id(), "reals");
-    if (r.size() < 17) throw SceneError(path + ": state file of an older solver (driver state incomplete)");
-    TriaxialTest::DriverState& d = out.driver;
-    d.stage = static_cast<int>(r[0]);
-    d.height0 = r[1];
-    d.volume0 = r[2];
-    d.next_output = r[3];
-    d.strain_path = r[4];
-    d.last_eps1 = r[5];
-    d.prepared_void_ratio = r[6];
-    d.prepared_void_ratio_interior = r[7];
-    d.loading_void_ratio = r[8];
-    d.loading_start_row = static_cast<std::int64_t>(r[9]);
-    d.next_snapshot = static_cast<std::int64_t>(r[10]);
-    d.settle_since_step = static_cast<std::int64_t>(r[11]);
-    d.unload_phase = static_cast<int>(r[12]);
-    d.grain_count = static_cast<std::int64_t>(r[13]);
-    d.grid_cells = static_cast<std::int64_t>(r[14]);
-    d.grid_spacing = r[15];
-    d.preparation_friction_deg = r[16];
-    if (r.size() >= 20) {  // the void-ratio settle window (older files: a fresh window)
-      d.settle_anchor_time = r[17];
-      d.settle_anchor_void_ratio = r[18];
-      d.settle_void_ratio_steady = static_cast<int>(r[19]);
-    }
-    d.search_mu = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
-    d.search_e = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
+    DriverState& d = out.driver;
+    auto require = [&](const char* name) {
+      if (H5Aexists(dg.id(), name) <= 0)
+        throw SceneError(path + ": driver state has no attribute '" + std::string(name) + "'");
+    };
+    DriverState::fields(d.scalars, [&](const char* name, auto& value) {
+      require(name);
+      if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, double>)
+        value = h5::read_double_attribute(dg.id(), name);
+      else
+        value = h5::read_int_attribute(dg.id(), name);
+    });
+    require("search_friction_deg");
+    require("search_void_ratio");
+    d.search.friction_deg = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
+    d.search.void_ratio = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
   }
   {
     h5::Handle sg = h5::open_group(f.id(), "series");

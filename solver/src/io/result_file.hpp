@@ -5,12 +5,30 @@
 // half a file.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 
 #include "../laws/contact_law_driver.hpp"
-#include "../specimen/triaxial_test.hpp"
+#include "../triaxial/triaxial_driver.hpp"
 
 namespace triax {
+
+// What a run carries from state file to state file over its processes: the
+// wall time of the earlier processes (kept in every state file) and the scene
+// keys changed when it resumed (triax run --resume-changed).
+class RunHistory {
+ public:
+  double elapsed_s() const {
+    return earlier_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void add_earlier(double s) { earlier_s_ = std::max(earlier_s_, s); }
+  std::string scene_changes;  // "at step N: key: old -> new; ..." joined by " | "; "" if none
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double earlier_s_ = 0;
+};
 
 struct RunInfo {
   double wall_time_s = 0;
@@ -19,14 +37,14 @@ struct RunInfo {
   std::string scene_changes;  // keys changed on resume (triax run --resume-changed); "" if none
 };
 
-void write_result_file(const std::string& path, const TriaxialTest& test, const RunInfo& info);
+void write_result_file(const std::string& path, const TriaxialDriver& test, const RunInfo& info);
 
 // State files: `kind` is "checkpoint" or "specimen".
 // wall_time_s: the run's wall time so far (all its processes), so that a
 // resumed run reports the time of the whole run.
 // scene_changes: the keys changed when the run resumed (kept from file to
 // file; not written when empty).
-void write_state_file(const std::string& path, const TriaxialTest& test, const std::string& kind,
+void write_state_file(const std::string& path, const TriaxialDriver& test, const std::string& kind,
                       double wall_time_s = 0, const std::string& scene_changes = "");
 
 struct LoadedState {
@@ -34,7 +52,7 @@ struct LoadedState {
   double wall_time_s = 0;     // of the run up to this state (0 in files from before it was kept)
   std::string scene_changes;  // "" if the scene was never changed on resume
   SimulationState simulation;
-  TriaxialTest::DriverState driver;
+  DriverState driver;
   SeriesRecorder series;
   std::vector<Snapshot> snapshots;
 };
@@ -53,8 +71,9 @@ void write_contact_law_file(const std::string& path, const ContactLawCurves& cur
 // attributes; /mixtures/<name> with its shapes.
 void write_shape_library_file(const std::string& path, const ShapeLibrary& library);
 
-// The scene keys a prepared specimen depends on, as "key=value" lines; two
-// scenes may share a specimen when these agree.
+// The scene keys a prepared specimen depends on (every key of the schema
+// that shapes_specimen), as "key=value" lines in schema order; two scenes may
+// share a specimen when these agree.
 std::string specimen_key(const TriaxialScene& scene);
 
 }  // namespace triax

@@ -2,17 +2,26 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "../core_types.hpp"
 
 namespace triax {
 
 namespace {
-constexpr double kInf = 1e300;
+// A key that shapes stage 0: part of the specimen key.
+KeySpec shaping(KeySpec k) {
+  k.shapes_specimen = true;
+  return k;
+}
 KeySpec real(std::string path, std::string unit, std::string def, double lo, double hi, std::string meaning,
              bool lo_exclusive = false) {
   KeySpec k{std::move(path), KeyType::real, std::move(unit), std::move(def), lo, hi, std::move(meaning), {},
@@ -23,14 +32,14 @@ KeySpec real(std::string path, std::string unit, std::string def, double lo, dou
 
 const std::vector<KeySpec>& scene_schema() {
   static const std::vector<KeySpec> schema = {
-      {"seed",
-       KeyType::integer,
-       "1",
-       "1",
-       0,
-       4294967295.0,
-       "seed of the GSL random generator (grain sizes); fixes the run",
-       {}},
+      shaping(KeySpec{"seed",
+                      KeyType::integer,
+                      "1",
+                      "1",
+                      0,
+                      4294967295.0,
+                      "seed of the GSL random generator (grain sizes); fixes the run",
+                      {}}),
       {"threads",
        KeyType::integer,
        "1",
@@ -39,27 +48,34 @@ const std::vector<KeySpec>& scene_schema() {
        1024,
        "OpenMP threads; 0 = OMP_NUM_THREADS or all cores. Results do not depend on it",
        {}},
-      real("material.contact_modulus_Pa", "Pa", "3.0e8", 1e3, 1e13, "Ec: Kn = Ec 2RaRb/(Ra+Rb)"),
-      real("material.stiffness_ratio", "1", "0.3", 0, 1, "nu_c = Ks/Kn", true),
+      shaping(real("material.contact_modulus_Pa", "Pa", "3.0e8", 1e3, 1e13, "Ec: Kn = Ec 2RaRb/(Ra+Rb)")),
+      shaping(real("material.stiffness_ratio", "1", "0.3", 0, 1, "nu_c = Ks/Kn", true)),
       real("material.friction_angle_deg", "deg", "30", 0, 89, "mu, inter-particle friction angle during the test"),
-      real("material.rolling_stiffness_coefficient", "1", "0", 0, 100,
-           "beta: Kr = beta Ks Ra Rb; 0 switches contact moments off"),
-      real("material.rolling_limit_coefficient", "1", "0", 0, 10, "eta: |M| <= eta (Ra+Rb)/2 |Fn|"),
-      real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true),
+      shaping(real("material.rolling_stiffness_coefficient", "1", "0", 0, 100,
+                   "beta: Kr = beta Ks Ra Rb; 0 switches contact moments off")),
+      shaping(real("material.rolling_limit_coefficient", "1", "0", 0, 10, "eta: |M| <= eta (Ra+Rb)/2 |Fn|")),
+      shaping(real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true)),
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
-      real("numerics.time_step_safety_factor", "1", "0.3", 0, 2,
-           "dt = factor x critical estimate (see solver/README.md)", true),
-      real("numerics.coordination_bound", "1", "12", 1, 100,
-           "bound on contacts per sphere used by the critical-step estimate"),
+      shaping(real("numerics.time_step_safety_factor", "1", "0.3", 0, 2,
+                   "dt = factor x critical estimate (see solver/README.md)", true)),
+      shaping(real("numerics.coordination_bound", "1", "12", 1, 100,
+                   "bound on contacts per sphere used by the critical-step estimate")),
       real("numerics.max_overlap_fraction", "1", "0.5", 0, 10,
            "an overlap above this fraction of the smaller radius (of the sphere at a wall) stops the run as unstable",
            true),
-      real("numerics.time_step_s", "s", "0", 0, 1, "fixed time step; 0 = from the safety factor"),
+      shaping(real("numerics.time_step_s", "s", "0", 0, 1, "fixed time step; 0 = from the safety factor")),
       real("numerics.skin_fraction", "1", "0.5", 0, 10,
            "Verlet skin as a fraction of the smallest sphere radius, a cluster's smallest member for clusters (speed "
            "only, never results)",
            true),
-      {"numerics.energy", KeyType::boolean, "1", "true", 0, 0, "track plastic and damping dissipation every step", {}},
+      shaping(KeySpec{"numerics.energy",
+                      KeyType::boolean,
+                      "1",
+                      "true",
+                      0,
+                      0,
+                      "track plastic and damping dissipation every step",
+                      {}}),
       {"output.sphere_orientations",
        KeyType::boolean,
        "1",
@@ -68,65 +84,69 @@ const std::vector<KeySpec>& scene_schema() {
        0,
        "integrate the orientation of free spheres (no physics depends on it; off, they stay at identity)",
        {}},
-      {"specimen.grains",
-       KeyType::text,
-       "",
-       "spheres",
-       0,
-       0,
-       "grain model: spheres (with contact moments: model 2), rigid clusters C6, one shape shape_a..shape_i, or a "
-       "mixture (model 1)",
-       {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C", "shape_a", "shape_b", "shape_c", "shape_d", "shape_e",
-        "shape_f", "shape_g", "shape_h", "shape_i"}},
-      real("specimen.side_m", "m", "0.1", 1e-4, 10, "edge of the cubic specimen after preparation", true),
-      real("specimen.d_min_m", "m", "0.0025", 1e-6, 1, "smallest grain diameter (linear grading)", true),
-      real("specimen.d_max_m", "m", "0.0075", 1e-6, 1, "largest grain diameter", true),
-      real("specimen.grid_spacing_m", "m", "0", 0, 1,
-           "spacing of the generation grid; 0 = d_min + d_max (10 mm for 2.5-7.5 mm)"),
-      real("specimen.void_ratio", "1", "0.53", 0.2, 3,
-           "target initial void ratio e0; sets the grain count (solid volume = side^3/(1+e0))"),
-      real("preparation.friction_angle_deg", "deg", "0", 0, 89,
-           "inter-particle friction during isotropic compression when the search is off"),
-      {"preparation.friction_search",
-       KeyType::boolean,
-       "1",
-       "true",
-       0,
-       0,
-       "find the preparation friction (Brent root search) so that the prepared e0 meets specimen.void_ratio",
-       {}},
-      real("preparation.search_max_friction_deg", "deg", "89", 0, 89,
-           "upper end of the friction bracket of the search (lower end 0)", true),
-      real("preparation.void_ratio_tolerance", "1", "0.005", 0, 0.5, "|e0 - target| accepted by the search", true),
-      {"preparation.void_ratio_measure",
-       KeyType::text,
-       "",
-       "interior",
-       0,
-       0,
-       "which void ratio the target means: interior (away from the walls) or box (whole specimen)",
-       {"interior", "box"}},
-      real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100, "largest wall speed of the servo during compression",
-           true),
-      real("preparation.servo_gain", "1", "0.2", 0, 1,
-           "fraction of the stiffness-estimated correction applied per step", true),
-      real("preparation.settle_kinetic_ratio", "1", "1e-4", 0, 1,
-           "settled when E_kin < ratio x E_el (and stresses within tolerance)", true),
-      real("preparation.settle_void_ratio_change", "1", "2e-4", 0, 1,
-           "or settled when the box e changed by less than this over the window (and E_kin < 10 x ratio x E_el); 0 = "
-           "off"),
-      real("preparation.settle_window_crossings", "1", "10", 1, 1e6,
-           "length of that window in p-wave crossings of the specimen", true),
-      real("preparation.local_damping", "1", "numerics.local_damping", 0, 0.99,
-           "alpha during isotropic compression (stage 0) only"),
-      real("preparation.settle_stress_tolerance", "1", "0.01", 0, 1,
-           "settled when every wall stress is within this fraction of the confining pressure", true),
+      shaping(KeySpec{
+          "specimen.grains",
+          KeyType::text,
+          "",
+          "spheres",
+          0,
+          0,
+          "grain model: spheres (with contact moments: model 2), rigid clusters C6, one shape shape_a..shape_i, or a "
+          "mixture (model 1)",
+          {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C", "shape_a", "shape_b", "shape_c", "shape_d",
+           "shape_e", "shape_f", "shape_g", "shape_h", "shape_i"}}),
+      shaping(real("specimen.side_m", "m", "0.1", 1e-4, 10, "edge of the cubic specimen after preparation", true)),
+      shaping(real("specimen.d_min_m", "m", "0.0025", 1e-6, 1, "smallest grain diameter (linear grading)", true)),
+      shaping(real("specimen.d_max_m", "m", "0.0075", 1e-6, 1, "largest grain diameter", true)),
+      shaping(real("specimen.grid_spacing_m", "m", "0", 0, 1,
+                   "spacing of the generation grid; 0 = d_min + d_max (10 mm for 2.5-7.5 mm)")),
+      shaping(real("specimen.void_ratio", "1", "0.53", 0.2, 3,
+                   "target initial void ratio e0; sets the grain count (solid volume = side^3/(1+e0))")),
+      shaping(real("preparation.friction_angle_deg", "deg", "0", 0, 89,
+                   "inter-particle friction during isotropic compression when the search is off")),
+      shaping(
+          KeySpec{"preparation.friction_search",
+                  KeyType::boolean,
+                  "1",
+                  "true",
+                  0,
+                  0,
+                  "find the preparation friction (Brent root search) so that the prepared e0 meets specimen.void_ratio",
+                  {}}),
+      shaping(real("preparation.search_max_friction_deg", "deg", "89", 0, 89,
+                   "upper end of the friction bracket of the search (lower end 0)", true)),
+      shaping(
+          real("preparation.void_ratio_tolerance", "1", "0.005", 0, 0.5, "|e0 - target| accepted by the search", true)),
+      shaping(KeySpec{"preparation.void_ratio_measure",
+                      KeyType::text,
+                      "",
+                      "interior",
+                      0,
+                      0,
+                      "which void ratio the target means: interior (away from the walls) or box (whole specimen)",
+                      {"interior", "box"}}),
+      shaping(real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100,
+                   "largest wall speed of the servo during compression", true)),
+      shaping(real("preparation.servo_gain", "1", "0.2", 0, 1,
+                   "fraction of the stiffness-estimated correction applied per step", true)),
+      shaping(real("preparation.settle_kinetic_ratio", "1", "1e-4", 0, 1,
+                   "settled when E_kin < ratio x E_el (and stresses within tolerance)", true)),
+      shaping(real(
+          "preparation.settle_void_ratio_change", "1", "2e-4", 0, 1,
+          "or settled when the box e changed by less than this over the window (and E_kin < 10 x ratio x E_el); 0 = "
+          "off")),
+      shaping(real("preparation.settle_window_crossings", "1", "10", 1, 1e6,
+                   "length of that window in p-wave crossings of the specimen", true)),
+      shaping(real("preparation.local_damping", "1", "numerics.local_damping", 0, 0.99,
+                   "alpha during isotropic compression (stage 0) only")),
+      shaping(real("preparation.settle_stress_tolerance", "1", "0.01", 0, 1,
+                   "settled when every wall stress is within this fraction of the confining pressure", true)),
       real("preparation.max_time_s", "s", "10", 0, 1e6, "simulated time allowed to settle, else error", true),
-      real("preparation.density_scaling", "1", "1", 1, 1e8,
-           "masses and inertias multiplied by this during preparation (stages 0 and 1: only the state at rest "
-           "matters); the critical step grows by its square root; loading uses loading.density_scaling"),
-      real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9,
-           "sigma_c, isotropic during preparation, lateral during loading", true),
+      shaping(real("preparation.density_scaling", "1", "1", 1, 1e8,
+                   "masses and inertias multiplied by this during preparation (stages 0 and 1: only the state at rest "
+                   "matters); the critical step grows by its square root; loading uses loading.density_scaling")),
+      shaping(real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9,
+                   "sigma_c, isotropic during preparation, lateral during loading", true)),
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100,
            "rate of shortening of the specimen height (each platen moves at half)", true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
@@ -190,6 +210,8 @@ namespace {
 class Reader {
  public:
   Reader(const std::string& file, const YAML::Node& root) : file_(file) { walk(root, ""); }
+
+  bool has(const std::string& path) const { return values_.count(path) > 0; }
 
   double real(const std::string& path, double fallback) const {
     auto it = values_.find(path);
@@ -310,6 +332,112 @@ class Reader {
   std::map<std::string, Value> values_;
 };
 
+// The member of TriaxialScene each key sets.
+using SceneMember =
+    std::variant<std::uint64_t TriaxialScene::*, int TriaxialScene::*, double TriaxialScene::*, bool TriaxialScene::*,
+                 std::string TriaxialScene::*, std::vector<double> TriaxialScene::*, double GrainMaterial::*>;
+
+const std::map<std::string, SceneMember>& scene_members() {
+  using S = TriaxialScene;
+  using M = GrainMaterial;
+  static const std::map<std::string, SceneMember> members = {
+      {"seed", &S::seed},
+      {"threads", &S::threads},
+      {"material.contact_modulus_Pa", &M::contact_modulus_Pa},
+      {"material.stiffness_ratio", &M::stiffness_ratio},
+      {"material.friction_angle_deg", &M::friction_angle_deg},
+      {"material.rolling_stiffness_coefficient", &M::rolling_stiffness_coefficient},
+      {"material.rolling_limit_coefficient", &M::rolling_limit_coefficient},
+      {"material.density_kg_m3", &M::density_kg_m3},
+      {"numerics.local_damping", &S::local_damping},
+      {"numerics.time_step_safety_factor", &S::time_step_safety_factor},
+      {"numerics.coordination_bound", &S::coordination_bound},
+      {"numerics.max_overlap_fraction", &S::max_overlap_fraction},
+      {"numerics.time_step_s", &S::time_step_s},
+      {"numerics.skin_fraction", &S::skin_fraction},
+      {"numerics.energy", &S::track_energy},
+      {"output.sphere_orientations", &S::track_sphere_orientation},
+      {"specimen.grains", &S::grains},
+      {"specimen.side_m", &S::side_m},
+      {"specimen.d_min_m", &S::d_min_m},
+      {"specimen.d_max_m", &S::d_max_m},
+      {"specimen.grid_spacing_m", &S::grid_spacing_m},
+      {"specimen.void_ratio", &S::void_ratio},
+      {"preparation.friction_angle_deg", &S::preparation_friction_deg},
+      {"preparation.friction_search", &S::preparation_friction_search},
+      {"preparation.search_max_friction_deg", &S::preparation_search_max_deg},
+      {"preparation.void_ratio_tolerance", &S::void_ratio_tolerance},
+      {"preparation.void_ratio_measure", &S::void_ratio_measure},
+      {"preparation.wall_speed_m_s", &S::preparation_wall_speed_m_s},
+      {"preparation.servo_gain", &S::servo_gain},
+      {"preparation.settle_kinetic_ratio", &S::settle_kinetic_ratio},
+      {"preparation.settle_void_ratio_change", &S::settle_void_ratio_change},
+      {"preparation.settle_window_crossings", &S::settle_window_crossings},
+      {"preparation.local_damping", &S::preparation_damping},
+      {"preparation.settle_stress_tolerance", &S::settle_stress_tolerance},
+      {"preparation.max_time_s", &S::preparation_max_time_s},
+      {"preparation.density_scaling", &S::preparation_density_scaling},
+      {"test.confining_pressure_Pa", &S::confining_pressure_Pa},
+      {"loading.speed_m_s", &S::loading_speed_m_s},
+      {"loading.target_strain", &S::target_strain},
+      {"loading.local_damping", &S::loading_damping},
+      {"loading.lateral_max_speed_m_s", &S::lateral_max_speed_m_s},
+      {"loading.servo_gain", &S::loading_servo_gain},
+      {"loading.time_step_safety_factor", &S::loading_time_step_safety_factor},
+      {"loading.density_scaling", &S::loading_density_scaling},
+      {"loading.unload_at_strain", &S::unload_at_strain},
+      {"loading.unload_by_strain", &S::unload_by_strain},
+      {"walls.top_bottom_friction_deg", &S::top_bottom_friction_deg},
+      {"walls.lateral_friction_deg", &S::lateral_friction_deg},
+      {"output.interval_strain", &S::output_interval_strain},
+      {"output.preparation_interval_s", &S::output_interval_preparation_s},
+      {"output.snapshot_strains", &S::snapshot_strains},
+      {"output.checkpoint_interval_s", &S::checkpoint_interval_s},
+  };
+  return members;
+}
+
+const SceneMember& member_of(const std::string& path) {
+  const auto it = scene_members().find(path);
+  if (it == scene_members().end()) throw std::logic_error("scene key '" + path + "' has no member of TriaxialScene");
+  return it->second;
+}
+
+const KeySpec& key_spec(const std::string& path) {
+  for (const auto& k : scene_schema())
+    if (k.path == path) return k;
+  throw std::logic_error("'" + path + "' is not a scene key");
+}
+
+// Key `path` of the file, or its schema default; a default that names
+// another key is that key's value.
+struct Resolver {
+  const Reader& r;
+  const KeySpec& spec(const std::string& path) const { return key_spec(path); }
+  bool names_key(const KeySpec& k) const {
+    for (const auto& other : scene_schema())
+      if (other.path == k.default_value) return true;
+    return false;
+  }
+  double number(const std::string& path) const {
+    const KeySpec& k = spec(path);
+    if (r.has(path)) return r.real(path, 0);
+    return names_key(k) ? number(k.default_value) : std::stod(k.default_value);
+  }
+  bool flag(const std::string& path) const {
+    const KeySpec& k = spec(path);
+    return r.has(path) ? r.boolean(path, false) : k.default_value == "true";
+  }
+  std::string text(const std::string& path) const {
+    const KeySpec& k = spec(path);
+    return r.has(path) ? r.text(path, "") : k.default_value;
+  }
+  std::vector<double> list(const std::string& path) const {
+    const KeySpec& k = spec(path);
+    return r.has(path) ? r.list(path, {}) : YAML::Load(k.default_value).as<std::vector<double>>();
+  }
+};
+
 }  // namespace
 
 TriaxialScene parse_scene(const std::string& text, const std::string& file) {
@@ -323,59 +451,27 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   TriaxialScene s;
   s.file = file;
   s.yaml_text = text;
-  s.seed = static_cast<std::uint64_t>(r.real("seed", 1));
-  s.threads = static_cast<int>(r.real("threads", 0));
-  GrainMaterial& m = s.material;
-  m.contact_modulus_Pa = r.real("material.contact_modulus_Pa", 3e8);
-  m.stiffness_ratio = r.real("material.stiffness_ratio", 0.3);
-  m.friction_angle_deg = r.real("material.friction_angle_deg", 30);
-  m.rolling_stiffness_coefficient = r.real("material.rolling_stiffness_coefficient", 0);
-  m.rolling_limit_coefficient = r.real("material.rolling_limit_coefficient", 0);
-  m.density_kg_m3 = r.real("material.density_kg_m3", 2600);
-  s.local_damping = r.real("numerics.local_damping", s.local_damping);
-  s.time_step_safety_factor = r.real("numerics.time_step_safety_factor", s.time_step_safety_factor);
-  s.coordination_bound = r.real("numerics.coordination_bound", s.coordination_bound);
-  s.max_overlap_fraction = r.real("numerics.max_overlap_fraction", s.max_overlap_fraction);
-  s.time_step_s = r.real("numerics.time_step_s", s.time_step_s);
-  s.skin_fraction = r.real("numerics.skin_fraction", s.skin_fraction);
-  s.track_energy = r.boolean("numerics.energy", s.track_energy);
-  s.track_sphere_orientation = r.boolean("output.sphere_orientations", s.track_sphere_orientation);
-  s.grains = r.text("specimen.grains", s.grains);
-  s.side_m = r.real("specimen.side_m", s.side_m);
-  s.d_min_m = r.real("specimen.d_min_m", s.d_min_m);
-  s.d_max_m = r.real("specimen.d_max_m", s.d_max_m);
-  s.grid_spacing_m = r.real("specimen.grid_spacing_m", s.grid_spacing_m);
-  s.void_ratio = r.real("specimen.void_ratio", s.void_ratio);
-  s.preparation_friction_deg = r.real("preparation.friction_angle_deg", s.preparation_friction_deg);
-  s.preparation_friction_search = r.boolean("preparation.friction_search", s.preparation_friction_search);
-  s.preparation_search_max_deg = r.real("preparation.search_max_friction_deg", s.preparation_search_max_deg);
-  s.void_ratio_tolerance = r.real("preparation.void_ratio_tolerance", s.void_ratio_tolerance);
-  s.void_ratio_measure = r.text("preparation.void_ratio_measure", s.void_ratio_measure);
-  s.preparation_wall_speed_m_s = r.real("preparation.wall_speed_m_s", s.preparation_wall_speed_m_s);
-  s.servo_gain = r.real("preparation.servo_gain", s.servo_gain);
-  s.settle_kinetic_ratio = r.real("preparation.settle_kinetic_ratio", s.settle_kinetic_ratio);
-  s.settle_void_ratio_change = r.real("preparation.settle_void_ratio_change", s.settle_void_ratio_change);
-  s.settle_window_crossings = r.real("preparation.settle_window_crossings", s.settle_window_crossings);
-  s.preparation_damping = r.real("preparation.local_damping", s.local_damping);
-  s.settle_stress_tolerance = r.real("preparation.settle_stress_tolerance", s.settle_stress_tolerance);
-  s.preparation_max_time_s = r.real("preparation.max_time_s", s.preparation_max_time_s);
-  s.preparation_density_scaling = r.real("preparation.density_scaling", s.preparation_density_scaling);
-  s.confining_pressure_Pa = r.real("test.confining_pressure_Pa", s.confining_pressure_Pa);
-  s.loading_speed_m_s = r.real("loading.speed_m_s", s.loading_speed_m_s);
-  s.loading_damping = r.real("loading.local_damping", s.local_damping);
-  s.loading_time_step_safety_factor = r.real("loading.time_step_safety_factor", s.loading_time_step_safety_factor);
-  s.loading_density_scaling = r.real("loading.density_scaling", s.loading_density_scaling);
-  s.target_strain = r.real("loading.target_strain", s.target_strain);
-  s.lateral_max_speed_m_s = r.real("loading.lateral_max_speed_m_s", s.lateral_max_speed_m_s);
-  s.loading_servo_gain = r.real("loading.servo_gain", s.loading_servo_gain);
-  s.unload_at_strain = r.real("loading.unload_at_strain", s.unload_at_strain);
-  s.unload_by_strain = r.real("loading.unload_by_strain", s.unload_by_strain);
-  s.top_bottom_friction_deg = r.real("walls.top_bottom_friction_deg", s.top_bottom_friction_deg);
-  s.lateral_friction_deg = r.real("walls.lateral_friction_deg", s.lateral_friction_deg);
-  s.output_interval_strain = r.real("output.interval_strain", s.output_interval_strain);
-  s.output_interval_preparation_s = r.real("output.preparation_interval_s", s.output_interval_preparation_s);
-  s.snapshot_strains = r.list("output.snapshot_strains", s.snapshot_strains);
-  s.checkpoint_interval_s = r.real("output.checkpoint_interval_s", s.checkpoint_interval_s);
+  const Resolver value{r};
+  for (const KeySpec& k : scene_schema()) {
+    const std::string& p = k.path;
+    std::visit(
+        [&](auto member) {
+          if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>) {
+            s.material.*member = value.number(p);
+          } else {
+            using T = std::remove_reference_t<decltype(s.*member)>;
+            if constexpr (std::is_same_v<T, bool>)
+              s.*member = value.flag(p);
+            else if constexpr (std::is_same_v<T, std::string>)
+              s.*member = value.text(p);
+            else if constexpr (std::is_same_v<T, std::vector<double>>)
+              s.*member = value.list(p);
+            else
+              s.*member = static_cast<T>(value.number(p));
+          }
+        },
+        member_of(p));
+  }
 
   // Relations between keys.
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
@@ -387,6 +483,83 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   if (s.unload_at_strain >= s.target_strain && s.unload_at_strain > 0)
     r.fail("loading.unload_at_strain", "must be below loading.target_strain");
   return s;
+}
+
+std::string scene_value_text(const TriaxialScene& s, const std::string& path) {
+  std::ostringstream o;
+  o.precision(17);
+  std::visit(
+      [&](auto member) {
+        if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>) {
+          o << s.material.*member;
+        } else if constexpr (std::is_same_v<decltype(member), std::vector<double> TriaxialScene::*>) {
+          o << "[";
+          for (std::size_t i = 0; i < (s.*member).size(); ++i) o << (i ? ", " : "") << (s.*member)[i];
+          o << "]";
+        } else {
+          o << s.*member;
+        }
+      },
+      member_of(path));
+  return o.str();
+}
+
+const void* scene_member_address(const TriaxialScene& s, const std::string& path) {
+  return std::visit(
+      [&](auto member) -> const void* {
+        if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>)
+          return &(s.material.*member);
+        else
+          return &(s.*member);
+      },
+      member_of(path));
+}
+
+namespace {
+std::string json_string(const std::string& t) {
+  std::string o = "\"";
+  for (const char c : t) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+std::string json_number(double v) {
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);  // shortest text that reads back as v
+  return std::string(b, r.ptr);
+}
+}  // namespace
+
+std::string scene_schema_json() {
+  std::ostringstream o;
+  o << "[\n";
+  const auto& schema = scene_schema();
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    const KeySpec& k = schema[i];
+    const char* type = k.type == KeyType::real      ? "real"
+                       : k.type == KeyType::integer ? "integer"
+                       : k.type == KeyType::boolean ? "bool"
+                       : k.type == KeyType::text    ? "text"
+                                                    : "real_list";
+    std::string choices;
+    for (const auto& c : k.choices) choices += (choices.empty() ? "" : ", ") + json_string(c);
+    o << "  {\"path\": " << json_string(k.path) << ", \"type\": \"" << type << "\", \"unit\": " << json_string(k.unit)
+      << ", \"default\": " << json_string(k.default_value) << ", \"min\": " << json_number(k.min)
+      << ", \"max\": " << json_number(k.max) << ", \"min_exclusive\": " << (k.min_exclusive ? "true" : "false")
+      << ", \"choices\": [" << choices << "], \"shapes_specimen\": " << (k.shapes_specimen ? "true" : "false")
+      << ", \"meaning\": " << json_string(k.meaning) << "}" << (i + 1 < schema.size() ? "," : "") << "\n";
+  }
+  o << "]\n";
+  return o.str();
 }
 
 TriaxialScene load_scene(const std::string& path) {

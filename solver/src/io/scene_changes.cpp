@@ -60,4 +60,25 @@ std::string describe(const std::vector<SceneChange>& changes) {
   return s;
 }
 
+std::string check_resumable(const std::string& file, const std::string& saved, const std::string& scene_yaml,
+                            bool allow_changes, long long step) {
+  if (saved == scene_yaml) return "";
+  const std::vector<SceneChange> changes = scene_changes(saved, scene_yaml);
+  if (changes.empty()) return "";  // the same keys and values, written differently
+  if (!allow_changes)
+    throw SceneError(file + ": checkpoint of another scene (" + describe({changes.front()}) +
+                     "); delete it, pass --no-resume, or --resume-changed if only output.*, threads, "
+                     "loading.target_strain, preparation.max_time_s or preparation.settle_* differ");
+  for (const SceneChange& c : changes)
+    if (!changeable_on_resume(c.key))
+      throw SceneError(file + ": --resume-changed cannot change " + c.key + " (" + c.old_value + " -> " + c.new_value +
+                       "): it shaped the state reached");
+  return "at step " + std::to_string(step) + ": " + describe(changes);
+}
+
+std::string join_changes(const std::string& earlier, const std::string& now) {
+  if (now.empty()) return earlier;
+  return earlier.empty() ? now : earlier + " | " + now;
+}
+
 }  // namespace triax

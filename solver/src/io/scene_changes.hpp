@@ -26,4 +26,15 @@ bool changeable_on_resume(const std::string& key);
 // "key: old -> new" joined by "; ".
 std::string describe(const std::vector<SceneChange>& changes);
 
+// A state file to resume from (`file`, at `step`) was written with scene text
+// `saved`. The same keys and values as `scene_yaml`: "" (nothing to record).
+// Different: a SceneError naming the first key, unless allow_changes
+// (--resume-changed) and every changed key is changeable_on_resume; then the
+// changes, "at step N: key: old -> new; ...".
+std::string check_resumable(const std::string& file, const std::string& saved, const std::string& scene_yaml,
+                            bool allow_changes, long long step);
+
+// Changes of several resumes, joined by " | ".
+std::string join_changes(const std::string& earlier, const std::string& now);
+
 }  // namespace triax

@@ -5,7 +5,7 @@
 
 namespace triax {
 
-std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialTest& test) {
+std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialDriver& test) {
   namespace fs = std::filesystem;
   const fs::path h5(h5_path);
   const fs::path xdmf = fs::path(h5).replace_extension(".xdmf");

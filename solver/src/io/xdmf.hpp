@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "../specimen/triaxial_test.hpp"
+#include "../triaxial/triaxial_driver.hpp"
 
 namespace triax {
 
 // `h5_path` is the result file; the XDMF goes beside it with the suffix
 // replaced by .xdmf, written to a temporary file and renamed.
-std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialTest& test);
+std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialDriver& test);
 
 }  // namespace triax

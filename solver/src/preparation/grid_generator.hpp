@@ -13,7 +13,6 @@ namespace triax {
 struct Grading {
   double d_min_m = 0.0025;  // linear (uniform in diameter) grading
   double d_max_m = 0.0075;
-  double d50() const { return 0.5 * (d_min_m + d_max_m); }
 };
 
 struct GridSpecimen {

@@ -1,0 +1,524 @@
+#include "triaxial_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "../measurements/solid_volume.hpp"
+
+namespace triax {
+
+namespace {
+constexpr int kWallsZ[2] = {static_cast<int>(WallId::z_min), static_cast<int>(WallId::z_max)};
+constexpr std::int64_t kSettleCheckInterval = 200;  // steps between settle checks
+constexpr int kFluctuationSteps = 50;               // fig. 8: displacement over n = 50 steps
+}  // namespace
+
+// The stages of the test, in order. Adding a stage: a TestStage value, an
+// entry here and its functions; the stage before it names it in its `next`.
+// Stage 0 may use its own damping (preparation.local_damping): it only has to
+// bring the packing to rest; stage 1 uses numerics.local_damping; the loading
+// may use its own (loading.local_damping), so that runs differing only in it
+// start from one specimen.
+const TriaxialDriver::StageRule& TriaxialDriver::rule(TestStage stage) {
+  using D = TriaxialDriver;
+  static const StageRule rules[] = {
+      {TestStage::compression, "preparation", &TriaxialScene::preparation_damping, &D::enter_compression,
+       &D::preparation_step, &D::preparation_settled, &D::leave_compression},
+      {TestStage::friction_switch, "friction switch", &TriaxialScene::local_damping, &D::enter_friction_switch,
+       &D::preparation_step, &D::preparation_settled, &D::leave_friction_switch},
+      {TestStage::loading, "loading", &TriaxialScene::loading_damping, &D::enter_loading, &D::loading_step,
+       &D::loading_done, &D::leave_loading},
+      {TestStage::done, "done", &TriaxialScene::loading_damping, &D::enter_done, nullptr, nullptr, nullptr},
+  };
+  return rules[static_cast<int>(stage)];
+}
+
+const char* test_stage_name(TestStage s) { return TriaxialDriver::stage_name(s); }
+
+TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
+  sim_.material = scene_.material;
+  SimulationSettings& s = sim_.settings;
+  s.damping = scene_.local_damping;
+  s.time_step_safety_factor = scene_.time_step_safety_factor;
+  s.coordination_bound = scene_.coordination_bound;
+  s.max_overlap_fraction = scene_.max_overlap_fraction;
+  s.time_step_s = scene_.time_step_s;
+  s.track_energy = scene_.track_energy;
+  s.track_sphere_orientation = scene_.track_sphere_orientation;
+  // Of the smallest sphere (a cluster's smallest member, not the cluster):
+  // the candidates are sphere pairs, so that is the scale the skin is for.
+  s.skin_m = 0;
+  s.skin_fraction = scene_.skin_fraction;
+  sim_.walls.servo.gain = scene_.servo_gain;
+  sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
+  for (const SeriesColumn& c : series_columns()) series_.declare(c.name, c.unit);
+}
+
+TriaxialDriver::TriaxialDriver(const TriaxialScene& scene, TriaxialDriver&& trial, SearchLog search)
+    : TriaxialDriver(std::move(trial)) {
+  scene_ = scene;
+  search_ = std::move(search);
+  stop_after_preparation_ = false;
+  continue_prepared();
+}
+
+void TriaxialDriver::start() { enter(TestStage::compression); }
+
+bool TriaxialDriver::advance(std::int64_t max_steps) {
+  for (std::int64_t n = 0; n < max_steps && stage_ != TestStage::done; ++n) {
+    sim_.step();
+    const StageRule& r = rule(stage_);
+    (this->*r.on_step)();
+    if ((this->*r.done)()) enter((this->*r.next)());
+  }
+  return stage_ != TestStage::done;
+}
+
+void TriaxialDriver::begin_stage(TestStage stage) {
+  stage_ = stage;
+  sim_.settings.damping = scene_.*rule(stage).damping;
+  settle_anchor_time_ = -1;
+  settle_void_ratio_steady_ = false;
+}
+
+// Stage 0: the grains on the grid, isotropic compression with the preparation
+// friction; smooth walls.
+void TriaxialDriver::enter_compression() {
+  preparation_friction_deg_ = scene_.preparation_friction_deg;
+  const double solid_volume = std::pow(scene_.side_m, 3) / (1.0 + scene_.void_ratio);
+  const double spacing = scene_.grid_spacing_m > 0 ? scene_.grid_spacing_m : scene_.d_min_m + scene_.d_max_m;
+  grid_ = generate_grid_specimen(sim_, Grading{scene_.d_min_m, scene_.d_max_m}, grain_kinds(scene_.grains),
+                                 solid_volume, spacing, scene_.seed);
+  sim_.material.friction_angle_deg = preparation_friction_deg_;
+  servo_all_walls(scene_.confining_pressure_Pa);
+  sim_.initialise();
+  sim_.scale_density(scene_.preparation_density_scaling);
+  begin_stage(TestStage::compression);
+  next_output_ = 0;
+  record_row();
+  next_output_ = scene_.output_interval_preparation_s;
+}
+
+// Stage 1: the test friction, settled again.
+void TriaxialDriver::enter_friction_switch() {
+  begin_stage(TestStage::friction_switch);
+  sim_.set_friction_angle(scene_.material.friction_angle_deg);
+  settle_since_step_ = sim_.step_count();
+}
+
+void TriaxialDriver::continue_prepared() {
+  enter(TestStage::friction_switch);
+  next_output_ = sim_.time();
+}
+
+// Stage 2: loading-stage numerics (one prepared specimen, several steps or
+// masses): from the preparation's masses to the loading's; platens
+// strain-controlled, lateral walls servo-controlled.
+void TriaxialDriver::enter_loading() {
+  begin_stage(TestStage::loading);
+  sim_.scale_density(scene_.loading_density_scaling / scene_.preparation_density_scaling);
+  sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
+  height0_ = axial_length();
+  volume0_ = specimen_volume();
+  loading_void_ratio_ = void_ratio();
+  strain_control_platens();
+  set_loading_servo();
+  set_platen_speed(scene_.loading_speed_m_s);
+  strain_path_ = 0;
+  last_eps1_ = 0;
+  loading_start_row_ = static_cast<std::int64_t>(series_.rows());
+  record_row();
+  next_output_ = scene_.output_interval_strain;
+  next_snapshot_ = 0;
+}
+
+// The last row, of the stage that ended.
+void TriaxialDriver::enter_done() {
+  record_row();
+  stage_ = TestStage::done;
+}
+
+// Stages 0 and 1: a row every output.preparation_interval_s of simulated time.
+void TriaxialDriver::preparation_step() {
+  if (sim_.time() >= next_output_) {
+    record_row();
+    next_output_ += scene_.output_interval_preparation_s;
+  }
+}
+
+// Stages 0 and 1 end when settled, checked every kSettleCheckInterval steps.
+bool TriaxialDriver::preparation_settled() {
+  if (sim_.step_count() % kSettleCheckInterval != 0) return false;
+  // A settled state must also have lasted a few wave crossings after a
+  // friction change (p-wave speed from the contact modulus).
+  const double crossing = wave_crossing_s();
+  const bool long_enough = sim_.time() - settle_since_step_ * sim_.time_step() > 3 * crossing;
+  if (long_enough && settled()) return true;
+  if (sim_.time() > scene_.preparation_max_time_s) {
+    std::ostringstream m;
+    const EnergySnapshot e = sim_.energy_state();
+    m << "the " << test_stage_name(stage_)
+      << " stage did not settle within preparation.max_time_s = " << scene_.preparation_max_time_s
+      << " s (E_kin/E_el = " << e.kinetic() / std::max(e.elastic(), 1e-300) << ", wall stresses";
+    for (int w = 0; w < kWallCount; ++w) m << " " << wall_stress(w);
+    m << " Pa)";
+    throw SimulationError(m.str());
+  }
+  return false;
+}
+
+// The prepared specimen: its void ratios; `triax prepare` and search trials
+// stop here.
+TestStage TriaxialDriver::leave_compression() {
+  prepared_void_ratio_ = void_ratio();
+  prepared_void_ratio_interior_ = void_ratio_interior();
+  return stop_after_preparation_ ? TestStage::done : TestStage::friction_switch;
+}
+
+// Stage 2, after every step: the strain path, rows every
+// output.interval_strain of it, snapshots, the unload-reload cycle.
+void TriaxialDriver::loading_step() {
+  const double e1 = eps1();
+  strain_path_ += std::abs(e1 - last_eps1_);
+  last_eps1_ = e1;
+  if (fluctuation_end_step_ == sim_.step_count()) finish_fluctuation(snapshots_.back());
+  if (strain_path_ >= next_output_) {
+    record_row();
+    next_output_ += scene_.output_interval_strain;
+  }
+  if (unload_phase_ != 1 && next_snapshot_ < scene_.snapshot_strains.size() &&
+      e1 >= scene_.snapshot_strains[next_snapshot_] && fluctuation_end_step_ < 0) {
+    take_snapshot();
+    ++next_snapshot_;
+  }
+  if (scene_.unload_at_strain > 0) {
+    if (unload_phase_ == 0 && e1 >= scene_.unload_at_strain) {
+      unload_phase_ = 1;
+      set_platen_speed(-scene_.loading_speed_m_s);
+    } else if (unload_phase_ == 1 && e1 <= scene_.unload_at_strain - scene_.unload_by_strain) {
+      unload_phase_ = 2;
+      set_platen_speed(scene_.loading_speed_m_s);
+    }
+  }
+}
+
+bool TriaxialDriver::loading_done() {
+  return unload_phase_ != 1 && eps1() >= scene_.target_strain && fluctuation_end_step_ < 0;
+}
+
+// ---- the series --------------------------------------------------------
+
+// What the columns of one row are computed from: the energies are evaluated
+// once per row.
+struct TriaxialDriver::RowInputs {
+  const TriaxialDriver& d;
+  const Simulation& sim;
+  EnergySnapshot e;
+  const EnergyLedger& l;
+  double contacts;
+};
+
+// The columns of /series, in output order. Adding a column: one line here
+// (and the contract table in solver/README.md).
+const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns() {
+  using R = RowInputs;
+  static const std::vector<SeriesColumn> columns = {
+      {"time", "s", [](const R& r) { return r.sim.time(); }},
+      {"step", "1", [](const R& r) { return static_cast<double>(r.sim.step_count()); }},
+      {"stage", "1", [](const R& r) { return static_cast<double>(r.d.stage_); }},
+      {"eps1", "1", [](const R& r) { return r.d.eps1(); }},
+      {"epsv", "1", [](const R& r) { return r.d.epsv(); }},
+      {"sigma1", "Pa", [](const R& r) { return r.d.axial_stress(); }},
+      {"sigma2", "Pa", [](const R& r) { return r.d.lateral_stress(0); }},
+      {"sigma3", "Pa", [](const R& r) { return r.d.lateral_stress(1); }},
+      {"void_ratio", "1", [](const R& r) { return r.d.void_ratio(); }},
+      {"void_ratio_interior", "1", [](const R& r) { return r.d.void_ratio_interior(); }},
+      {"n_contacts", "1", [](const R& r) { return r.contacts; }},
+      {"n_wall_contacts", "1", [](const R& r) { return static_cast<double>(r.sim.wall_contact_count()); }},
+      {"coordination", "1", [](const R& r) { return 2.0 * r.contacts / static_cast<double>(r.sim.grain_count()); }},
+      {"E_el_normal", "J", [](const R& r) { return r.e.elastic_normal; }},
+      {"E_el_shear", "J", [](const R& r) { return r.e.elastic_shear; }},
+      {"E_el_roll", "J", [](const R& r) { return r.e.elastic_roll; }},
+      {"E_kin_trans", "J", [](const R& r) { return r.e.kinetic_trans; }},
+      {"E_kin_rot", "J", [](const R& r) { return r.e.kinetic_rot; }},
+      {"D_plastic_slide", "J", [](const R& r) { return r.l.plastic_slide; }},
+      {"D_plastic_roll", "J", [](const R& r) { return r.l.plastic_roll; }},
+      {"D_plastic", "J", [](const R& r) { return r.l.plastic(); }},
+      {"D_damping", "J", [](const R& r) { return r.l.damping; }},
+      {"W_boundary", "J", [](const R& r) { return r.l.boundary_work; }},
+      {"box_x", "m", [](const R& r) { return r.d.box_length(0); }},
+      {"box_y", "m", [](const R& r) { return r.d.box_length(1); }},
+      {"box_z", "m", [](const R& r) { return r.d.box_length(2); }},
+      {"friction_angle", "deg", [](const R& r) { return r.sim.material.friction_angle_deg; }},
+  };
+  return columns;
+}
+
+void TriaxialDriver::record_row() {
+  const RowInputs in{*this, sim_, sim_.energy_state(), sim_.ledger(), static_cast<double>(sim_.contact_count())};
+  SeriesRecorder::Row row = series_.row();
+  for (const SeriesColumn& c : series_columns()) row(c.value(in));
+}
+
+// ---- the box and its walls ---------------------------------------------
+
+double TriaxialDriver::box_length(int axis) const { return sim_.walls.length(axis); }
+double TriaxialDriver::specimen_volume() const { return sim_.walls.volume(); }
+std::pair<Vec3, Vec3> TriaxialDriver::box_bounds() const {
+  Vec3 lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = sim_.walls.wall[2 * k].position_m;
+    hi[k] = sim_.walls.wall[2 * k + 1].position_m;
+  }
+  return {lo, hi};
+}
+double TriaxialDriver::wall_stress(int w) const { return sim_.walls.normal_stress(w); }
+double TriaxialDriver::lateral_stress(int axis) const {
+  return 0.5 * (wall_stress(2 * axis) + wall_stress(2 * axis + 1));
+}
+double TriaxialDriver::axial_stress() const { return 0.5 * (wall_stress(4) + wall_stress(5)); }
+
+void TriaxialDriver::servo_all_walls(double stress_Pa) {
+  for (auto& w : sim_.walls.wall) {
+    w.control = WallControl::stress;
+    w.target_stress_Pa = stress_Pa;
+    w.friction_angle_deg = 0;
+  }
+}
+
+void TriaxialDriver::strain_control_platens() {
+  for (int w : kWallsZ) {
+    sim_.walls.wall[w].control = WallControl::velocity;
+    sim_.set_wall_friction(w, scene_.top_bottom_friction_deg);
+  }
+  for (int w = 0; w < 4; ++w) sim_.set_wall_friction(w, scene_.lateral_friction_deg);
+}
+
+void TriaxialDriver::set_platen_speed(double shortening_speed) {
+  // Top and bottom move toward each other, each at half the shortening rate.
+  sim_.walls.wall[kWallsZ[0]].velocity_m_s = 0.5 * shortening_speed;
+  sim_.walls.wall[kWallsZ[1]].velocity_m_s = -0.5 * shortening_speed;
+}
+
+void TriaxialDriver::set_loading_servo() {
+  sim_.walls.servo.max_speed_m_s = lateral_speed_cap();
+  sim_.walls.servo.gain = scene_.loading_servo_gain;
+}
+
+// ---- measurements ------------------------------------------------------
+
+double TriaxialDriver::eps1() const {
+  return stage_ >= TestStage::loading ? (height0_ - axial_length()) / height0_ : 0.0;
+}
+double TriaxialDriver::epsv() const {
+  return stage_ >= TestStage::loading ? (specimen_volume() - volume0_) / volume0_ : 0.0;
+}
+double TriaxialDriver::void_ratio() const { return specimen_volume() / sim_.solid_volume() - 1.0; }
+
+// Interior: the box shrunk by d_max on every side, where the layering next to
+// the flat walls has faded; solid volume from the parts of the spheres inside.
+double TriaxialDriver::void_ratio_interior() const {
+  const double margin = scene_.d_max_m;
+  auto [lo, hi] = box_bounds();
+  for (int k = 0; k < 3; ++k) {
+    lo[k] += margin;
+    hi[k] -= margin;
+    if (hi[k] <= lo[k]) return void_ratio();
+  }
+  const double solid = solid_volume_in_box(sim_.spheres, lo, hi, sim_.sphere_volume_weight());
+  return solid > 0 ? (hi - lo).prod() / solid - 1.0 : void_ratio();
+}
+
+double TriaxialDriver::targeted_void_ratio() const {
+  return scene_.void_ratio_measure == "box" ? void_ratio() : void_ratio_interior();
+}
+
+double TriaxialDriver::progress() const {
+  if (stage_ == TestStage::done) return 1.0;
+  if (stage_ < TestStage::loading) return 0.0;
+  const double path_total = scene_.target_strain + (scene_.unload_at_strain > 0 ? 2 * scene_.unload_by_strain : 0.0);
+  return std::clamp(strain_path_ / path_total, 0.0, 1.0);
+}
+
+double TriaxialDriver::inertial_number() const {
+  // I = strain rate x d50 x sqrt(rho / p)
+  const double rate = scene_.loading_speed_m_s / scene_.side_m;
+  const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
+  const double density = scene_.material.density_kg_m3 * scene_.loading_density_scaling;
+  return rate * d50 * std::sqrt(density / scene_.confining_pressure_Pa);
+}
+
+// Time for a p-wave to cross the specimen (contact modulus, the masses of the
+// current stage: density scaling slows the waves down).
+double TriaxialDriver::wave_crossing_s() const {
+  return scene_.side_m / std::sqrt(scene_.material.contact_modulus_Pa / sim_.material.density_kg_m3);
+}
+
+// Settled: every wall stress within tolerance of sigma_c, and either the
+// kinetic energy is negligible (E_kin < ratio E_el) or the box void ratio has
+// changed by less than settle_void_ratio_change over the last window of
+// settle_window_crossings p-wave crossings while E_kin < 10 ratio E_el.
+// The second branch is for frictionless packings, whose slow creep modes keep
+// E_kin/E_el near 1e-3 long after the void ratio has stopped moving.
+bool TriaxialDriver::settled() {
+  const double now = sim_.time(), e_box = void_ratio();
+  const double crossing = wave_crossing_s();
+  if (settle_anchor_time_ < 0) {
+    settle_anchor_time_ = now;
+    settle_anchor_void_ratio_ = e_box;
+  } else if (now - settle_anchor_time_ >= scene_.settle_window_crossings * crossing) {
+    settle_void_ratio_steady_ = std::abs(e_box - settle_anchor_void_ratio_) < scene_.settle_void_ratio_change;
+    settle_anchor_time_ = now;
+    settle_anchor_void_ratio_ = e_box;
+  }
+  const double target = scene_.confining_pressure_Pa;
+  for (int w = 0; w < kWallCount; ++w)
+    if (std::abs(wall_stress(w) - target) > scene_.settle_stress_tolerance * target) return false;
+  const EnergySnapshot e = sim_.energy_state();
+  if (e.kinetic() < scene_.settle_kinetic_ratio * e.elastic()) return true;
+  return settle_void_ratio_steady_ && e.kinetic() < 10 * scene_.settle_kinetic_ratio * e.elastic();
+}
+
+// A dilating specimen pushes each lateral wall out at up to about
+// (1 + tan psi)/2 of the platen speed; twice the loading speed leaves room.
+double TriaxialDriver::lateral_speed_cap() const {
+  return scene_.lateral_max_speed_m_s > 0 ? scene_.lateral_max_speed_m_s : 2.0 * scene_.loading_speed_m_s;
+}
+
+void TriaxialDriver::take_snapshot() {
+  Snapshot s;
+  s.eps1 = eps1();
+  s.time = sim_.time();
+  s.step = sim_.step_count();
+  std::tie(s.box_min, s.box_max) = box_bounds();
+  const SphereStore& sp = sim_.spheres;
+  s.position = sp.position;
+  s.velocity = sp.velocity;
+  s.angular_velocity = sp.angular_velocity;
+  s.orientation = sp.orientation;
+  s.radius = sp.radius;
+  if (!sim_.clusters.empty()) s.cluster.assign(sp.owner.begin(), sp.owner.end());
+  const PairContacts& pc = sim_.pair_contacts();
+  for (std::size_t p = 0; p < pc.size(); ++p) {
+    if (!pc.active[p]) continue;
+    const ContactHistory& h = pc.history[p];
+    const BodyId a = pc.a[p], b = pc.b[p];
+    s.contact_bodies.push_back(a);
+    s.contact_bodies.push_back(b);
+    s.contact_normal_force.push_back(h.normal_force * h.normal);
+    s.contact_shear_force.push_back(h.shear_force);
+    const double overlap = sp.radius[a] + sp.radius[b] - (sp.position[b] - sp.position[a]).norm();
+    s.contact_point.push_back(sp.position[a] + (sp.radius[a] - 0.5 * overlap) * h.normal);
+  }
+  const WallContacts& wc = sim_.wall_contacts();
+  for (std::size_t q = 0; q < wc.size(); ++q) {
+    if (!wc.active[q]) continue;
+    const ContactHistory& h = wc.history[q];
+    s.contact_bodies.push_back(wc.sphere[q]);
+    s.contact_bodies.push_back(-1 - wc.wall[q]);
+    s.contact_normal_force.push_back(h.normal_force * h.normal);
+    s.contact_shear_force.push_back(h.shear_force);
+    const double r = sp.radius[wc.sphere[q]];
+    s.contact_point.push_back(sp.position[wc.sphere[q]] + r * h.normal);
+  }
+  snapshots_.push_back(std::move(s));
+  fluctuation_start_ = sp.position;
+  fluctuation_box_min_ = snapshots_.back().box_min;
+  fluctuation_box_max_ = snapshots_.back().box_max;
+  fluctuation_end_step_ = sim_.step_count() + kFluctuationSteps;
+}
+
+void TriaxialDriver::finish_fluctuation(Snapshot& s) {
+  const auto [lo, hi] = box_bounds();
+  const Vec3 c0 = 0.5 * (fluctuation_box_min_ + fluctuation_box_max_), c1 = 0.5 * (lo + hi);
+  const Vec3 stretch = (hi - lo).cwiseQuotient(fluctuation_box_max_ - fluctuation_box_min_);
+  s.displacement_fluctuation.resize(fluctuation_start_.size());
+  for (std::size_t i = 0; i < fluctuation_start_.size(); ++i) {
+    const Vec3& x0 = fluctuation_start_[i];
+    const Vec3 affine = c1 + (x0 - c0).cwiseProduct(stretch);
+    s.displacement_fluctuation[i] = sim_.spheres.position[i] - affine;
+  }
+  s.fluctuation_steps = kFluctuationSteps;
+  fluctuation_end_step_ = -1;
+}
+
+// ---- state files -------------------------------------------------------
+
+DriverState TriaxialDriver::driver_state() const {
+  DriverState out;
+  DriverState::Scalars& d = out.scalars;
+  d.stage = static_cast<int>(stage_);
+  d.height0 = height0_;
+  d.volume0 = volume0_;
+  d.next_output = next_output_;
+  d.strain_path = strain_path_;
+  d.last_eps1 = last_eps1_;
+  d.prepared_void_ratio = prepared_void_ratio_;
+  d.prepared_void_ratio_interior = prepared_void_ratio_interior_;
+  d.loading_void_ratio = loading_void_ratio_;
+  d.loading_start_row = loading_start_row_;
+  d.next_snapshot = static_cast<std::int64_t>(next_snapshot_);
+  d.settle_since_step = settle_since_step_;
+  d.settle_anchor_time = settle_anchor_time_;
+  d.settle_anchor_void_ratio = settle_anchor_void_ratio_;
+  d.settle_void_ratio_steady = settle_void_ratio_steady_ ? 1 : 0;
+  d.unload_phase = unload_phase_;
+  d.grain_count = static_cast<std::int64_t>(grid_.grain_count);
+  d.grid_cells = grid_.cells_per_side;
+  d.grid_spacing = grid_.grid_spacing_m;
+  d.preparation_friction_deg = preparation_friction_deg_;
+  out.search = search_;
+  return out;
+}
+
+void TriaxialDriver::restore(const SimulationState& st, const DriverState& state, const SeriesRecorder& series,
+                             const std::vector<Snapshot>& snapshots) {
+  const DriverState::Scalars& d = state.scalars;
+  sim_.restore_state(st);
+  stage_ = static_cast<TestStage>(d.stage);
+  // A state saved once loading had begun (height0 is set then; a prepared
+  // specimen has none) has the loading's masses and dt (the state carries the
+  // dt, and its velocities are the scaled ones already).
+  // Before that (a preparation checkpoint, a prepared specimen, a search
+  // trial) it has the preparation's.
+  const bool loading_began = stage_ >= TestStage::loading && d.height0 > 0;
+  sim_.scale_density(loading_began ? scene_.loading_density_scaling : scene_.preparation_density_scaling, false);
+  height0_ = d.height0;
+  volume0_ = d.volume0;
+  next_output_ = d.next_output;
+  strain_path_ = d.strain_path;
+  last_eps1_ = d.last_eps1;
+  prepared_void_ratio_ = d.prepared_void_ratio;
+  prepared_void_ratio_interior_ = d.prepared_void_ratio_interior;
+  loading_void_ratio_ = d.loading_void_ratio;
+  loading_start_row_ = d.loading_start_row;
+  next_snapshot_ = static_cast<std::size_t>(d.next_snapshot);
+  settle_since_step_ = d.settle_since_step;
+  sim_.settings.damping = scene_.*rule(stage_).damping;
+  settle_anchor_time_ = d.settle_anchor_time;
+  settle_anchor_void_ratio_ = d.settle_anchor_void_ratio;
+  settle_void_ratio_steady_ = d.settle_void_ratio_steady != 0;
+  unload_phase_ = static_cast<int>(d.unload_phase);
+  grid_.grain_count = static_cast<std::size_t>(d.grain_count);
+  grid_.cells_per_side = static_cast<int>(d.grid_cells);
+  grid_.grid_spacing_m = d.grid_spacing;
+  preparation_friction_deg_ = d.preparation_friction_deg;
+  search_ = state.search;
+  // Columns by name: a file lists them in its own order.
+  for (auto& column : series_.columns()) {
+    column.values.clear();
+    for (const auto& saved : series.columns())
+      if (saved.name == column.name) column.values = saved.values;
+  }
+  snapshots_ = snapshots;
+  if (stage_ == TestStage::loading) set_loading_servo();
+}
+
+void TriaxialDriver::restore_prepared(const SimulationState& st, const DriverState& d) {
+  SeriesRecorder empty = series_;
+  restore(st, d, empty, {});
+  continue_prepared();
+}
+
+}  // namespace triax
