@@ -50,8 +50,7 @@ TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
   // the candidates are sphere pairs, so that is the scale the skin is for.
   s.skin_m = 0;
   s.skin_fraction = scene_.skin_fraction;
-  sim_.walls.servo.gain = scene_.servo_gain;
-  sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
+  set_preparation_servo();
   for (const SeriesColumn& c : series_columns()) series_.declare(c.name, c.unit);
 }
 
@@ -299,6 +298,11 @@ void TriaxialDriver::set_platen_speed(double shortening_speed) {
   // Top and bottom move toward each other, each at half the shortening rate.
   sim_.walls.wall[kWallsZ[0]].velocity_m_s = 0.5 * shortening_speed;
   sim_.walls.wall[kWallsZ[1]].velocity_m_s = -0.5 * shortening_speed;
+}
+
+void TriaxialDriver::set_preparation_servo() {
+  sim_.walls.servo.gain = scene_.servo_gain;
+  sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
 }
 
 void TriaxialDriver::set_loading_servo() {

@@ -208,7 +208,8 @@ class TriaxialDriver {
   void servo_all_walls(double stress_Pa);    // stage 0: six stress-controlled smooth walls
   void strain_control_platens();             // loading: platens at the loading speed, wall friction on
   void set_platen_speed(double shortening_speed);
-  void set_loading_servo();
+  void set_preparation_servo();  // servo gain and speed cap of stage 0 (and 1)
+  void set_loading_servo();      // of the lateral walls during loading
 
   TriaxialScene scene_;
   Simulation sim_;
