@@ -14,11 +14,13 @@ namespace triax {
 
 enum class ContactLawKind { linear, hertz_mindlin };
 
-// Material of the grains (one material per scene).
+// Material of the grains (one material per scene). The initialisers are the
+// scene schema's defaults (io/scene.cpp, the one source; a test checks that
+// they agree), so a default material is the default scene's.
 struct GrainMaterial {
   double contact_modulus_Pa = 3.0e8;         // Ec
   double stiffness_ratio = 0.3;              // nu_c = Ks / Kn
-  double friction_angle_deg = 18.0;          // mu (inter-particle)
+  double friction_angle_deg = 30.0;          // mu (inter-particle)
   double rolling_stiffness_coefficient = 0;  // beta: Kr = beta Ks Ra Rb
   double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
   double density_kg_m3 = 2600.0;             // rho
