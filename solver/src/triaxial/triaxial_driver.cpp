@@ -9,7 +9,7 @@
 namespace triax {
 
 namespace {
-constexpr int kWallsZ[2] = {static_cast<int>(WallId::z_min), static_cast<int>(WallId::z_max)};
+constexpr int kWallsZ[2] = {wall_index(WallId::z_min), wall_index(WallId::z_max)};
 constexpr std::int64_t kSettleCheckInterval = 200;  // steps between settle checks
 constexpr int kFluctuationSteps = 50;               // fig. 8: displacement over n = 50 steps
 }  // namespace
@@ -262,21 +262,21 @@ void TriaxialDriver::record_row() {
 
 // ---- the box and its walls ---------------------------------------------
 
-double TriaxialDriver::box_length(int axis) const { return sim_.walls.length(axis); }
-double TriaxialDriver::specimen_volume() const { return sim_.walls.volume(); }
+// Geometry and stresses come from the boundary that encloses the specimen
+// (Simulation::specimen_boundary(): the wall box today), through the Boundary
+// interface; only the settle rule and the wall commands below are the box's.
+double TriaxialDriver::box_length(int axis) const {
+  const auto b = sim_.specimen_boundary().bounds_m();
+  return b[1][axis] - b[0][axis];
+}
+double TriaxialDriver::specimen_volume() const { return sim_.specimen_boundary().enclosed_volume_m3(); }
 std::pair<Vec3, Vec3> TriaxialDriver::box_bounds() const {
-  Vec3 lo, hi;
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = sim_.walls.wall[2 * k].position_m;
-    hi[k] = sim_.walls.wall[2 * k + 1].position_m;
-  }
-  return {lo, hi};
+  const auto b = sim_.specimen_boundary().bounds_m();
+  return {b[0], b[1]};
 }
 double TriaxialDriver::wall_stress(int w) const { return sim_.walls.normal_stress(w); }
-double TriaxialDriver::lateral_stress(int axis) const {
-  return 0.5 * (wall_stress(2 * axis) + wall_stress(2 * axis + 1));
-}
-double TriaxialDriver::axial_stress() const { return 0.5 * (wall_stress(4) + wall_stress(5)); }
+double TriaxialDriver::lateral_stress(int axis) const { return sim_.specimen_boundary().mean_normal_stress_Pa(axis); }
+double TriaxialDriver::axial_stress() const { return sim_.specimen_boundary().mean_normal_stress_Pa(2); }
 
 void TriaxialDriver::servo_all_walls(double stress_Pa) {
   for (auto& w : sim_.walls.wall) {
@@ -291,7 +291,8 @@ void TriaxialDriver::strain_control_platens() {
     sim_.walls.wall[w].control = WallControl::velocity;
     sim_.set_wall_friction(w, scene_.top_bottom_friction_deg);
   }
-  for (int w = 0; w < 4; ++w) sim_.set_wall_friction(w, scene_.lateral_friction_deg);
+  for (int w = 0; w < kWallCount; ++w)
+    if (wall_axis(w) != 2) sim_.set_wall_friction(w, scene_.lateral_friction_deg);  // the four lateral walls
 }
 
 void TriaxialDriver::set_platen_speed(double shortening_speed) {
