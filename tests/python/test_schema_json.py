@@ -1,11 +1,12 @@
 """solver/schema.json is the solver's schema table, and the workflow's specimen
 id hashes exactly the keys the solver's specimen key holds."""
+
 import json
 
 import h5py
 import yaml
-from cli_helpers import REPO, TINY_SCENE, triax
 
+from cli_helpers import REPO, TINY_SCENE, triax
 from triaxdem.specimen_key import SCHEMA_JSON, resolved_value, shaping_keys, specimen_id
 
 
@@ -13,13 +14,19 @@ def test_schema_json_is_what_triax_prints():
     printed = triax("schema", "--json", check=True).stdout
     assert SCHEMA_JSON == REPO / "solver" / "schema.json"
     assert json.loads(SCHEMA_JSON.read_text()) == json.loads(printed), (
-        "run: build/solver/triax schema --json > solver/schema.json")
+        "run: build/solver/triax schema --json > solver/schema.json"
+    )
 
 
 def test_the_specimen_id_follows_the_shaping_keys_only():
     scene = yaml.safe_load(TINY_SCENE.read_text())
-    same = {**scene, "loading": {"speed_m_s": 1.0}, "threads": 2, "output": {"interval_strain": 0.01},
-            "material": {**scene["material"], "friction_angle_deg": 30}}
+    same = {
+        **scene,
+        "loading": {"speed_m_s": 1.0},
+        "threads": 2,
+        "output": {"interval_strain": 0.01},
+        "material": {**scene["material"], "friction_angle_deg": 30},
+    }
     assert specimen_id(same) == specimen_id(scene)
     explicit = {**scene, "seed": scene["seed"], "test": {"confining_pressure_Pa": 2.0e5}}  # the default
     assert specimen_id(explicit) == specimen_id(scene)

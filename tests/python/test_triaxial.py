@@ -89,7 +89,8 @@ def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
     r = triax("prepare", loose, "-o", tmp_path / "loose.h5", "--threads", "2", "-q")
     assert r.returncode == 0, r.stderr
     with h5py.File(tmp_path / "loose.h5") as f:
-        assert abs(f["driver"].attrs["prepared_void_ratio_interior"] - 0.66) <= 0.005  # interior e at the end of stage 0
+        # the interior e at the end of stage 0
+        assert abs(f["driver"].attrs["prepared_void_ratio_interior"] - 0.66) <= 0.005
     far = tmp_path / "far.yaml"
     far.write_text(SCENE.read_text().replace("void_ratio: 0.60", "void_ratio: 0.30"))
     r = triax("prepare", far, "-o", tmp_path / "far.h5", "--threads", "2", "-q")
