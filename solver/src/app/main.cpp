@@ -21,6 +21,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/openmp_policy.hpp"
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
 #include "io/scene_changes.hpp"
@@ -251,7 +252,8 @@ int run(const RunOptions& o, const std::string& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  gsl_set_error_handler_off();  // GSL reports through return codes, never aborts
+  ensure_passive_openmp_wait(argv);  // idle threads must not spin (app/openmp_policy.hpp)
+  gsl_set_error_handler_off();       // GSL reports through return codes, never aborts
   CLI::App app{"triax: DEM triaxial tests (Kozicki, Tejchman & Muehlhaus 2014)"};
   app.set_version_flag("--version", std::string("triax ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);
@@ -276,6 +278,7 @@ int main(int argc, char** argv) {
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
   auto* schema_cmd = app.add_subcommand("schema", "print the scene keys as a Markdown table");
+  app.add_subcommand("openmp", "print the OpenMP runtime's settings (wait policy, threads) and exit");
   bool schema_json = false;
   schema_cmd->add_flag("--json", schema_json,
                        "print them as JSON instead (path, type, unit, default, min, max, min_exclusive, choices, "
@@ -301,6 +304,10 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("schema")) {
       std::cout << (schema_json ? scene_schema_json() : scene_schema_markdown());
+      return 0;
+    }
+    if (app.got_subcommand("openmp")) {
+      omp_display_env(0);  // on stderr, as OPENMP DISPLAY ENVIRONMENT ... OMP_WAIT_POLICY = '...'
       return 0;
     }
     if (app.got_subcommand("shapes")) {
