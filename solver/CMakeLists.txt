@@ -57,6 +57,3 @@ endif()
 
 add_executable(triax src/app/main.cpp)
 target_link_libraries(triax PRIVATE triax_core CLI11::CLI11)
-
-# GCC 12 warns inside yaml-cpp's own headers (a false positive).
-set_source_files_properties(src/io/scene.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)

@@ -23,10 +23,12 @@
 #include <map>
 #include <optional>
 
+#include "io/output_paths.hpp"
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
 #include "io/scene_changes.hpp"
 #include "io/xdmf.hpp"
+#include "measurements/energy_health.hpp"
 #include "version.hpp"
 
 using namespace triax;
@@ -146,6 +148,7 @@ std::string join_changes(const std::string& earlier, const std::string& now) {
 
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
+  check_output_paths(o.output, !o.prepare_only, {{o.scene, "scene file"}, {o.specimen, "specimen"}});
   if (o.threads > 0) omp_set_num_threads(o.threads);
   TriaxialTest test(scene);
   if (o.threads <= 0 && scene.threads > 0) omp_set_num_threads(scene.threads);
@@ -304,6 +307,8 @@ int run(const RunOptions& o, const std::string& command) {
   else {
     write_result_file(o.output, test, info);
     write_snapshot_xdmf(o.output, test);
+    if (const std::string w = quasi_static_warning(test.series()); !w.empty())
+      std::fprintf(stderr, "triax: warning: %s\n", w.c_str());
   }
   std::error_code ignored;
   std::filesystem::remove(checkpoint, ignored);
@@ -337,7 +342,8 @@ int main(int argc, char** argv) {
   auto add_run_options = [&](CLI::App* cmd, const char* output_what) {
     cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
     cmd->add_option("-o,--output", o.output, output_what)->required();
-    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
+    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene), 0..1024")
+        ->check(CLI::Range(0, 1024));
     cmd->add_flag("--no-resume", o.no_resume, "ignore an existing checkpoint or search journal");
     cmd->add_flag("--resume-changed", o.resume_changed,
                   "resume a checkpoint whose scene differs only in output.*, threads, loading.target_strain, "
@@ -363,7 +369,7 @@ int main(int argc, char** argv) {
   double law_radius = 0.0025;
   law_cmd->add_option("-o,--output", law_out, "output file (HDF5)")->required();
   law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)");
-  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m")->check(CLI::PositiveNumber);
+  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m, in [1e-6, 1]")->check(CLI::Range(1e-6, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -378,6 +384,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("shapes")) {
       std::cout << ShapeLibrary::instance().index_table_csv();
+      if (!shapes_out.empty()) check_output_paths(shapes_out, false, {});
       if (!shapes_out.empty()) write_shape_library_file(shapes_out, ShapeLibrary::instance());
       return 0;
     }
@@ -386,6 +393,7 @@ int main(int argc, char** argv) {
       m.rolling_stiffness_coefficient = 0.7;
       m.rolling_limit_coefficient = 0.4;
       if (!law_scene.empty()) m = load_scene(law_scene).material;
+      check_output_paths(law_out, false, {{law_scene, "scene file"}});
       write_contact_law_file(law_out, drive_single_contact(m, law_radius), m);
       std::cout << law_out << "\n";
       return 0;
@@ -410,6 +418,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const SimulationError& e) {
     std::cerr << "\ntriax: error: " << e.what() << "\n";
+    remove_search_files(o.output);  // a failed search is not resumed; an interrupted one keeps them
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "triax: error: " << e.what() << "\n";

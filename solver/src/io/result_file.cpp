@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "../measurements/energy_health.hpp"
 #include "hdf5_file.hpp"
+#include "state_validation.hpp"
 #include "version.hpp"
 
 namespace triax {
@@ -142,6 +144,8 @@ void write_result_file(const std::string& path, const TriaxialTest& test, const 
     h5::write_attribute(f, "loading_start_row", test.loading_start_row());
     h5::write_attribute(f, "inertial_number", test.inertial_number());
     h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
+    if (const std::string w = quasi_static_warning(test.series()); !w.empty())
+      h5::write_attribute(f, "quasi_static_warning", w);
     write_series_group(f, test.series());
     h5::Handle snaps = h5::create_group(f, "snapshots");
     for (std::size_t k = 0; k < test.snapshots().size(); ++k)
@@ -336,7 +340,7 @@ std::string read_state_scene_changes(const std::string& path) {
 }
 
 LoadedState read_state_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw SceneError(path + ": no such state file");
+  validate_state_file(path);  // shapes, indices and values checked before any is used
   LoadedState out;
   h5::Handle f = h5::open_file(path);
   out.kind = h5::read_string_attribute(f.id(), "kind");

@@ -3,16 +3,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "../core_types.hpp"
+#include "../measurements/energy_health.hpp"
+#include "scene_limits.hpp"
 
 namespace triax {
 
 namespace {
 constexpr double kInf = 1e300;
+constexpr std::uintmax_t kMaxSceneBytes = 1 << 20;  // a scene is a few kB
 KeySpec real(std::string path, std::string unit, std::string def, double lo, double hi, std::string meaning,
              bool lo_exclusive = false) {
   KeySpec k{std::move(path), KeyType::real, std::move(unit), std::move(def), lo, hi, std::move(meaning), {},
@@ -174,6 +178,7 @@ std::string scene_schema_markdown() {
     std::string range;
     if (k.type == KeyType::real || k.type == KeyType::integer || k.type == KeyType::real_list) {
       std::ostringstream r;
+      if (k.type == KeyType::integer) r.precision(17);
       r << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
       range = r.str();
     } else if (k.type == KeyType::text) {
@@ -186,6 +191,14 @@ std::string scene_schema_markdown() {
 }
 
 namespace {
+
+// A scalar as it goes into a one-line message: at most 40 characters, line
+// breaks shown as \n (an unterminated quote swallows the rest of the file).
+std::string clipped(const std::string& text) {
+  std::string out;
+  for (char c : text.substr(0, 40)) out += c == '\n' ? std::string("\\n") : std::string(1, c);
+  return "'" + out + (text.size() > 40 ? "...' (" + std::to_string(text.size()) + " characters)" : "'");
+}
 
 class Reader {
  public:
@@ -240,27 +253,38 @@ class Reader {
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      fail_at(n, path, "expected a number, got '" + n.Scalar() + "'");
+      fail_at(n, path, "expected a number, got " + clipped(n.Scalar()));
     }
     if (!std::isfinite(v)) fail_at(n, path, "value is not finite");
     const bool below = k.min_exclusive ? v <= k.min : v < k.min;
     if (below || v > k.max) {
       std::ostringstream o;
+      if (k.type == KeyType::integer) o.precision(17);  // 4294967296, not 4.29497e+09
       o << "value " << v << " is outside the allowed range " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max
         << "]";
       fail_at(n, path, o.str());
     }
     return v;
   }
+  // Each mapping's keys must be plain words, each given once (yaml-cpp would
+  // keep the last of a repeated key, PyYAML too, and a repeated section would
+  // be merged here but replaced in the workflow's Python).
   void walk(const YAML::Node& node, const std::string& prefix) {
-    if (!node.IsMap()) {
-      if (prefix.empty() && node.IsNull()) return;  // an empty file: all defaults
-      fail_at(node, prefix.empty() ? "(root)" : prefix, "expected a mapping of keys");
-    }
+    if (!node.IsMap()) fail_at(node, prefix.empty() ? "(root)" : prefix, "expected a mapping of keys");
+    std::map<std::string, int> seen;  // key -> line of its first occurrence
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      // Copies, not references: the iterator's pair is a temporary, and a
+      // Node is a handle (cheap to copy).
+      const YAML::Node key_node = it->first;
+      const YAML::Node v = it->second;
+      if (!key_node.IsScalar())
+        fail_at(key_node, prefix.empty() ? "(root)" : prefix + ".?",
+                std::string("a key must be a plain word, not a ") + (key_node.IsSequence() ? "list" : "mapping"));
+      const std::string key = key_node.Scalar();
       const std::string path = prefix.empty() ? key : prefix + "." + key;
-      const YAML::Node& v = it->second;
+      const int line = key_node.Mark().line + 1;
+      if (const auto [first, inserted] = seen.emplace(key, line); !inserted)
+        fail_at(key_node, path, "duplicate key (first given at line " + std::to_string(first->second) + ")");
       if (const KeySpec* k = find(path)) {
         Value out;
         out.line = v.Mark().line + 1;
@@ -274,10 +298,11 @@ class Reader {
             break;
           }
           case KeyType::boolean:
+            if (!v.IsScalar()) fail_at(v, path, "expected true or false");
             try {
               out.flag = v.as<bool>();
             } catch (const YAML::Exception&) {
-              fail_at(v, path, "expected true or false");
+              fail_at(v, path, "expected true or false, got " + clipped(v.Scalar()));
             }
             break;
           case KeyType::text: {
@@ -288,7 +313,7 @@ class Reader {
             if (!ok) {
               std::string all;
               for (const auto& c : k->choices) all += (all.empty() ? "" : ", ") + c;
-              fail_at(v, path, "'" + out.text + "' is not one of: " + all);
+              fail_at(v, path, clipped(out.text) + " is not one of: " + all);
             }
             break;
           }
@@ -301,7 +326,7 @@ class Reader {
       } else if (is_section(path)) {
         walk(v, path);
       } else {
-        fail_at(it->first, path, "unknown key (see `triax schema` or solver/README.md)");
+        fail_at(key_node, path, "unknown key (see `triax schema` or solver/README.md)");
       }
     }
   }
@@ -310,16 +335,35 @@ class Reader {
   std::map<std::string, Value> values_;
 };
 
+// The one YAML document of a scene: an empty file (or one of comments only)
+// and a second document are refused; `{}` is a scene of all defaults.
+YAML::Node load_document(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + clipped(e.msg));
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    throw SceneError(file + ": the scene is empty (no keys; write {} for a scene of all defaults)");
+  if (docs.size() > 1)
+    throw SceneError(file + ":" + std::to_string(docs[1].Mark().line + 1) +
+                     ": a second YAML document ('---'): a scene file holds one");
+  return docs[0];
+}
+
+Reader read_keys(const std::string& file, const YAML::Node& root) {
+  try {
+    return Reader(file, root);
+  } catch (const YAML::Exception& e) {  // anything the checks above did not foresee
+    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": " + clipped(e.msg));
+  }
+}
+
 }  // namespace
 
 TriaxialScene parse_scene(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  const Reader r(file, root);
+  const Reader r = read_keys(file, load_document(text, file));
   TriaxialScene s;
   s.file = file;
   s.yaml_text = text;
@@ -382,6 +426,10 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   const double spacing = s.grid_spacing_m > 0 ? s.grid_spacing_m : s.d_min_m + s.d_max_m;
   if (spacing < s.d_max_m) r.fail("specimen.grid_spacing_m", "must be at least specimen.d_max_m");
   if (s.side_m < 2 * s.d_max_m) r.fail("specimen.side_m", "must hold at least two of the largest grains");
+  if (const std::string too_big = size_problem(s); !too_big.empty()) r.fail("specimen.side_m", too_big);
+  if (expected_overlap_fraction(m.contact_modulus_Pa, s.confining_pressure_Pa) > s.max_overlap_fraction)
+    r.fail("material.contact_modulus_Pa",
+           overlap_cause(m.contact_modulus_Pa, s.confining_pressure_Pa, s.max_overlap_fraction));
   if (s.unload_at_strain > 0 && s.unload_by_strain >= s.unload_at_strain)
     r.fail("loading.unload_by_strain", "must be smaller than loading.unload_at_strain");
   if (s.unload_at_strain >= s.target_strain && s.unload_at_strain > 0)
@@ -390,6 +438,14 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
 }
 
 TriaxialScene load_scene(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw SceneError(path + ": is a directory, not a scene file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw SceneError(path + ": not a regular file (a scene is a YAML file)");
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxSceneBytes)
+    throw SceneError(path + ": " + std::to_string(std::filesystem::file_size(path, ec)) +
+                     " bytes: too large for a scene file (at most 1 MiB)");
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the scene file");
   std::stringstream ss;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "../measurements/energy_health.hpp"
 #include "../measurements/solid_volume.hpp"
 
 namespace triax {
@@ -261,6 +262,9 @@ double TriaxialTest::inertial_number() const {
 void TriaxialTest::record_row() {
   const EnergySnapshot e = sim_.energy_state();
   const EnergyLedger& l = sim_.ledger();
+  check_energy_health(e, l,
+                      {series_.rows(), sim_.step_count(), scene_.track_energy, scene_.material.contact_modulus_Pa,
+                       scene_.confining_pressure_Pa, scene_.max_overlap_fraction});
   const double contacts = static_cast<double>(sim_.contact_count());
   const WallBox& b = sim_.walls;
   auto mean_stress = [&](int axis) { return 0.5 * (b.normal_stress(2 * axis) + b.normal_stress(2 * axis + 1)); };

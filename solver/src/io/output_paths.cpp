@@ -1,0 +1,81 @@
+#include "output_paths.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../core_types.hpp"
+
+namespace triax {
+
+namespace fs = std::filesystem;
+
+std::vector<OutputFile> output_family(const std::string& output, bool with_xdmf) {
+  std::vector<OutputFile> out{{output, "the output"},
+                              {output + ".tmp", "the output's temporary file"},
+                              {output + ".checkpoint", "the checkpoint"},
+                              {output + ".checkpoint.tmp", "the checkpoint's temporary file"},
+                              {output + ".search", "the search journal"},
+                              {output + ".search.tmp", "the search journal's temporary file"},
+                              {output + ".search-best", "the search's best trial"},
+                              {output + ".search-best.tmp", "the search's best trial's temporary file"},
+                              {output + ".search-trial", "the search's trial in progress"},
+                              {output + ".search-trial.tmp", "the search trial's temporary file"}};
+  if (with_xdmf) {
+    const std::string xdmf = fs::path(output).replace_extension(".xdmf").string();
+    out.push_back({xdmf, "the XDMF file (the output with its suffix replaced by .xdmf)"});
+    out.push_back({xdmf + ".tmp", "the XDMF's temporary file"});
+  }
+  return out;
+}
+
+namespace {
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec) return true;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;
+}
+
+}  // namespace
+
+void check_output_paths(const std::string& output, bool with_xdmf,
+                        const std::vector<std::pair<std::string, std::string>>& inputs) {
+  if (output.empty()) throw SceneError("-o: the output path is empty");
+  std::error_code ec;
+  if (fs::is_directory(output, ec)) throw SceneError(output + ": -o names a directory; give a file name");
+  if (with_xdmf && same_file(fs::path(output).replace_extension(".xdmf").string(), output))
+    throw SceneError(output +
+                     ": the XDMF file of the snapshots goes beside the result with the suffix replaced by "
+                     ".xdmf, so it would replace the result: give -o a name ending in .h5");
+  for (const OutputFile& o : output_family(output, with_xdmf))
+    for (const auto& [input, what] : inputs)
+      if (!input.empty() && same_file(o.path, input))
+        throw SceneError(output + ": " + o.what + " (" + o.path + ") is the " + what + " " + input +
+                         ", which the run would overwrite; choose another -o");
+  const fs::path dir = fs::path(output).has_parent_path() ? fs::path(output).parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw SceneError(output + ": the directory " + dir.string() + " does not exist");
+  // Writable? Create and remove a file there (access(2) misjudges ACLs,
+  // read-only mounts and root).
+  const fs::path probe = dir / (".triax-write-test-" + std::to_string(::getpid()));
+  {
+    std::ofstream f(probe);
+    if (!f) throw SceneError(output + ": cannot write in the directory " + dir.string());
+  }
+  fs::remove(probe, ec);
+}
+
+}  // namespace triax
+
+namespace triax {
+
+void remove_search_files(const std::string& output) {
+  if (output.empty()) return;
+  std::error_code ignored;
+  for (const char* suffix :
+       {".search", ".search.tmp", ".search-best", ".search-best.tmp", ".search-trial", ".search-trial.tmp"})
+    fs::remove(output + suffix, ignored);
+}
+
+}  // namespace triax
