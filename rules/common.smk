@@ -10,6 +10,7 @@ sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 from make_scene import compose as _compose, MISSING_FEATURES  # noqa: E402
 sys.path.insert(0, str(Path(workflow.basedir) / "python"))
 from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
+from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses duplicate keys)
 
 # Every target function asks for scenes; compose each (study, case, scale) once.
 # The result is shared: read it, do not change it.
@@ -18,11 +19,11 @@ compose = functools.lru_cache(maxsize=None)(_compose)
 PYTHON = sys.executable  # the venv's interpreter that runs snakemake
 SCALES = ["smoke", "fast", "paper"]
 STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
-STUDY = {s: yaml.safe_load(Path(f"studies/{s}.yaml").read_text()) for s in STUDIES}
+STUDY = {s: load_yaml(f"studies/{s}.yaml") for s in STUDIES}
 # The paper's studies (`all`, `smoke`, the figures); the others (the numerics
 # study `convergence`) have targets of their own.
 PAPER_STUDIES = [s for s in STUDIES if STUDY[s].get("paper", True)]
-SCALE = {s: yaml.safe_load(Path(f"config/scales/{s}.yaml").read_text()) for s in SCALES}
+SCALE = {s: load_yaml(f"config/scales/{s}.yaml") for s in SCALES}
 # Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
 RUNNABLE_GRAINS = {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C"}
 

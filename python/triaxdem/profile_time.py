@@ -98,6 +98,7 @@ def scene_specimens(root: Path) -> dict[str, str]:
     """study/case -> the specimen id its scene.yaml needs."""
     import yaml
 
+    from . import strict_yaml
     from .specimen_key import specimen_id
 
     out = {}
@@ -105,7 +106,7 @@ def scene_specimens(root: Path) -> dict[str, str]:
         if path.parts[-3] == "specimens":
             continue
         try:
-            scene = yaml.safe_load(path.read_text())
+            scene = strict_yaml.load(path.read_text())
         except (OSError, yaml.YAMLError) as e:
             raise ValueError(f"{path}: not a readable scene ({e})") from None
         if not isinstance(scene, dict):

@@ -56,7 +56,7 @@ import h5py
 import numpy as np
 import yaml
 
-from . import analysis, results
+from . import analysis, results, strict_yaml
 
 REPO = Path(__file__).resolve().parents[2]
 REFERENCE_DIR = REPO / "data-reference"
@@ -99,7 +99,7 @@ class NotMeasurable(Exception):
 
 def load_quantities(path=QUANTITIES_FILE) -> dict:
     """``{name: {kind, unit, definition}}`` of quantities.yaml."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = strict_yaml.load(Path(path).read_text())
     if not isinstance(data, dict) or not isinstance(data.get("quantities"), dict):
         raise ValueError(f"{path}: expected a mapping under the key 'quantities'")
     for name, entry in data["quantities"].items():
@@ -232,7 +232,7 @@ def validate_claims(claims, source="claims.yaml", vocabulary=None) -> list[dict]
 
 def load_claims(path=CLAIMS_FILE, quantities_path=QUANTITIES_FILE) -> list[dict]:
     """The claims of claims.yaml, checked (see :func:`validate_claims`)."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = strict_yaml.load(Path(path).read_text())
     if not isinstance(data, Mapping) or "claims" not in data:
         raise ValueError(f"{path}: expected a mapping with the key 'claims'")
     vocabulary = load_quantities(quantities_path) if quantities_path else None
@@ -244,7 +244,7 @@ def study_cases(study, studies_dir=STUDIES_DIR) -> list[str]:
     path = Path(studies_dir) / f"{study}.yaml"
     if not path.exists():
         raise NotMeasurable(study, f"no study file {path}")
-    cases = (yaml.safe_load(path.read_text()) or {}).get("cases")
+    cases = (strict_yaml.load(path.read_text()) or {}).get("cases")
     if not isinstance(cases, Mapping):
         raise ValueError(f"{path}: missing mapping 'cases'")
     return list(cases)

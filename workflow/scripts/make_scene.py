@@ -9,6 +9,8 @@ from pathlib import Path
 import yaml
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "python"))
+from triaxdem.strict_yaml import load as load_yaml  # noqa: E402  (refuses duplicate keys)
 
 # Study features the solver does not have yet, by the `requires:` key.
 MISSING_FEATURES = {"membranes": "flexible membranes (a later issue)"}
@@ -25,7 +27,7 @@ def deep_merge(base: dict, over: dict) -> dict:
 def _read(path: Path) -> dict:
     """A YAML file, parsed once per process (the workflow composes every case
     of every study at every scale when it starts). Callers must not mutate it."""
-    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    return load_yaml(path.read_text())
 
 
 def inertial_number(scene: dict, density_scaling: float = 1.0) -> float:
@@ -101,7 +103,7 @@ def main(argv=None):
     p.add_argument("scale")
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args(argv)
-    study = yaml.safe_load((REPO / "studies" / f"{a.study}.yaml").read_text())
+    study = load_yaml((REPO / "studies" / f"{a.study}.yaml").read_text())
     if study.get("requires") in MISSING_FEATURES:
         raise SystemExit(f"make_scene: study '{a.study}' needs {MISSING_FEATURES[study['requires']]}, "
                          "which the solver does not have yet")

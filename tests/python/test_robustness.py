@@ -1,0 +1,313 @@
+"""Robustness of the `triax` inputs and outputs (issue 17): scenes that must be
+refused, outputs that would destroy an input or cannot be written, state files
+altered by hand, runs that go unstable without an overlap, and the workflow's
+YAML reader."""
+import importlib.util
+import re
+import shutil
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from cli_helpers import REPO, TINY_SCENE, triax
+from triaxdem import strict_yaml
+
+
+def write(tmp_path, text, name="scene.yaml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def one_error_line(r, code=2):
+    """The single `triax: error:` line of a failed command."""
+    assert r.returncode == code, (r.returncode, r.stderr)
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    assert len(lines) == 1, r.stderr
+    assert lines[0].startswith("triax: error: "), r.stderr
+    return lines[0]
+
+
+# --- scenes that used to be accepted -------------------------------------------------------------
+
+
+def test_a_directory_is_not_a_scene(tmp_path):
+    d = tmp_path / "d"
+    d.mkdir()
+    msg = one_error_line(triax("check", d))
+    assert f"{d}: is a directory" in msg
+
+
+@pytest.mark.parametrize("text", ["", "# nothing but comments\n\n", "~\n"])
+def test_an_empty_scene_is_refused_and_runs_nothing(tmp_path, text):
+    p = write(tmp_path, text)
+    assert "the scene is empty" in one_error_line(triax("check", p))
+    out = tmp_path / "out.h5"
+    assert "the scene is empty" in one_error_line(triax("run", p, "-o", out, "-q"))
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+
+
+def test_an_empty_mapping_is_a_scene_of_defaults(tmp_path):
+    r = triax("check", write(tmp_path, "{}\n"))
+    assert r.returncode == 0 and "ok" in r.stdout, r.stderr
+
+
+@pytest.mark.parametrize(
+    "text, line, key",
+    [
+        ("seed: 1\nseed: 2\n", 2, "seed"),
+        ("material:\n  friction_angle_deg: 10\n  friction_angle_deg: 20\n", 3, "material.friction_angle_deg"),
+        ("material:\n  friction_angle_deg: 10\nmaterial:\n  density_kg_m3: 2000\n", 3, "material"),
+    ],
+)
+def test_duplicate_keys_are_refused_naming_file_line_key(tmp_path, text, line, key):
+    p = write(tmp_path, text)
+    msg = one_error_line(triax("check", p))
+    assert f"{p}:{line}: key '{key}': duplicate key" in msg, msg
+
+
+def test_a_second_document_is_refused(tmp_path):
+    p = write(tmp_path, "seed: 1\n---\nseed: 2\n")
+    assert f"{p}:3: a second YAML document" in one_error_line(triax("check", p))
+
+
+def test_a_specimen_beyond_the_grain_cap_is_refused_before_the_run(tmp_path):
+    # Some 1e9 grains: `check` said ok and `run` died of std::bad_alloc after 11 s.
+    p = write(tmp_path, "specimen:\n  side_m: 1.0\n  d_min_m: 0.0005\n  d_max_m: 0.0010\n")
+    msg = one_error_line(triax("check", p))
+    assert re.search(rf"{re.escape(str(p))}:2: key 'specimen.side_m': about 2.66e\+09 grains \(5.33e\+03 GB", msg), msg
+    for key in ("specimen.d_min_m", "specimen.d_max_m", "specimen.void_ratio"):
+        assert key in msg
+    t0 = time.monotonic()
+    one_error_line(triax("run", p, "-o", tmp_path / "out.h5"))
+    assert time.monotonic() - t0 < 5
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("seed: 4294967296\n", "value 4294967296 is outside the allowed range [0, 4294967295]"),
+        ("seed: 1\n[a, b]: 2\n", ":2: key '(root)': a key must be a plain word, not a list"),
+        ("material:\n  contact_modulus_Pa: 1.0e5\n", "contact too soft for the confining pressure"),
+    ],
+)
+def test_messages_name_the_problem(tmp_path, text, words):
+    msg = one_error_line(triax("check", write(tmp_path, text)))
+    assert words in msg, msg
+
+
+def test_an_unterminated_quote_gives_one_short_line(tmp_path):
+    text = "material:\n  friction_angle_deg: \"30\n" + "".join(f"k{i}: a value on its own line\n" for i in range(30))
+    msg = one_error_line(triax("check", write(tmp_path, text)))
+    assert len(msg) < 250, msg
+
+
+# --- outputs that would destroy an input, or cannot be written ----------------------------------
+
+
+def test_output_that_is_its_own_xdmf_or_the_scene_is_refused(tmp_path):
+    scene = tmp_path / "s.yaml"
+    shutil.copy(TINY_SCENE, scene)
+    before = scene.read_text()
+    msg = one_error_line(triax("run", scene, "-o", tmp_path / "r.xdmf", "-q"))
+    assert "XDMF" in msg and "replace the result" in msg, msg
+    msg = one_error_line(triax("run", scene, "-o", scene, "-q"))
+    assert "is the scene file" in msg, msg
+    (tmp_path / "link.yaml").hardlink_to(scene)
+    msg = one_error_line(triax("run", tmp_path / "link.yaml", "-o", scene, "-q"))
+    assert "is the scene file" in msg, msg
+    assert scene.read_text() == before
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["link.yaml", "s.yaml"]
+
+
+@pytest.mark.parametrize("where", ["missing_dir", "a_directory", "empty", "unwritable"])
+def test_unwritable_output_fails_before_the_run(tmp_path, where):
+    out = {"missing_dir": tmp_path / "no" / "r.h5", "a_directory": tmp_path, "empty": "",
+           "unwritable": "/proc/triax_test.h5"}[where]
+    r = triax("run", TINY_SCENE, "-o", out)
+    msg = one_error_line(r)
+    assert "grains, dt" not in r.stderr  # no simulation started
+    assert {"missing_dir": "does not exist", "a_directory": "names a directory", "empty": "output path is empty",
+            "unwritable": "cannot write"}[where] in msg, msg
+
+
+@pytest.mark.parametrize("args", [["--threads", "5000"], ["--threads", "-1"]])
+def test_thread_counts_beyond_the_cap_are_refused(tmp_path, args):
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", *args)
+    assert r.returncode == 2 and "--threads" in r.stderr, r.stderr
+    assert not (tmp_path / "r.h5").exists()
+
+
+def test_contact_law_radius_out_of_range_is_refused(tmp_path):
+    r = triax("contact-law", "-o", tmp_path / "f.h5", "--radius", "1e300")
+    assert r.returncode == 2 and "--radius" in r.stderr, r.stderr
+    assert not (tmp_path / "f.h5").exists()
+
+
+# --- state files altered by hand ----------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def specimen(tmp_path_factory):
+    d = tmp_path_factory.mktemp("specimen")
+    out = d / "tiny_spec.h5"
+    r = triax("prepare", TINY_SCENE, "-o", out, "--threads", "1", "-q")
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def _replace(f, name, data):
+    del f[name]
+    f[name] = data
+
+
+def _half_pairs(f):
+    _replace(f, "state/pair_bodies", f["state/pair_bodies"][: len(f["state/pair_bodies"]) // 2])
+
+
+def _one_wall(f):
+    _replace(f, "state/walls", f["state/walls"][:1])
+
+
+def _ten_positions(f):
+    _replace(f, "state/position", f["state/position"][:10])
+
+
+def _huge_index(f):
+    ab = f["state/pair_bodies"][:]
+    ab[0, 1] = 10**9
+    _replace(f, "state/pair_bodies", ab)
+
+
+def _swapped_pair(f):
+    ab = f["state/pair_bodies"][:]
+    ab[0] = ab[0, ::-1]
+    _replace(f, "state/pair_bodies", ab)
+
+
+def _wall_seven(f):
+    ab = f["state/wall_contact_bodies"][:]
+    ab[0, 1] = 7
+    _replace(f, "state/wall_contact_bodies", ab)
+
+
+def _nan_velocity(f):
+    v = f["state/velocity"][:]
+    v[3, 1] = np.nan
+    _replace(f, "state/velocity", v)
+
+
+def _short_series(f):
+    _replace(f, "series/time", f["series/time"][:-1])
+
+
+def _snapshot_box(f):
+    if "0" in f["snapshots"]:
+        f["snapshots/0"].attrs["box_min"] = [0.0]
+    else:
+        f["state"].attrs["ledger"] = [0.0]
+
+
+@pytest.mark.parametrize(
+    "alter, dataset, words",
+    [
+        (_half_pairs, "/state/pair_bodies", "rows, expected"),
+        (_one_wall, "/state/walls", "1 rows, expected 6"),
+        (_ten_positions, "/state/position", "10 rows, expected"),
+        (_huge_index, "/state/pair_bodies", "a body index outside"),
+        (_swapped_pair, "/state/pair_bodies", "the first body must be the smaller"),
+        (_wall_seven, "/state/wall_contact_bodies", "wall index outside 0..5"),
+        (_nan_velocity, "/state/velocity", "non-finite value"),
+        (_short_series, "/series/", "rows, expected"),
+        (_snapshot_box, "", "values, expected"),
+    ],
+)
+def test_altered_specimens_are_refused_naming_file_and_dataset(tmp_path, specimen, alter, dataset, words):
+    bad = tmp_path / "bad.h5"
+    shutil.copy(specimen, bad)
+    with h5py.File(bad, "r+") as f:
+        alter(f)
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "--specimen", bad, "-q"))
+    assert f"{bad}: {dataset}" in msg and words in msg, msg
+
+
+def test_a_result_file_is_not_a_specimen(tmp_path, specimen):
+    res = tmp_path / "res.h5"
+    with h5py.File(res, "w") as f:  # what a result file has at the root, no `kind`
+        f.attrs["status"] = "complete"
+        f.create_group("series")
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "--specimen", res, "-q"))
+    assert "not a prepared specimen" in msg and "result file" in msg, msg
+
+
+def test_an_empty_checkpoint_says_to_use_no_resume(tmp_path):
+    out = tmp_path / "r.h5"
+    (tmp_path / "r.h5.checkpoint").write_bytes(b"")
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", out, "-q"))
+    assert "r.h5.checkpoint: the file is empty" in msg and "--no-resume" in msg, msg
+
+
+# --- runs that go unstable without an overlap ---------------------------------------------------
+
+
+def test_energy_instability_stops_the_run(tmp_path):
+    # Ended `complete` with E_kin_rot < 0 in 67 of 72 rows and a 1.1e-2 ledger error.
+    text = TINY_SCENE.read_text() + "numerics:\n  coordination_bound: 1\n  time_step_safety_factor: 2.0\n"
+    out = tmp_path / "r.h5"
+    r = triax("run", write(tmp_path, text), "-o", out, "-q", "--threads", "1")
+    msg = one_error_line(r, code=3)
+    assert re.search(r"unstable at step \d+ \(row \d+ of /series\)", msg), msg
+    assert "kinetic energy is negative" in msg or "ledger does not close" in msg, msg
+    for key in ("numerics.time_step_safety_factor", "numerics.coordination_bound", "numerics.time_step_s"):
+        assert key in msg, msg
+    assert not out.exists()
+
+
+def test_quasi_static_warning(tmp_path):
+    text = TINY_SCENE.read_text().replace("speed_m_s: 0.2", "speed_m_s: 3.0")
+    out = tmp_path / "r.h5"
+    r = triax("run", write(tmp_path, text), "-o", out, "-q", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    warning = [x for x in r.stderr.splitlines() if x.startswith("triax: warning: not quasi-static")]
+    assert len(warning) == 1, r.stderr
+    with h5py.File(out) as f:
+        w = f.attrs["quasi_static_warning"]
+        assert "E_kin/E_el reached" in (w.decode() if isinstance(w, bytes) else w)
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "slow.h5", "-q", "--threads", "1")
+    assert r.returncode == 0 and "warning" not in r.stderr, r.stderr
+    with h5py.File(tmp_path / "slow.h5") as f:
+        assert "quasi_static_warning" not in f.attrs
+
+
+def test_a_failed_search_leaves_no_search_files(tmp_path):
+    # A target looser than 89 deg of preparation friction gives: an error after the trials.
+    text = TINY_SCENE.read_text().replace("friction_search: false", "friction_search: true").replace(
+        "void_ratio: 0.53", "void_ratio: 3.0")
+    out = tmp_path / "r.h5"
+    r = triax("run", write(tmp_path, text), "-o", out, "-q", "--threads", "1")
+    assert r.returncode == 3, r.stderr
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+
+
+# --- the workflow's YAML -----------------------------------------------------------------------
+
+
+def test_strict_yaml_refuses_duplicate_keys(tmp_path):
+    assert strict_yaml.load("a: 1\nb: {c: 2}\n") == {"a": 1, "b": {"c": 2}}
+    for text in ("a: 1\na: 2\n", "m:\n  x: 1\nm:\n  y: 2\n", "m:\n  x: 1\n  x: 3\n"):
+        with pytest.raises(strict_yaml.DuplicateKeyError, match="duplicate key"):
+            strict_yaml.load(text)
+    p = write(tmp_path, "cases:\n  a: {}\ncases:\n  b: {}\n", "study.yaml")
+    with pytest.raises(strict_yaml.DuplicateKeyError, match=r"study\.yaml.*line 3"):
+        strict_yaml.load_file(p)
+
+
+def test_make_scene_refuses_duplicate_keys(tmp_path):
+    spec = importlib.util.spec_from_file_location("make_scene", REPO / "workflow" / "scripts" / "make_scene.py")
+    make_scene = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_scene)
+    p = write(tmp_path, "material:\n  friction_angle_deg: 10\nmaterial:\n  density_kg_m3: 2000\n", "set.yaml")
+    with pytest.raises(strict_yaml.DuplicateKeyError):
+        make_scene._read(p)
