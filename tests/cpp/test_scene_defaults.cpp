@@ -22,7 +22,7 @@ bool names_key(const std::string& text) {
 }  // namespace
 
 TEST(SceneDefaults, AnEmptySceneHasEverySchemaDefault) {
-  const TriaxialScene s = parse_scene("", "empty.yaml");
+  const TriaxialScene s = parse_scene("{}", "empty.yaml");
   for (const KeySpec& k : scene_schema()) {
     const std::string value = scene_value_text(s, k.path);
     switch (k.type) {
@@ -49,7 +49,7 @@ TEST(SceneDefaults, AnEmptySceneHasEverySchemaDefault) {
 }
 
 TEST(SceneDefaults, EveryKeySetsAMemberOfItsOwn) {
-  const TriaxialScene s = parse_scene("", "empty.yaml");
+  const TriaxialScene s = parse_scene("{}", "empty.yaml");
   std::set<const void*> seen;
   const auto* begin = reinterpret_cast<const char*>(&s);
   for (const KeySpec& k : scene_schema()) {
@@ -79,7 +79,7 @@ TEST(SpecimenKey, IsEveryKeyThatShapesTheSpecimenInSchemaOrder) {
       "material: {friction_angle_deg: 10}\nloading: {speed_m_s: 0.5}\nwalls: {lateral_friction_deg: 5}\n"
       "output: {interval_strain: 0.01}\nthreads: 3\nnumerics: {skin_fraction: 0.2}\n",
       "y.yaml");
-  EXPECT_EQ(specimen_key(t), specimen_key(parse_scene("", "z.yaml")));
+  EXPECT_EQ(specimen_key(t), specimen_key(parse_scene("{}", "z.yaml")));
 }
 
 TEST(DriverStateFile, SavesEveryFieldByNameAndNamesAMissingOne) {
@@ -112,13 +112,16 @@ TEST(DriverStateFile, SavesEveryFieldByNameAndNamesAMissingOne) {
     read_state_file(file);
     ADD_FAILURE() << "a state file without settle_anchor_time was read";
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": driver state has no attribute 'settle_anchor_time'");
+    // The state file is validated before it is read (io/state_validation.cpp).
+    EXPECT_EQ(std::string(e.what()).rfind(file + ": /driver: driver state has no attribute 'settle_anchor_time'", 0),
+              0u)
+        << e.what();
   }
   std::filesystem::remove(file);
 }
 
 TEST(SceneDefaults, ADefaultMaterialIsTheDefaultScenesMaterial) {
-  const GrainMaterial scene = parse_scene("", "empty.yaml").material, plain{};
+  const GrainMaterial scene = parse_scene("{}", "empty.yaml").material, plain{};
   EXPECT_EQ(plain.contact_modulus_Pa, scene.contact_modulus_Pa);
   EXPECT_EQ(plain.stiffness_ratio, scene.stiffness_ratio);
   EXPECT_EQ(plain.friction_angle_deg, scene.friction_angle_deg);

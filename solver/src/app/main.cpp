@@ -22,11 +22,13 @@
 #include <sstream>
 
 #include "app/openmp_policy.hpp"
+#include "io/output_paths.hpp"
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
 #include "io/scene_changes.hpp"
 #include "io/search_journal.hpp"
 #include "io/xdmf.hpp"
+#include "measurements/energy_health.hpp"
 #include "preparation/friction_search.hpp"
 #include "version.hpp"
 
@@ -217,6 +219,7 @@ void print_summary(const TriaxialDriver& driver, const std::string& output, doub
 // `triax run` and `triax prepare`.
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
+  check_output_paths(o.output, !o.prepare_only, {{o.scene, "scene file"}, {o.specimen, "specimen"}});
   // The scene's `threads` wins over --threads (as it always has).
   if (scene.threads > 0)
     omp_set_num_threads(scene.threads);
@@ -241,6 +244,8 @@ int run(const RunOptions& o, const std::string& command) {
   } else {
     write_result_file(o.output, driver, RunInfo{wall_time_s, omp_get_max_threads(), command, history.scene_changes});
     write_snapshot_xdmf(o.output, driver);
+    if (const std::string w = quasi_static_warning(driver.series()); !w.empty())
+      std::fprintf(stderr, "triax: warning: %s\n", w.c_str());
   }
   std::error_code ignored;
   std::filesystem::remove(o.output + ".checkpoint", ignored);
@@ -262,7 +267,8 @@ int main(int argc, char** argv) {
   auto add_run_options = [&](CLI::App* cmd, const char* output_what) {
     cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
     cmd->add_option("-o,--output", o.output, output_what)->required();
-    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene)");
+    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene), 0..1024")
+        ->check(CLI::Range(0, 1024));
     cmd->add_flag("--no-resume", o.resume.no_resume, "ignore an existing checkpoint or search journal");
     cmd->add_flag("--resume-changed", o.resume.resume_changed,
                   "resume a checkpoint whose scene differs only in output.*, threads, loading.target_strain, "
@@ -293,7 +299,7 @@ int main(int argc, char** argv) {
   double law_radius = 0.0025;
   law_cmd->add_option("-o,--output", law_out, "output file (HDF5)")->required();
   law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)");
-  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m")->check(CLI::PositiveNumber);
+  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m, in [1e-6, 1]")->check(CLI::Range(1e-6, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -312,6 +318,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("shapes")) {
       std::cout << ShapeLibrary::instance().index_table_csv();
+      if (!shapes_out.empty()) check_output_paths(shapes_out, false, {});
       if (!shapes_out.empty()) write_shape_library_file(shapes_out, ShapeLibrary::instance());
       return 0;
     }
@@ -324,6 +331,7 @@ int main(int argc, char** argv) {
       m.rolling_stiffness_coefficient = 0.7;
       m.rolling_limit_coefficient = 0.4;
       if (!law_scene.empty()) m = load_scene(law_scene).material;
+      check_output_paths(law_out, false, {{law_scene, "scene file"}});
       write_contact_law_file(law_out, drive_single_contact(m, law_radius), m);
       std::cout << law_out << "\n";
       return 0;
@@ -348,6 +356,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const SimulationError& e) {
     std::cerr << "\ntriax: error: " << e.what() << "\n";
+    SearchJournal::remove_search_files(o.output);  // a failed search is not resumed; an interrupted one keeps them
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "triax: error: " << e.what() << "\n";

@@ -35,7 +35,7 @@ std::string scene_schema_json();
 // The triaxial test of the paper (spec section 2), every key resolved.
 // parse_scene() sets every member from the file or the schema default; the
 // members have no defaults of their own (a default-constructed scene is not
-// a scene: use parse_scene("", name) for the defaults). GrainMaterial's own
+// a scene: use parse_scene("{}", name) for the defaults). GrainMaterial's own
 // initialisers (laws/) are not the scene's defaults either.
 struct TriaxialScene {
   std::string file{};       // path it was read from

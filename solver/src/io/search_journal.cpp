@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../preparation/friction_search.hpp"
+#include "output_paths.hpp"
 #include "scene_changes.hpp"
 
 namespace triax {
@@ -34,11 +35,7 @@ SearchJournal::SearchJournal(const std::string& output, const TriaxialScene& sce
   }
 }
 
-void SearchJournal::remove_search_files(const std::string& output) {
-  std::error_code ignored;
-  for (const char* suffix : {".search", ".search-best", ".search-trial"})
-    std::filesystem::remove(output + suffix, ignored);
-}
+void SearchJournal::remove_search_files(const std::string& output) { triax::remove_search_files(output); }
 
 std::optional<double> SearchJournal::finished(double mu) const {
   auto it = done_.find(mu);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "../measurements/energy_health.hpp"
 #include "../measurements/solid_volume.hpp"
 
 namespace triax {
@@ -256,6 +257,10 @@ const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns(
 
 void TriaxialDriver::record_row() {
   const RowInputs in{*this, sim_, sim_.energy_state(), sim_.ledger(), static_cast<double>(sim_.contact_count())};
+  // A blow-up shows in the energies before it shows in the overlaps.
+  check_energy_health(in.e, in.l,
+                      {series_.rows(), sim_.step_count(), scene_.track_energy, scene_.material.contact_modulus_Pa,
+                       scene_.confining_pressure_Pa, scene_.max_overlap_fraction});
   SeriesRecorder::Row row = series_.row();
   for (const SeriesColumn& c : series_columns()) row(c.value(in));
 }
