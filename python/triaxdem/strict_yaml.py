@@ -2,6 +2,7 @@
 but a key given twice in one mapping is an error (PyYAML keeps the last, and
 the solver refuses it: the two would otherwise read one file differently).
 A second document is an error too (``yaml.load`` refuses it already)."""
+
 from pathlib import Path
 
 import yaml
@@ -29,8 +30,11 @@ def _construct_mapping(loader, node, deep=False):
             continue  # the constructor reports an unhashable key itself
         if key in first:
             raise DuplicateKeyError(
-                "while constructing a mapping", node.start_mark,
-                f"duplicate key {key!r} (first given at line {first[key] + 1})", key_node.start_mark)
+                "while constructing a mapping",
+                node.start_mark,
+                f"duplicate key {key!r} (first given at line {first[key] + 1})",
+                key_node.start_mark,
+            )
         first[key] = key_node.start_mark.line
     return loader.construct_mapping(node, deep=deep)
 

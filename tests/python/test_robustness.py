@@ -2,6 +2,7 @@
 refused, outputs that would destroy an input or cannot be written, state files
 altered by hand, runs that go unstable without an overlap, and the workflow's
 YAML reader."""
+
 import importlib.util
 import re
 import shutil
@@ -99,7 +100,7 @@ def test_messages_name_the_problem(tmp_path, text, words):
 
 
 def test_an_unterminated_quote_gives_one_short_line(tmp_path):
-    text = "material:\n  friction_angle_deg: \"30\n" + "".join(f"k{i}: a value on its own line\n" for i in range(30))
+    text = 'material:\n  friction_angle_deg: "30\n' + "".join(f"k{i}: a value on its own line\n" for i in range(30))
     msg = one_error_line(triax("check", write(tmp_path, text)))
     assert len(msg) < 250, msg
 
@@ -124,13 +125,21 @@ def test_output_that_is_its_own_xdmf_or_the_scene_is_refused(tmp_path):
 
 @pytest.mark.parametrize("where", ["missing_dir", "a_directory", "empty", "unwritable"])
 def test_unwritable_output_fails_before_the_run(tmp_path, where):
-    out = {"missing_dir": tmp_path / "no" / "r.h5", "a_directory": tmp_path, "empty": "",
-           "unwritable": "/proc/triax_test.h5"}[where]
+    out = {
+        "missing_dir": tmp_path / "no" / "r.h5",
+        "a_directory": tmp_path,
+        "empty": "",
+        "unwritable": "/proc/triax_test.h5",
+    }[where]
     r = triax("run", TINY_SCENE, "-o", out)
     msg = one_error_line(r)
     assert "grains, dt" not in r.stderr  # no simulation started
-    assert {"missing_dir": "does not exist", "a_directory": "names a directory", "empty": "output path is empty",
-            "unwritable": "cannot write"}[where] in msg, msg
+    assert {
+        "missing_dir": "does not exist",
+        "a_directory": "names a directory",
+        "empty": "output path is empty",
+        "unwritable": "cannot write",
+    }[where] in msg, msg
 
 
 @pytest.mark.parametrize("args", [["--threads", "5000"], ["--threads", "-1"]])
@@ -283,8 +292,11 @@ def test_quasi_static_warning(tmp_path):
 
 def test_a_failed_search_leaves_no_search_files(tmp_path):
     # A target looser than 89 deg of preparation friction gives: an error after the trials.
-    text = TINY_SCENE.read_text().replace("friction_search: false", "friction_search: true").replace(
-        "void_ratio: 0.53", "void_ratio: 3.0")
+    text = (
+        TINY_SCENE.read_text()
+        .replace("friction_search: false", "friction_search: true")
+        .replace("void_ratio: 0.53", "void_ratio: 3.0")
+    )
     out = tmp_path / "r.h5"
     r = triax("run", write(tmp_path, text), "-o", out, "-q", "--threads", "1")
     assert r.returncode == 3, r.stderr
