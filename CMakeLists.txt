@@ -9,6 +9,12 @@ endif()
 option(TRIAX_NATIVE "Tune for this CPU (-march=native); changes result bits across machines" OFF)
 option(TRIAX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRIAX_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+# Sanitizer build (scripts/sanitize.sh): AddressSanitizer and UndefinedBehavior-
+# Sanitizer on every target, any report fatal. Use a separate build folder.
+option(TRIAX_SANITIZE "Build with -fsanitize=address,undefined (a separate build folder)" OFF)
+# libFuzzer targets over the scene parser and the state-file reader (tests/fuzz;
+# needs clang; scripts/sanitize.sh builds them with the sanitizers).
+option(TRIAX_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,11 +29,25 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Git QUIET)
 
+if(TRIAX_SANITIZE OR TRIAX_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(TRIAX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TRIAX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 enable_testing()
 add_subdirectory(solver)
 if(TRIAX_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TRIAX_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TRIAX_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

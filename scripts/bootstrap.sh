@@ -2,6 +2,7 @@
 # Bootstrap the build/run environment for triax-dem.
 #
 #   1. Debian packages needed to build the C++ solver (apt, only if missing).
+#      (clang, its runtimes and libomp: the sanitizer and fuzzing build of scripts/sanitize.sh)
 #   2. A Python virtual environment at <repo>/.venv built from
 #      <repo>/requirements.txt (pip runs only when requirements.txt changed).
 #
@@ -27,6 +28,7 @@ APT_PACKAGES=(
   build-essential cmake g++ pkg-config
   libeigen3-dev libhdf5-dev hdf5-tools libgsl-dev libyaml-cpp-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev clang-format
+  clang libclang-rt-dev libomp-dev
   git
 )
 if [[ "${TRIAX_WITH_YADE:-0}" == "1" ]]; then

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Sanitizer check (scripts/test.sh runs it after the suite; CI therefore too):
+# an AddressSanitizer + UndefinedBehaviorSanitizer build with clang in
+# build-asan (RelWithDebInfo at -O1, -fno-omit-frame-pointer; only triax, triax_tests and the
+# two fuzz targets are built), then
+#   1. the GoogleTest suite (triax_tests),
+#   2. a small end-to-end run of tests/data/tiny.yaml: prepare, run from the
+#      specimen, a run killed with SIGTERM and resumed from its checkpoint,
+#   3. each libFuzzer target (tests/fuzz) for TRIAX_FUZZ_SECONDS (default 60)
+#      over a copy of its committed corpus.
+# Any sanitizer report aborts (halt_on_error) and fails the script. No
+# suppressions are used. Measured 2026-12-19 on a 2-core machine shared with
+# other builds (load 4-16): 19 min with the whole suite; the two slowest tests
+# are now left out (about 7 of the 11 minutes the suite took here).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+fuzz_seconds=${TRIAX_FUZZ_SECONDS:-60}
+b=build-asan
+if [[ ! -f $b/CMakeCache.txt ]]; then
+  # RelWithDebInfo at -O1 (quicker to build than -O2, stack traces exact).
+  # NDEBUG as in every RelWithDebInfo build: Eigen 3.4's JacobiSVD of a
+  # 3 x 1 matrix (principal_frame of a one-member shape) asserts on resizing
+  # its fixed 3-vector workspace to 1, which it then does not need beyond
+  # element 0 (no memory error; ASan would see one).
+  cmake -S . -B $b -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+    -DTRIAX_SANITIZE=ON -DTRIAX_FUZZ=ON -DTRIAX_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build $b -j "$(nproc)" --target triax triax_tests fuzz_scene fuzz_state
+export ASAN_OPTIONS=abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export OMP_WAIT_POLICY=PASSIVE
+
+# The two slowest tests (Damping, 31 s, and the cluster thread-count check,
+# 24 s, in Release; some 7x that here) run in the Release suite only.
+gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:ClusterState.ResultsDoNotDependOnTheThreadCount}
+echo "sanitize: 1/3 triax_tests ($gtest_filter)"
+$b/tests/triax_tests --gtest_brief=1 --gtest_filter="$gtest_filter"
+
+echo "sanitize: 2/3 end-to-end (prepare, run from the specimen, kill and resume)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+triax=$b/solver/triax
+scene=tests/data/tiny.yaml
+$triax check $scene
+$triax prepare $scene -o "$work/spec.h5" -q --threads 2
+$triax run $scene -o "$work/from_spec.h5" --specimen "$work/spec.h5" -q --threads 2
+# Checkpoints every 0 s of wall time are off; SIGTERM writes one.
+$triax run $scene -o "$work/killed.h5" -q --threads 2 &
+pid=$!
+sleep "${TRIAX_KILL_AFTER_S:-4}"
+kill -TERM $pid 2>/dev/null || true
+rc=0
+wait $pid || rc=$?
+if [[ $rc -eq 143 ]]; then
+  [[ -f $work/killed.h5.checkpoint ]] || { echo "sanitize: no checkpoint after SIGTERM" >&2; exit 1; }
+  $triax run $scene -o "$work/killed.h5" -q --threads 2
+  echo "sanitize: killed at SIGTERM and resumed"
+elif [[ $rc -ne 0 ]]; then
+  echo "sanitize: the run to be killed failed with $rc" >&2
+  exit 1
+else
+  echo "sanitize: the run finished before SIGTERM (raise TRIAX_KILL_AFTER_S? no: lower it)" >&2
+  exit 1
+fi
+[[ -f $work/killed.h5 && -f $work/from_spec.h5 ]]
+
+echo "sanitize: 3/3 fuzzing, ${fuzz_seconds} s per target"
+for t in scene state; do
+  cp -r tests/fuzz/corpus/$t "$work/corpus_$t"
+  # -timeout: the first cluster scene computes the shape library (seconds in
+  # Release, tens of seconds under the sanitizers on a loaded machine).
+  $b/tests/fuzz/fuzz_$t -max_total_time="$fuzz_seconds" -timeout=120 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="$work/" "$work/corpus_$t" 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY)" || true
+  # libFuzzer exits non-zero on a finding and leaves a crash-* file.
+  if compgen -G "$work/crash-*" >/dev/null || compgen -G "$work/leak-*" >/dev/null ||
+    compgen -G "$work/timeout-*" >/dev/null || compgen -G "$work/oom-*" >/dev/null; then
+    echo "sanitize: fuzz_$t found an input that fails; kept in build-asan/fuzz-findings/" >&2
+    mkdir -p $b/fuzz-findings && cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* $b/fuzz-findings/ 2>/dev/null || true
+    exit 1
+  fi
+done
+echo "sanitize: no sanitizer reports"
