@@ -34,9 +34,13 @@ APT_PACKAGES=(
   build-essential cmake g++ pkg-config
   libeigen3-dev libhdf5-dev hdf5-tools libgsl-dev libyaml-cpp-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev clang-format
-  clang libclang-rt-dev libomp-dev
   git
 )
+# The sanitizer and fuzzing build (scripts/sanitize.sh) needs clang, its
+# runtimes and libomp: only with TRIAX_SANITIZE=1.
+if [[ "${TRIAX_SANITIZE:-0}" == "1" ]]; then
+  APT_PACKAGES+=(clang libclang-rt-dev libomp-dev)
+fi
 if [[ "${TRIAX_WITH_YADE:-0}" == "1" ]]; then
   APT_PACKAGES+=(yade)
 fi
