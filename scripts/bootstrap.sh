@@ -2,7 +2,7 @@
 # Bootstrap the build/run environment for triax-dem.
 #
 #   1. Debian packages needed to build the C++ solver (apt, only if missing).
-#      (clang, its runtimes and libomp: the sanitizer and fuzzing build of scripts/sanitize.sh)
+#      (with TRIAX_SANITIZE=1 also clang, its runtimes and libomp: scripts/sanitize.sh)
 #   2. A Python virtual environment at <repo>/.venv built from
 #      <repo>/requirements.txt, a lock with hashes compiled from
 #      requirements.in (pip runs only when requirements.txt changed).
