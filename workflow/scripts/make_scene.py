@@ -9,9 +9,9 @@ from pathlib import Path
 
 import yaml
 
+from triaxdem.strict_yaml import load as load_yaml  # refuses duplicate keys
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
-from triaxdem.strict_yaml import load as load_yaml  # noqa: E402  (refuses duplicate keys)
 
 # Study features the solver does not have yet, by the `requires:` key.
 MISSING_FEATURES = {"membranes": "flexible membranes (a later issue)"}
