@@ -4,7 +4,7 @@
 // for every dataset whether it keeps its shape, loses or gains rows, has the
 // wrong columns, or has one value replaced (by a special value: NaN, inf,
 // -1, 1e9, ...). read_state_file must either refuse it with SceneError or
-// return a state that TriaxialTest::restore takes without a memory error
+// return a state that TriaxialDriver::restore takes without a memory error
 // (restore may still throw SimulationError). Raw HDF5 bytes are not fuzzed:
 // the HDF5 library's own parsing is not this project's code.
 #include <unistd.h>
@@ -21,7 +21,7 @@
 #include "io/hdf5_file.hpp"
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
-#include "specimen/triaxial_test.hpp"
+#include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
 
@@ -169,7 +169,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // refused: fine
   }
   try {
-    TriaxialTest test(scene);
+    TriaxialDriver test(scene);
     test.restore(st.simulation, st.driver, st.series, st.snapshots);
     (void)test.simulation().energy_state();
   } catch (const SimulationError&) {
