@@ -249,7 +249,7 @@ int run(const RunOptions& o, const std::string& command) {
   }
   std::error_code ignored;
   std::filesystem::remove(o.output + ".checkpoint", ignored);
-  SearchJournal::remove_search_files(o.output);
+  remove_search_files(o.output);
   if (!o.resume.quiet) print_summary(driver, o.output, wall_time_s);
   return 0;
 }
@@ -356,7 +356,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const SimulationError& e) {
     std::cerr << "\ntriax: error: " << e.what() << "\n";
-    SearchJournal::remove_search_files(o.output);  // a failed search is not resumed; an interrupted one keeps them
+    remove_search_files(o.output);  // a failed search is not resumed; an interrupted one keeps them
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "triax: error: " << e.what() << "\n";

@@ -375,19 +375,14 @@ LoadedState read_state_file(const std::string& path) {
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
     DriverState& d = out.driver;
-    auto require = [&](const char* name) {
-      if (H5Aexists(dg.id(), name) <= 0)
-        throw SceneError(path + ": driver state has no attribute '" + std::string(name) + "'");
-    };
+    // validate_state_file has checked that every attribute is there.
     DriverState::fields(d.scalars, [&](const char* name, auto& value) {
-      require(name);
       if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, double>)
         value = h5::read_double_attribute(dg.id(), name);
       else
         value = h5::read_int_attribute(dg.id(), name);
     });
-    require("search_friction_deg");
-    require("search_void_ratio");
+
     d.search.friction_deg = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
     d.search.void_ratio = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
   }

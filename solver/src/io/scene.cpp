@@ -197,15 +197,30 @@ const std::vector<KeySpec>& scene_schema() {
   return schema;
 }
 
+namespace {
+// The type's name in solver/schema.json (the Markdown table spells real_list out).
+const char* key_type_name(KeyType t) {
+  switch (t) {
+    case KeyType::real:
+      return "real";
+    case KeyType::integer:
+      return "integer";
+    case KeyType::boolean:
+      return "bool";
+    case KeyType::text:
+      return "text";
+    case KeyType::real_list:
+      break;
+  }
+  return "real_list";
+}
+}  // namespace
+
 std::string scene_schema_markdown() {
   std::ostringstream o;
   o << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& k : scene_schema()) {
-    const char* type = k.type == KeyType::real      ? "real"
-                       : k.type == KeyType::integer ? "integer"
-                       : k.type == KeyType::boolean ? "bool"
-                       : k.type == KeyType::text    ? "text"
-                                                    : "list of reals";
+    const char* type = k.type == KeyType::real_list ? "list of reals" : key_type_name(k.type);
     std::string range;
     if (k.type == KeyType::real || k.type == KeyType::integer || k.type == KeyType::real_list) {
       std::ostringstream r;
@@ -610,11 +625,7 @@ std::string scene_schema_json() {
   const auto& schema = scene_schema();
   for (std::size_t i = 0; i < schema.size(); ++i) {
     const KeySpec& k = schema[i];
-    const char* type = k.type == KeyType::real      ? "real"
-                       : k.type == KeyType::integer ? "integer"
-                       : k.type == KeyType::boolean ? "bool"
-                       : k.type == KeyType::text    ? "text"
-                                                    : "real_list";
+    const char* type = key_type_name(k.type);
     std::string choices;
     for (const auto& c : k.choices) choices += (choices.empty() ? "" : ", ") + json_string(c);
     o << "  {\"path\": " << json_string(k.path) << ", \"type\": \"" << type << "\", \"unit\": " << json_string(k.unit)

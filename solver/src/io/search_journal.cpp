@@ -35,8 +35,6 @@ SearchJournal::SearchJournal(const std::string& output, const TriaxialScene& sce
   }
 }
 
-void SearchJournal::remove_search_files(const std::string& output) { triax::remove_search_files(output); }
-
 std::optional<double> SearchJournal::finished(double mu) const {
   auto it = done_.find(mu);
   return it == done_.end() ? std::nullopt : std::optional<double>(it->second);

@@ -7,7 +7,7 @@
 //                        every output.checkpoint_interval_s and on a signal
 // Finished trials are deterministic: a resumed search replays them from
 // OUT.h5.search instantly and loads the best one from OUT.h5.search-best.
-// All three go when the result is written (remove_search_files).
+// All three go when the result is written (remove_search_files, io/output_paths.hpp).
 #pragma once
 
 #include <atomic>
@@ -46,8 +46,6 @@ class SearchJournal {
   void checkpoint(const TriaxialDriver& trial);
   // The trial at friction mu from OUT.h5.search-trial, if that file holds it.
   std::optional<TriaxialDriver> resume(double mu);
-
-  static void remove_search_files(const std::string& output);
 
  private:
   const TriaxialScene& scene_;
