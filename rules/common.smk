@@ -17,6 +17,34 @@ from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses 
 compose = functools.lru_cache(maxsize=None)(_compose)
 
 PYTHON = sys.executable  # the venv's interpreter that runs snakemake
+
+
+
+def _only_plans():
+    """True for the snakemake invocations that change nothing (dry run,
+    summaries, graphs, lint, listings): parsed from the command line, since
+    the workflow object does not know yet while this file is read."""
+    from snakemake.cli import get_argument_parser
+
+    try:
+        args, _ = get_argument_parser().parse_known_args(sys.argv[1:])
+    except SystemExit:
+        return True
+    flags = ("dryrun", "summary", "detailed_summary", "lint", "dag", "rulegraph", "filegraph", "d3dag",
+             "list_rules", "list_target_rules", "list_changes", "list_untracked", "print_compilation")
+    return any(getattr(args, f, False) for f in flags)
+
+
+# A damaged specimen or result (its SHA-256 side file disagrees, or HDF5
+# cannot read it) is moved aside before the plan is made: a result is then
+# made again, a specimen when a job next needs it, instead of a job that reads
+# it failing (and Snakemake deleting that job's good result). Invocations that
+# change nothing only list them. Only the main process: a SLURM job parses
+# this file too.
+if workflow.is_main_process:
+    from triaxdem.integrity import repair
+
+    repair(Path("results"), move=not _only_plans())
 SCALES = ["smoke", "fast", "paper"]
 STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
 STUDY = {s: load_yaml(f"studies/{s}.yaml") for s in STUDIES}
@@ -79,9 +107,15 @@ def run_inputs(w):
 
 
 def run_command(w, input, output, threads):
-    if "same_as" in input.keys():  # atomic copy: no half-written result
-        return f"(echo 'same scene as {input.same_as}: copied' >&2 && cp {input.same_as} {output}.tmp && mv {output}.tmp {output})"
-    return f"{config['triax']} run {input.scene} --specimen {input.specimen} -o {output} --threads {threads}"
+    checksum = f"{PYTHON} -m triaxdem.integrity write {output.result}"
+    if "same_as" in input.keys():  # atomic copies: no half-written result
+        src = Path(input.same_as)
+        return (f"(echo 'same scene as {src}: copied' >&2"
+                f" && cp {src} {output.result}.tmp && cp {src.with_suffix('.xdmf')} {output.xdmf}.tmp"
+                f" && mv {output.xdmf}.tmp {output.xdmf} && mv {output.result}.tmp {output.result}"
+                f" && {checksum})")
+    return (f"{config['triax']} run {input.scene} --specimen {input.specimen} -o {output.result} --threads {threads}"
+            f" && {checksum}")
 
 
 def result_path(scale, study, case):

@@ -39,19 +39,23 @@ rule prepare:
     input:
         "results/{scale}/specimens/{specimen}.yaml",
     output:
-        "results/{scale}/specimens/{specimen}.h5",
+        specimen="results/{scale}/specimens/{specimen}.h5",
+        # its SHA-256, checked when the workflow starts (triaxdem.integrity)
+        checksum="results/{scale}/specimens/{specimen}.h5.sha256",
     log:
         "results/{scale}/specimens/{specimen}.log",
     benchmark:
         "results/{scale}/specimens/{specimen}.benchmark.tsv"
     params:
         triax=config["triax"],
+        python=PYTHON,
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 24 * 60,
     shell:
-        "{params.triax} prepare {input} -o {output} --threads {threads} 2> {log}"
+        "{params.triax} prepare {input} -o {output.specimen} --threads {threads} 2> {log}"
+        " && {params.python} -m triaxdem.integrity write {output.specimen}"
 
 
 rule run:
@@ -60,7 +64,10 @@ rule run:
     input:
         unpack(run_inputs),
     output:
-        "results/{scale}/{study}/{case}/result.h5",
+        result="results/{scale}/{study}/{case}/result.h5",
+        # the snapshots for ParaView; it points into result.h5, so it goes with it
+        xdmf="results/{scale}/{study}/{case}/result.xdmf",
+        checksum="results/{scale}/{study}/{case}/result.h5.sha256",
     log:
         "results/{scale}/{study}/{case}/run.log",
     benchmark:
@@ -72,4 +79,4 @@ rule run:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
     shell:
-        "{params.command} 2> {log}"
+        "({params.command}) 2> {log}"

@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/bootstrap.sh
 ./scripts/build.sh
-.venv/bin/snakemake --cores 2 smoke "$@"
+# through the wrapper, so that SIGTERM or Ctrl-C stops the jobs with checkpoints
+scripts/snakemake.sh --cores 2 smoke "$@"
 echo "smoke: HDF5 results in results/smoke/<study>/<case>/result.h5, figures in results/smoke/figures/"
