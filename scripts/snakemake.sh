@@ -6,7 +6,7 @@
 # Why a wrapper: SIGTERM to snakemake alone does not reach its jobs (it waits
 # for them to finish); only a signal to the whole process group does.
 set -uo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/.." || exit 2
 set -m # job control: snakemake and its jobs get a process group of their own
 .venv/bin/snakemake "$@" &
 pid=$!
