@@ -264,3 +264,11 @@ def test_loading_damping_applies_to_the_loading_only_and_shares_the_specimen(tmp
     assert np.array_equal(
         from_spec["sigma1"][from_spec["stage"] >= 2], runs["heavy"]["sigma1"][runs["heavy"]["stage"] >= 2]
     )
+
+
+@pytest.mark.parametrize("args", [["frobnicate"], ["runn", "scene.yaml"]])
+def test_an_unknown_subcommand_is_named_with_the_known_ones(args):
+    r = triax(*args)
+    assert r.returncode == 2
+    assert f"unknown subcommand '{args[0]}'" in r.stderr and "run, prepare, check" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1

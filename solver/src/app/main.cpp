@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <utility>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -300,6 +301,17 @@ int main(int argc, char** argv) {
   law_cmd->add_option("-o,--output", law_out, "output file (HDF5)")->required();
   law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)");
   law_cmd->add_option("--radius", law_radius, "radius of both spheres, m, in [1e-6, 1]")->check(CLI::Range(1e-6, 1.0));
+  // Name an unknown subcommand (CLI11 alone says only that one is required).
+  std::string known;
+  bool is_known = false;
+  for (const CLI::App* sub : std::as_const(app).get_subcommands(nullptr)) {
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+    is_known = is_known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !is_known) {
+    std::fprintf(stderr, "triax: unknown subcommand '%s' (one of: %s; see triax --help)\n", argv[1], known.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
