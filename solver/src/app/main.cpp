@@ -16,11 +16,11 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <utility>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "app/openmp_policy.hpp"
 #include "io/output_paths.hpp"
