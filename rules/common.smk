@@ -16,7 +16,12 @@ from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses 
 # The result is shared: read it, do not change it.
 compose = functools.lru_cache(maxsize=None)(_compose)
 
-PYTHON = sys.executable  # the venv's interpreter that runs snakemake
+# The interpreter of the rules' scripts: the checkout's venv by a relative
+# path, so that a moved or copied checkout stays up to date (a param that
+# changes reruns its jobs); outside a bootstrapped checkout (a workflow copy
+# in the tests), the one that runs snakemake. No per-rule environments: the
+# bootstrap's venv and the Debian packages are the one environment.
+PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else sys.executable
 
 
 

@@ -2,8 +2,6 @@
 
 
 rule overview:
-    conda:
-        "../workflow/envs/python.yaml"
     input:
         overview_inputs,
     output:
@@ -27,8 +25,6 @@ rule shape_library:
     params:
         triax=config["triax"],
     localrule: True
-    conda:
-        "../workflow/envs/solver.yaml"
     shell:
         "{params.triax} shapes -o {output} > {log} 2>&1"
 
@@ -45,8 +41,6 @@ rule table1_shape_indexes:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/table1_shape_indexes.py {input} -o {output.png} 2> {log}"
 
@@ -62,8 +56,6 @@ rule fig14_grain_shapes:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/fig14_grain_shapes.py {input} -o {output.png} 2> {log}"
 
@@ -77,8 +69,6 @@ rule contact_law_curves:
     params:
         triax=config["triax"],
     localrule: True
-    conda:
-        "../workflow/envs/solver.yaml"
     shell:
         "{params.triax} contact-law -o {output} > {log} 2>&1"
 
@@ -94,8 +84,6 @@ rule fig01_contact_law:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/fig01_contact_law.py {input} -o {output.png} 2> {log}"
 
@@ -113,8 +101,6 @@ rule report_page:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
         " --figures {input.figures} --shape-library {input.shapes} -o {output} 2> {log}"
@@ -135,8 +121,6 @@ rule paper_figure:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} {input.script} -o {output.png} {input.results} 2> {log}"
 
@@ -154,8 +138,6 @@ rule table2_study_results:
     params:
         python=PYTHON,
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} figures/table2_study_results.py -o {output.png} {input} 2> {log}"
 
@@ -175,7 +157,5 @@ rule convergence_pareto:
         python=PYTHON,
         reference=STUDY["convergence"]["reference"],
     localrule: True
-    conda:
-        "../workflow/envs/python.yaml"
     shell:
         "{params.python} {input.script} --reference {params.reference} -o {output.png} {input.results} 2> {log}"

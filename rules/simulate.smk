@@ -2,8 +2,6 @@
 
 
 rule scene:
-    conda:
-        "../workflow/envs/python.yaml"
     output:
         "results/{scale}/{study}/{case}/scene.yaml",
     log:
@@ -18,8 +16,6 @@ rule scene:
 
 
 rule specimen_scene:
-    conda:
-        "../workflow/envs/python.yaml"
     output:
         "results/{scale}/specimens/{specimen}.yaml",
     log:
@@ -34,8 +30,6 @@ rule specimen_scene:
 
 
 rule prepare:
-    conda:
-        "../workflow/envs/solver.yaml"
     input:
         "results/{scale}/specimens/{specimen}.yaml",
     output:
@@ -59,8 +53,6 @@ rule prepare:
 
 
 rule run:
-    conda:
-        "../workflow/envs/solver.yaml"
     input:
         unpack(run_inputs),
     output:

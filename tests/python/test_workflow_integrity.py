@@ -5,6 +5,7 @@ time kept) is moved aside before the plan is made, good results are kept, and
 no side file outlives its result."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -148,14 +149,18 @@ CASE = "results/smoke/specimen_size/cube_5cm"  # the cheapest smoke case (second
 def flow(tmp_path_factory):
     """A workflow copy that has run one smoke case."""
     wf = workflow_copy(tmp_path_factory.mktemp("integrity"))
+    # the rules then call the venv by its relative path, as in a checkout
+    (wf / ".venv").symlink_to(REPO / ".venv")
     r = snakemake(wf, f"{CASE}/result.h5")
     assert r.returncode == 0, r.stderr[-3000:]
     return wf
 
 
 def snakemake(wf, *args):
+    """Snakemake by the copy's own venv path, as a user of that checkout runs it
+    (a moved checkout's venv is made again there: venvs do not move)."""
     return subprocess.run(
-        [SNAKEMAKE, *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
+        [str(wf / ".venv/bin/python"), "-m", "snakemake", *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
         cwd=wf,
         capture_output=True,
         text=True,
@@ -206,3 +211,11 @@ def test_a_damaged_result_is_made_again_to_the_same_bits_with_a_fresh_xdmf(flow,
     assert integrity.damage(result) is None
     assert same_results(before, result) == []
     assert (flow / CASE / "result.xdmf").stat().st_mtime_ns > xdmf_time
+
+
+def test_a_moved_checkout_is_up_to_date(flow, tmp_path):
+    moved = tmp_path / "elsewhere"
+    shutil.copytree(flow, moved, symlinks=True)  # as cp -a or a restored archive would
+    r = snakemake(moved, "-n", f"{CASE}/result.h5")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, r.stdout[-3000:]
