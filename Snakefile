@@ -31,6 +31,9 @@ rule smoke:
         "results/smoke/report.md",
 
 
+# One target per study: its runs, its overview plot and the paper figures it
+# feeds, so a rerun of one study leaves none of them stale. A figure that other
+# studies feed too (fig03, fig24) brings their runs along.
 for _study in PAPER_STUDIES:
 
     rule:
@@ -38,6 +41,8 @@ for _study in PAPER_STUDIES:
             _study
         input:
             study_targets(config["scale"], only=_study),
+            [figure_targets(config["scale"], f, explain_missing=False)
+             for f in STUDY[_study].get("figures", []) if f in PAPER_FIGURES],
 
 
 rule report:

@@ -66,3 +66,19 @@ def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
                 assert f"results/{scale}/{path.stem}/{case}/result.h5" in r.stdout, (scale, path.stem, case)
         for product in ("fig01_contact_law.png", "fig14_grain_shapes.png"):
             assert f"results/{scale}/figures/{product}" in r.stdout, (scale, product)
+
+
+def test_a_study_target_remakes_the_paper_figures_it_feeds(workflow_dir):
+    """`snakemake grain_range` leaves none of its figures stale (fig24, which
+    other studies feed too, brings their runs along)."""
+    r = dry_run(workflow_dir, "grain_range", "smoke", 2)
+    assert r.returncode == 0, r.stderr[-2000:]
+    for product in (
+        "fig19_grain_range",
+        "fig20_grain_range_coordination",
+        "fig21_grain_range_void_std",
+        "fig24_sm_energies",
+    ):
+        assert f"results/smoke/figures/{product}.png" in r.stdout, product
+    assert "results/smoke/specimen_size/" in r.stdout  # a run fig24 needs
+    assert "fig02_" not in r.stdout  # a figure of another study only
