@@ -71,7 +71,15 @@ def test_duplicate_keys_are_refused_naming_file_line_key(tmp_path, text, line, k
 
 def test_a_second_document_is_refused(tmp_path):
     p = write(tmp_path, "seed: 1\n---\nseed: 2\n")
-    assert f"{p}:3: a second YAML document" in one_error_line(triax("check", p))
+    assert f"{p}:2: a second YAML document" in one_error_line(triax("check", p))  # the '---' line
+
+
+@pytest.mark.parametrize("text", [",", ", a", "# comment\n  ,\n"])
+def test_a_stray_comma_is_malformed_not_a_hang(tmp_path, text):
+    # yaml-cpp's LoadAll never returned on these (found by fuzz_scene).
+    p = write(tmp_path, text)
+    r = triax("check", p, timeout=20)
+    assert "malformed YAML: the parser cannot get past" in one_error_line(r)
 
 
 def test_a_specimen_beyond_the_grain_cap_is_refused_before_the_run(tmp_path):

@@ -1,5 +1,6 @@
 #include "scene.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -491,21 +492,48 @@ struct Resolver {
   }
 };
 
+// Where each document of a YAML stream starts; nothing else is kept.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 // The one YAML document of a scene: an empty file (or one of comments only)
 // and a second document are refused; `{}` is a scene of all defaults.
+// The documents are counted by the event parser first, two at most: yaml-cpp
+// 0.7's LoadAll never returns on a ',' outside a flow collection (the parser
+// yields empty documents without moving on; found by fuzz_scene), so a
+// document that starts where the previous one did is malformed.
 YAML::Node load_document(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  const auto where = [&](const YAML::Mark& m) { return file + ":" + std::to_string(m.line + 1); };
+  DocumentStarts docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (docs.starts.size() < 2 && parser.HandleNextDocument(docs)) {
+      const auto& s = docs.starts;
+      if (s.size() == 2 && s[1].pos == s[0].pos)
+        throw SceneError(where(s[0]) + ": malformed YAML: the parser cannot get past column " +
+                         std::to_string(s[0].column + 1) + " (a ',' outside [ ] or { }?)");
+    }
+    if (docs.starts.size() > 1)
+      throw SceneError(where(docs.starts[1]) + ": a second YAML document ('---'): a scene file holds one");
+    if (!docs.starts.empty()) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw SceneError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + clipped(e.msg));
+    throw SceneError(where(e.mark) + ": malformed YAML: " + clipped(e.msg));
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+  if (docs.starts.empty() || root.IsNull())
     throw SceneError(file + ": the scene is empty (no keys; write {} for a scene of all defaults)");
-  if (docs.size() > 1)
-    throw SceneError(file + ":" + std::to_string(docs[1].Mark().line + 1) +
-                     ": a second YAML document ('---'): a scene file holds one");
-  return docs[0];
+  return root;
 }
 
 Reader read_keys(const std::string& file, const YAML::Node& root) {
