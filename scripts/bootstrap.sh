@@ -2,7 +2,7 @@
 # Bootstrap the build/run environment for triax-dem.
 #
 #   1. Debian packages needed to build the C++ solver (apt, only if missing).
-#      (with TRIAX_SANITIZE=1 also clang, its runtimes and libomp: scripts/sanitize.sh)
+#      (also clang, its runtimes and libomp for scripts/sanitize.sh, unless TRIAX_SANITIZE=0)
 #   2. A Python virtual environment at <repo>/.venv built from
 #      <repo>/requirements.txt, a lock with hashes compiled from
 #      requirements.in (pip runs only when requirements.txt changed).
@@ -36,9 +36,10 @@ APT_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev clang-format
   git
 )
-# The sanitizer and fuzzing build (scripts/sanitize.sh) needs clang, its
-# runtimes and libomp: only with TRIAX_SANITIZE=1.
-if [[ "${TRIAX_SANITIZE:-0}" == "1" ]]; then
+# The sanitizer and fuzzing build (scripts/sanitize.sh, part of
+# scripts/test.sh) needs clang, its runtimes and libomp; TRIAX_SANITIZE=0
+# leaves them out.
+if [[ "${TRIAX_SANITIZE:-1}" == "1" ]]; then
   APT_PACKAGES+=(clang libclang-rt-dev libomp-dev)
 fi
 if [[ "${TRIAX_WITH_YADE:-0}" == "1" ]]; then
