@@ -192,6 +192,22 @@ def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):
     assert m.group(5) == "0s"
 
 
+def test_a_preparation_shows_its_stress_its_settle_ratio_and_time_left(tmp_path):
+    import re
+
+    r = triax("prepare", TINY_SCENE, "-o", tmp_path / "s.h5", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    last = [line for line in r.stderr.splitlines() if " (mu_prep " in line][-1]
+    m = re.search(
+        r"t [\d.]+ of at most ([\d.e+]+) s \| e [\d.]+ \| sigma_z (\d+) % of sigma_c \| "
+        r"Ek/Ee [\d.e+-]+ to ([\d.e+-]+) \| +[\d.e+]+ steps/s \| ETA (\S+)",
+        last,
+    )
+    assert m, last
+    assert float(m.group(1)) == 10 and 95 <= int(m.group(2)) <= 105 and float(m.group(3)) == 1e-2
+    assert m.group(4) == "0s"
+
+
 def test_a_resumed_run_may_change_only_keys_that_do_not_touch_its_state(tmp_path, tiny_run):
     """Kill a run that was to stop at 2 %, resume it with the target at 3 %:
     refused without --resume-changed (naming the key), refused for a key that

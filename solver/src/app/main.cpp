@@ -85,11 +85,28 @@ class Progress {
                     100 * t.eps1(), 100 * t.scene().target_strain, steps_per_s, steps_per_s * s.grain_count(),
                     rate > 0 ? duration_text(eta).c_str() : "?");
     } else {
+      // A stage of the preparation ends when it has settled: the ETA
+      // extrapolates the decay of Ek/Ee since the previous line to the settle
+      // ratio (a guess: "?" while it does not decay); t_max bounds it.
       const EnergySnapshot e = s.energy_state();
+      const TriaxialScene& sc = t.scene();
+      const double ratio = e.kinetic() / std::max(e.elastic(), 1e-300);
+      const double log_rate = (std::log(last_ratio_) - std::log(ratio)) / std::max(1e-9, wall - last_wall_);
+      const bool decaying = last_ratio_ > 0 && ratio > 0 && log_rate > 0 && t.stage() == last_stage_;
+      const double eta = decaying ? std::log(ratio / sc.settle_kinetic_ratio) / log_rate : 0;
+      last_ratio_ = ratio;
+      last_wall_ = wall;
+      last_stage_ = t.stage();
       std::snprintf(line, sizeof line,
-                    "%s (mu_prep %.3g deg): t %.4f s | e %.3f | sigma_z %.3g Pa | Ek/Ee %.2e | %8.3g steps/s",
-                    test_stage_name(t.stage()), t.preparation_friction_deg(), s.time(), t.void_ratio(),
-                    t.axial_stress(), e.kinetic() / std::max(e.elastic(), 1e-300), steps_per_s);
+                    "%s (mu_prep %.3g deg): t %.4f of at most %.3g s | e %.3f | sigma_z %.0f %% of sigma_c | "
+                    "Ek/Ee %.2e to %.0e | %8.3g steps/s | ETA %s",
+                    test_stage_name(t.stage()), t.preparation_friction_deg(), s.time(), sc.preparation_max_time_s,
+                    t.void_ratio(), 100 * t.axial_stress() / sc.confining_pressure_Pa, ratio, sc.settle_kinetic_ratio,
+                    steps_per_s,
+                    t.stage() == TestStage::done       ? "0s"
+                    : ratio <= sc.settle_kinetic_ratio ? "settling"
+                    : decaying                         ? ("~" + duration_text(eta)).c_str()
+                                                       : "?");
     }
     if (tty_)
       std::fprintf(stderr, "\r\033[K%s", line);
@@ -109,6 +126,8 @@ class Progress {
   clock::time_point start_, last_;
   std::int64_t last_step_ = -1;  // -1: no line yet
   double last_progress_ = 0, last_wall_ = 0;
+  double last_ratio_ = 0;  // Ek/Ee at the previous preparation line
+  TestStage last_stage_ = TestStage::done;
 };
 
 struct RunOptions {
