@@ -19,7 +19,7 @@ compose = functools.lru_cache(maxsize=None)(_compose)
 # The interpreter of the rules' scripts: the checkout's venv by a relative
 # path, so that a moved or copied checkout stays up to date (a param that
 # changes reruns its jobs); outside a bootstrapped checkout (a workflow copy
-# in the tests), the one that runs snakemake. No per-rule environments: the
+# in the tests), the one that runs snakemake. No environments per rule: the
 # bootstrap's venv and the Debian packages are the one environment.
 PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else sys.executable
 

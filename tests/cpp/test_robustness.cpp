@@ -54,7 +54,8 @@ TEST(SceneParser, RefusesEmptyScenesAndSecondDocuments) {
   EXPECT_NE(scene_error("~\n").find("the scene is empty"), std::string::npos);
   EXPECT_EQ(scene_error("{}\n"), "");  // all defaults, on purpose
   const std::string m = scene_error("seed: 1\n---\nseed: 2\n");
-  EXPECT_NE(m.find("s.yaml:3: a second YAML document"), std::string::npos) << m;
+  EXPECT_NE(m.find("s.yaml:2: a second YAML document"), std::string::npos) << m;                      // the --- line
+  EXPECT_NE(scene_error(",").find("malformed YAML: the parser cannot get past"), std::string::npos);  // no hang
 }
 
 TEST(SceneParser, KeyThatIsAListNamesFileAndLine) {

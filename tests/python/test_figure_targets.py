@@ -44,9 +44,17 @@ def test_table1_dry_run_plans_the_shape_table(workflow_dir):
     assert re.search(r"table1_shape_indexes", r.stdout), r.stdout[-2000:]
 
 
+# The workflow has one environment (the bootstrap's venv and Debian packages)
+# and no per-rule conda or container environments, on purpose (README), so
+# Snakemake's recommendation to give each rule one is the lint it may report.
+ACCEPTED_LINTS = {"Specify a conda environment or container for each rule."}
+
+
 def test_snakemake_lint_passes(workflow_dir):
     r = subprocess.run([str(SNAKEMAKE), "--lint"], cwd=workflow_dir, capture_output=True, text=True)
-    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    text = r.stdout + r.stderr
+    lints = set(re.findall(r"^\s+\* (.+?):?$", text, flags=re.M))
+    assert r.returncode == 0 or (lints and lints <= ACCEPTED_LINTS), text[-3000:]
 
 
 def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
