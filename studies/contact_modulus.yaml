@@ -13,4 +13,4 @@ cases:
   # physical, not an instability). The paper ran it; the instability guard is
   # widened for this case only.
   Ec_0p03GPa: {material: {contact_modulus_Pa: 3.0e7}, numerics: {max_overlap_fraction: 2.0}}
-smoke: [Ec_0p03GPa]
+smoke: [Ec_0p03GPa, Ec_0p3GPa]

@@ -10,4 +10,4 @@ cases:
   a0p08: {}
   a0p20: {loading: {local_damping: 0.20}}
   a0p50: {loading: {local_damping: 0.50}}
-smoke: [a0p50]
+smoke: [a0p50, a0p08]

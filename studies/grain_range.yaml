@@ -6,4 +6,4 @@ cases:
   narrow: {specimen: {d_min_m: 0.00375, d_max_m: 0.00625}}
   base: {}
   wide: {specimen: {d_min_m: 0.0015, d_max_m: 0.0085}}
-smoke: [narrow, wide]
+smoke: [narrow, base, wide]

@@ -6,4 +6,4 @@ cases:
   d50_2p5mm: {specimen: {d_min_m: 0.00125, d_max_m: 0.00375}}
   d50_5mm: {}
   d50_10mm: {specimen: {d_min_m: 0.005, d_max_m: 0.015}}
-smoke: [d50_10mm]
+smoke: [d50_5mm, d50_10mm]

@@ -5,4 +5,4 @@ figures: [fig23, fig24]
 cases:
   cube_10cm: {}
   cube_5cm: {specimen: {side_m: 0.05}}
-smoke: [cube_5cm]
+smoke: [cube_10cm, cube_5cm]

@@ -5,4 +5,4 @@ figures: [fig25]
 cases:
   smooth: {}
   rough: {walls: {top_bottom_friction_deg: 18}}
-smoke: [rough]
+smoke: [rough, smooth]

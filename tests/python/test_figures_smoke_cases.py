@@ -1,0 +1,44 @@
+"""The smoke set shows every case it has at no cost: a study's case whose
+composed smoke scene equals one the smoke set already simulates (the workflow
+copies that result, rule `run`) is in the study's `smoke:` list, so its
+figure draws it instead of calling it "not run"; and the smoke set simulates
+no more scenes than before (CI time)."""
+
+import yaml
+
+from cli_helpers import REPO
+from make_scene import MISSING_FEATURES, compose
+
+# Distinct scenes the smoke set simulates (the membranes study, which the
+# solver cannot run yet, left out): 13 since 2026-12-18; adding a copy keeps it.
+SMOKE_SIMULATIONS = 13
+
+
+def studies():
+    out = {}
+    for p in sorted((REPO / "studies").glob("*.yaml")):
+        if p.stem == "base_sets":
+            continue
+        s = yaml.safe_load(p.read_text())
+        if s.get("paper", True) and s.get("requires") not in MISSING_FEATURES and p.stem != "membranes":
+            out[p.stem] = s
+    return out
+
+
+def key(study, case):
+    return yaml.safe_dump(compose(study, case, "smoke"), sort_keys=True)
+
+
+def test_costless_cases_are_in_smoke():
+    s = studies()
+    simulated = {key(st, c) for st, d in s.items() for c in d["smoke"]}
+    left_out = [
+        f"{st}/{c}" for st, d in s.items() for c in d["cases"] if c not in d["smoke"] and key(st, c) in simulated
+    ]
+    assert not left_out, f"same scene as a smoke run (a free copy), add to smoke: {left_out}"
+
+
+def test_smoke_simulates_no_more_scenes():
+    s = studies()
+    simulated = {key(st, c) for st, d in s.items() for c in d["smoke"]}
+    assert len(simulated) == SMOKE_SIMULATIONS
