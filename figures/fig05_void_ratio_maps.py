@@ -3,13 +3,14 @@ specimens (set C6, study void_ratio): maps for (A) the loose (e0 = 0.79) and
 (B) the dense (e0 = 0.53) specimen at (a) epsilon_1 = 0, (b) 5, (c) 10,
 (d) 15, (e) 20 and (f) 25 %, and (C) the mean and the standard deviation of
 the cell values against epsilon_1 for (a) loose and (b) dense, at every
-snapshot of the run. The section is the slab of thickness d50 through the
+snapshot of the run (the paper's panel C, drawn as two: (C-1) the mean and
+(C-2) the standard deviation). The section is the slab of thickness d50 through the
 specimen centre normal to y; each value belongs to a cell of 5 d50 x 5 d50
 moved by d50 (triaxdem.analysis.void_ratio_map, statistics by
 void_ratio_map_stats); a map pixel is d50 wide and sits at its cell's
 centre, inside the grey outline of the specimen (x horizontal, z vertical).
 The paper's range of the map at 25 % and the strain beyond which the dense
-scatter stays above the loose one are drawn in (C)."""
+scatter stays above the loose one are drawn in (C-1) and (C-2)."""
 
 import numpy as np
 
@@ -136,10 +137,10 @@ def make_figure(paths):
     missing = [f"({letter}) {P.E0_LABEL[c]}" for c, _, letter in ROWS if not stats.get(c)]
     axm.set(xlabel=LABEL["eps1"], ylabel="mean e in the section")
     axs.set(xlabel=LABEL["eps1"], ylabel="std of e in the section")
-    P.panel_title(axm, "C", "mean void ratio")
-    P.panel_title(axs, "C", "standard deviation of e")
+    P.panel_title(axm, "C-1", "mean void ratio")
+    P.panel_title(axs, "C-2", "standard deviation of e")
     P.legend(axm, missing, loc="lower right", fontsize=5.5)
-    P.legend(axs, missing, loc="upper left", fontsize=5.5)
+    P.legend(axs, missing, loc="lower right", fontsize=5.5)
     return fig
 
 

@@ -5,8 +5,9 @@ plane normal to y; triaxdem.analysis.force_network), at (a) epsilon_1 = 5 %
 and (b) 25 % (or the last snapshot, if the run stops before), for (A) the
 loose (e0 = 0.79) and (B) the dense (e0 = 0.53) specimen. Each contact is
 the segment between the centres of its two spheres, projected on the x-z
-plane: red for a normal force of 20 N or more (wider with the force), orange
-for 10-20 N and yellow below 10 N, thinner. The line under each map counts
+plane, its width proportional to the contact's normal force (the largest
+force of the map the widest): red for a normal force of 20 N or more, orange
+for 10-20 N and yellow below 10 N. The line under each map counts
 the drawn and the red contacts and sets the specimen's grain-grain contact
 count (series n_contacts) beside the paper's."""
 
@@ -22,6 +23,7 @@ STUDY = "void_ratio"
 ROWS = [("loose", "A"), ("dense", "B")]
 COLUMNS = [(0.05, "a", "n_contacts_at_5pct"), (0.25, "b", "n_contacts_at_25pct")]
 SLICE_M = 0.02
+MIN_WIDTH, MAX_WIDTH = 0.15, 3.0  # line widths (points) of the weakest and the largest force
 MEDIUM_FORCE_N = 10.0
 CLASSES = [  # (name, colour, lower bound N, upper bound N), drawn in this order
     ("weak", "gold", 0.0, MEDIUM_FORCE_N),
@@ -48,19 +50,27 @@ def classify(force):
     return out
 
 
+def line_widths(force, fmax):
+    """Line width (points) of each contact: proportional to its normal force,
+    MAX_WIDTH at the largest force of the specimen's drawn contacts, at least
+    MIN_WIDTH (the weakest stay visible). The colour gives the class."""
+    return np.maximum(MIN_WIDTH, MAX_WIDTH * np.asarray(force, float) / max(fmax, 1e-12))
+
+
 def draw_network(ax, snap, tag):
     net = analysis.force_network(snap, slice_thickness=SLICE_M)
     cls = classify(net.force_normal)
     fmax = float(net.force_normal.max()) if net.force_normal.size else 0.0
-    for i, (name, colour, lo, _) in enumerate(CLASSES):
+    for i, (name, colour, _, _) in enumerate(CLASSES):
         sel = cls == i
-        if name == "strong":
-            over = (net.force_normal[sel] - lo) / max(fmax - lo, 1e-12)
-            widths = 0.8 + 2.2 * np.clip(over, 0, 1)
-        else:
-            widths = 0.5 if name == "medium" else 0.3
         ax.add_collection(
-            LineCollection(1e3 * net.segments[sel], colors=colour, linewidths=widths, gid=f"{name}:{tag}", zorder=2 + i)
+            LineCollection(
+                1e3 * net.segments[sel],
+                colors=colour,
+                linewidths=line_widths(net.force_normal[sel], fmax),
+                gid=f"{name}:{tag}",
+                zorder=2 + i,
+            )
         )
     P.specimen_outline(ax, snap)
     return net, cls
@@ -84,6 +94,7 @@ def make_figure(paths):
                 style.no_data(
                     axis, "no run of this case at this scale" if path is None else "no snapshot at this strain"
                 )
+                axis.set_axis_off()  # no map: the note alone, not a frame with bare 0-1 axes
                 continue
             k, eps = hit
             axis.set_title(
@@ -98,13 +109,22 @@ def make_figure(paths):
             ]
             axis.set_xlabel("x [mm]\n" + "; ".join(lines), fontsize=7)
             axis.set_ylabel("z [mm]")
-    handles = [Line2D([], [], color=colour, lw=lw) for (_, colour, _, _), lw in zip(CLASSES, (0.6, 1.0, 2.0))]
+    handles = [Line2D([], [], color=colour, lw=1.5) for _, colour, _, _ in CLASSES]
     labels = [
         rf"0 < $F_n$ < {MEDIUM_FORCE_N:g} N",
         rf"{MEDIUM_FORCE_N:g} N ≤ $F_n$ < {P.STRONG_FORCE_N:g} N",
         rf"$F_n$ ≥ {P.STRONG_FORCE_N:g} N",
     ]
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, frameon=False)
+    fig.legend(
+        handles,
+        labels,
+        loc="lower center",
+        ncol=3,
+        fontsize=7,
+        frameon=False,
+        title="line width proportional to the normal force",
+        title_fontsize=6.5,
+    )
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     return fig
 

@@ -18,11 +18,14 @@ from style import LABEL, plt
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
 TERMS = [
-    ("E", "a", r"$E$", "k"),
-    ("Dp", "b", r"$D_p$", "tab:red"),
-    ("En", "c", r"$E_n^e$", "tab:blue"),
-    ("Es", "d", r"$E_s^e$", "tab:green"),
-    ("Dn", "e", r"$D_n$", "tab:orange"),
+    (key, letter, text, style.ENERGY_COLOUR[key])
+    for key, letter, text in [
+        ("E", "a", r"$E$"),
+        ("Dp", "b", r"$D_p$"),
+        ("En", "c", r"$E_n^e$"),
+        ("Es", "d", r"$E_s^e$"),
+        ("Dn", "e", r"$D_n$"),
+    ]
 ]
 SMALL = ("En", "Es", "Dn")
 

@@ -14,10 +14,14 @@ from style import LABEL, plt
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
 RATES = [
-    ("E", "a", r"$dE/d\varepsilon_1$", "k"),
-    ("Ee", "b", r"$dE_e/d\varepsilon_1$", "tab:blue"),
-    ("Dp", "c", r"$dD_p/d\varepsilon_1$", "tab:red"),
+    (key, letter, text, style.ENERGY_COLOUR[key])
+    for key, letter, text in [
+        ("E", "a", r"$dE/d\varepsilon_1$"),
+        ("Ee", "b", r"$dE_e/d\varepsilon_1$"),
+        ("Dp", "c", r"$dD_p/d\varepsilon_1$"),
+    ]
 ]
+YLABEL = r"energy rate [J per unit $\varepsilon_1$]"
 
 
 def energy_rates(path):
@@ -31,7 +35,7 @@ def make_figure(paths):
     fig, ax = plt.subplots(1, 2, figsize=(7.0, 2.8), sharey=True)
     for axis, ((case, path), (_, letter)) in zip(ax, zip(P.select(paths, STUDY, [c for c, _ in ORDER]), ORDER)):
         P.panel_title(axis, letter, P.E0_LABEL[case])
-        axis.set(xlabel=LABEL["eps1"], ylabel=r"energy rate [J]" if axis is ax[0] else "")
+        axis.set(xlabel=LABEL["eps1"], ylabel=YLABEL if axis is ax[0] else "")
         if path is None:
             style.no_data(axis)
             continue

@@ -14,7 +14,10 @@ from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "A"), ("loose", "B")]
-PARTS = [("Ek_rot", "a", "rotational", "tab:blue"), ("Ek_trans", "b", "translational", "tab:red")]
+PARTS = [
+    (key, letter, text, style.ENERGY_COLOUR[key])
+    for key, letter, text in [("Ek_rot", "a", "rotational"), ("Ek_trans", "b", "translational")]
+]
 RATIO_RANGE = (1.0, 30.0)  # % strain
 
 

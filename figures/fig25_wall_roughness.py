@@ -2,7 +2,8 @@
 walls) on the mobilised friction angle phi against epsilon_1 (SM spheres with
 contact moments; study wall_roughness): curve a rough platens (wall friction
 18 deg), curve b smooth platens (0 deg). Dashed and dotted lines in the
-case's colour mark the paper's phi_max and phi_cr of that case."""
+case's colour mark the paper's phi_max and phi_cr of that case (each in the
+legend, in its case's colour)."""
 
 import sm_panels
 import style
@@ -16,10 +17,9 @@ def make_figure(paths):
     found = style.by_case(paths, STUDY)
     fig, ax = plt.subplots(figsize=(3.8, 2.9))
     plotted, _ = sm_panels.overlay([ax], found, CASES, ["phi"])
-    for i, (case, _, _) in enumerate(CASES):
-        sm_panels.paper_lines(ax, STUDY, case, sm_panels.COLOURS[i])
-    ax.plot([], [], color="0.4", ls="--", lw=0.7, label=r"paper $\phi_{max}$")
-    ax.plot([], [], color="0.4", ls=":", lw=0.7, label=r"paper $\phi_{cr}$")
+    # the paper's lines in the colour of their case, each its own legend entry
+    for i, (case, letter, _) in enumerate(CASES):
+        sm_panels.paper_lines(ax, STUDY, case, sm_panels.COLOURS[i], label_prefix=f"{letter}: paper ")
     ax.legend(fontsize=6, loc="lower right", bbox_to_anchor=(1.0, 0.08))
     return sm_panels.finish(fig, STUDY, plotted)
 

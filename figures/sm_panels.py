@@ -278,14 +278,17 @@ def strength_label(study, cases):
     return label
 
 
-def paper_lines(ax, study, case, colour, quantities=("phi_max", "phi_cr")):
-    """Horizontal lines at the paper's phi_max (dashed) and phi_cr (dotted) of a case."""
+def paper_lines(ax, study, case, colour, quantities=("phi_max", "phi_cr"), label_prefix=None):
+    """Horizontal lines at the paper's phi_max (dashed) and phi_cr (dotted) of a case;
+    with label_prefix each line is a legend entry "<prefix>φmax 54°" (in its own colour)."""
     styles = {"phi_max": "--", "phi_cr": ":"}
+    names = {"phi_max": "φmax", "phi_cr": "φcr"}
     drawn = []
     for q in quantities:
         v = paper_number(study, case, q)
         if v is not None:
-            ax.axhline(v, color=colour, ls=styles.get(q, "-."), lw=0.7, gid=f"paper_{q}_{case}")
+            label = f"{label_prefix}{names.get(q, q)} {v:g}°" if label_prefix is not None else None
+            ax.axhline(v, color=colour, ls=styles.get(q, "-."), lw=0.7, gid=f"paper_{q}_{case}", label=label)
             drawn.append(q)
     return drawn
 
@@ -328,8 +331,8 @@ def energies(path, without_moments=False):
 def energy_panel(ax, path, without_moments=False):
     """Curves a-e (E, Dp, En^e, Es^e, Dn) of one run."""
     en = energies(path, without_moments)
-    for i, (key, letter, symbol) in enumerate(ENERGY_PARTS):
-        ax.plot(en["eps1"], en[key], color=COLOURS[i], lw=0.9, label=f"{letter}: {symbol}", gid=key)
+    for key, letter, symbol in ENERGY_PARTS:
+        ax.plot(en["eps1"], en[key], color=style.ENERGY_COLOUR[key], lw=0.9, label=f"{letter}: {symbol}", gid=key)
     ax.set_xlabel(LABEL["eps1"])
     ax.set_ylabel(ENERGY_LABEL)
     ax.legend()
@@ -338,8 +341,9 @@ def energy_panel(ax, path, without_moments=False):
 def kinetic_panel(ax, path):
     """Curves a (rotational) and b (translational kinetic energy) of one run."""
     s = results.load_loading(path)
-    ax.plot(100 * s["eps1"], s["E_kin_rot"], color=COLOURS[0], lw=0.8, label="a: rotational", gid="E_kin_rot")
-    ax.plot(100 * s["eps1"], s["E_kin_trans"], color=COLOURS[1], lw=0.8, label="b: translational", gid="E_kin_trans")
+    rot, trans = style.ENERGY_COLOUR["Ek_rot"], style.ENERGY_COLOUR["Ek_trans"]
+    ax.plot(100 * s["eps1"], s["E_kin_rot"], color=rot, lw=0.8, label="a: rotational", gid="E_kin_rot")
+    ax.plot(100 * s["eps1"], s["E_kin_trans"], color=trans, lw=0.8, label="b: translational", gid="E_kin_trans")
     ax.set_xlabel(LABEL["eps1"])
     ax.set_ylabel(r"$E_k$ [J]")
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))

@@ -29,6 +29,24 @@ LABEL = {
     "phi": r"$\phi$ [deg]",
 }
 
+#: One colour per energy term, the same in every figure (figs 9, 10, 12, 16,
+#: 17, 24): total E, boundary work W, plastic dissipation Dp, normal,
+#: tangential and rolling elastic energy En, Es, Er, the whole elastic energy
+#: Ee, damping dissipation Dn, and the kinetic energies (translational,
+#: rotational). Figures that plot one term for several cases colour by case.
+ENERGY_COLOUR = {
+    "E": "k",
+    "W": "0.55",
+    "Dp": "tab:red",
+    "En": "tab:blue",
+    "Es": "tab:green",
+    "Er": "tab:olive",
+    "Ee": "tab:cyan",
+    "Dn": "tab:orange",
+    "Ek_trans": "tab:brown",
+    "Ek_rot": "tab:purple",
+}
+
 
 def save(fig, png_path):
     """Write the PNG and a PDF beside it."""

@@ -22,17 +22,9 @@ def rows(library):
         return out
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("library", help="HDF5 from `triax shapes -o`")
-    p.add_argument("-o", "--output", required=True, help="PNG path (a PDF and a CSV are written beside it)")
-    a = p.parse_args(argv)
-    table = rows(a.library)
-    with open(str(a.output)[: -len(".png")] + ".csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["shape", "a", "c1", "c2", "paper_a", "paper_c1", "paper_c2", "max_rel_diff"])
-        for n, got, want in table:
-            w.writerow([n, *np.round(got, 4), *want, f"{np.max(np.abs(got / want - 1)):.4f}"])
+def make_table(table):
+    """The table as a figure: each cell wide enough for its text (columns sized
+    to their widest entry, e.g. shape i's "11.93 (11.93)")."""
     cells = [
         [n, *(f"{g:.2f} ({w:.2f})" for g, w in zip(got, want)), f"{100 * np.max(np.abs(got / want - 1)):.1f}"]
         for n, got, want in table
@@ -48,6 +40,22 @@ def main(argv=None):
     t.auto_set_font_size(False)
     t.set_fontsize(7)
     t.scale(1, 1.2)
+    t.auto_set_column_width(list(range(5)))  # after the font is set: widths from the drawn text
+    return fig
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("library", help="HDF5 from `triax shapes -o`")
+    p.add_argument("-o", "--output", required=True, help="PNG path (a PDF and a CSV are written beside it)")
+    a = p.parse_args(argv)
+    table = rows(a.library)
+    with open(str(a.output)[: -len(".png")] + ".csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["shape", "a", "c1", "c2", "paper_a", "paper_c1", "paper_c2", "max_rel_diff"])
+        for n, got, want in table:
+            w.writerow([n, *np.round(got, 4), *want, f"{np.max(np.abs(got / want - 1)):.4f}"])
+    fig = make_table(table)
     style.save(fig, a.output)
 
 
