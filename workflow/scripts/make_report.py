@@ -1,20 +1,36 @@
 """The report page of one scale, as Markdown under results/<scale>/report.md:
 the reproduction scorecard (its summary line first, then the paper's numbers
 and claims against these runs, triaxdem.scorecard), every run (grains, e0
-reached, phi_max, psi, steps, wall time) and every figure inline. Reads only
-HDF5 results, the shape library (Table I indexes; by default
-results/<scale>/figures/shape_library.h5 if it exists) and the figure files.
-The scorecard's tables are also written as CSV beside the page
-(report_scorecard.csv, report_scorecard_claims.csv)."""
+reached, phi_max, psi, steps, wall time; a copy of an identical scene's
+result is marked as a copy of its run, and that run is listed too) and every
+paper figure 1-28 and Table I, each with its caption (the docstring of the
+script that draws it): inline where its product is among --figures,
+otherwise why it is missing; then the other figures (Table 2, the study
+overviews). Reads only HDF5 results, the shape library (Table I indexes; by
+default results/<scale>/figures/shape_library.h5 if it exists), the figure
+files, the figure scripts' docstrings and studies/*.yaml. The scorecard's
+tables are also written as CSV beside the page (report_scorecard.csv,
+report_scorecard_claims.csv)."""
 
 import argparse
+import ast
 import os
+import re
 from pathlib import Path
 
+import yaml
+
+from make_scene import MISSING_FEATURES
 from triaxdem import analysis, profile_time, results, scorecard
 
+REPO = Path(__file__).resolve().parents[2]
+FIGURE_DIR = REPO / "figures"
+#: The paper's figures and tables, in its order: (id, name on the page).
+PAPER_FIGURES = [(f"fig{n:02d}", f"Figure {n}") for n in range(1, 29)] + [("table1", "Table I")]
 
-def run_row(path: Path, out_dir: Path) -> str:
+
+def run_row(path: Path, out_dir: Path, owner=None) -> str:
+    """A row of the Runs table; owner: "study/case" whose result this one copies."""
     a = results.load_attrs(path)
     s = results.load_series(path)
     load = s["stage"] == 2
@@ -33,8 +49,9 @@ def run_row(path: Path, out_dir: Path) -> str:
         cpu = f"{profile_time.read_benchmark(path.parent / 'benchmark.tsv')['cpu_time']:.0f}"
     except (OSError, ValueError):
         pass
+    made = f"copy of {owner}" if owner else "simulated"
     return (
-        f"| {study} | {case} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
+        f"| {study} | {case} | {made} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
         f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | {int(a['steps'])} | "
         f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |"
     )
@@ -50,6 +67,111 @@ def copied_from(path: Path):
         return None
     owner = Path(log.split()[3].rstrip(":"))
     return f"{owner.parent.parent.name}/{owner.parent.name}"
+
+
+def with_owners(paths):
+    """The given results plus, for each copy, the result it copies (the run
+    that made it: an input of the copy, so on disk), sorted; and
+    {path: owner "study/case"} of the copies."""
+    paths = {Path(p) for p in paths}
+    owners = {}
+    for path in sorted(paths):
+        owner = copied_from(path)
+        if owner:
+            owners[path] = owner
+            source = path.parents[2] / owner / "result.h5"
+            if source.exists():
+                paths.add(source)
+    return sorted(paths), owners
+
+
+def caption(stem: str) -> str:
+    """The caption of a product: the docstring of figures/<stem>.py (for
+    overview_<study>, study_overview.py's, naming the study), one paragraph
+    per docstring paragraph; "" if there is no script."""
+    study = None
+    if stem.startswith("overview_"):
+        stem, study = "study_overview", stem[len("overview_") :]
+    script = FIGURE_DIR / f"{stem}.py"
+    if not script.exists():
+        return ""
+    doc = ast.get_docstring(ast.parse(script.read_text())) or ""
+    paragraphs = [" ".join(p.split()) for p in re.split(r"\n\s*\n", doc) if p.strip()]
+    if study:
+        paragraphs[0] = f"Study `{study}`. " + paragraphs[0]
+    return "\n\n".join(paragraphs)
+
+
+def figure_script(fig_id: str):
+    """The stem of the script that draws a paper figure (figures/figNN_*.py,
+    figures/table1_*.py), or None."""
+    found = sorted(FIGURE_DIR.glob(f"{fig_id}_*.py"))
+    return found[0].stem if found else None
+
+
+def feeding_studies():
+    """{figure id: [(study, its yaml)]} of the studies that list the figure under `figures:`."""
+    out = {}
+    for p in sorted((REPO / "studies").glob("*.yaml")):
+        if p.stem == "base_sets":
+            continue
+        study = yaml.safe_load(p.read_text())
+        for f in study.get("figures") or []:
+            out.setdefault(f, []).append((p.stem, study))
+    return out
+
+
+def why_missing(fig_id: str, scale: str, studies) -> str:
+    """Why a paper figure has no product at this scale."""
+    if figure_script(fig_id) is None:
+        return "no script draws it yet (`figures/" + fig_id + "_*.py`)."
+    if not studies:
+        return "no study lists it under `figures:`."
+    blocked = [(s, d["requires"]) for s, d in studies if d.get("requires") in MISSING_FEATURES]
+    if len(blocked) == len(studies):
+        needs = "; ".join(f"study `{s}` needs {MISSING_FEATURES[r]} (`requires: {r}`)" for s, r in blocked)
+        return f"the solver cannot run its studies yet: {needs}."
+    key = "smoke" if scale == "smoke" else "cases"
+    if not any(d.get(key) for s, d in studies if d.get("requires") not in MISSING_FEATURES):
+        return f"none of its studies ({', '.join(s for s, _ in studies)}) has a case at scale `{scale}`."
+    return (
+        f"not made for this page (its studies: {', '.join(s for s, _ in studies)}); "
+        f"`snakemake --cores N {fig_id} --config scale={scale}` makes it."
+    )
+
+
+def figure_section(figures, scale: str, out_dir: Path):
+    """The Figures section: every paper figure and Table I (shown, or why it is
+    missing), then the other products given."""
+    by_stem = {Path(f).stem: Path(f) for f in figures}
+    studies = feeding_studies()
+    lines, missing, shown = [], [], set()
+    for fig_id, name in PAPER_FIGURES:
+        stems = sorted(s for s in by_stem if s.startswith(fig_id + "_"))
+        script = stems[0] if stems else figure_script(fig_id)
+        lines += [f"### {name}" + (f" (`{script}`)" if script else ""), ""]
+        for stem in stems:
+            shown.add(stem)
+            rel = os.path.relpath(by_stem[stem], out_dir)
+            lines += [f"![{name}: {stem}]({rel})", ""]
+        text = caption(script or "")
+        if not stems:
+            missing.append(name)
+            lines += [f"**Not made at scale `{scale}`:** {why_missing(fig_id, scale, studies.get(fig_id, []))}", ""]
+        if text:
+            lines += [text, ""]
+    others = [s for s in sorted(by_stem) if s not in shown]
+    if others:
+        lines += ["### Other figures and tables", ""]
+        for stem in others:
+            rel = os.path.relpath(by_stem[stem], out_dir)
+            lines += [f"#### {stem}", "", f"![{stem}]({rel})", ""]
+            if text := caption(stem):
+                lines += [text, ""]
+    made = len(PAPER_FIGURES) - len(missing)
+    head = [f"{made} of {len(PAPER_FIGURES)} paper figures and tables made at scale `{scale}`"]
+    head[0] += f"; not made: {', '.join(missing)} (each says why)." if missing else "."
+    return ["## Figures", "", *head, "", *lines]
 
 
 def main(argv=None):
@@ -75,21 +197,24 @@ def main(argv=None):
         stem = out.with_name(out.stem + "_scorecard")
         scorecard.write_csv(numbers, f"{stem}.csv")
         scorecard.write_csv(claims, f"{stem}_claims.csv", scorecard.CLAIM_CSV_COLUMNS)
+    every, owners = with_owners(a.results)
     lines += [
         "## Runs",
         "",
-        f"{len(a.results)} runs; made by `snakemake --cores N report --config scale={a.scale}`.",
+        f"{len(every)} runs: {len(every) - len(owners)} simulated, {len(owners)} copies of an identical scene's"
+        f" result (made once); made by `snakemake --cores N report --config scale={a.scale}`. A copy's wall time"
+        " and steps are its run's; its CPU time is the copy's.",
         "",
-        "| study | case | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of the "
-        "loading job [s] | file |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| study | case | made | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of"
+        " the loading job [s] | file |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    lines += [run_row(Path(r), out.parent) for r in sorted(a.results)]
-    copies = [(Path(r), o) for r in sorted(a.results) if (o := copied_from(Path(r)))]
+    lines += [run_row(r, out.parent, owners.get(r)) for r in every]
+    copies = sorted(owners.items())
     if copies:
         lines += ["", "Copies of an identical scene's result (run once; their CPU time is the copy's):", ""]
         lines += [f"- {r.parent.parent.name}/{r.parent.name} = {o}" for r, o in copies]
-    changed = [(Path(r), c) for r in sorted(a.results) if (c := results.load_attrs(Path(r)).get("scene_changes"))]
+    changed = [(r, c) for r in every if (c := results.load_attrs(r).get("scene_changes"))]
     if changed:
         lines += [
             "",
@@ -111,10 +236,7 @@ def main(argv=None):
             "",
             profile_time.summary(jobs, 2),
         ]
-    lines += ["", "## Figures", ""]
-    for f in sorted(a.figures):
-        rel = os.path.relpath(f, out.parent)
-        lines += [f"### {Path(f).stem}", "", f"![{Path(f).stem}]({rel})", ""]
+    lines += ["", *figure_section(a.figures, a.scale, out.parent)]
     tmp = out.with_suffix(".md.tmp")
     tmp.write_text("\n".join(lines) + "\n")
     tmp.rename(out)
