@@ -1,16 +1,26 @@
 # Figures: plotting only reads results, so restyling never reruns a simulation.
+#
+# Every figure and table PNG is marked for `snakemake --report`: its caption is
+# the docstring of the script that draws it (workflow/scripts/figure_captions.py,
+# through the param `caption` and workflow/report/figure.rst), its category the
+# kind of product. The page results/<scale>/report.md (rule report_page) is the
+# project's own report, with the scorecard and the runs.
+from figure_captions import rst_caption
+
+CAPTION = "../workflow/report/figure.rst"  # relative to this file
 
 
 rule overview:
     input:
         overview_inputs,
     output:
-        png="results/{scale}/figures/overview_{study}.png",
+        png=report("results/{scale}/figures/overview_{study}.png", caption=CAPTION, category="Study overviews"),
         pdf="results/{scale}/figures/overview_{study}.pdf",
     log:
         "results/{scale}/figures/overview_{study}.log",
     params:
         python=PYTHON,
+        caption=lambda w: rst_caption(f"overview_{w.study}"),
     localrule: True
     shell:
         "{params.python} figures/study_overview.py --title {wildcards.study} -o {output.png} {input} 2> {log}"
@@ -33,13 +43,14 @@ rule table1_shape_indexes:
     input:
         "results/{scale}/figures/shape_library.h5",
     output:
-        png="results/{scale}/tables/table1_shape_indexes.png",
+        png=report("results/{scale}/tables/table1_shape_indexes.png", caption=CAPTION, category="Paper tables"),
         pdf="results/{scale}/tables/table1_shape_indexes.pdf",
         csv="results/{scale}/tables/table1_shape_indexes.csv",
     log:
         "results/{scale}/tables/table1_shape_indexes.log",
     params:
         python=PYTHON,
+        caption=rst_caption("table1_shape_indexes"),
     localrule: True
     shell:
         "{params.python} figures/table1_shape_indexes.py {input} -o {output.png} 2> {log}"
@@ -49,12 +60,13 @@ rule fig14_grain_shapes:
     input:
         "results/{scale}/figures/shape_library.h5",
     output:
-        png="results/{scale}/figures/fig14_grain_shapes.png",
+        png=report("results/{scale}/figures/fig14_grain_shapes.png", caption=CAPTION, category="Paper figures"),
         pdf="results/{scale}/figures/fig14_grain_shapes.pdf",
     log:
         "results/{scale}/figures/fig14_grain_shapes.log",
     params:
         python=PYTHON,
+        caption=rst_caption("fig14_grain_shapes"),
     localrule: True
     shell:
         "{params.python} figures/fig14_grain_shapes.py {input} -o {output.png} 2> {log}"
@@ -77,12 +89,13 @@ rule fig01_contact_law:
     input:
         "results/{scale}/figures/fig01_contact_law.h5",
     output:
-        png="results/{scale}/figures/fig01_contact_law.png",
+        png=report("results/{scale}/figures/fig01_contact_law.png", caption=CAPTION, category="Paper figures"),
         pdf="results/{scale}/figures/fig01_contact_law.pdf",
     log:
         "results/{scale}/figures/fig01_contact_law.log",
     params:
         python=PYTHON,
+        caption=rst_caption("fig01_contact_law"),
     localrule: True
     shell:
         "{params.python} figures/fig01_contact_law.py {input} -o {output.png} 2> {log}"
@@ -112,7 +125,7 @@ rule paper_figure:
         script="figures/{stem}.py",
         results=lambda w: run_figure_inputs(w.scale, w.stem[:5]),
     output:
-        png="results/{scale}/figures/{stem}.png",
+        png=report("results/{scale}/figures/{stem}.png", caption=CAPTION, category="Paper figures"),
         pdf="results/{scale}/figures/{stem}.pdf",
     log:
         "results/{scale}/figures/{stem}.log",
@@ -120,6 +133,7 @@ rule paper_figure:
         stem="|".join(RUN_FIGURE_SCRIPTS.values()) or "(?!)",
     params:
         python=PYTHON,
+        caption=lambda w: rst_caption(w.stem),
     localrule: True
     shell:
         "{params.python} {input.script} -o {output.png} {input.results} 2> {log}"
@@ -130,13 +144,14 @@ rule table2_study_results:
     input:
         lambda w: [t for t in study_targets(w.scale) if t.endswith("result.h5")],
     output:
-        png="results/{scale}/tables/table2_study_results.png",
+        png=report("results/{scale}/tables/table2_study_results.png", caption=CAPTION, category="Study results"),
         pdf="results/{scale}/tables/table2_study_results.pdf",
         csv="results/{scale}/tables/table2_study_results.csv",
     log:
         "results/{scale}/tables/table2_study_results.log",
     params:
         python=PYTHON,
+        caption=rst_caption("table2_study_results"),
     localrule: True
     shell:
         "{params.python} figures/table2_study_results.py -o {output.png} {input} 2> {log}"
@@ -148,7 +163,7 @@ rule convergence_pareto:
         script="figures/convergence_pareto.py",
         results=lambda w: [result_path(w.scale, "convergence", c) for c in cases("convergence", w.scale)],
     output:
-        png="results/{scale}/figures/convergence_pareto.png",
+        png=report("results/{scale}/figures/convergence_pareto.png", caption=CAPTION, category="Numerics"),
         pdf="results/{scale}/figures/convergence_pareto.pdf",
         csv="results/{scale}/figures/convergence_pareto.csv",
     log:
@@ -156,6 +171,7 @@ rule convergence_pareto:
     params:
         python=PYTHON,
         reference=STUDY["convergence"]["reference"],
+        caption=rst_caption("convergence_pareto"),
     localrule: True
     shell:
         "{params.python} {input.script} --reference {params.reference} -o {output.png} {input.results} 2> {log}"

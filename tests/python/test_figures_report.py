@@ -4,6 +4,7 @@ of its run; every paper figure 1-28 and Table I with its caption, shown where
 its product is given, otherwise with the reason it is missing."""
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -66,3 +67,35 @@ def test_why_a_figure_is_missing(monkeypatch):
     assert "has a case" in make_report.why_missing("fig02", "smoke", [("void_ratio", {"smoke": []})])
     assert "no script" in make_report.why_missing("fig99", "smoke", [])
     assert "snakemake --cores N fig02" in make_report.why_missing("fig02", "smoke", [("void_ratio", {"smoke": ["x"]})])
+
+
+def test_snakemake_report_has_every_figure_with_its_caption(smoke_outputs, tmp_path):
+    """`snakemake --report` (rules/figures.smk marks the PNGs with report()):
+    every figure and table PNG of the smoke run, its caption the script's docstring."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    from cli_helpers import triax_bin, workflow_copy
+
+    wf = workflow_copy(tmp_path / "wf")
+    # the smoke results, linked file by file (the workflow's integrity check may move links, never the files)
+    shutil.copytree(smoke_outputs, wf / "results" / "smoke", copy_function=os.symlink, dirs_exist_ok=True)
+    html = tmp_path / "report.html"
+    snakemake = str(Path(sys.executable).parent / "snakemake")
+    r = subprocess.run(
+        [snakemake, "--report", str(html), "smoke", "--config", f"triax={triax_bin()}"],
+        cwd=wf,
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr[-3000:]
+    text = html.read_text()
+    pngs = sorted((smoke_outputs / "figures").glob("fig*.png")) + sorted((smoke_outputs / "tables").glob("*.png"))
+    assert pngs
+    for png in pngs:
+        entry = re.search(rf'"name": "{re.escape(png.name)}", [^{{}}]*?"caption": "([^"]*)', text)
+        assert entry, png.name
+        assert entry.group(1).startswith(("<p>Figure", "<p>Table")), (png.name, entry.group(1)[:80])
+    assert '"Paper figures"' in text and '"Study overviews"' in text

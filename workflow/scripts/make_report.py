@@ -13,18 +13,16 @@ tables are also written as CSV beside the page (report_scorecard.csv,
 report_scorecard_claims.csv)."""
 
 import argparse
-import ast
 import os
-import re
 from pathlib import Path
 
 import yaml
 
+from figure_captions import FIGURE_DIR, caption
 from make_scene import MISSING_FEATURES
 from triaxdem import analysis, profile_time, results, scorecard
 
 REPO = Path(__file__).resolve().parents[2]
-FIGURE_DIR = REPO / "figures"
 #: The paper's figures and tables, in its order: (id, name on the page).
 PAPER_FIGURES = [(f"fig{n:02d}", f"Figure {n}") for n in range(1, 29)] + [("table1", "Table I")]
 
@@ -83,23 +81,6 @@ def with_owners(paths):
             if source.exists():
                 paths.add(source)
     return sorted(paths), owners
-
-
-def caption(stem: str) -> str:
-    """The caption of a product: the docstring of figures/<stem>.py (for
-    overview_<study>, study_overview.py's, naming the study), one paragraph
-    per docstring paragraph; "" if there is no script."""
-    study = None
-    if stem.startswith("overview_"):
-        stem, study = "study_overview", stem[len("overview_") :]
-    script = FIGURE_DIR / f"{stem}.py"
-    if not script.exists():
-        return ""
-    doc = ast.get_docstring(ast.parse(script.read_text())) or ""
-    paragraphs = [" ".join(p.split()) for p in re.split(r"\n\s*\n", doc) if p.strip()]
-    if study:
-        paragraphs[0] = f"Study `{study}`. " + paragraphs[0]
-    return "\n\n".join(paragraphs)
 
 
 def figure_script(fig_id: str):
