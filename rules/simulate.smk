@@ -71,4 +71,4 @@ rule run:
         mem_mb=2000,
         runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
     shell:
-        "({params.command}) 2> {log}"
+        "( {params.command} ) 2> {log}"  # spaced: "((" would be arithmetic
