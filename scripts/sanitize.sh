@@ -35,7 +35,7 @@ export OMP_WAIT_POLICY=PASSIVE
 # 24 s, in Release; some 7x that here) run in the Release suite only.
 gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:ClusterState.ResultsDoNotDependOnTheThreadCount}
 echo "sanitize: 1/3 triax_tests ($gtest_filter)"
-$b/tests/triax_tests --gtest_brief=1 --gtest_filter="$gtest_filter"
+$b/tests/triax_tests --gtest_brief=1 --gtest_print_time=1 --gtest_filter="$gtest_filter"
 
 echo "sanitize: 2/3 end-to-end (prepare, run from the specimen, kill and resume)"
 work=$(mktemp -d)

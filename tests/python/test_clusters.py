@@ -56,6 +56,11 @@ def test_c6_specimen_is_made_of_clusters(c6):
     assert 300 < a["grain_count"] < 600
     snap = results.load_snapshot(c6, 0)
     assert "cluster" in snap and np.bincount(snap["cluster"].ravel()).max() == 6
+    # ParaView colours members by their cluster from the XDMF beside the result
+    import xml.etree.ElementTree as ET
+
+    spheres = ET.parse(c6.with_suffix(".xdmf")).getroot().find(".//Grid[@Name='spheres']")
+    assert "cluster" in {a.get("Name") for a in spheres.findall("Attribute")}
 
 
 def test_dense_c6_contracts_then_dilates(c6):

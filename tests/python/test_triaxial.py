@@ -71,9 +71,12 @@ def test_contact_orientations_are_isotropic_after_preparation(dense):
 
 
 def test_xdmf_beside_the_result_points_at_existing_datasets(dense):
+    """Every HDF array the XDMF names exists with its dimensions; each
+    snapshot shows the spheres (with orientation), the contact network as
+    lines between touching pairs, the wall contacts and the walls' box."""
     xdmf = dense.with_suffix(".xdmf")
     root = ET.parse(xdmf).getroot()
-    items = root.findall(".//DataItem")
+    items = [i for i in root.iter("DataItem") if i.get("Format") == "HDF"]
     assert len(items) >= 3 * len(results.list_snapshots(dense))
     with h5py.File(dense) as f:
         for item in items:
@@ -81,6 +84,28 @@ def test_xdmf_beside_the_result_points_at_existing_datasets(dense):
             assert name == dense.name
             dims = tuple(int(x) for x in item.get("Dimensions").split())
             assert f[path].shape == dims, path
+        # HyperSlabs: start, stride and count inside their dataset
+        for slab in root.iter("DataItem"):
+            if slab.get("ItemType") != "HyperSlab":
+                continue
+            select, data = list(slab)
+            start, _, count = np.array(select.text.split(), dtype=int).reshape(3, 2)
+            rows = f[data.text.split(":")[1]].shape[0]
+            assert start[0] + count[0] <= rows
+        snapshots = root.find("Domain/Grid").findall("Grid")
+        assert len(snapshots) == len(results.list_snapshots(dense))
+        for k, snap in enumerate(snapshots):
+            grids = {g.get("Name"): g for g in snap.findall("Grid")}
+            assert {"spheres", "contacts", "wall_contacts", "walls"} <= set(grids)
+            bodies = f[f"snapshots/{k}/contact_bodies"][()]
+            pairs = int(np.sum(bodies[:, 1] >= 0))
+            assert np.all(bodies[:pairs, 1] >= 0)  # the pair rows come first, as the lines assume
+            assert int(grids["contacts"].find("Topology").get("NumberOfElements")) == pairs
+            names = {a.get("Name") for a in grids["spheres"].findall("Attribute")}
+            assert {"radius", "velocity", "angular_velocity", "orientation_w", "orientation_xyz"} <= names
+            corners = np.array(grids["walls"].find("Geometry/DataItem").text.split(), dtype=float).reshape(8, 3)
+            lo, hi = f[f"snapshots/{k}"].attrs["box_min"], f[f"snapshots/{k}"].attrs["box_max"]
+            assert np.array_equal(corners.min(axis=0), lo) and np.array_equal(corners.max(axis=0), hi)
 
 
 def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
