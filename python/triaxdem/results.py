@@ -67,6 +67,9 @@ SERIES_UNITS = {
     "W_boundary": "J",
 }
 
+#: Series that are counts or indexes, written as int64 (the others float64).
+INTEGER_SERIES = {"step", "stage", "n_contacts", "n_wall_contacts"}
+
 #: Snapshot datasets per body (N rows) and per contact (M rows): trailing shape.
 BODY_DATASETS = {"position": (3,), "radius": (), "velocity": (3,), "angular_velocity": (3,)}
 CONTACT_DATASETS = {
@@ -199,8 +202,9 @@ def _check_series(f, out: list[str]) -> None:
             out.append(f"{where}: expected 1-D, got shape {ds.shape}")
             continue
         lengths[name] = ds.shape[0]
-        if ds.dtype != np.float64:
-            out.append(f"{where}: dtype {ds.dtype}, expected float64")
+        expected = np.int64 if name in INTEGER_SERIES else np.float64
+        if ds.dtype != expected:
+            out.append(f"{where}: dtype {ds.dtype}, expected {np.dtype(expected)}")
         if "unit" not in ds.attrs:
             out.append(f"{where}: missing 'unit' attribute")
         else:

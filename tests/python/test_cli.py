@@ -104,6 +104,22 @@ def tiny_run(tmp_path_factory):
     return out
 
 
+def test_series_and_snapshot_datasets_say_what_they_are(tiny_run):
+    with h5py.File(tiny_run) as f:
+        for name, ds in f["series"].items():
+            assert ds.attrs.get("description", b"") != b"", name
+        assert b"x walls" in f["series/sigma2"].attrs["description"]
+        assert b"y walls" in f["series/sigma3"].attrs["description"]
+        assert b"dilation positive" in f["series/epsv"].attrs["description"]
+        # the inter-particle angle, named so (it is no mobilised angle), and counts as integers
+        assert "friction_angle" not in f["series"] and "interparticle_friction_angle" in f["series"]
+        for name in ("step", "stage", "n_contacts", "n_wall_contacts"):
+            assert f["series"][name].dtype == np.int64, name
+        snap = f["snapshots/0"]
+        for name in ("position", "contact_bodies", "contact_normal_force"):
+            assert snap[name].attrs.get("description", b"") != b"", name
+
+
 def test_result_follows_the_hdf5_contract(tiny_run):
     assert results.check_contract(tiny_run) == []
     attrs = results.load_attrs(tiny_run)

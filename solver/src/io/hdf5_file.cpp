@@ -106,6 +106,14 @@ static void write_array(hid_t parent, const std::string& name, hid_t type, const
 void write_series(hid_t parent, const std::string& name, const std::vector<double>& data, const std::string& unit) {
   write_array(parent, name, H5T_NATIVE_DOUBLE, data.data(), data.size(), 0, unit);
 }
+void write_int_series(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
+                      const std::string& unit) {
+  write_array(parent, name, H5T_NATIVE_INT64, data.data(), data.size(), 0, unit);
+}
+void describe(hid_t parent, const std::string& name, const std::string& description) {
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "dataset " + name), H5Dclose);
+  write_attribute(d.id(), "description", description);
+}
 void write_matrix(hid_t parent, const std::string& name, const std::vector<double>& data, std::size_t cols,
                   const std::string& unit) {
   write_array(parent, name, H5T_NATIVE_DOUBLE, data.data(), data.size() / cols, cols, unit);

@@ -51,6 +51,11 @@ std::vector<double> read_doubles_attribute(hid_t obj, const std::string& name);
 
 // 1-D double dataset with a `unit` attribute (empty unit: none written).
 void write_series(hid_t parent, const std::string& name, const std::vector<double>& data, const std::string& unit);
+// A 1-D int64 dataset (counts, indexes) with its unit.
+void write_int_series(hid_t parent, const std::string& name, const std::vector<std::int64_t>& data,
+                      const std::string& unit);
+// The `description` attribute of an existing dataset of parent.
+void describe(hid_t parent, const std::string& name, const std::string& description);
 // rows x cols dataset from a row-major buffer.
 void write_matrix(hid_t parent, const std::string& name, const std::vector<double>& data, std::size_t cols,
                   const std::string& unit);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "../measurements/energy_health.hpp"
 #include "hdf5_file.hpp"
@@ -50,7 +51,25 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   if (!s.displacement_fluctuation.empty()) {
     h5::write_vectors(g.id(), "displacement_fluctuation", s.displacement_fluctuation, "m");
     h5::write_attribute(g.id(), "fluctuation_steps", static_cast<std::int64_t>(s.fluctuation_steps));
+    h5::describe(g.id(), "displacement_fluctuation",
+                 "displacement over the next fluctuation_steps steps minus the affine displacement of the box's "
+                 "homogeneous strain (paper fig. 8)");
   }
+  for (const auto& [name, text] : {
+           std::pair{"position", "sphere centres (cluster members for clusters)"},
+           {"radius", "sphere radii"},
+           {"velocity", "sphere velocities"},
+           {"angular_velocity", "sphere angular velocities"},
+           {"orientation", "unit quaternion w, x, y, z, body to global"},
+           {"contact_bodies",
+            "the two bodies of each touching contact; body -1-w is wall w (x_min, x_max, y_min, "
+            "y_max, z_min, z_max); grain pairs first, then wall contacts"},
+           {"contact_normal_force", "normal force of each contact on its second body"},
+           {"contact_shear_force", "shear force of each contact on its second body"},
+           {"contact_point", "contact point of each contact"},
+       })
+    h5::describe(g.id(), name, text);
+  if (!s.cluster.empty()) h5::describe(g.id(), "cluster", "the cluster (grain) each sphere belongs to");
 }
 
 Snapshot read_snapshot(hid_t parent, const std::string& name) {
@@ -81,7 +100,13 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
 
 void write_series_group(hid_t file, const SeriesRecorder& series) {
   h5::Handle g = h5::create_group(file, "series");
-  for (const auto& c : series.columns()) h5::write_series(g.id(), c.name, c.values, c.unit);
+  for (const auto& c : series.columns()) {
+    if (c.integer)
+      h5::write_int_series(g.id(), c.name, std::vector<std::int64_t>(c.values.begin(), c.values.end()), c.unit);
+    else
+      h5::write_series(g.id(), c.name, c.values, c.unit);
+    if (!c.description.empty()) h5::describe(g.id(), c.name, c.description);
+  }
 }
 
 }  // namespace

@@ -11,11 +11,16 @@ class SeriesRecorder {
  public:
   struct Column {
     std::string name, unit;
-    std::vector<double> values;
+    std::vector<double> values;  // integer columns hold whole numbers (exact below 2^53)
+    std::string description;     // the dataset's `description` attribute
+    bool integer = false;        // written as int64
   };
 
   // Columns are declared once, in output order.
-  void declare(const std::string& name, const std::string& unit) { columns_.push_back({name, unit, {}}); }
+  void declare(const std::string& name, const std::string& unit, const std::string& description = "",
+               bool integer = false) {
+    columns_.push_back({name, unit, {}, description, integer});
+  }
 
   // A row is filled column by column in declaration order.
   class Row {

@@ -52,7 +52,7 @@ TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
   s.skin_m = 0;
   s.skin_fraction = scene_.skin_fraction;
   set_preparation_servo();
-  for (const SeriesColumn& c : series_columns()) series_.declare(c.name, c.unit);
+  for (const SeriesColumn& c : series_columns()) series_.declare(c.name, c.unit, c.description, c.integer);
 }
 
 TriaxialDriver::TriaxialDriver(const TriaxialScene& scene, TriaxialDriver&& trial, SearchLog search)
@@ -224,33 +224,54 @@ struct TriaxialDriver::RowInputs {
 const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns() {
   using R = RowInputs;
   static const std::vector<SeriesColumn> columns = {
-      {"time", "s", [](const R& r) { return r.sim.time(); }},
-      {"step", "1", [](const R& r) { return static_cast<double>(r.sim.step_count()); }},
-      {"stage", "1", [](const R& r) { return static_cast<double>(r.d.stage_); }},
-      {"eps1", "1", [](const R& r) { return r.d.eps1(); }},
-      {"epsv", "1", [](const R& r) { return r.d.epsv(); }},
-      {"sigma1", "Pa", [](const R& r) { return r.d.axial_stress(); }},
-      {"sigma2", "Pa", [](const R& r) { return r.d.lateral_stress(0); }},
-      {"sigma3", "Pa", [](const R& r) { return r.d.lateral_stress(1); }},
-      {"void_ratio", "1", [](const R& r) { return r.d.void_ratio(); }},
-      {"void_ratio_interior", "1", [](const R& r) { return r.d.void_ratio_interior(); }},
-      {"n_contacts", "1", [](const R& r) { return r.contacts; }},
-      {"n_wall_contacts", "1", [](const R& r) { return static_cast<double>(r.sim.wall_contact_count()); }},
-      {"coordination", "1", [](const R& r) { return 2.0 * r.contacts / static_cast<double>(r.sim.grain_count()); }},
-      {"E_el_normal", "J", [](const R& r) { return r.e.elastic_normal; }},
-      {"E_el_shear", "J", [](const R& r) { return r.e.elastic_shear; }},
-      {"E_el_roll", "J", [](const R& r) { return r.e.elastic_roll; }},
-      {"E_kin_trans", "J", [](const R& r) { return r.e.kinetic_trans; }},
-      {"E_kin_rot", "J", [](const R& r) { return r.e.kinetic_rot; }},
-      {"D_plastic_slide", "J", [](const R& r) { return r.l.plastic_slide; }},
-      {"D_plastic_roll", "J", [](const R& r) { return r.l.plastic_roll; }},
-      {"D_plastic", "J", [](const R& r) { return r.l.plastic(); }},
-      {"D_damping", "J", [](const R& r) { return r.l.damping; }},
-      {"W_boundary", "J", [](const R& r) { return r.l.boundary_work; }},
-      {"box_x", "m", [](const R& r) { return r.d.box_length(0); }},
-      {"box_y", "m", [](const R& r) { return r.d.box_length(1); }},
-      {"box_z", "m", [](const R& r) { return r.d.box_length(2); }},
-      {"friction_angle", "deg", [](const R& r) { return r.sim.material.friction_angle_deg; }},
+      {"time", "s", [](const R& r) { return r.sim.time(); }, "simulated time since the start of the preparation"},
+      {"step", "1", [](const R& r) { return static_cast<double>(r.sim.step_count()); },
+       "time steps since the start of the preparation", true},
+      {"stage", "1", [](const R& r) { return static_cast<double>(r.d.stage_); },
+       "test stage: 0 compression (preparation), 1 settling with the test friction, 2 loading, 3 done", true},
+      {"eps1", "1", [](const R& r) { return r.d.eps1(); },
+       "axial strain, compression positive: 1 - h/h0 with h the platen gap and h0 its value at the start of loading"},
+      {"epsv", "1", [](const R& r) { return r.d.epsv(); },
+       "volumetric strain, dilation positive: V/V0 - 1 of the enclosed volume, V0 at the start of loading"},
+      {"sigma1", "Pa", [](const R& r) { return r.d.axial_stress(); },
+       "axial stress, compression positive: the mean normal stress on the two platens (z walls)"},
+      {"sigma2", "Pa", [](const R& r) { return r.d.lateral_stress(0); },
+       "lateral stress, compression positive: the mean normal stress on the two x walls"},
+      {"sigma3", "Pa", [](const R& r) { return r.d.lateral_stress(1); },
+       "lateral stress, compression positive: the mean normal stress on the two y walls"},
+      {"void_ratio", "1", [](const R& r) { return r.d.void_ratio(); },
+       "void ratio of the whole enclosed box: V_box / V_solid - 1"},
+      {"void_ratio_interior", "1", [](const R& r) { return r.d.void_ratio_interior(); },
+       "void ratio of the interior, away from the walls (the paper's e0 definition; solver/README)"},
+      {"n_contacts", "1", [](const R& r) { return r.contacts; },
+       "touching grain-grain contacts (member-member contact points for clusters)", true},
+      {"n_wall_contacts", "1", [](const R& r) { return static_cast<double>(r.sim.wall_contact_count()); },
+       "touching sphere-wall contacts", true},
+      {"coordination", "1", [](const R& r) { return 2.0 * r.contacts / static_cast<double>(r.sim.grain_count()); },
+       "coordination number: 2 n_contacts / number of grains"},
+      {"E_el_normal", "J", [](const R& r) { return r.e.elastic_normal; },
+       "elastic energy stored in the normal springs of the contacts (walls included)"},
+      {"E_el_shear", "J", [](const R& r) { return r.e.elastic_shear; },
+       "elastic energy stored in the shear springs of the contacts"},
+      {"E_el_roll", "J", [](const R& r) { return r.e.elastic_roll; },
+       "elastic energy stored in the rolling springs of the contacts"},
+      {"E_kin_trans", "J", [](const R& r) { return r.e.kinetic_trans; }, "translational kinetic energy of the grains"},
+      {"E_kin_rot", "J", [](const R& r) { return r.e.kinetic_rot; }, "rotational kinetic energy of the grains"},
+      {"D_plastic_slide", "J", [](const R& r) { return r.l.plastic_slide; },
+       "energy dissipated by Coulomb sliding, accumulated since the start"},
+      {"D_plastic_roll", "J", [](const R& r) { return r.l.plastic_roll; },
+       "energy dissipated by rolling at the moment limit, accumulated since the start"},
+      {"D_plastic", "J", [](const R& r) { return r.l.plastic(); }, "D_plastic_slide + D_plastic_roll"},
+      {"D_damping", "J", [](const R& r) { return r.l.damping; },
+       "energy removed by the local (Cundall) damping, accumulated since the start"},
+      {"W_boundary", "J", [](const R& r) { return r.l.boundary_work; },
+       "work done by the boundaries on the grains, accumulated since the start"},
+      {"box_x", "m", [](const R& r) { return r.d.box_length(0); }, "box length along x (between the x walls)"},
+      {"box_y", "m", [](const R& r) { return r.d.box_length(1); }, "box length along y (between the y walls)"},
+      {"box_z", "m", [](const R& r) { return r.d.box_length(2); }, "box length along z (the platen gap)"},
+      {"interparticle_friction_angle", "deg", [](const R& r) { return r.sim.material.friction_angle_deg; },
+       "inter-particle (contact) friction angle in force at this row: the preparation's, then the test's; not the "
+       "mobilised angle of the specimen"},
   };
   return columns;
 }
@@ -515,11 +536,14 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
   grid_.grid_spacing_m = d.grid_spacing;
   preparation_friction_deg_ = d.preparation_friction_deg;
   search_ = state.search;
-  // Columns by name: a file lists them in its own order.
+  // Columns by name: a file lists them in its own order. State files made
+  // before the column's rename call it friction_angle.
   for (auto& column : series_.columns()) {
     column.values.clear();
     for (const auto& saved : series.columns())
-      if (saved.name == column.name) column.values = saved.values;
+      if (saved.name == column.name ||
+          (saved.name == "friction_angle" && column.name == std::string("interparticle_friction_angle")))
+        column.values = saved.values;
   }
   snapshots_ = snapshots;
   if (stage_ == TestStage::loading) set_loading_servo();

@@ -187,6 +187,8 @@ class TriaxialDriver {
     const char* name;
     const char* unit;
     double (*value)(const RowInputs&);
+    const char* description;  // what the column is, with its sign convention
+    bool integer = false;     // a count or an index: written as int64
   };
   static const std::vector<SeriesColumn>& series_columns();
   void record_row();
