@@ -4,7 +4,7 @@ type: object
 properties:
   scale:
     type: string
-    enum: [smoke, fast, paper]
+    enum: [smoke, fast, paper, exact]
     default: smoke
     description: scale of the runs behind `all` and the study targets
   triax:

@@ -50,7 +50,7 @@ if workflow.is_main_process:
     from triaxdem.integrity import repair
 
     repair(Path("results"), move=not _only_plans())
-SCALES = ["smoke", "fast", "paper"]
+SCALES = ["smoke", "fast", "paper", "exact"]
 STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
 STUDY = {s: load_yaml(f"studies/{s}.yaml") for s in STUDIES}
 # The paper's studies (`all`, `smoke`, the figures); the others (the numerics
@@ -220,7 +220,7 @@ def table2_product(scale):
 
 
 def convergence_targets():
-    """The run-time-versus-error study: its runs (always at scale `paper`, the
+    """The run-time-versus-error study: its runs (always at scale `exact`, the
     study sets its own small specimen) and the Pareto figure and table."""
-    runs = [result_path("paper", "convergence", c) for c in cases("convergence", "paper")]
-    return runs + [f"results/paper/figures/convergence_pareto.{ext}" for ext in ("png", "pdf", "csv")]
+    runs = [result_path("exact", "convergence", c) for c in cases("convergence", "exact")]
+    return runs + [f"results/exact/figures/convergence_pareto.{ext}" for ext in ("png", "pdf", "csv")]

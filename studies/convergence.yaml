@@ -1,8 +1,8 @@
 title: Run time against error (the numerics, not a study of the paper)
 base: SM
-paper: false          # not part of `all`; its own target `convergence`, always at scale `paper`
+paper: false          # not part of `all`; its own target `convergence`, always at scale `exact`
 varies: loading.time_step_safety_factor, loading.speed_m_s, loading.density_scaling
-figures: []           # its product is results/paper/figures/convergence_pareto.{png,pdf,csv}
+figures: []           # its product is results/exact/figures/convergence_pareto.{png,pdf,csv}
 # One prepared specimen for every case: a 5 cm cube of the SM grains (about
 # 1,000 spheres), prepared once with a fixed friction (no search); the cases
 # change only the loading stage, so the specimen rule shares it.

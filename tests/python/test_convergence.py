@@ -143,8 +143,8 @@ def test_convergence_target_plans_one_specimen_for_every_case(workflow_dir):
     assert r.returncode == 0, (r.stdout + r.stderr)[-2000:]
     study = yaml.safe_load((REPO / "studies/convergence.yaml").read_text())
     for case in study["cases"]:
-        assert f"results/paper/convergence/{case}/result.h5" in r.stdout, case
-    assert "results/paper/figures/convergence_pareto.png" in r.stdout
+        assert f"results/exact/convergence/{case}/result.h5" in r.stdout, case
+    assert "results/exact/figures/convergence_pareto.png" in r.stdout
     stats = r.stdout[r.stdout.index("Job stats") :]
     prepare = [line.split() for line in stats.splitlines() if line.startswith("prepare")]
     assert prepare and prepare[0][1] == "1", stats

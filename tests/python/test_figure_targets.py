@@ -58,7 +58,7 @@ def test_snakemake_lint_passes(workflow_dir):
 
 
 def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
-    for scale in ("smoke", "fast", "paper"):
+    for scale in ("smoke", "fast", "paper", "exact"):
         r = dry_run(workflow_dir, "all", scale, 2)
         assert r.returncode == 0, (scale, (r.stdout + r.stderr)[-2000:])
         for path in sorted((REPO / "studies").glob("*.yaml")):

@@ -1,6 +1,7 @@
 """The workflow's scales (config/scales/): the `fast` scale's masses are
-scaled so every loading runs at an inertial number up to its bound, a case's
-own density scaling is kept, and `paper` leaves the masses alone."""
+and the `paper` scale's masses are scaled so every loading runs at an
+inertial number up to its bound, a case's own density scaling is kept, and
+`exact` leaves the masses alone."""
 
 import pytest
 import yaml
@@ -9,6 +10,7 @@ from cli_helpers import REPO
 from make_scene import compose, density_scaling_for, inertial_number
 
 FAST = yaml.safe_load((REPO / "config/scales/fast.yaml").read_text())
+PAPER = yaml.safe_load((REPO / "config/scales/paper.yaml").read_text())
 
 
 def runnable_cases():
@@ -35,11 +37,12 @@ def test_inertial_number_is_rate_times_d50_times_root_density_over_pressure():
     assert density_scaling_for(scene, 1e-6, 1000) == 1
 
 
-def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
-    bound, most = FAST["inertial_number_max"], FAST["density_scaling_max"]
+@pytest.mark.parametrize("name, scale", [("fast", FAST), ("paper", PAPER)])
+def test_scaled_scales_run_every_loading_at_most_at_their_inertial_number(name, scale):
+    bound, most = scale["inertial_number_max"], scale["density_scaling_max"]
     seen = set()
     for study, case in runnable_cases():
-        scene = compose(study, case, "fast")
+        scene = compose(study, case, name)
         f = scene["loading"]["density_scaling"]
         assert 1 <= f <= most, (study, case, f)
         i = inertial_number(scene, f)
@@ -47,14 +50,15 @@ def test_fast_scale_runs_every_loading_at_most_at_its_inertial_number():
         if 1 < f < most:
             assert i == pytest.approx(bound, rel=2e-3), (study, case)
         seen.add(f)
-        assert scene["preparation"]["density_scaling"] == FAST["scene"]["preparation"]["density_scaling"]
+        assert scene["preparation"]["density_scaling"] == scale["scene"]["preparation"]["density_scaling"]
     assert len(seen) > 1  # the faster cases of the speed study get less
 
 
-def test_a_case_keeps_its_own_density_scaling_and_paper_scales_none():
+def test_a_case_keeps_its_own_density_scaling_and_exact_scales_none():
     assert compose("convergence", "s0p3_v10_m100", "fast")["loading"]["density_scaling"] == 100
     for study, case in runnable_cases():
-        scene = compose(study, case, "paper")
+        scene = compose(study, case, "exact")
+        assert scene["specimen"] == compose(study, case, "paper")["specimen"]  # the same specimens
         assert "density_scaling" not in scene["loading"], (study, case)
         assert "density_scaling" not in scene.get("preparation", {}), (study, case)
 
@@ -62,7 +66,7 @@ def test_a_case_keeps_its_own_density_scaling_and_paper_scales_none():
 def test_cluster_sets_settle_by_the_looser_rule_except_in_the_smoke_scale():
     sets = yaml.safe_load((REPO / "studies/base_sets.yaml").read_text())["sets"]
     assert sets["C6"]["preparation"] == sets["MIX"]["preparation"]  # one rule, written once
-    for scale in ("fast", "paper"):
+    for scale in ("fast", "paper", "exact"):
         for study, case in (("void_ratio", "dense"), ("shape_mixture", "A")):
             prep = compose(study, case, scale)["preparation"]
             assert prep["settle_kinetic_ratio"] == 3e-3 and prep["settle_void_ratio_change"] == 3e-3, (scale, study)
@@ -75,7 +79,7 @@ def test_a_scale_may_stop_one_case_earlier():
     assert FAST["case_target_strain"] == {"loading_speed/v1mm_s": 0.10}
     assert compose("loading_speed", "v1mm_s", "fast")["loading"]["target_strain"] == 0.10
     assert compose("loading_speed", "v10mm_s", "fast")["loading"]["target_strain"] == 0.30
-    assert compose("loading_speed", "v1mm_s", "paper")["loading"]["target_strain"] == 0.30
+    assert compose("loading_speed", "v1mm_s", "exact")["loading"]["target_strain"] == 0.30
     # Snapshots past the end are dropped with it.
     assert max(compose("loading_speed", "v1mm_s", "fast")["output"]["snapshot_strains"]) <= 0.10
 
@@ -99,4 +103,4 @@ def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
 def test_a_scale_may_set_keys_of_one_case():
     narrow = compose("grain_range", "narrow", "fast")["preparation"]
     assert narrow["friction_search"] is False and narrow["friction_angle_deg"] == 0
-    assert compose("grain_range", "narrow", "paper")["preparation"].get("friction_search", True) is True
+    assert compose("grain_range", "narrow", "exact")["preparation"].get("friction_search", True) is True
