@@ -10,8 +10,9 @@
 #      over a copy of its committed corpus.
 # Any sanitizer report aborts (halt_on_error) and fails the script. No
 # suppressions are used. Measured 2026-12-19 on a 2-core machine shared with
-# other builds (load 4-16): 19 min with the whole suite; the two slowest tests
-# are now left out (about 7 of the 11 minutes the suite took here).
+# other builds (load 4-8, 2026-12-19): the build 13 min on one core, the
+# tests 8.5 min without the two slowest (five are left out now), the
+# end-to-end run and the fuzzing 3 min.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 fuzz_seconds=${TRIAX_FUZZ_SECONDS:-60}
@@ -31,9 +32,11 @@ export ASAN_OPTIONS=abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMP_WAIT_POLICY=PASSIVE
 
-# The two slowest tests (Damping, 31 s, and the cluster thread-count check,
-# 24 s, in Release; some 7x that here) run in the Release suite only.
-gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:ClusterState.ResultsDoNotDependOnTheThreadCount}
+# The five slowest tests (60 % of the suite's 15 s in Release, some 35x that
+# here) run in the Release suite only: they step the same loops longer
+# (damping and energy ledgers, the skin and thread-count determinism, a
+# momentum check) than the shorter tests that run here do.
+gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:EnergyBalance.CompressedPackingClosesWithinOnePerMille:Determinism.ResultsDoNotDependOnTheSkin:Momentum.WallFreeCloudConservesLinearMomentum:Determinism.ResultsDoNotDependOnTheThreadCount}
 echo "sanitize: 1/3 triax_tests ($gtest_filter)"
 $b/tests/triax_tests --gtest_brief=1 --gtest_print_time=1 --gtest_filter="$gtest_filter"
 
@@ -76,7 +79,8 @@ for t in scene state; do
   if compgen -G "$work/crash-*" >/dev/null || compgen -G "$work/leak-*" >/dev/null ||
     compgen -G "$work/timeout-*" >/dev/null || compgen -G "$work/oom-*" >/dev/null; then
     echo "sanitize: fuzz_$t found an input that fails; kept in build-asan/fuzz-findings/" >&2
-    mkdir -p $b/fuzz-findings && cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* $b/fuzz-findings/ 2>/dev/null || true
+    mkdir -p $b/fuzz-findings
+    cp "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-* $b/fuzz-findings/ 2>/dev/null || true
     exit 1
   fi
 done
