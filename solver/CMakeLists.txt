@@ -50,7 +50,7 @@ target_include_directories(triax_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/gen
 target_link_libraries(triax_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl yaml-cpp ${HDF5_C_LIBRARIES})
 target_link_libraries(triax_core PRIVATE ${TRIAX_QHULL_LIBRARY})
 # -fno-math-errno lets sqrt compile to one instruction; it changes no result bits.
-target_compile_options(triax_core PUBLIC -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno)
+target_compile_options(triax_core PUBLIC -Wall -Wextra -fno-math-errno)
 if(TRIAX_NATIVE)
   target_compile_options(triax_core PUBLIC -march=native)
 endif()
