@@ -160,6 +160,17 @@ void Simulation::set_friction_angle(double degrees) {
 
 void Simulation::set_wall_friction(int w, double degrees) { walls.set_friction(w, degrees); }
 
+void Simulation::place_membranes(MembraneSettings s) {
+  if (!initialised_) initialise();
+  if (material.contact_law != ContactLawKind::linear)
+    throw SceneError("membranes need material.contact_law: linear (their contacts are its normal part)");
+  s.grain_contact_modulus_Pa = material.contact_modulus_Pa;
+  membranes().place(s);
+  for (int w = 0; w < kWallCount; ++w)
+    if (wall_axis(w) != 2) walls.wall[w].control = WallControl::retired;
+  rebuild_neighbors();
+}
+
 // The candidate lists and, with them, the per-entry loads (zero until a
 // pair touches: the next contact stage writes every touching pair's).
 void Simulation::rebuild_neighbors() {
@@ -180,7 +191,7 @@ void Simulation::step() {
 }
 
 BoundaryStepInputs Simulation::boundary_inputs() const {
-  return {spheres, law_, dt_, settings.track_energy, settings.parallel_minimum};
+  return {spheres, law_, dt_, settings.damping, settings.track_energy, settings.parallel_minimum};
 }
 
 template <class Law, bool Energy>
@@ -479,6 +490,7 @@ SimulationState Simulation::save_state() const {
   st.pairs = pairs_;
   st.wall_contacts = walls.contacts();
   st.walls = walls.wall;
+  st.membranes = membranes_.state();
   st.ledger = ledger_;
   st.time = time_;
   st.time_step = dt_;
@@ -512,6 +524,7 @@ void Simulation::restore_state(const SimulationState& st) {
   spheres.force = st.force;
   spheres.torque = st.torque;
   walls.wall = st.walls;
+  membranes().restore(st.membranes);
   initialise();
   dt_ = st.time_step;
   time_ = st.time;
@@ -579,6 +592,7 @@ EnergySnapshot Simulation::energy_state() const {
                     deterministic_sum(clusters.size(), [&](std::size_t c) { return cluster_kinetic_energy_of(c)[0]; });
   s.kinetic_rot = deterministic_sum(n, [&](std::size_t i) { return per_body[i][4]; }) +
                   deterministic_sum(clusters.size(), [&](std::size_t c) { return cluster_kinetic_energy_of(c)[1]; });
+  for (const Boundary* b : boundaries()) b->add_own_energies(dt_, s);
   return s;
 }
 

@@ -23,6 +23,7 @@
 #include "bodies/cluster_shape.hpp"
 #include "bodies/cluster_store.hpp"
 #include "bodies/sphere_store.hpp"
+#include "boundaries/membranes.hpp"
 #include "boundaries/wall_box.hpp"
 #include "contacts/contact_store.hpp"
 #include "contacts/neighbor_list.hpp"
@@ -68,6 +69,7 @@ struct SimulationState {
   PairContacts pairs;
   WallContacts wall_contacts;  // the wall box's contacts
   std::array<Wall, kWallCount> walls;
+  MembraneState membranes;  // placed = false: rigid lateral walls
   EnergyLedger ledger;
   double time = 0, time_step = 0, friction_angle_deg = 0, energy_supplied_floor = 0;
   std::int64_t step = 0;
@@ -129,7 +131,8 @@ class Simulation {
   std::size_t contact_count() const;       // sphere-sphere contacts touching
   std::size_t wall_contact_count() const;  // sphere-boundary contacts touching
 
-  // The boundaries, in the order the step calls them (the wall box first).
+  // The boundaries, in the order the step calls them (the wall box first,
+  // then the membranes once placed: their platen contacts read the box).
   template <class B>
   struct BoundaryList {
     std::array<B*, 2> item{};
@@ -137,10 +140,30 @@ class Simulation {
     B* const* begin() const { return item.data(); }
     B* const* end() const { return item.data() + size; }
   };
-  BoundaryList<Boundary> boundaries() { return {{&walls}, 1}; }
-  BoundaryList<const Boundary> boundaries() const { return {{&walls}, 1}; }
+  BoundaryList<Boundary> boundaries() {
+    if (!membranes_.placed()) return {{&walls}, 1};
+    return {{&walls, &membranes()}, 2};
+  }
+  BoundaryList<const Boundary> boundaries() const {
+    if (!membranes_.placed()) return {{&walls}, 1};
+    return {{&walls, &membranes()}, 2};
+  }
   // The boundary whose geometry the test measures (volume, stresses, bounds).
-  const Boundary& specimen_boundary() const { return walls; }
+  const Boundary& specimen_boundary() const {
+    if (membranes_.placed()) return membranes();
+    return walls;
+  }
+  // Flexible membranes in place of the four lateral walls (loading stage):
+  // the grids on the box's current lateral faces, then the walls retire.
+  void place_membranes(MembraneSettings s);
+  const Membranes& membranes() const {
+    membranes_.set_box(&walls);
+    return membranes_;
+  }
+  Membranes& membranes() {
+    membranes_.set_box(&walls);
+    return membranes_;
+  }
   // The law the contacts follow (fixed by initialise() from the material).
   const AnyContactLaw& contact_law() const { return law_; }
 
@@ -184,6 +207,7 @@ class Simulation {
   bool initialised_ = false;
 
   AnyContactLaw law_{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
+  Membranes membranes_;
   NeighborList neighbors_;
   PairContacts pairs_;
   std::vector<BodyLoad> pair_load_;  // per entry of neighbors_.body_pair_entry

@@ -36,6 +36,7 @@ struct BoundaryStepInputs {
   const SphereStore& spheres;
   const AnyContactLaw& law;
   double dt;
+  double damping;  // alpha of the local damping, for a boundary that moves bodies of its own
   bool track_energy;
   std::size_t parallel_minimum;  // shorter loops run on one thread
 };
@@ -67,6 +68,9 @@ class Boundary {
   // Per contact (zeros for those not touching), for Simulation::energy_state.
   virtual void contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw& law,
                                         std::vector<ContactElasticEnergy>& out) const = 0;
+  // Energies of bodies and springs the boundary owns itself (membrane
+  // spheres, their links), added to the scene's; the walls own none.
+  virtual void add_own_energies(double /*dt*/, EnergySnapshot& /*e*/) const {}
   // "" or the first contact beyond the overlap limit, named.
   virtual std::string overlap_violation(const SphereStore& spheres, const AnyContactLaw& law,
                                         double max_overlap_fraction) const = 0;

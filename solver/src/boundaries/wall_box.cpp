@@ -29,6 +29,7 @@ void WallBox::build_candidates(const SphereStore& s, double skin_m) {
   sphere_offset_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     for (int w = 0; w < kWallCount; ++w) {
+      if (wall[w].control == WallControl::retired) continue;
       const double gap = inward_sign(w) * (s.position[i][wall_axis(w)] - wall[w].position_m) - s.radius[i];
       if (gap < skin_m) {
         fresh.sphere.push_back(static_cast<BodyId>(i));
@@ -155,6 +156,7 @@ void WallBox::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
     Wall& w = wall[wi];
     switch (w.control) {
       case WallControl::fixed:
+      case WallControl::retired:
         w.velocity_m_s = 0;
         break;
       case WallControl::velocity:

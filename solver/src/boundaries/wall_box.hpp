@@ -24,7 +24,9 @@ inline const char* wall_name(int w) {
   return names[w];
 }
 
-enum class WallControl { fixed, velocity, stress };
+// retired: the wall is gone (the membranes took its place); it has no
+// contacts, does not move and does no work.
+enum class WallControl { fixed, velocity, stress, retired };
 
 struct Wall {
   double position_m = 0;    // plane coordinate along the wall's axis

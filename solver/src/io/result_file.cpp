@@ -30,6 +30,68 @@ void write_atomically(const std::string& path, Write&& write) {
   }
 }
 
+// The membranes (loading with walls.lateral: membranes): /state/membranes.
+void write_membrane_state(hid_t parent, const MembraneState& m) {
+  h5::Handle g = h5::create_group(parent, "membranes");
+  h5::write_attribute(g.id(), "radius_m", m.radius_m);
+  h5::write_attribute(g.id(), "mass_kg", m.mass_kg);
+  h5::write_attribute(g.id(), "contact_modulus_Pa", m.contact_modulus_Pa);
+  h5::write_attribute(g.id(), "confining_pressure_Pa", m.confining_pressure_Pa);
+  h5::write_attribute(g.id(), "pressure_parts", m.pressure_parts);
+  h5::write_attribute(g.id(), "rows", m.rows);
+  h5::write_vectors(g.id(), "position", m.position, "m");
+  h5::write_vectors(g.id(), "velocity", m.velocity, "m/s");
+  h5::write_vectors(g.id(), "force", m.force, "N");
+  const auto ints = [](const std::vector<std::int32_t>& v) { return std::vector<std::int64_t>(v.begin(), v.end()); };
+  h5::write_matrix(g.id(), "face", ints(m.face), 1);
+  h5::write_matrix(g.id(), "part", ints(m.part), 1);
+  h5::write_matrix(g.id(), "row", ints(m.row), 1);
+  h5::write_matrix(g.id(), "column_end", ints(m.column_end), 1);
+  h5::write_matrix(g.id(), "link_a", ints(m.link_a), 1);
+  h5::write_matrix(g.id(), "link_b", ints(m.link_b), 1);
+  h5::write_series(g.id(), "link_rest", m.link_rest_m, "m");
+}
+
+MembraneState read_membrane_state(hid_t parent) {
+  h5::Handle g = h5::open_group(parent, "membranes");
+  MembraneState m;
+  m.placed = true;
+  m.radius_m = h5::read_double_attribute(g.id(), "radius_m");
+  m.mass_kg = h5::read_double_attribute(g.id(), "mass_kg");
+  m.contact_modulus_Pa = h5::read_double_attribute(g.id(), "contact_modulus_Pa");
+  m.confining_pressure_Pa = h5::read_double_attribute(g.id(), "confining_pressure_Pa");
+  m.pressure_parts = h5::read_int_attribute(g.id(), "pressure_parts");
+  m.rows = h5::read_int_attribute(g.id(), "rows");
+  m.position = h5::read_vectors(g.id(), "position");
+  m.velocity = h5::read_vectors(g.id(), "velocity");
+  m.force = h5::read_vectors(g.id(), "force");
+  const auto ints = [&](const char* name) {
+    const auto v = h5::read_ints(g.id(), name);
+    return std::vector<std::int32_t>(v.begin(), v.end());
+  };
+  m.face = ints("face");
+  m.part = ints("part");
+  m.row = ints("row");
+  m.column_end = ints("column_end");
+  m.link_a = ints("link_a");
+  m.link_b = ints("link_b");
+  m.link_rest_m = h5::read_doubles(g.id(), "link_rest");
+  const std::size_t n = m.position.size();
+  if (m.velocity.size() != n || m.force.size() != n || m.face.size() != n || m.part.size() != n || m.row.size() != n ||
+      m.column_end.size() != n || m.link_a.size() != m.link_b.size() || m.link_rest_m.size() != m.link_a.size() ||
+      m.pressure_parts < 1 || m.rows < 2 || !(m.mass_kg > 0))
+    throw SceneError("/state/membranes: the arrays do not match (damaged state file)");
+  for (std::size_t i = 0; i < n; ++i)
+    if (m.face[i] < 0 || m.face[i] > 3 || m.part[i] < 0 || m.part[i] >= m.pressure_parts || m.row[i] < 0 ||
+        m.row[i] >= m.rows)
+      throw SceneError("/state/membranes: sphere " + std::to_string(i) + " has a face, part or row out of range");
+  for (std::size_t l = 0; l < m.link_a.size(); ++l)
+    if (m.link_a[l] < 0 || m.link_b[l] < 0 || static_cast<std::size_t>(m.link_a[l]) >= n ||
+        static_cast<std::size_t>(m.link_b[l]) >= n)
+      throw SceneError("/state/membranes: link " + std::to_string(l) + " names a sphere out of range");
+  return m;
+}
+
 void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::Handle g = h5::create_group(parent, name);
   h5::write_attribute(g.id(), "eps1", s.eps1);
@@ -43,6 +105,10 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
   h5::write_quaternions(g.id(), "orientation", s.orientation);
   if (!s.cluster.empty()) h5::write_matrix(g.id(), "cluster", s.cluster, 1);
+  if (!s.membrane_position.empty()) {  // figure 28 draws them
+    h5::write_vectors(g.id(), "membrane_position", s.membrane_position, "m");
+    h5::write_attribute(g.id(), "membrane_radius", s.membrane_radius);
+  }
   h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
   h5::write_vectors(g.id(), "contact_normal_force", s.contact_normal_force, "N");
   h5::write_vectors(g.id(), "contact_shear_force", s.contact_shear_force, "N");
@@ -65,6 +131,10 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
   s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
   s.orientation = h5::read_quaternions(g.id(), "orientation");
   if (h5::exists(g.id(), "cluster")) s.cluster = h5::read_ints(g.id(), "cluster");
+  if (h5::exists(g.id(), "membrane_position")) {
+    s.membrane_position = h5::read_vectors(g.id(), "membrane_position");
+    s.membrane_radius = h5::read_double_attribute(g.id(), "membrane_radius");
+  }
   s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");
   s.contact_normal_force = h5::read_vectors(g.id(), "contact_normal_force");
   s.contact_shear_force = h5::read_vectors(g.id(), "contact_shear_force");
@@ -208,6 +278,7 @@ void write_state_file(const std::string& path, const TriaxialDriver& test, const
     h5::write_attribute(g.id(), "friction_angle_deg", st.friction_angle_deg);
     h5::write_attribute(g.id(), "energy_supplied_floor", st.energy_supplied_floor);
     h5::write_attribute(g.id(), "step", st.step);
+    if (st.membranes.placed) write_membrane_state(g.id(), st.membranes);
     // driver
     h5::Handle dg = h5::create_group(f, "driver");
     DriverState::fields(d.scalars, [&](const char* name, auto& value) { h5::write_attribute(dg.id(), name, value); });
@@ -372,6 +443,7 @@ LoadedState read_state_file(const std::string& path) {
   st.friction_angle_deg = h5::read_double_attribute(g.id(), "friction_angle_deg");
   st.energy_supplied_floor = h5::read_double_attribute(g.id(), "energy_supplied_floor");
   st.step = h5::read_int_attribute(g.id(), "step");
+  if (h5::exists(g.id(), "membranes")) st.membranes = read_membrane_state(g.id());
   {
     h5::Handle dg = h5::open_group(f.id(), "driver");
     DriverState& d = out.driver;

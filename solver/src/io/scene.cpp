@@ -180,6 +180,37 @@ const std::vector<KeySpec>& scene_schema() {
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),
       real("walls.top_bottom_friction_deg", "deg", "0", 0, 89, "friction angle of the loading platens (0 = smooth)"),
       real("walls.lateral_friction_deg", "deg", "0", 0, 89, "friction angle of the four lateral walls"),
+      {"walls.lateral",
+       KeyType::text,
+       "",
+       "rigid",
+       0,
+       0,
+       "lateral boundary during loading: rigid (four servo walls) or membranes (spheres confined by sigma_c; "
+       "membranes.*); the preparation always uses the six walls",
+       {"rigid", "membranes"}},
+      real("membranes.sphere_diameter_ratio", "1", "1.1", 0.2, 5, "membrane sphere diameter / d50 (the paper: 1.1)",
+           true),
+      real("membranes.spacing_ratio", "1", "1.0", 0.1, 5,
+           "spacing of the triangular grid / d50; below the diameter ratio, so neighbours overlap", true),
+      real("membranes.stiffness_ratio", "1", "0.01", 0, 1,
+           "membrane contact modulus / material.contact_modulus_Pa (the paper: 0.01)", true),
+      {"membranes.pressure_parts",
+       KeyType::integer,
+       "1",
+       "8",
+       1,
+       100,
+       "bands along the height, each receiving sigma_c x its current area (the paper: 8)",
+       {}},
+      {"membranes.links",
+       KeyType::boolean,
+       "1",
+       "true",
+       0,
+       0,
+       "elastic links between grid neighbours (bonded membrane); false: free spheres",
+       {}},
       real("output.interval_strain", "1", "0.001", 0, 0.1, "eps1 between rows of /series during loading", true),
       real("output.preparation_interval_s", "s", "0.002", 0, 10,
            "simulated time between rows of /series during preparation", true),
@@ -442,6 +473,12 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"loading.unload_by_strain", &S::unload_by_strain},
       {"walls.top_bottom_friction_deg", &S::top_bottom_friction_deg},
       {"walls.lateral_friction_deg", &S::lateral_friction_deg},
+      {"walls.lateral", &S::lateral_boundary},
+      {"membranes.sphere_diameter_ratio", &S::membrane_sphere_diameter_ratio},
+      {"membranes.spacing_ratio", &S::membrane_spacing_ratio},
+      {"membranes.stiffness_ratio", &S::membrane_stiffness_ratio},
+      {"membranes.pressure_parts", &S::membrane_pressure_parts},
+      {"membranes.links", &S::membrane_links},
       {"output.interval_strain", &S::output_interval_strain},
       {"output.preparation_interval_s", &S::output_interval_preparation_s},
       {"output.snapshot_strains", &S::snapshot_strains},
@@ -551,6 +588,10 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     r.fail("material.contact_law",
            "hertz_mindlin carries no contact moment: material.rolling_stiffness_coefficient must be 0");
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
+  if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
+    r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");
+  if (s.lateral_boundary == "membranes" && s.material.contact_law != ContactLawKind::linear)
+    r.fail("walls.lateral", "membranes need material.contact_law: linear");
   const double spacing = s.grid_spacing_m > 0 ? s.grid_spacing_m : s.d_min_m + s.d_max_m;
   if (spacing < s.d_max_m) r.fail("specimen.grid_spacing_m", "must be at least specimen.d_max_m");
   if (s.side_m < 2 * s.d_max_m) r.fail("specimen.side_m", "must hold at least two of the largest grains");

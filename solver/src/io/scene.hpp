@@ -87,6 +87,12 @@ struct TriaxialScene {
   double unload_by_strain{};
   double top_bottom_friction_deg{};
   double lateral_friction_deg{};
+  std::string lateral_boundary{};           // walls.lateral: rigid or membranes
+  double membrane_sphere_diameter_ratio{};  // x d50
+  double membrane_spacing_ratio{};          // x d50
+  double membrane_stiffness_ratio{};
+  int membrane_pressure_parts{};
+  bool membrane_links{};
   // output
   double output_interval_strain{};
   double output_interval_preparation_s{};

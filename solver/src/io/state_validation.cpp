@@ -199,8 +199,9 @@ void check_state_group(const Checker& c, hid_t g) {
     if (std::abs(walls[6 * w]) > kMaxLength)
       c.fail(G + "/walls", "row " + std::to_string(w) + ": position beyond 1000 m");
     const double mode = walls[6 * w + 3];
-    if (mode != 0 && mode != 1 && mode != 2)
-      c.fail(G + "/walls", "row " + std::to_string(w) + ": control mode " + std::to_string(mode) + " is not 0, 1 or 2");
+    if (mode != 0 && mode != 1 && mode != 2 && mode != 3)
+      c.fail(G + "/walls",
+             "row " + std::to_string(w) + ": control mode " + std::to_string(mode) + " is not 0, 1, 2 or 3");
   }
   c.attribute(g, G, "ledger", 4);
   c.attribute(g, G, "time");

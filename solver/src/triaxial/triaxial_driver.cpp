@@ -125,6 +125,20 @@ void TriaxialDriver::enter_loading() {
   strain_control_platens();
   set_loading_servo();
   set_platen_speed(scene_.loading_speed_m_s);
+  if (scene_.lateral_boundary == "membranes") {
+    // The membranes take the lateral walls' place on the box as it is now.
+    const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
+    MembraneSettings m;
+    m.sphere_diameter_m = scene_.membrane_sphere_diameter_ratio * d50;
+    m.spacing_m = scene_.membrane_spacing_ratio * d50;
+    m.stiffness_ratio = scene_.membrane_stiffness_ratio;
+    m.density_kg_m3 = sim_.material.density_kg_m3;  // the grains', with the loading's mass scaling
+    m.confining_pressure_Pa = scene_.confining_pressure_Pa;
+    m.pressure_parts = scene_.membrane_pressure_parts;
+    m.links = scene_.membrane_links;
+    sim_.place_membranes(m);
+    volume0_ = specimen_volume();
+  }
   strain_path_ = 0;
   last_eps1_ = 0;
   loading_start_row_ = static_cast<std::int64_t>(series_.rows());
@@ -409,6 +423,10 @@ void TriaxialDriver::take_snapshot() {
   s.orientation = sp.orientation;
   s.radius = sp.radius;
   if (!sim_.clusters.empty()) s.cluster.assign(sp.owner.begin(), sp.owner.end());
+  if (sim_.membranes().placed()) {
+    s.membrane_position = sim_.membranes().positions();
+    s.membrane_radius = sim_.membranes().radius_m();
+  }
   const PairContacts& pc = sim_.pair_contacts();
   for (std::size_t p = 0; p < pc.size(); ++p) {
     if (!pc.active[p]) continue;

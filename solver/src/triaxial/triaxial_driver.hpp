@@ -34,7 +34,10 @@ struct Snapshot {
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<Quat> orientation;
   std::vector<double> radius;
-  std::vector<std::int64_t> cluster;         // per sphere: its cluster (clusters only)
+  std::vector<std::int64_t> cluster;  // per sphere: its cluster (clusters only)
+  // Membrane spheres (membranes only): centres and their common radius.
+  std::vector<Vec3> membrane_position;
+  double membrane_radius = 0;
   std::vector<std::int64_t> contact_bodies;  // pairs; wall w is -1 - w
   std::vector<Vec3> contact_normal_force, contact_shear_force, contact_point;
   // Displacement over the next `fluctuation_steps` steps minus the affine

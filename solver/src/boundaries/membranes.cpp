@@ -1,0 +1,494 @@
+#include "membranes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "../measurements/deterministic_sum.hpp"
+
+namespace triax {
+
+namespace {
+inline double sign(double x) { return (x > 0) - (x < 0); }
+
+// Face f of the membrane: 0 x_min, 1 x_max, 2 y_min, 3 y_max (the box's
+// lateral walls, same order). Its normal axis, the axis along its rows, the
+// sign of its inward normal along the normal axis.
+constexpr int kFaces = 4;
+inline int normal_axis(int f) { return f / 2; }
+inline int row_axis(int f) { return 1 - f / 2; }
+inline double inward(int f) { return f % 2 == 0 ? 1.0 : -1.0; }
+}  // namespace
+
+double Membranes::platen_position(int top) const { return box_->wall[top ? 5 : 4].position_m; }
+double Membranes::platen_velocity(int top) const { return box_->wall[top ? 5 : 4].velocity_m_s; }
+double Membranes::platen_previous_velocity(int top) const { return box_->wall[top ? 5 : 4].previous_velocity_m_s; }
+
+void Membranes::place(const MembraneSettings& s) {
+  if (!box_) throw std::logic_error("Membranes::place without a wall box");
+  radius_ = 0.5 * s.sphere_diameter_m;
+  mass_ = s.density_kg_m3 * 4.0 / 3.0 * kPi * radius_ * radius_ * radius_;
+  contact_modulus_ = s.stiffness_ratio * s.grain_contact_modulus_Pa;
+  pressure_ = s.confining_pressure_Pa;
+  parts_ = s.pressure_parts;
+  const double z0 = platen_position(0), z1 = platen_position(1);
+  const double height = z1 - z0;
+  // Rows from a radius above the bottom platen to a radius below the top,
+  // at about the triangular grid's row pitch (sqrt(3)/2 spacing).
+  const double row_span = height - 2 * radius_;
+  rows_ = std::max(2, static_cast<int>(std::lround(row_span / (0.5 * std::sqrt(3.0) * s.spacing_m))) + 1);
+  const double pitch = row_span / (rows_ - 1);
+  position_.clear();
+  face_.clear();
+  part_.clear();
+  row_.clear();
+  column_end_.clear();
+  link_a_.clear();
+  link_b_.clear();
+  link_rest_.clear();
+  // first/last sphere of each (face, row), for the ring links
+  std::vector<std::array<std::int32_t, 2>> row_ends(kFaces * rows_);
+  for (int f = 0; f < kFaces; ++f) {
+    const int a = normal_axis(f), t = row_axis(f);
+    const double plane = box_->wall[f].position_m;
+    const double t0 = box_->wall[2 * t].position_m, t1 = box_->wall[2 * t + 1].position_m;
+    const int columns = std::max(1, static_cast<int>(std::lround((t1 - t0) / s.spacing_m)));
+    const double step = (t1 - t0) / columns;
+    for (int j = 0; j < rows_; ++j) {
+      const double z = z0 + radius_ + j * pitch;
+      const int part = std::min(parts_ - 1, static_cast<int>((z - z0) / height * parts_));
+      // Even rows on the columns, odd rows half a step across (the
+      // triangular grid), with an end sphere on each corner line.
+      std::vector<double> along;
+      if (j % 2 == 0) {
+        for (int c = 0; c <= columns; ++c) along.push_back(t0 + c * step);
+      } else {
+        along.push_back(t0);
+        for (int c = 0; c < columns; ++c) along.push_back(t0 + (c + 0.5) * step);
+        along.push_back(t1);
+      }
+      const std::int32_t first = static_cast<std::int32_t>(position_.size());
+      for (std::size_t c = 0; c < along.size(); ++c) {
+        Vec3 x;
+        x[a] = plane - inward(f) * radius_;  // inner surface on the wall plane
+        x[t] = along[c];
+        x[2] = z;
+        position_.push_back(x);
+        face_.push_back(f);
+        part_.push_back(part);
+        row_.push_back(j);
+        column_end_.push_back(c == 0 ? -1 : (c + 1 == along.size() ? 1 : 0));
+      }
+      row_ends[f * rows_ + j] = {first, static_cast<std::int32_t>(position_.size()) - 1};
+    }
+  }
+  if (s.links) {
+    // Grid neighbours: along a row, and between consecutive rows of a face
+    // within 3/4 of a column step across.
+    const std::size_t n = position_.size();
+    auto link = [&](std::size_t i, std::size_t k) {
+      link_a_.push_back(static_cast<std::int32_t>(i));
+      link_b_.push_back(static_cast<std::int32_t>(k));
+      link_rest_.push_back((position_[k] - position_[i]).norm());
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = i + 1; k < n; ++k) {
+        if (face_[k] != face_[i]) break;
+        if (row_[k] > row_[i] + 1) break;
+        const int t = row_axis(face_[i]);
+        const double across = std::abs(position_[k][t] - position_[i][t]);
+        const double step =
+            (box_->wall[2 * t + 1].position_m - box_->wall[2 * t].position_m) /
+            std::max(1, static_cast<int>(std::lround((box_->wall[2 * t + 1].position_m - box_->wall[2 * t].position_m) /
+                                                     s.spacing_m)));
+        if (row_[k] == row_[i] ? k == i + 1 : across < 0.75 * step) link(i, k);
+      }
+    }
+    // The rings: each corner joins the row ends of two faces.
+    // (x_min, y_min): first, first; (x_min, y_max): last, first;
+    // (x_max, y_min): first, last; (x_max, y_max): last, last.
+    const int corner[4][4] = {{0, 0, 2, 0}, {0, 1, 3, 0}, {1, 0, 2, 1}, {1, 1, 3, 1}};
+    for (int j = 0; j < rows_; ++j)
+      for (const auto& c : corner) link(row_ends[c[0] * rows_ + j][c[1]], row_ends[c[2] * rows_ + j][c[3]]);
+  }
+  velocity_.assign(position_.size(), Vec3::Zero());
+  force_.assign(position_.size(), Vec3::Zero());
+  index_parts();
+  for (int c : part_count_)
+    if (c == 0) throw SceneError("membranes: a pressure part has no sphere; lower membranes.pressure_parts");
+  placed_ = true;
+  built_ = false;
+}
+
+MembraneState Membranes::state() const {
+  MembraneState st;
+  st.placed = placed_;
+  st.radius_m = radius_;
+  st.mass_kg = mass_;
+  st.contact_modulus_Pa = contact_modulus_;
+  st.confining_pressure_Pa = pressure_;
+  st.pressure_parts = parts_;
+  st.rows = rows_;
+  st.position = position_;
+  st.velocity = velocity_;
+  st.force = force_;
+  st.face = face_;
+  st.part = part_;
+  st.row = row_;
+  st.column_end = column_end_;
+  st.link_a = link_a_;
+  st.link_b = link_b_;
+  st.link_rest_m = link_rest_;
+  return st;
+}
+
+void Membranes::restore(const MembraneState& st) {
+  placed_ = st.placed;
+  radius_ = st.radius_m;
+  mass_ = st.mass_kg;
+  contact_modulus_ = st.contact_modulus_Pa;
+  pressure_ = st.confining_pressure_Pa;
+  parts_ = static_cast<int>(st.pressure_parts);
+  rows_ = static_cast<int>(st.rows);
+  position_ = st.position;
+  velocity_ = st.velocity;
+  force_ = st.force;
+  face_ = st.face;
+  part_ = st.part;
+  row_ = st.row;
+  column_end_ = st.column_end;
+  link_a_ = st.link_a;
+  link_b_ = st.link_b;
+  link_rest_ = st.link_rest_m;
+  index_parts();
+  grain_.clear();
+  sphere_.clear();
+  active_.clear();
+  load_.clear();
+  normal_force_.clear();
+  sphere_offset_.clear();
+  built_ = false;
+}
+
+void Membranes::index_parts() {
+  part_count_.assign(kFaces * parts_, 0);
+  part_spheres_.assign(kFaces * parts_, {});
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    ++part_count_[face_[i] * parts_ + part_[i]];
+    part_spheres_[face_[i] * parts_ + part_[i]].push_back(static_cast<std::int32_t>(i));
+  }
+}
+
+// ---- geometry ----------------------------------------------------------
+
+Vec3 Membranes::part_vector_area(int f, int p) const {
+  Vec3 first = Vec3::Zero(), last = Vec3::Zero(), bottom = Vec3::Zero(), top = Vec3::Zero();
+  int n_first = 0, n_last = 0, n_bottom = 0, n_top = 0, row_lo = rows_, row_hi = -1;
+  const std::vector<std::int32_t>& members = part_spheres_[f * parts_ + p];
+  for (std::int32_t i : members) {
+    row_lo = std::min(row_lo, row_[i]);
+    row_hi = std::max(row_hi, row_[i]);
+  }
+  for (std::int32_t i : members) {
+    if (column_end_[i] < 0) first += position_[i], ++n_first;
+    if (column_end_[i] > 0) last += position_[i], ++n_last;
+    if (row_[i] == row_lo) bottom += position_[i], ++n_bottom;
+    if (row_[i] == row_hi) top += position_[i], ++n_top;
+  }
+  const Vec3 width = last / n_last - first / n_first;
+  Vec3 up = row_hi > row_lo ? Vec3(top / n_top - bottom / n_bottom) : Vec3(0, 0, 1);
+  up /= up.z();  // unit vertical extent
+  const double part_height = (platen_position(1) - platen_position(0)) / parts_;
+  // Rows run along +y on the x faces, +x on the y faces: width x up points
+  // +x, -y there; the face's inward sign turns it into the specimen.
+  const double orient = normal_axis(f) == 0 ? inward(f) : -inward(f);
+  return orient * part_height * width.cross(up);
+}
+
+std::vector<Membranes::Slice> Membranes::slices() const {
+  // Per row: sums of the inner surface coordinate of each face, and of z.
+  std::vector<std::array<double, kFaces>> inner(rows_, {0, 0, 0, 0});
+  std::vector<std::array<int, kFaces>> count(rows_, {0, 0, 0, 0});
+  std::vector<double> z(rows_, 0.0);
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    const int f = face_[i], j = row_[i];
+    inner[j][f] += position_[i][normal_axis(f)] + inward(f) * radius_;
+    ++count[j][f];
+    z[j] += position_[i].z();
+  }
+  std::vector<Slice> out(rows_);
+  for (int j = 0; j < rows_; ++j) {
+    double m[kFaces];
+    int total = 0;
+    for (int f = 0; f < kFaces; ++f) {
+      m[f] = inner[j][f] / count[j][f];
+      total += count[j][f];
+    }
+    out[j] = {z[j] / total, std::max(0.0, m[1] - m[0]) * std::max(0.0, m[3] - m[2])};
+  }
+  std::sort(out.begin(), out.end(), [](const Slice& a, const Slice& b) { return a.z < b.z; });
+  return out;
+}
+
+double Membranes::enclosed_volume_m3() const {
+  const std::vector<Slice> s = slices();
+  const double z0 = platen_position(0), z1 = platen_position(1);
+  double v = s.front().area * std::max(0.0, s.front().z - z0) + s.back().area * std::max(0.0, z1 - s.back().z);
+  for (std::size_t j = 0; j + 1 < s.size(); ++j) v += 0.5 * (s[j].area + s[j + 1].area) * (s[j + 1].z - s[j].z);
+  return v;
+}
+
+double Membranes::mid_height_area_m2() const {
+  const std::vector<Slice> s = slices();
+  const double zm = 0.5 * (platen_position(0) + platen_position(1));
+  if (zm <= s.front().z) return s.front().area;
+  for (std::size_t j = 0; j + 1 < s.size(); ++j) {
+    if (zm <= s[j + 1].z) {
+      const double dz = s[j + 1].z - s[j].z;
+      const double w = dz > 0 ? (zm - s[j].z) / dz : 0.5;
+      return (1 - w) * s[j].area + w * s[j + 1].area;
+    }
+  }
+  return s.back().area;
+}
+
+double Membranes::mean_normal_stress_Pa(int axis) const {
+  if (axis != 2) return pressure_;
+  const double push = box_->normal_push(4) + platen_push_[0] + box_->normal_push(5) + platen_push_[1];
+  return 0.5 * push / mid_height_area_m2();
+}
+
+std::array<Vec3, 2> Membranes::bounds_m() const {
+  // Lateral: each face's mean inner surface; vertical: the platens.
+  std::array<double, kFaces> inner{0, 0, 0, 0};
+  std::array<int, kFaces> count{0, 0, 0, 0};
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    inner[face_[i]] += position_[i][normal_axis(face_[i])] + inward(face_[i]) * radius_;
+    ++count[face_[i]];
+  }
+  std::array<Vec3, 2> b;
+  for (int f = 0; f < kFaces; ++f) b[f % 2][normal_axis(f)] = inner[f] / count[f];
+  b[0].z() = platen_position(0);
+  b[1].z() = platen_position(1);
+  return b;
+}
+
+std::size_t Membranes::escaped_grains(const SphereStore& spheres) const {
+  // Beyond the outermost centre of a face (or a platen): no membrane sphere
+  // of that face holds it in any more.
+  std::array<double, kFaces> outer{1e300, -1e300, 1e300, -1e300};
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    const int f = face_[i];
+    const double x = position_[i][normal_axis(f)];
+    outer[f] = f % 2 == 0 ? std::min(outer[f], x) : std::max(outer[f], x);
+  }
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const Vec3& x = spheres.position[i];
+    const bool out = x.x() < outer[0] || x.x() > outer[1] || x.y() < outer[2] || x.y() > outer[3] ||
+                     x.z() < platen_position(0) || x.z() > platen_position(1);
+    n += out;
+  }
+  return n;
+}
+
+// ---- candidates and contacts ---------------------------------------------
+
+bool Membranes::needs_rebuild(double max_sphere_displacement_m, double skin_m) const {
+  if (!built_) return true;
+  double moved2 = 0;
+  for (std::size_t i = 0; i < position_.size(); ++i)
+    moved2 = std::max(moved2, (position_[i] - position_at_build_[i]).squaredNorm());
+  return max_sphere_displacement_m + std::sqrt(moved2) > skin_m;
+}
+
+void Membranes::build_candidates(const SphereStore& spheres, double skin_m) {
+  built_ = true;
+  position_at_build_ = position_;
+  const std::size_t n = spheres.size();
+  double r_max = 0;
+  for (std::size_t i = 0; i < n; ++i) r_max = std::max(r_max, spheres.radius[i]);
+  // Membrane spheres binned on a cubic cell grid; a grain looks at the 27
+  // cells around its own.
+  const double cell = radius_ + r_max + skin_m;
+  auto key = [&](const Vec3& x) {
+    const auto c = [&](int k) { return static_cast<std::int64_t>(std::floor(x[k] / cell)) + (1 << 20); };
+    return (c(0) << 42) | (c(1) << 21) | c(2);
+  };
+  std::unordered_map<std::int64_t, std::vector<std::int32_t>> bins;
+  for (std::size_t m = 0; m < position_.size(); ++m) bins[key(position_[m])].push_back(static_cast<std::int32_t>(m));
+  grain_.clear();
+  sphere_.clear();
+  sphere_offset_.assign(n + 1, 0);
+  std::vector<std::int32_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    near.clear();
+    const Vec3& x = spheres.position[i];
+    const double reach = spheres.radius[i] + radius_ + skin_m;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = bins.find(key(x + cell * Vec3(dx, dy, dz)));
+          if (it == bins.end()) continue;
+          for (std::int32_t m : it->second)
+            if ((position_[m] - x).squaredNorm() < reach * reach) near.push_back(m);
+        }
+    std::sort(near.begin(), near.end());
+    for (std::int32_t m : near) {
+      grain_.push_back(static_cast<std::int32_t>(i));
+      sphere_.push_back(m);
+    }
+    sphere_offset_[i + 1] = static_cast<std::int32_t>(grain_.size());
+  }
+  // Frictionless normal contacts keep no history: a fresh list is exact.
+  active_.assign(grain_.size(), 0);
+  load_.assign(grain_.size(), BoundaryLoad{});
+  normal_force_.assign(grain_.size(), 0.0);
+}
+
+void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
+  const SphereStore& spheres = in.spheres;
+  const std::size_t nc = grain_.size();
+  const double r = radius_, modulus = contact_modulus_;
+#pragma omp parallel for schedule(static) if (nc >= in.parallel_minimum)
+  for (std::size_t q = 0; q < nc; ++q) {
+    const std::int32_t g = grain_[q];
+    const Vec3 d = position_[sphere_[q]] - spheres.position[g];
+    const double rg = spheres.radius[g];
+    const double dist = d.norm();
+    const double overlap = rg + r - dist;
+    if (overlap <= 0) {
+      active_[q] = 0;
+      normal_force_[q] = 0;
+      continue;
+    }
+    // The linear law's normal part: Kn = Ec_membrane 2 Ra Rb / (Ra + Rb).
+    const double fn = modulus * 2 * rg * r / (rg + r) * overlap;
+    active_[q] = 1;
+    normal_force_[q] = fn;
+    BoundaryLoad& out = load_[q];
+    out.force_on_sphere = -fn / dist * d;  // pushes the grain away from the membrane
+    out.torque_on_sphere.setZero();
+    out.dissipation_slide = 0;
+  }
+}
+
+// ---- pressure, links, platens, motion ------------------------------------
+
+void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
+  const std::size_t n = position_.size();
+  const double dt = in.dt, alpha = in.damping;
+  std::vector<Vec3> contact(n, Vec3::Zero());  // everything but the pressure
+  // Grains on membrane spheres, in candidate order (fixed: by grain, then sphere).
+  for (std::size_t q = 0; q < grain_.size(); ++q)
+    if (active_[q]) contact[sphere_[q]] -= load_[q].force_on_sphere;
+  // Links: linear springs at rest at their placed length, tension and
+  // compression, stiffness Ec_membrane x r (two equal spheres).
+  const double k_link = contact_modulus_ * radius_;
+  for (std::size_t l = 0; l < link_a_.size(); ++l) {
+    const Vec3 d = position_[link_b_[l]] - position_[link_a_[l]];
+    const double len = d.norm();
+    const Vec3 f = k_link * (len - link_rest_[l]) / len * d;  // on a, toward b when stretched
+    contact[link_a_[l]] += f;
+    contact[link_b_[l]] -= f;
+  }
+  // Platens: the wall rule, stiffness Ec_membrane x r.
+  platen_force_bottom_.assign(n, 0.0);
+  platen_force_top_.assign(n, 0.0);
+  const double z0 = platen_position(0), z1 = platen_position(1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u0 = radius_ - (position_[i].z() - z0), u1 = radius_ - (z1 - position_[i].z());
+    if (u0 > 0) platen_force_bottom_[i] = k_link * u0;
+    if (u1 > 0) platen_force_top_[i] = k_link * u1;
+    contact[i].z() += platen_force_bottom_[i] - platen_force_top_[i];
+  }
+  platen_push_[0] = deterministic_sum(n, [&](std::size_t i) { return platen_force_bottom_[i]; });
+  platen_push_[1] = deterministic_sum(n, [&](std::size_t i) { return platen_force_top_[i]; });
+  // The pressure: sigma_c x each part's vector area, shared by its spheres.
+  std::vector<Vec3> part_force(kFaces * parts_);
+  for (int f = 0; f < kFaces; ++f)
+    for (int p = 0; p < parts_; ++p)
+      part_force[f * parts_ + p] = pressure_ * part_vector_area(f, p) / part_count_[f * parts_ + p];
+  // Local damping as the grains', kick and drift; the work of the pressure
+  // and of the platens (force at t, mean of the half-step velocities) and the
+  // damping's, per sphere, summed in a fixed order.
+  std::vector<double> pressure_work(n), platen_work(n), damping_work(n);
+  const double vp0 = 0.5 * (platen_velocity(0) + platen_previous_velocity(0));
+  const double vp1 = 0.5 * (platen_velocity(1) + platen_previous_velocity(1));
+  const double im = 1.0 / mass_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 fp = part_force[face_[i] * parts_ + part_[i]];
+    const Vec3 f = contact[i] + fp;
+    Vec3 fd;
+    for (int k = 0; k < 3; ++k) fd[k] = f[k] - alpha * sign(velocity_[i][k] + 0.5 * dt * im * f[k]) * std::abs(f[k]);
+    const Vec3 v_new = velocity_[i] + dt * im * fd;
+    const Vec3 v_mean = 0.5 * (velocity_[i] + v_new);
+    pressure_work[i] = fp.dot(v_mean) * dt;
+    damping_work[i] = -(fd - f).dot(v_mean) * dt;
+    // The platen's force on the sphere times the platen's own motion.
+    platen_work[i] = (platen_force_bottom_[i] * vp0 - platen_force_top_[i] * vp1) * dt;
+    velocity_[i] = v_new;
+    position_[i] += dt * v_new;
+    force_[i] = fd;
+  }
+  ledger.boundary_work += deterministic_sum(n, [&](std::size_t i) { return pressure_work[i] + platen_work[i]; });
+  if (in.track_energy) ledger.damping += deterministic_sum(n, [&](std::size_t i) { return damping_work[i]; });
+}
+
+// ---- bookkeeping ---------------------------------------------------------
+
+std::size_t Membranes::contact_count() const {
+  std::size_t c = 0;
+  for (auto a : active_) c += a;
+  return c;
+}
+
+void Membranes::contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw&,
+                                         std::vector<ContactElasticEnergy>& out) const {
+  out.assign(grain_.size(), ContactElasticEnergy{0, 0, 0});
+  for (std::size_t q = 0; q < grain_.size(); ++q) {
+    if (!active_[q]) continue;
+    const double rg = spheres.radius[grain_[q]];
+    const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
+    out[q].normal = 0.5 * normal_force_[q] * normal_force_[q] / k;
+  }
+}
+
+double Membranes::own_elastic_energy() const {
+  const double k = contact_modulus_ * radius_;
+  double e = 0;
+  for (std::size_t l = 0; l < link_a_.size(); ++l) {
+    const double stretch = (position_[link_b_[l]] - position_[link_a_[l]]).norm() - link_rest_[l];
+    e += 0.5 * k * stretch * stretch;
+  }
+  // Platen contacts at the last force evaluation.
+  for (std::size_t i = 0; i < platen_force_bottom_.size(); ++i)
+    e += 0.5 * (platen_force_bottom_[i] * platen_force_bottom_[i] + platen_force_top_[i] * platen_force_top_[i]) / k;
+  return e;
+}
+
+double Membranes::own_kinetic_energy(double dt) const {
+  // 1/2 m v(t - dt/2) . v(t + dt/2), as the grains' (Simulation::kinetic_energy_of).
+  double e = 0;
+  for (std::size_t i = 0; i < velocity_.size(); ++i) {
+    const Vec3 before = velocity_[i] - dt / mass_ * force_[i];
+    e += 0.5 * mass_ * velocity_[i].dot(before);
+  }
+  return e;
+}
+
+std::string Membranes::overlap_violation(const SphereStore& spheres, const AnyContactLaw&,
+                                         double max_overlap_fraction) const {
+  for (std::size_t q = 0; q < grain_.size(); ++q) {
+    if (!active_[q]) continue;
+    const double rg = spheres.radius[grain_[q]];
+    const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
+    if (normal_force_[q] / k > max_overlap_fraction * std::min(rg, radius_))
+      return "body " + std::to_string(grain_[q]) + " penetrates membrane sphere " + std::to_string(sphere_[q]) +
+             " beyond the overlap limit";
+  }
+  return "";
+}
+
+}  // namespace triax

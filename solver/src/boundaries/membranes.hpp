@@ -1,0 +1,166 @@
+// Flexible membranes (the paper's one study with them, spec section 2): the
+// four lateral walls replaced by four flat triangular grids of overlapping
+// spheres, one per face, confined by the cell pressure sigma_c. A Boundary:
+// it owns its spheres (not in SphereStore: the pair loop never sees them),
+// finds its own grain-membrane candidates on a cell grid, evaluates them by
+// the normal part of the linear law at membrane.stiffness_ratio of the
+// grains' stiffness (frictionless, no moment), applies the pressure and
+// moves its spheres (translation only: no contact turns them) in control().
+//
+// The pressure: each face is split into `pressure_parts` bands along the
+// height; every step a part receives sigma_c x its current vector area
+// (part_vector_area), shared equally by its spheres.
+//
+// The rules at the edges (ARCHITECTURE.md, "Flexible membranes"):
+//   - where two faces meet, each face's grid ends with a column of spheres on
+//     the corner line of the box (its row ends); spheres of different faces
+//     never touch each other. With links (the bonded variant) the end sphere
+//     of each row is also linked to the end sphere of the neighbouring
+//     face's same row, so each row is a closed ring;
+//   - at the platens the bottom and top rows sit a radius from the platen;
+//     a membrane sphere and a platen touch by the same normal law as a grain
+//     and the membrane (a flat wall: stiffness ratio x Ec x r); the platen's
+//     push on the membrane is part of the axial force (sigma1).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../core_types.hpp"
+#include "boundary.hpp"
+#include "wall_box.hpp"
+
+namespace triax {
+
+// The scene's choice of membrane (scene keys membranes.*).
+struct MembraneSettings {
+  double sphere_diameter_m = 0;   // 1.1 d50 in the paper
+  double spacing_m = 0;           // grid spacing (target; each face gets a whole number of columns)
+  double stiffness_ratio = 0.01;  // of the grains' contact modulus
+  double grain_contact_modulus_Pa = 0;
+  double density_kg_m3 = 0;  // of the membrane spheres (the grains', with the loading's mass scaling)
+  double confining_pressure_Pa = 0;
+  int pressure_parts = 8;  // bands along the height
+  bool links = false;      // elastic links between grid neighbours (bonded variant)
+};
+
+// Everything a state file needs to continue a run bit for bit.
+struct MembraneState {
+  bool placed = false;
+  double radius_m = 0, mass_kg = 0, contact_modulus_Pa = 0, confining_pressure_Pa = 0;
+  std::int64_t pressure_parts = 0, rows = 0;
+  std::vector<Vec3> position, velocity, force;            // force: the damped resultant of the last step
+  std::vector<std::int32_t> face, part, row, column_end;  // column_end: -1 first, +1 last, 0 inside
+  std::vector<std::int32_t> link_a, link_b;
+  std::vector<double> link_rest_m;
+};
+
+class Membranes final : public Boundary {
+ public:
+  // The platens (z walls of the box) are read from `box`; its owner sets it
+  // before every use (Simulation::membranes()), so copies and moves of the
+  // owner never read another's box.
+  void set_box(const WallBox* box) const { box_ = box; }
+
+  // The grids on the four lateral faces of the box, inner surface on the wall
+  // planes, at rest; the box's lateral walls are then retired by the caller.
+  void place(const MembraneSettings& s);
+  bool placed() const { return placed_; }
+
+  MembraneState state() const;
+  void restore(const MembraneState& st);
+
+  std::size_t size() const { return position_.size(); }
+  double radius_m() const { return radius_; }
+  const std::vector<Vec3>& positions() const { return position_; }
+  const std::vector<std::int32_t>& faces() const { return face_; }
+  std::size_t link_count() const { return link_a_.size(); }
+
+  // Geometry of the membrane now.
+  // Vector area of part p of face f (pointing into the specimen), m^2: the
+  // part's width vector (mean of its last-column spheres minus mean of its
+  // first-column spheres) crossed with its height direction (mean of its top
+  // row minus mean of its bottom row, vertical for a one-row part), scaled so
+  // its vertical extent is the current platen gap / pressure_parts.
+  Vec3 part_vector_area(int face, int part) const;
+  // Area of the horizontal section at mid-height, m^2.
+  double mid_height_area_m2() const;
+  // The grains' push on each platen through the membrane spheres (N, along
+  // the platen's outward axis): 0 bottom, 1 top.
+  double platen_push_N(int top) const { return platen_push_[top]; }
+  // Grains that have left the membrane tube: centre outside the polygon of
+  // the membrane's inner surface at its height (the test counts them).
+  std::size_t escaped_grains(const SphereStore& spheres) const;
+  // Elastic energy of links and platen contacts, kinetic energy (product form
+  // of the half-step velocities, as the grains'), J.
+  double own_elastic_energy() const;
+  double own_kinetic_energy(double dt) const;
+
+  // Boundary
+  const char* name() const override { return "membranes"; }
+  bool needs_rebuild(double max_sphere_displacement_m, double skin_m) const override;
+  void build_candidates(const SphereStore& spheres, double skin_m) override;
+  void evaluate_contacts(const BoundaryStepInputs& in) override;
+  BoundaryLoadView loads() const override { return {sphere_offset_.data(), active_.data(), load_.data()}; }
+  void control(const BoundaryStepInputs& in, EnergyLedger& ledger) override;
+  void advance(double) override {}  // moved in control(), where the ledger is
+  std::size_t contact_count() const override;
+  void contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw& law,
+                                std::vector<ContactElasticEnergy>& out) const override;
+  std::string overlap_violation(const SphereStore& spheres, const AnyContactLaw& law,
+                                double max_overlap_fraction) const override;
+  void add_own_energies(double dt, EnergySnapshot& e) const override {
+    e.elastic_normal += own_elastic_energy();
+    e.kinetic_trans += own_kinetic_energy(dt);
+  }
+  // Slices at the rows' mean heights, each the rectangle between the four
+  // faces' mean inner surfaces in that row, summed by the trapezoid rule and
+  // held constant from the first and last rows to the platens.
+  double enclosed_volume_m3() const override;
+  // Lateral: the applied pressure; axial: the platens' push (grains and
+  // membrane spheres) over the current mid-height section.
+  double mean_normal_stress_Pa(int axis) const override;
+  std::array<Vec3, 2> bounds_m() const override;
+
+ private:
+  double platen_position(int top) const;
+  double platen_velocity(int top) const;
+  double platen_previous_velocity(int top) const;
+  // Rectangle between the four faces' mean inner surfaces in each row, and
+  // the row's mean height, sorted by height.
+  struct Slice {
+    double z, area;
+  };
+  std::vector<Slice> slices() const;
+  void index_parts();  // part_count_, part_spheres_ from face_ and part_
+
+  mutable const WallBox* box_ = nullptr;
+  bool placed_ = false;
+  double radius_ = 0, mass_ = 0, contact_modulus_ = 0, pressure_ = 0;
+  int parts_ = 8, rows_ = 0;
+  // Per membrane sphere.
+  std::vector<Vec3> position_, velocity_, force_;
+  std::vector<std::int32_t> face_, part_, row_, column_end_;
+  // Links (bonded variant): sphere pairs and rest lengths.
+  std::vector<std::int32_t> link_a_, link_b_;
+  std::vector<double> link_rest_;
+  // Per part (face * parts_ + part): its spheres' count.
+  std::vector<std::int32_t> part_count_;
+  std::vector<std::vector<std::int32_t>> part_spheres_;
+  // Grain-membrane candidates, sorted by grain then membrane sphere.
+  std::vector<std::int32_t> grain_, sphere_;
+  std::vector<std::uint8_t> active_;
+  std::vector<BoundaryLoad> load_;
+  std::vector<double> normal_force_;  // N, for the energies and the overlap guard
+  std::vector<std::int32_t> sphere_offset_;
+  std::vector<Vec3> position_at_build_;
+  bool built_ = false;
+  // Platen contacts of the last step, per sphere (N, + pushes the sphere away
+  // from the platen), and the push on each platen.
+  std::vector<double> platen_force_bottom_, platen_force_top_;
+  std::array<double, 2> platen_push_{};
+};
+
+}  // namespace triax
