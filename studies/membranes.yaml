@@ -5,5 +5,5 @@ figures: [fig26, fig27, fig28]
 requires: membranes
 cases:
   rigid: {}
-  membranes: {specimen: {lateral_boundary: membranes}}
+  membranes: {walls: {lateral: membranes}}
 smoke: [membranes]
