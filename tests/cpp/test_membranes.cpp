@@ -112,30 +112,23 @@ std::string membrane_scene(bool links, double target_strain) {
          "output: {interval_strain: 0.0005, snapshot_strains: []}\n";
 }
 
-// The mean lateral stress the grains carry: the membranes' push on them
-// along x (y) over the area of the grains' own lateral faces, the span of
-// the contact points across the face times the platen gap. (The membranes'
-// inner surface sinks into the surface voids of the specimen, so its own
-// area would measure a different surface.)
-double lateral_stress_on_grains(const Simulation& sim) {
-  const Membranes& m = sim.membranes();
-  const BoundaryLoadView v = m.loads();
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  double fx = 0, fy = 0;
-  for (std::size_t i = 0; i < sim.spheres.size(); ++i) {
-    for (std::int32_t q = v.sphere_offset[i]; q < v.sphere_offset[i + 1]; ++q) {
-      if (!v.active[q]) continue;
-      const Vec3 f = v.load[q].force_on_sphere;
-      const Vec3 x = sim.spheres.position[i] - sim.spheres.radius[i] * f.normalized();
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-      fx += std::abs(f.x());
-      fy += std::abs(f.y());
-    }
+// The mean lateral stress the grains carry, from their own contacts:
+// Love's average sigma = (1/V) sum over grain-grain contacts of f (x) l
+// (f the force on the second grain, l the branch vector from the first),
+// with V the volume the membranes enclose: the pressure is applied to the
+// membrane spheres, this reads what reached the grains.
+double lateral_stress_in_grains(const Simulation& sim) {
+  const PairContacts& pc = sim.pair_contacts();
+  double sxx = 0, syy = 0;
+  for (std::size_t p = 0; p < pc.size(); ++p) {
+    if (!pc.active[p]) continue;
+    const ContactHistory& h = pc.history[p];
+    const Vec3 f = h.normal_force * h.normal + h.shear_force;
+    const Vec3 l = sim.spheres.position[pc.b[p]] - sim.spheres.position[pc.a[p]];
+    sxx += f.x() * l.x();
+    syy += f.y() * l.y();
   }
-  const auto b = m.bounds_m();
-  const double gap = b[1].z() - b[0].z();
-  return 0.5 * (0.5 * fx / ((hi.y() - lo.y()) * gap) + 0.5 * fy / ((hi.x() - lo.x()) * gap));
+  return 0.5 * (sxx + syy) / sim.membranes().enclosed_volume_m3();
 }
 
 // Known to fail on this coarse specimen (d50 / side = 1/6): the soft
@@ -154,7 +147,7 @@ TEST(Membranes, DISABLED_AnIsotropicStateHoldsSigmaWithinTwoPercent) {
   double worst = 0;
   for (int k = 0; k < 10; ++k) {
     d.advance(1000);
-    const double s = lateral_stress_on_grains(d.simulation());
+    const double s = lateral_stress_in_grains(d.simulation());
     std::printf("  lateral stress on the grains %.4g Pa, volume %.4g m3, contacts %zu\n", s,
                 d.simulation().membranes().enclosed_volume_m3(), d.simulation().membranes().contact_count());
     worst = std::max(worst, std::abs(s - scene.confining_pressure_Pa) / scene.confining_pressure_Pa);

@@ -116,7 +116,10 @@ void Membranes::place(const MembraneSettings& s) {
   force_.assign(position_.size(), Vec3::Zero());
   index_parts();
   for (int c : part_count_)
-    if (c == 0) throw SceneError("membranes: a pressure part has no sphere; lower membranes.pressure_parts");
+    if (c == 0)
+      throw SceneError(
+          "membranes.pressure_parts: a part has no free (unclamped) row of spheres; lower it, or the membranes' "
+          "spacing_ratio");
   placed_ = true;
   built_ = false;
 }
@@ -172,10 +175,12 @@ void Membranes::restore(const MembraneState& st) {
 }
 
 void Membranes::index_parts() {
+  clamped_.assign(position_.size(), 0);
+  for (std::size_t i = 0; i < position_.size(); ++i) clamped_[i] = row_[i] == 0 || row_[i] == rows_ - 1;
   part_count_.assign(kFaces * parts_, 0);
   part_spheres_.assign(kFaces * parts_, {});
   for (std::size_t i = 0; i < position_.size(); ++i) {
-    ++part_count_[face_[i] * parts_ + part_[i]];
+    if (!clamped_[i]) ++part_count_[face_[i] * parts_ + part_[i]];
     part_spheres_[face_[i] * parts_ + part_[i]].push_back(static_cast<std::int32_t>(i));
   }
 }
@@ -394,10 +399,20 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
     contact[link_b_[l]] -= f;
   }
   // Platens: the wall rule, stiffness Ec_membrane x r.
+  // Platens: the wall rule, stiffness Ec_membrane x r, for the free spheres;
+  // the clamped rows pass their vertical load to their platen.
   platen_force_bottom_.assign(n, 0.0);
   platen_force_top_.assign(n, 0.0);
   const double z0 = platen_position(0), z1 = platen_position(1);
   for (std::size_t i = 0; i < n; ++i) {
+    if (clamped_[i]) {
+      // The sphere presses on its platen with what the others push it by.
+      if (row_[i] == 0)
+        platen_force_bottom_[i] = -contact[i].z();
+      else
+        platen_force_top_[i] = contact[i].z();
+      continue;
+    }
     const double u0 = radius_ - (position_[i].z() - z0), u1 = radius_ - (z1 - position_[i].z());
     if (u0 > 0) platen_force_bottom_[i] = k_link * u0;
     if (u1 > 0) platen_force_top_[i] = k_link * u1;
@@ -405,7 +420,9 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   }
   platen_push_[0] = deterministic_sum(n, [&](std::size_t i) { return platen_force_bottom_[i]; });
   platen_push_[1] = deterministic_sum(n, [&](std::size_t i) { return platen_force_top_[i]; });
-  // The pressure: sigma_c x each part's vector area, shared by its spheres.
+  // The pressure: sigma_c x each part's vector area, shared by its free
+  // spheres (the clamped rows are held by the platens: a share of theirs
+  // would be lost in the clamp, and the grains would feel less than sigma_c).
   std::vector<Vec3> part_force(kFaces * parts_);
   for (int f = 0; f < kFaces; ++f)
     for (int p = 0; p < parts_; ++p)
@@ -413,11 +430,24 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   // Local damping as the grains', kick and drift; the work of the pressure
   // and of the platens (force at t, mean of the half-step velocities) and the
   // damping's, per sphere, summed in a fixed order.
-  std::vector<double> pressure_work(n), platen_work(n), damping_work(n);
+  std::vector<double> pressure_work(n), platen_work(n), damping_work(n, 0.0);
   const double vp0 = 0.5 * (platen_velocity(0) + platen_previous_velocity(0));
   const double vp1 = 0.5 * (platen_velocity(1) + platen_previous_velocity(1));
   const double im = 1.0 / mass_;
   for (std::size_t i = 0; i < n; ++i) {
+    if (clamped_[i]) {
+      // Moved by its platen (as WallBox::advance moves the platen): the
+      // clamp's work on the grains and links is its push on them times
+      // the platen's motion.
+      const bool top = row_[i] != 0;
+      const double vz = platen_velocity(top);
+      pressure_work[i] = 0;
+      platen_work[i] = -contact[i].z() * (top ? vp1 : vp0) * dt;
+      velocity_[i] = Vec3(0, 0, vz);
+      position_[i].z() += dt * vz;
+      force_[i].setZero();
+      continue;
+    }
     const Vec3 fp = part_force[face_[i] * parts_ + part_[i]];
     const Vec3 f = contact[i] + fp;
     Vec3 fd;
@@ -464,7 +494,8 @@ double Membranes::own_elastic_energy() const {
   }
   // Platen contacts at the last force evaluation.
   for (std::size_t i = 0; i < platen_force_bottom_.size(); ++i)
-    e += 0.5 * (platen_force_bottom_[i] * platen_force_bottom_[i] + platen_force_top_[i] * platen_force_top_[i]) / k;
+    if (!clamped_[i])
+      e += 0.5 * (platen_force_bottom_[i] * platen_force_bottom_[i] + platen_force_top_[i] * platen_force_top_[i]) / k;
   return e;
 }
 
@@ -472,6 +503,7 @@ double Membranes::own_kinetic_energy(double dt) const {
   // 1/2 m v(t - dt/2) . v(t + dt/2), as the grains' (Simulation::kinetic_energy_of).
   double e = 0;
   for (std::size_t i = 0; i < velocity_.size(); ++i) {
+    if (clamped_[i]) continue;  // part of its platen
     const Vec3 before = velocity_[i] - dt / mass_ * force_[i];
     e += 0.5 * mass_ * velocity_[i].dot(before);
   }

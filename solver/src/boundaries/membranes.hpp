@@ -9,7 +9,7 @@
 //
 // The pressure: each face is split into `pressure_parts` bands along the
 // height; every step a part receives sigma_c x its current vector area
-// (part_vector_area), shared equally by its spheres.
+// (part_vector_area), shared equally by its free spheres.
 //
 // The rules at the edges (ARCHITECTURE.md, "Flexible membranes"):
 //   - where two faces meet, each face's grid ends with a column of spheres on
@@ -17,10 +17,14 @@
 //     never touch each other. With links (the bonded variant) the end sphere
 //     of each row is also linked to the end sphere of the neighbouring
 //     face's same row, so each row is a closed ring;
-//   - at the platens the bottom and top rows sit a radius from the platen;
-//     a membrane sphere and a platen touch by the same normal law as a grain
-//     and the membrane (a flat wall: stiffness ratio x Ec x r); the platen's
-//     push on the membrane is part of the axial force (sigma1).
+//   - at the platens the bottom and top rows sit a radius from the platen
+//     and are clamped to it (as a membrane sealed to the end caps): they move
+//     with their platen and pass their vertical load to it. Any other
+//     membrane sphere and a platen touch by the same normal law as a grain
+//     and the membrane (a flat wall: stiffness ratio x Ec x r). Both pushes
+//     on a platen are part of the axial force (sigma1). The clamps also hold
+//     the tube in place: the part areas do not close exactly, and a free
+//     tube drifts sideways with the specimen.
 #pragma once
 
 #include <array>
@@ -143,10 +147,12 @@ class Membranes final : public Boundary {
   // Per membrane sphere.
   std::vector<Vec3> position_, velocity_, force_;
   std::vector<std::int32_t> face_, part_, row_, column_end_;
+  std::vector<std::uint8_t> clamped_;  // bottom and top rows: held by their platen
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;
-  // Per part (face * parts_ + part): its spheres' count.
+  // Per part (face * parts_ + part): the count of its free (unclamped)
+  // spheres, which share its force, and all its spheres (for its geometry).
   std::vector<std::int32_t> part_count_;
   std::vector<std::vector<std::int32_t>> part_spheres_;
   // Grain-membrane candidates, sorted by grain then membrane sphere.
