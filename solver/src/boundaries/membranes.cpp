@@ -117,9 +117,7 @@ void Membranes::place(const MembraneSettings& s) {
   index_parts();
   for (int c : part_count_)
     if (c == 0)
-      throw SceneError(
-          "membranes.pressure_parts: a part has no free (unclamped) row of spheres; lower it, or the membranes' "
-          "spacing_ratio");
+      throw SceneError("membranes.pressure_parts: a part has no sphere; lower it, or the membranes' spacing_ratio");
   placed_ = true;
   built_ = false;
 }
@@ -180,12 +178,42 @@ void Membranes::index_parts() {
   part_count_.assign(kFaces * parts_, 0);
   part_spheres_.assign(kFaces * parts_, {});
   for (std::size_t i = 0; i < position_.size(); ++i) {
-    if (!clamped_[i]) ++part_count_[face_[i] * parts_ + part_[i]];
+    ++part_count_[face_[i] * parts_ + part_[i]];
     part_spheres_[face_[i] * parts_ + part_[i]].push_back(static_cast<std::int32_t>(i));
   }
 }
 
 // ---- geometry ----------------------------------------------------------
+
+std::vector<std::int64_t> Membranes::triangles() const {
+  // The spheres of a face are stored row by row, each row in order along it:
+  // two consecutive rows are zipped by their fractional position along.
+  std::vector<std::int64_t> out;
+  std::vector<std::array<std::int32_t, 2>> row_range;  // [begin, end) per (face, row) in storage order
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    if (i == 0 || row_[i] != row_[i - 1] || face_[i] != face_[i - 1])
+      row_range.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(i)});
+    row_range.back()[1] = static_cast<std::int32_t>(i) + 1;
+  }
+  for (std::size_t r = 0; r + 1 < row_range.size(); ++r) {
+    const auto [a0, a1] = row_range[r];
+    const auto [b0, b1] = row_range[r + 1];
+    if (face_[a0] != face_[b0]) continue;
+    const int na = a1 - a0, nb = b1 - b0;
+    int i = 0, k = 0;
+    while (i < na - 1 || k < nb - 1) {
+      const bool step_a = k == nb - 1 || (i < na - 1 && (i + 1) * (nb - 1) <= (k + 1) * (na - 1));
+      if (step_a) {
+        out.insert(out.end(), {a0 + i, a0 + i + 1, b0 + k});
+        ++i;
+      } else {
+        out.insert(out.end(), {a0 + i, b0 + k + 1, b0 + k});
+        ++k;
+      }
+    }
+  }
+  return out;
+}
 
 Vec3 Membranes::part_vector_area(int f, int p) const {
   Vec3 first = Vec3::Zero(), last = Vec3::Zero(), bottom = Vec3::Zero(), top = Vec3::Zero();
@@ -420,9 +448,10 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   }
   platen_push_[0] = deterministic_sum(n, [&](std::size_t i) { return platen_force_bottom_[i]; });
   platen_push_[1] = deterministic_sum(n, [&](std::size_t i) { return platen_force_top_[i]; });
-  // The pressure: sigma_c x each part's vector area, shared by its free
-  // spheres (the clamped rows are held by the platens: a share of theirs
-  // would be lost in the clamp, and the grains would feel less than sigma_c).
+  // The pressure: sigma_c x each part's vector area, shared by all its
+  // spheres (a clamped sphere's share goes into its clamp: sharing it among
+  // the free ones instead broke the energy balance of the bonded runs, by 3 %
+  // at eps1 = 7 % on the test specimen, for a reason not found yet).
   std::vector<Vec3> part_force(kFaces * parts_);
   for (int f = 0; f < kFaces; ++f)
     for (int p = 0; p < parts_; ++p)

@@ -9,7 +9,7 @@
 //
 // The pressure: each face is split into `pressure_parts` bands along the
 // height; every step a part receives sigma_c x its current vector area
-// (part_vector_area), shared equally by its free spheres.
+// (part_vector_area), shared equally by its spheres.
 //
 // The rules at the edges (ARCHITECTURE.md, "Flexible membranes"):
 //   - where two faces meet, each face's grid ends with a column of spheres on
@@ -81,6 +81,9 @@ class Membranes final : public Boundary {
   const std::vector<Vec3>& positions() const { return position_; }
   const std::vector<std::int32_t>& faces() const { return face_; }
   std::size_t link_count() const { return link_a_.size(); }
+  // Triangles of each face's grid (sphere indices), row by row: for the
+  // pictures (figure 28), not for the physics.
+  std::vector<std::int64_t> triangles() const;
 
   // Geometry of the membrane now.
   // Vector area of part p of face f (pointing into the specimen), m^2: the
@@ -151,8 +154,8 @@ class Membranes final : public Boundary {
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;
-  // Per part (face * parts_ + part): the count of its free (unclamped)
-  // spheres, which share its force, and all its spheres (for its geometry).
+  // Per part (face * parts_ + part): the count of its spheres, which share
+  // its force, and their indices (for its geometry).
   std::vector<std::int32_t> part_count_;
   std::vector<std::vector<std::int32_t>> part_spheres_;
   // Grain-membrane candidates, sorted by grain then membrane sphere.

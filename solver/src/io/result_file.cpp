@@ -105,8 +105,10 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
   h5::write_quaternions(g.id(), "orientation", s.orientation);
   if (!s.cluster.empty()) h5::write_matrix(g.id(), "cluster", s.cluster, 1);
-  if (!s.membrane_position.empty()) {  // figure 28 draws them
-    h5::write_vectors(g.id(), "membrane_position", s.membrane_position, "m");
+  if (!s.membrane_position.empty()) {  // figure 28 draws them (figures/sm_panels.py)
+    h5::write_vectors(g.id(), "membrane_nodes", s.membrane_position, "m");
+    h5::write_matrix(g.id(), "membrane_side", s.membrane_side, 1);
+    h5::write_matrix(g.id(), "membrane_faces", s.membrane_faces, 3);
     h5::write_attribute(g.id(), "membrane_radius", s.membrane_radius);
   }
   h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
@@ -131,8 +133,10 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
   s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
   s.orientation = h5::read_quaternions(g.id(), "orientation");
   if (h5::exists(g.id(), "cluster")) s.cluster = h5::read_ints(g.id(), "cluster");
-  if (h5::exists(g.id(), "membrane_position")) {
-    s.membrane_position = h5::read_vectors(g.id(), "membrane_position");
+  if (h5::exists(g.id(), "membrane_nodes")) {
+    s.membrane_position = h5::read_vectors(g.id(), "membrane_nodes");
+    s.membrane_side = h5::read_ints(g.id(), "membrane_side");
+    s.membrane_faces = h5::read_ints(g.id(), "membrane_faces");
     s.membrane_radius = h5::read_double_attribute(g.id(), "membrane_radius");
   }
   s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");

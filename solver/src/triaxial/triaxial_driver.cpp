@@ -425,6 +425,8 @@ void TriaxialDriver::take_snapshot() {
   if (!sim_.clusters.empty()) s.cluster.assign(sp.owner.begin(), sp.owner.end());
   if (sim_.membranes().placed()) {
     s.membrane_position = sim_.membranes().positions();
+    s.membrane_side.assign(sim_.membranes().faces().begin(), sim_.membranes().faces().end());
+    s.membrane_faces = sim_.membranes().triangles();
     s.membrane_radius = sim_.membranes().radius_m();
   }
   const PairContacts& pc = sim_.pair_contacts();

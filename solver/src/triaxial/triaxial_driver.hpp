@@ -35,8 +35,10 @@ struct Snapshot {
   std::vector<Quat> orientation;
   std::vector<double> radius;
   std::vector<std::int64_t> cluster;  // per sphere: its cluster (clusters only)
-  // Membrane spheres (membranes only): centres and their common radius.
+  // Membrane spheres (membranes only): centres, their face (0 x_min, 1 x_max,
+  // 2 y_min, 3 y_max), the triangles of the grids and the common radius.
   std::vector<Vec3> membrane_position;
+  std::vector<std::int64_t> membrane_side, membrane_faces;
   double membrane_radius = 0;
   std::vector<std::int64_t> contact_bodies;  // pairs; wall w is -1 - w
   std::vector<Vec3> contact_normal_force, contact_shear_force, contact_point;
