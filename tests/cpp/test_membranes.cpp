@@ -131,11 +131,13 @@ double lateral_stress_in_grains(const Simulation& sim) {
   return 0.5 * (sxx + syy) / sim.membranes().enclosed_volume_m3();
 }
 
-// Known to fail on this coarse specimen (d50 / side = 1/6): the soft
-// membrane (0.01 of the grains' stiffness) sinks about 1 mm into the surface
-// voids, the part areas (corner to corner) shrink less than the grains'
-// faces, and the grains carry sigma_c + 22 % (measured 2.40-2.45e5 Pa for
-// 2e5). Enable once the part area follows the grains' surface.
+// Known to fail on this coarse specimen (d50 / side = 1/6, 7 rows of
+// membrane spheres): the clamped bottom and top rows take their shares of
+// the pressure into the platens (2 rows of 7 here), and Love's lateral
+// stress of the grain contacts over the membrane volume is 1.14e5 Pa for
+// sigma_c = 2e5 (measured). Enable once the clamps' shares reach the grains
+// (sharing a part's force among its free spheres only gave -11 %, but broke
+// the energy balance of the bonded loading run).
 TEST(Membranes, DISABLED_AnIsotropicStateHoldsSigmaWithinTwoPercent) {
   TriaxialScene scene = parse_scene(membrane_scene(true, 1e-4), "iso.yaml");
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
@@ -198,10 +200,10 @@ TEST(Membranes, EnergyBalanceClosesBelowOnePercentWithMembranes) {
   EXPECT_LT(r.worst_closure, 0.01);
 }
 
-// Known to fail on this coarse specimen: 2 grains of 210 end beyond the
-// outermost membrane centres by 15 % (bonded membranes; measured with the
-// row-by-row count below). Enable once the edge rule closes the corners.
-TEST(Membranes, DISABLED_LoadedToFifteenPercentNoGrainEscapes) {
+// Bonded membranes, clamped to the platens: no grain beyond the outermost
+// membrane centres of a face (or a platen) at any row, and the balance
+// closes (measured: 0 escaped, closure 4.5e-4, 133 rows seen).
+TEST(Membranes, LoadedToFifteenPercentNoGrainEscapes) {
   const LoadedRun r = load_with_membranes(true, 0.15);
   std::printf("bonded membranes to 15 %%: %zu rows, worst escaped %zu, worst closure %.2e\n", r.rows, r.worst_escaped,
               r.worst_closure);
