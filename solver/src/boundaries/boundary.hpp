@@ -5,8 +5,9 @@
 // after its pair loads. Calls are per stage, never per contact; inside, an
 // implementation visits the contact law once and runs a loop compiled for it.
 //
-// The six-wall box (wall_box.hpp) is the first implementation. To add one
-// (membranes, a periodic cell's faces): a class here deriving from Boundary,
+// The six-wall box (wall_box.hpp) and the flexible membranes (membranes.hpp)
+// implement it. To add one (a periodic cell's faces): a class here deriving
+// from Boundary,
 // owned by Simulation and listed by Simulation::boundaries(); its state in
 // SimulationState (save/restore); its measurements for the test driver.
 #pragma once

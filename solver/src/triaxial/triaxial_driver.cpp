@@ -282,8 +282,9 @@ void TriaxialDriver::record_row() {
 // ---- the box and its walls ---------------------------------------------
 
 // Geometry and stresses come from the boundary that encloses the specimen
-// (Simulation::specimen_boundary(): the wall box today), through the Boundary
-// interface; only the settle rule and the wall commands below are the box's.
+// (Simulation::specimen_boundary(): the wall box, or the membranes once
+// placed), through the Boundary interface; only the settle rule and the wall
+// commands below are the box's.
 double TriaxialDriver::box_length(int axis) const {
   const auto b = sim_.specimen_boundary().bounds_m();
   return b[1][axis] - b[0][axis];
