@@ -15,6 +15,7 @@ namespace {
 //   contacts       the contact network, one line between the centres of each
 //                  touching pair, with its normal and shear force (cell data);
 //   wall_contacts  the sphere-wall contact points with their forces;
+//   membranes      the membrane grids as triangles (membrane scenes);
 //   walls          the box the walls enclose, one hexahedron.
 // Every array is a dataset of the result file (HyperSlabs pick the pair rows
 // and the wall rows of the snapshot's contact datasets, which hold the pairs
@@ -94,6 +95,18 @@ void write_snapshot_grids(std::ostream& o, const Snapshot& s, const std::string&
       << "</Geometry>\n";
     w.attribute("normal_force", "Vector", "Node", w.rows("contact_normal_force", contacts, 3, pairs, walls));
     w.attribute("shear_force", "Vector", "Node", w.rows("contact_shear_force", contacts, 3, pairs, walls));
+    o << "    </Grid>\n";
+  }
+
+  // Flexible membranes (walls.lateral: membranes): their spheres' centres as
+  // the nodes of the grid's triangles, with the face each belongs to.
+  if (!s.membrane_position.empty()) {
+    const std::size_t nodes = s.membrane_position.size(), triangles = s.membrane_faces.size() / 3;
+    o << "    <Grid Name=\"membranes\" GridType=\"Uniform\">\n"
+      << "     <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">"
+      << w.hdf("membrane_faces", triangles, 3, true) << "</Topology>\n"
+      << "     <Geometry GeometryType=\"XYZ\">" << w.hdf("membrane_nodes", nodes, 3) << "</Geometry>\n";
+    w.attribute("side", "Scalar", "Node", w.hdf("membrane_side", nodes, 1, true));
     o << "    </Grid>\n";
   }
 
