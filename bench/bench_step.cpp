@@ -7,10 +7,13 @@
 // FeatureCost switches one feature of the SM step off at a time (rolling
 // resistance, energy bookkeeping), or one that is off by default on (sphere
 // orientations, wall friction), to show what each costs.
+// Two builds compared: bench/compare_builds.py (alternated, wall clock, on a
+// quiet machine); bench/callgrind_step.sh (instructions per step, anywhere).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -21,7 +24,7 @@ using namespace triax;
 namespace {
 
 TriaxialScene packing_scene(int grains, const std::string& model) {
-  TriaxialScene s = parse_scene("", "bench_step.cpp");  // the schema defaults
+  TriaxialScene s = parse_scene("{}", "bench_step.cpp");  // the schema defaults
   s.seed = 17;
   s.grains = model;
   s.material.friction_angle_deg = 18;
@@ -148,15 +151,35 @@ void Skin(benchmark::State& state) {
   time_steps(state, sim);
 }
 
+// How long each benchmark runs: 3 s of steps, or exactly TRIAX_BENCH_STEPS
+// steps when that is set (for instruction counts under valgrind's callgrind,
+// where a timed run would be 50 times longer and its length would vary).
+void run_length(benchmark::internal::Benchmark* b) {
+  if (const char* steps = std::getenv("TRIAX_BENCH_STEPS"); steps != nullptr && std::atoi(steps) > 0)
+    b->Iterations(std::atoi(steps));
+  else
+    b->MinTime(3.0);
+}
+
 }  // namespace
 
-BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(DenseStepC6)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(DenseStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->Apply(run_length);
+BENCHMARK(DenseStepC6)
+    ->Args({1000, 1})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(run_length);
 // At the paper's size ([performance]: the SM baseline's 10 cm cube and about
 // 11,000 six-sphere clusters); their packings are prepared on first use (tens
 // of minutes), so filter them out for a quick run.
-BENCHMARK(DenseStep)->Args({8000, 1})->Args({8000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(DenseStepC6)->Args({11000, 1})->Args({11000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(DenseStep)->Args({8000, 1})->Args({8000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->Apply(run_length);
+BENCHMARK(DenseStepC6)
+    ->Args({11000, 1})
+    ->Args({11000, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(run_length);
 BENCHMARK(FeatureCost)
     ->Args({0, 1})
     ->Args({1, 1})
@@ -165,7 +188,7 @@ BENCHMARK(FeatureCost)
     ->Args({4, 1})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
-    ->MinTime(3.0);
+    ->Apply(run_length);
 
 BENCHMARK(Skin)
     ->Args({10, 1})
@@ -174,6 +197,6 @@ BENCHMARK(Skin)
     ->Args({100, 1})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
-    ->MinTime(3.0);
+    ->Apply(run_length);
 
 BENCHMARK_MAIN();
