@@ -210,56 +210,84 @@ void Simulation::step_impl(const Law& law) {
 template <class Law, bool Energy>
 [[gnu::flatten]] void Simulation::evaluate_pair_contacts(const Law& law) {
   const std::size_t np = pairs_.size();
-  const auto& x = spheres.position;
-  const auto& v = spheres.velocity;
-  const auto& w = spheres.angular_velocity;
-  const auto& rad = spheres.radius;
+  // Plain pointers: the loops below store through other pointers, which the
+  // compiler could not otherwise tell apart from the vectors' own fields.
+  const Vec3* x = spheres.position.data();
+  const Vec3* v = spheres.velocity.data();
+  const Vec3* w = spheres.angular_velocity.data();
+  const double* rad = spheres.radius.data();
+  const BodyId* pair_a = pairs_.a.data();
+  const BodyId* pair_b = pairs_.b.data();
+  ContactHistory* history = pairs_.history.data();
+  std::uint8_t* active = pairs_.active.data();
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
   const std::int32_t* slot = neighbors_.pair_entry_slot.data();
   BodyLoad* load = pair_load_.data();
+  // The pairs go in blocks: each block first lists its touching pairs, in
+  // order, then runs the law on that list. Listing without a branch (every
+  // pair is written, the count advances by 0 or 1) spares the mispredicted
+  // jump that a test per candidate costs: near half of them do not touch, in
+  // no pattern a predictor can learn. Each pair's result is its own, so
+  // neither the blocks nor the threads change any bit.
+  constexpr std::size_t kBlock = 256;
+  const std::size_t blocks = (np + kBlock - 1) / kBlock;
   const std::size_t parallel_minimum = settings.parallel_minimum;
 #pragma omp parallel for schedule(static) if (np >= parallel_minimum)
-  for (std::size_t p = 0; p < np; ++p) {
-    const BodyId a = pairs_.a[p], b = pairs_.b[p];
-    const Vec3 d = x[b] - x[a];
-    const double reach = rad[a] + rad[b];
-    const double dist2 = d.squaredNorm();
-    ContactHistory& h = pairs_.history[p];
-    if (dist2 >= reach * reach) {
-      // Reset once, when the contact opens: a pair that is not touching
-      // already holds zeros, and most candidates are not touching.
-      if (pairs_.active[p]) {
-        pairs_.active[p] = 0;
-        h.normal_force = 0;
-        load[slot[2 * p]] = BodyLoad{};
-        load[slot[2 * p + 1]] = BodyLoad{};
-      }
-      continue;
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t begin = block * kBlock, end = std::min(np, begin + kBlock);
+    std::array<std::int32_t, kBlock> list, opened;
+    std::size_t count = 0, n_opened = 0;
+    for (std::size_t p = begin; p < end; ++p) {
+      const BodyId a = pair_a[p], b = pair_b[p];
+      const double reach = rad[a] + rad[b];
+      // Not touching: d.d >= reach^2 (so a NaN distance counts as touching, as it always has).
+      const unsigned touches = !((x[b] - x[a]).squaredNorm() >= reach * reach);
+      list[count] = static_cast<std::int32_t>(p);
+      count += touches;
+      // Pairs that were touching and are not any more, listed the same way.
+      opened[n_opened] = static_cast<std::int32_t>(p);
+      n_opened += active[p] & (touches ^ 1u);
     }
-    const double dist = std::sqrt(dist2);
-    ContactKinematics k;
-    k.normal = d / dist;
-    k.overlap = reach - dist;
-    k.lever_a = rad[a] - 0.5 * k.overlap;
-    k.lever_b = rad[b] - 0.5 * k.overlap;
-    k.velocity_a = v[a];
-    k.velocity_b = v[b];
-    k.angular_velocity_a = w[a];
-    k.angular_velocity_b = w[b];
-    const bool is_new = !pairs_.active[p];
-    pairs_.active[p] = 1;
-    const ContactResult r = law.template evaluate<Energy>(k, law.pair_stiffness(rad[a], rad[b], k.overlap), tan_mu,
-                                                          eta * 0.5 * reach, dt, is_new, h);
-    const ContactTorques t = contact_torques(k, r);
-    BodyLoad& on_a = load[slot[2 * p]];
-    BodyLoad& on_b = load[slot[2 * p + 1]];
-    on_a.force = -r.force_on_b;
-    on_b.force = r.force_on_b;
-    on_a.torque = t.on_a;
-    on_b.torque = t.on_b;
-    if constexpr (Energy) {  // half to each body
-      on_a.plastic_slide = on_b.plastic_slide = 0.5 * r.plastic_slide;
-      on_a.plastic_roll = on_b.plastic_roll = 0.5 * r.plastic_roll;
+    // A contact that opens is reset once: a pair that is not touching
+    // already holds zeros.
+    for (std::size_t k = 0; k < n_opened; ++k) {
+      const std::size_t p = static_cast<std::size_t>(opened[k]);
+      active[p] = 0;
+      history[p].normal_force = 0;
+      load[slot[2 * p]] = BodyLoad{};
+      load[slot[2 * p + 1]] = BodyLoad{};
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = static_cast<std::size_t>(list[k]);
+      const BodyId a = pair_a[p], b = pair_b[p];
+      const Vec3 d = x[b] - x[a];
+      const double reach = rad[a] + rad[b];
+      const double dist = std::sqrt(d.squaredNorm());
+      ContactKinematics kin;
+      kin.normal = d / dist;
+      kin.overlap = reach - dist;
+      kin.lever_a = rad[a] - 0.5 * kin.overlap;
+      kin.lever_b = rad[b] - 0.5 * kin.overlap;
+      kin.velocity_a = v[a];
+      kin.velocity_b = v[b];
+      kin.angular_velocity_a = w[a];
+      kin.angular_velocity_b = w[b];
+      const bool is_new = !active[p];
+      active[p] = 1;
+      ContactHistory& h = history[p];
+      const ContactResult r = law.template evaluate<Energy>(kin, law.pair_stiffness(rad[a], rad[b], kin.overlap),
+                                                            tan_mu, eta * 0.5 * reach, dt, is_new, h);
+      const ContactTorques t = contact_torques(kin, r);
+      BodyLoad& on_a = load[slot[2 * p]];
+      BodyLoad& on_b = load[slot[2 * p + 1]];
+      on_a.force = -r.force_on_b;
+      on_b.force = r.force_on_b;
+      on_a.torque = t.on_a;
+      on_b.torque = t.on_b;
+      if constexpr (Energy) {  // half to each body
+        on_a.plastic_slide = on_b.plastic_slide = 0.5 * r.plastic_slide;
+        on_a.plastic_roll = on_b.plastic_roll = 0.5 * r.plastic_roll;
+      }
     }
   }
 }
