@@ -7,6 +7,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(TRIAX_NATIVE "Tune for this CPU (-march=native); changes result bits across machines" OFF)
+# AVX2 code generation without FMA: wider registers and three-operand
+# instructions give the same IEEE results as the SSE2 baseline (FMA, the one
+# instruction that rounds differently, stays off), so the result bits do not
+# change; a build without it is just slower (checked: solver/README.md,
+# "Reproducibility"). On by default where the compiling machine has AVX2; a
+# binary built so stops with a message on a CPU without it.
+include(CheckCXXCompilerFlag)
+include(CheckCXXSourceRuns)
+set(TRIAX_AVX2_DEFAULT OFF)
+check_cxx_compiler_flag("-mavx2 -mno-fma" TRIAX_COMPILER_HAS_AVX2)
+if(TRIAX_COMPILER_HAS_AVX2 AND NOT CMAKE_CROSSCOMPILING)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" TRIAX_CPU_HAS_AVX2)
+  if(TRIAX_CPU_HAS_AVX2)
+    set(TRIAX_AVX2_DEFAULT ON)
+  endif()
+endif()
+option(TRIAX_AVX2 "AVX2 code without FMA (-mavx2 -mno-fma; same result bits as without)" ${TRIAX_AVX2_DEFAULT})
 option(TRIAX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRIAX_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 # Sanitizer build (scripts/sanitize.sh): AddressSanitizer and UndefinedBehavior-

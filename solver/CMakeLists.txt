@@ -53,7 +53,14 @@ target_link_libraries(triax_core PRIVATE ${TRIAX_QHULL_LIBRARY})
 target_compile_options(triax_core PUBLIC -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno)
 if(TRIAX_NATIVE)
   target_compile_options(triax_core PUBLIC -march=native)
+elseif(TRIAX_AVX2)
+  # PUBLIC: the executables, tests and benches get the same flags. Eigen's
+  # objects keep the 16-byte alignment of the SSE2 build, so their layout (and
+  # which of Eigen's code paths runs) is the same in every object of a build.
+  target_compile_options(triax_core PUBLIC -mavx2 -mno-fma)
+  target_compile_definitions(triax_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 endif()
+message(STATUS "triax: TRIAX_NATIVE=${TRIAX_NATIVE} TRIAX_AVX2=${TRIAX_AVX2}")
 
 add_executable(triax src/app/main.cpp)
 target_link_libraries(triax PRIVATE triax_core CLI11::CLI11)

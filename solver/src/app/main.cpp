@@ -36,6 +36,21 @@ using namespace triax;
 
 namespace {
 
+#if defined(__AVX2__)
+// A build with AVX2 (the CMake option TRIAX_AVX2, on where the building
+// machine has it) on a CPU without it: one line and exit 2 instead of an
+// illegal instruction (a SLURM job on an older node than the login node). It
+// runs before the other constructors and is itself compiled without AVX.
+[[gnu::constructor(101), gnu::target("no-avx")]] void require_avx2() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) return;
+  std::fputs(
+      "triax: error: this triax was built for AVX2, which this CPU lacks: build it here (cmake -DTRIAX_AVX2=OFF)\n",
+      stderr);
+  _exit(2);
+}
+#endif
+
 std::atomic<int> g_signal{0};
 void on_signal(int s) { g_signal = s; }
 struct Interrupted {};  // a signal arrived during the preparation search
