@@ -4,14 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "integration/local_damping.hpp"
 #include "integration/time_step.hpp"
 #include "measurements/deterministic_sum.hpp"
 
 namespace triax {
 
 namespace {
-inline double sign(double x) { return (x > 0) - (x < 0); }
-
 class StageClock {
  public:
   explicit StageClock(std::array<double, kStageCount>& acc) : acc_(acc), t_(std::chrono::steady_clock::now()) {}
@@ -359,8 +358,8 @@ template <bool Energy, bool Orientation>
     // Local non-viscous damping, per component, against the sign of the
     // velocity at time t (estimated from the half-step velocity).
     for (int k = 0; k < 3; ++k) {
-      fd[k] = f[k] - alpha * sign(v[i][k] + 0.5 * dt * im * f[k]) * std::abs(f[k]);
-      td[k] = t[k] - alpha * sign(w[i][k] + 0.5 * dt * ii * t[k]) * std::abs(t[k]);
+      fd[k] = f[k] - local_damping(alpha, f[k], v[i][k] + 0.5 * dt * im * f[k]);
+      td[k] = t[k] - local_damping(alpha, t[k], w[i][k] + 0.5 * dt * ii * t[k]);
     }
     const Vec3 v_new = v[i] + dt * im * fd;
     const Vec3 w_new = w[i] + dt * ii * td;
@@ -435,8 +434,8 @@ void Simulation::integrate_clusters() {
     const Vec3 w_mid = ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * t);
     Vec3 fd, td;
     for (int a = 0; a < 3; ++a) {
-      fd[a] = f[a] - alpha * sign(v_mid[a]) * std::abs(f[a]);
-      td[a] = t[a] - alpha * sign(w_mid[a]) * std::abs(t[a]);
+      fd[a] = f[a] - local_damping(alpha, f[a], v_mid[a]);
+      td[a] = t[a] - local_damping(alpha, t[a], w_mid[a]);
     }
     const Vec3 v_new = v + dt * im * fd;
     const Vec3 L_new = L + dt * td;
