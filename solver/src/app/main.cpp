@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "app/openmp_policy.hpp"
+#include "app/thread_count.hpp"
 #include "io/output_paths.hpp"
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
@@ -127,7 +128,7 @@ class Progress {
 
 struct RunOptions {
   std::string scene, output, specimen;
-  int threads = 0;
+  int threads = -1;  // --threads; -1: not given
   bool prepare_only = false;
   ResumeOptions resume;
 };
@@ -235,11 +236,10 @@ void print_summary(const TriaxialDriver& driver, const std::string& output, doub
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
   check_output_paths(o.output, !o.prepare_only, {{o.scene, "scene file"}, {o.specimen, "specimen"}});
-  // The scene's `threads` wins over --threads (as it always has).
-  if (scene.threads > 0)
-    omp_set_num_threads(scene.threads);
-  else if (o.threads > 0)
-    omp_set_num_threads(o.threads);
+  // --threads, else the scene's threads, else the cores this process may use (app/thread_count.hpp).
+  const ThreadChoice threads =
+      resolve_threads(o.threads, scene.threads, std::getenv("OMP_NUM_THREADS"), current_cpu_limits());
+  omp_set_num_threads(threads.threads);
   Progress progress(o.resume.quiet);
   RunHistory history;
   std::signal(SIGINT, on_signal);
@@ -247,9 +247,9 @@ int run(const RunOptions& o, const std::string& command) {
   TriaxialDriver driver = start_driver(o, scene, progress, history);
   if (o.prepare_only) driver.stop_after_preparation();
   if (!o.resume.quiet)
-    std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads, inertial number %.2g\n",
+    std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads (%s), inertial number %.2g\n",
                  driver.simulation().grain_count(), driver.simulation().time_step(), omp_get_max_threads(),
-                 driver.inertial_number());
+                 threads.source.c_str(), driver.inertial_number());
   if (const int status = advance_to_end(driver, o, progress, history); status != 0) return status;
   progress.update(driver, true);
   progress.finish();
@@ -282,7 +282,10 @@ int main(int argc, char** argv) {
   auto add_run_options = [&](CLI::App* cmd, const char* output_what) {
     cmd->add_option("scene", o.scene, "scene file (YAML)")->required();
     cmd->add_option("-o,--output", o.output, output_what)->required();
-    cmd->add_option("--threads", o.threads, "OpenMP threads (overrides the scene), 0..1024")
+    cmd->add_option("--threads", o.threads,
+                    "OpenMP threads, 0..1024 (wins over the scene's threads key); 0: the cores this process may use "
+                    "(OMP_NUM_THREADS if set, else the smallest of the affinity mask, the cgroup CPU quota and "
+                    "SLURM_CPUS_PER_TASK)")
         ->check(CLI::Range(0, 1024));
     cmd->add_flag("--no-resume", o.resume.no_resume, "ignore an existing checkpoint or search journal");
     cmd->add_flag("--resume-changed", o.resume.resume_changed,
@@ -299,7 +302,11 @@ int main(int argc, char** argv) {
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
   auto* schema_cmd = app.add_subcommand("schema", "print the scene keys as a Markdown table");
-  app.add_subcommand("openmp", "print the OpenMP runtime's settings (wait policy, threads) and exit");
+  auto* openmp_cmd = app.add_subcommand(
+      "openmp", "print the OpenMP runtime's settings (wait policy, threads) and the thread count a run would use");
+  int openmp_threads = -1;
+  openmp_cmd->add_option("--threads", openmp_threads, "as for run: the count to resolve, 0..1024")
+      ->check(CLI::Range(0, 1024));
   bool schema_json = false;
   schema_cmd->add_flag("--json", schema_json,
                        "print them as JSON instead (path, type, unit, default, min, max, min_exclusive, choices, "
@@ -329,6 +336,12 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("openmp")) {
       omp_display_env(0);  // on stderr, as OPENMP DISPLAY ENVIRONMENT ... OMP_WAIT_POLICY = '...'
+      // The decision a run with no threads key would take, and what it rests on.
+      const CpuLimits l = current_cpu_limits();
+      const ThreadChoice t = resolve_threads(openmp_threads, 0, std::getenv("OMP_NUM_THREADS"), l);
+      std::printf("threads: %d (%s)\n", t.threads, t.source.c_str());
+      std::printf("limits: affinity mask %d, cgroup CPU quota %d, SLURM_CPUS_PER_TASK %d, online %d (0: none)\n",
+                  l.affinity, l.cgroup_quota, l.slurm, l.online);
       return 0;
     }
     if (app.got_subcommand("shapes")) {
