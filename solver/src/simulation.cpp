@@ -165,6 +165,16 @@ void Simulation::rebuild_neighbors() {
   neighbors_.build(spheres, pairs_);
   for (Boundary* b : boundaries()) b->build_candidates(spheres, neighbors_.skin_m());
   pair_load_.assign(neighbors_.body_pair_entry.size(), BodyLoad{});
+  pair_stiffness_.clear();
+  std::visit(
+      [&](const auto& law) {
+        if constexpr (std::decay_t<decltype(law)>::kStiffnessOfRadiiOnly) {
+          pair_stiffness_.resize(pairs_.size());
+          for (std::size_t p = 0; p < pairs_.size(); ++p)
+            pair_stiffness_[p] = law.pair_stiffness(spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]], 0.0);
+        }
+      },
+      law_);
 }
 
 void Simulation::step() {
@@ -222,6 +232,7 @@ template <class Law, bool Energy>
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
   const std::int32_t* slot = neighbors_.pair_entry_slot.data();
   BodyLoad* load = pair_load_.data();
+  const ContactStiffness* stiffness = pair_stiffness_.data();
   // The pairs go in blocks: each block first lists its touching pairs, in
   // order, then runs the law on that list. Listing without a branch (every
   // pair is written, the count advances by 0 or 1) spares the mispredicted
@@ -274,8 +285,12 @@ template <class Law, bool Energy>
       const bool is_new = !active[p];
       active[p] = 1;
       ContactHistory& h = history[p];
-      const ContactResult r = law.template evaluate<Energy>(kin, law.pair_stiffness(rad[a], rad[b], kin.overlap),
-                                                            tan_mu, eta * 0.5 * reach, dt, is_new, h);
+      ContactStiffness s;
+      if constexpr (Law::kStiffnessOfRadiiOnly)
+        s = stiffness[p];  // the same bits: the same function of the same radii
+      else
+        s = law.pair_stiffness(rad[a], rad[b], kin.overlap);
+      const ContactResult r = law.template evaluate<Energy>(kin, s, tan_mu, eta * 0.5 * reach, dt, is_new, h);
       const ContactTorques t = contact_torques(kin, r);
       BodyLoad& on_a = load[slot[2 * p]];
       BodyLoad& on_b = load[slot[2 * p + 1]];

@@ -187,6 +187,9 @@ class Simulation {
   NeighborList neighbors_;
   PairContacts pairs_;
   std::vector<BodyLoad> pair_load_;  // per entry of neighbors_.body_pair_entry
+  // Per candidate pair, when the law's stiffnesses depend on the radii only
+  // (kStiffnessOfRadiiOnly): computed when the lists are built, not per step.
+  std::vector<ContactStiffness> pair_stiffness_;
   EnergyLedger ledger_;
   std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers
   std::vector<double> cluster_damping_work_;

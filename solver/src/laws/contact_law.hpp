@@ -21,6 +21,9 @@ concept ContactLaw = requires(const L& law, const ContactKinematics& k, const Co
                               double r, double x) {
   { L::kName } -> std::convertible_to<const char*>;
   { L::kHasMoment } -> std::convertible_to<bool>;
+  // True when pair_stiffness does not depend on the overlap (the step then
+  // computes it once per candidate pair).
+  { L::kStiffnessOfRadiiOnly } -> std::convertible_to<bool>;
   // Stiffnesses of a sphere pair and of a sphere-wall contact at overlap x.
   { law.pair_stiffness(r, r, x) } -> std::same_as<ContactStiffness>;
   { law.wall_stiffness(r, x) } -> std::same_as<ContactStiffness>;

@@ -25,6 +25,8 @@ namespace triax {
 struct HertzMindlinLaw {
   static constexpr const char* kName = "hertz_mindlin";
   static constexpr bool kHasMoment = false;
+  // The stiffnesses grow with the overlap: computed per contact and step.
+  static constexpr bool kStiffnessOfRadiiOnly = false;
   double effective_modulus_Pa;        // E*
   double effective_shear_modulus_Pa;  // G*
   double max_overlap_fraction;        // the overlap guard bounds U, so the stiffness

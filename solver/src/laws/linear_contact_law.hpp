@@ -176,6 +176,9 @@ template <bool Moment>
 struct LinearContactLaw {
   static constexpr const char* kName = "linear";
   static constexpr bool kHasMoment = Moment;
+  // The pair stiffnesses depend on the radii only: the step computes them
+  // once per candidate pair, when the lists are built.
+  static constexpr bool kStiffnessOfRadiiOnly = true;
   GrainMaterial material;
 
   LinearContactLaw(const GrainMaterial& m, double /*max_overlap_fraction*/) : material(m) {}
