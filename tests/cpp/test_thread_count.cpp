@@ -2,10 +2,12 @@
 // scene, 0 meaning the cores this process may use (affinity mask, cgroup v2
 // quota, SLURM_CPUS_PER_TASK). The decision is read back, never timed.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "app/thread_count.hpp"
 
@@ -14,9 +16,12 @@ using namespace triax;
 namespace {
 CpuLimits machine(int affinity, int quota, int slurm, int online = 16) { return {affinity, quota, slurm, online}; }
 
-// A cgroup tree under a temporary root: cpu.max text per directory.
+// A cgroup tree under a temporary root of its own (ctest -j runs tests side
+// by side): cpu.max text per directory.
 struct FakeCgroups {
-  std::filesystem::path root = std::filesystem::temp_directory_path() / "triax_test_cgroups";
+  std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("triax_test_cgroups_" + std::to_string(getpid()) + "_" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   FakeCgroups() {
     std::filesystem::remove_all(root);
     std::filesystem::create_directories(root);
