@@ -51,7 +51,8 @@ const std::vector<KeySpec>& scene_schema() {
        "0",
        0,
        1024,
-       "OpenMP threads; 0 = OMP_NUM_THREADS or all cores. Results do not depend on it",
+       "OpenMP threads; 0 = the cores this process may use (OMP_NUM_THREADS, else the affinity mask, cgroup quota "
+       "and SLURM_CPUS_PER_TASK); --threads overrides it. Results do not depend on it",
        {}},
       shaping(real("material.contact_modulus_Pa", "Pa", "3.0e8", 1e3, 1e13, "Ec: Kn = Ec 2RaRb/(Ra+Rb)")),
       shaping(real("material.stiffness_ratio", "1", "0.3", 0, 1, "nu_c = Ks/Kn", true)),
