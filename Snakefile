@@ -33,7 +33,10 @@ rule smoke:
 
 # One target per study: its runs, its overview plot and the paper figures it
 # feeds, so a rerun of one study leaves none of them stale. A figure that other
-# studies feed too (fig03, fig24) brings their runs along.
+# studies feed too (fig03, fig24) brings their runs along. The report page
+# links the figure files, so it shows the new ones; its scorecard and runs
+# table are remade too when every run the page lists is on disk (the scale
+# has been run), rather than running the whole scale for it.
 for _study in PAPER_STUDIES:
 
     rule:
@@ -43,6 +46,7 @@ for _study in PAPER_STUDIES:
             study_targets(config["scale"], only=_study),
             [figure_targets(config["scale"], f, explain_missing=False)
              for f in STUDY[_study].get("figures", []) if f in PAPER_FIGURES],
+            report_if_complete(config["scale"]),
 
 
 rule report:

@@ -219,6 +219,12 @@ def table2_product(scale):
     return f"results/{scale}/tables/table2_study_results.png"
 
 
+def report_if_complete(scale):
+    """The report page of `scale` when every run it lists exists (else nothing)."""
+    runs, _ = report_inputs(scale)
+    return [f"results/{scale}/report.md"] if runs and all(Path(r).exists() for r in runs) else []
+
+
 def convergence_targets():
     """The run-time-versus-error study: its runs (always at scale `exact`, the
     study sets its own small specimen) and the Pareto figure and table."""

@@ -118,3 +118,11 @@ def test_identical_scenes_run_once_and_the_others_copy_the_result(smoke_outputs)
     assert fast and {("damping", "a0p08"), ("loading_speed", "v10mm_s"), ("contact_modulus", "Ec_0p3GPa")} <= set(
         fast[0]
     )
+
+
+def test_a_study_target_remakes_the_report_when_the_scale_has_run(smoke_outputs):
+    """With every smoke run on disk, rerunning one study also remakes the
+    report page (its scorecard and runs table; the figures it links)."""
+    r = snakemake("-n", "grain_range", "--forcerun", "run")  # the default scale, smoke
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "report_page" in r.stdout and "results/smoke/report.md" in r.stdout, r.stdout[-3000:]
