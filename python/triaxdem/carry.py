@@ -25,7 +25,6 @@ already at the destination is kept when identical and refused otherwise
 from __future__ import annotations
 
 import argparse
-import hashlib
 import io
 import json
 import os
@@ -36,6 +35,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from triaxdem.integrity import sha256
+
 MANIFEST = "MANIFEST.json"
 PART_BYTES = 40 * 1024 * 1024  # under the 50 MB a git host warns about
 FORMAT = 1
@@ -43,14 +44,6 @@ FORMAT = 1
 
 class CarryError(Exception):
     """One line naming the archive, part or file."""
-
-
-def _sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def _files_under(root: Path) -> list[Path]:
@@ -123,7 +116,7 @@ def save(results_dir, archive_dir, producer: str = "", part_bytes: int = PART_BY
                 p = root / rel
                 st = p.stat()
                 entries.append(
-                    {"path": rel.as_posix(), "bytes": st.st_size, "sha256": _sha256_file(p), "mtime_ns": st.st_mtime_ns}
+                    {"path": rel.as_posix(), "bytes": st.st_size, "sha256": sha256(p), "mtime_ns": st.st_mtime_ns}
                 )
                 tar.add(p, arcname=rel.as_posix(), recursive=False)
         manifest = {
@@ -132,9 +125,7 @@ def save(results_dir, archive_dir, producer: str = "", part_bytes: int = PART_BY
             "source": str(root),
             "producer": producer,
             "files": entries,
-            "parts": [
-                {"name": n, "bytes": (tmp / n).stat().st_size, "sha256": _sha256_file(tmp / n)} for n in writer.names
-            ],
+            "parts": [{"name": n, "bytes": (tmp / n).stat().st_size, "sha256": sha256(tmp / n)} for n in writer.names],
         }
         (tmp / MANIFEST).write_text(json.dumps(manifest, indent=1) + "\n")
         if dest.exists():
@@ -197,14 +188,14 @@ def restore(archive_dir, results_dir, overwrite: bool = False) -> list[str]:
         p = archive / part["name"]
         if not p.is_file():
             raise CarryError(f"{p}: part missing")
-        if p.stat().st_size != part["bytes"] or _sha256_file(p) != part["sha256"]:
+        if p.stat().st_size != part["bytes"] or sha256(p) != part["sha256"]:
             raise CarryError(f"{p}: size or SHA-256 differs from {archive / MANIFEST}")
     expected = {e["path"]: e for e in manifest["files"]}
     for rel, e in expected.items():
         target = root / rel
         if Path(rel).is_absolute() or ".." in Path(rel).parts:
             raise CarryError(f"{archive / MANIFEST}: file {rel!r} is outside the destination")
-        if target.exists() and not overwrite and _sha256_file(target) != e["sha256"]:
+        if target.exists() and not overwrite and sha256(target) != e["sha256"]:
             raise CarryError(f"{target}: exists and differs from the archive's (--overwrite replaces it)")
     root.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".restore.", suffix=".carry-tmp", dir=root))
@@ -220,11 +211,11 @@ def restore(archive_dir, results_dir, overwrite: bool = False) -> list[str]:
             got = staging / rel
             if not got.is_file():
                 raise CarryError(f"{archive}: {rel} is in the manifest but not in the parts")
-            if got.stat().st_size != e["bytes"] or _sha256_file(got) != e["sha256"]:
+            if got.stat().st_size != e["bytes"] or sha256(got) != e["sha256"]:
                 raise CarryError(f"{archive}: {rel} differs from its manifest entry")
         for rel, e in expected.items():
             target = root / rel
-            if target.exists() and _sha256_file(target) == e["sha256"]:
+            if target.exists() and sha256(target) == e["sha256"]:
                 os.utime(target, ns=(e["mtime_ns"], e["mtime_ns"]))
                 continue
             target.parent.mkdir(parents=True, exist_ok=True)
