@@ -23,6 +23,7 @@ NOT_RUN = {
     "results/<scale>/specimens/<id>.log": "a path",
     "--rerun-incomplete": "a flag (with the stop command above)",
     "-n": "a flag",
+    "scripts/snakemake.sh --cores 2 --report report.html smoke": "test_figures_report.py builds a --report page",
     "fig01": "a target name",
     "fig28": "a target name",
     "table1": "a target name",
