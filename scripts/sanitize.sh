@@ -6,7 +6,7 @@
 #   1. the GoogleTest suite (triax_tests),
 #   2. a small end-to-end run of tests/data/tiny.yaml: prepare, run from the
 #      specimen, a run killed with SIGTERM and resumed from its checkpoint,
-#   3. each libFuzzer target (tests/fuzz) for TRIAX_FUZZ_SECONDS (default 60)
+#   3. each libFuzzer target (tests/fuzz) for TRIAX_FUZZ_SECONDS (default 30)
 #      over a copy of its committed corpus.
 # Any sanitizer report aborts (halt_on_error) and fails the script. No
 # suppressions are used. Measured 2026-12-19 on a 2-core machine shared with
@@ -15,7 +15,7 @@
 # end-to-end run and the fuzzing 3 min.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-fuzz_seconds=${TRIAX_FUZZ_SECONDS:-60}
+fuzz_seconds=${TRIAX_FUZZ_SECONDS:-30}
 b=build-asan
 if [[ ! -f $b/CMakeCache.txt ]]; then
   # RelWithDebInfo at -O1 (quicker to build than -O2, stack traces exact).

@@ -13,7 +13,8 @@ gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" E
 # (analysis, HDF5 contract, CLI, triaxial and cluster runs, dry runs).
 set(TRIAX_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 set(TRIAX_SMOKE_TESTS python/test_workflow.py python/test_figures_c6.py python/test_figures_sm.py
-    python/test_scorecard.py python/test_readme_commands.py)
+    python/test_scorecard.py python/test_readme_commands.py python/test_figures_look.py
+    python/test_figures_report.py)
 set(TRIAX_PYTEST ${TRIAX_VENV_PYTHON} -m pytest -q -p no:cacheprovider --durations=8)
 # triaxdem is the editable install scripts/bootstrap.sh makes in the venv (no PYTHONPATH).
 set(TRIAX_PYTEST_ENV "TRIAX_BIN=$<TARGET_FILE:triax>;OMP_WAIT_POLICY=PASSIVE")

@@ -33,7 +33,8 @@ def write_valid(path, n=N_SAMPLES):
         )
         series = f.create_group("series")
         for name, unit in R.SERIES_UNITS.items():
-            series.create_dataset(name, data=np.linspace(0.0, 1.0, n)).attrs["unit"] = unit
+            values = np.arange(n) if name in R.INTEGER_SERIES else np.linspace(0.0, 1.0, n)
+            series.create_dataset(name, data=values).attrs["unit"] = unit
         series.create_dataset("D_plastic_slide", data=np.zeros(n)).attrs["unit"] = "J"  # optional extra
         for k in range(2):
             g = f.create_group(f"snapshots/{k}")
