@@ -277,10 +277,11 @@ int run(const RunOptions& o, const std::string& command) {
   if (o.prepare_only) {
     write_state_file(o.output, driver, "specimen", wall_time_s, history.scene_changes);
   } else {
-    write_result_file(o.output, driver, RunInfo{wall_time_s, omp_get_max_threads(), command, history.scene_changes});
+    const std::string warning = quasi_static_warning(driver.series());  // in the file and on the terminal
+    write_result_file(o.output, driver,
+                      RunInfo{wall_time_s, omp_get_max_threads(), command, history.scene_changes, warning});
     write_snapshot_xdmf(o.output, driver);
-    if (const std::string w = quasi_static_warning(driver.series()); !w.empty())
-      std::fprintf(stderr, "triax: warning: %s\n", w.c_str());
+    if (!warning.empty()) std::fprintf(stderr, "triax: warning: %s\n", warning.c_str());
   }
   std::error_code ignored;
   std::filesystem::remove(o.output + ".checkpoint", ignored);

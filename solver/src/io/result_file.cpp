@@ -6,7 +6,6 @@
 #include <type_traits>
 #include <utility>
 
-#include "../measurements/energy_health.hpp"
 #include "hdf5_file.hpp"
 #include "state_validation.hpp"
 #include "version.hpp"
@@ -219,8 +218,7 @@ void write_result_file(const std::string& path, const TriaxialDriver& test, cons
     h5::write_attribute(f, "loading_start_row", test.loading_start_row());
     h5::write_attribute(f, "inertial_number", test.inertial_number());
     h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
-    if (const std::string w = quasi_static_warning(test.series()); !w.empty())
-      h5::write_attribute(f, "quasi_static_warning", w);
+    if (!info.quasi_static_warning.empty()) h5::write_attribute(f, "quasi_static_warning", info.quasi_static_warning);
     write_series_group(f, test.series());
     h5::Handle snaps = h5::create_group(f, "snapshots");
     for (std::size_t k = 0; k < test.snapshots().size(); ++k)

@@ -34,7 +34,8 @@ struct RunInfo {
   double wall_time_s = 0;
   int threads = 1;
   std::string command;
-  std::string scene_changes;  // keys changed on resume (triax run --resume-changed); "" if none
+  std::string scene_changes;         // keys changed on resume (triax run --resume-changed); "" if none
+  std::string quasi_static_warning;  // quasi_static_warning(series); "" if the loading was quasi-static
 };
 
 void write_result_file(const std::string& path, const TriaxialDriver& test, const RunInfo& info);
