@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -168,6 +169,60 @@ TEST(Stability, TooLargeATimeStepStopsWithAMessageNamingStepAndBody) {
     EXPECT_NE(m.find("unstable at step"), std::string::npos) << m;
     EXPECT_TRUE(m.find("bod") != std::string::npos || m.find("kinetic energy") != std::string::npos) << m;
   }
+}
+
+// The step rule (integration/time_step.hpp): dt = safety x sqrt(m / (z Kn)).
+// For a body whose contacts number at most z, Gershgorin's bound on the
+// stiffness over the masses gives w_max^2 <= 2 z Kn / m (neighbours move too),
+// and the leapfrog is stable while w_max dt < 2: safety < sqrt(2) is stable
+// for the normal springs. A chain of equal spheres between two walls (z = 2,
+// the wall as stiff as a pair: Ec r), precompressed and shaken in its highest
+// mode (w = 2 sqrt(Kn/m) sin(N pi / (2 (N + 1)))), sits right at that bound:
+// it stays bounded just below sqrt(2) x 1.0028 (N = 20) and blows up just above.
+namespace {
+// The largest displacement of a sphere from its place at rest over the run,
+// in units of the first 10 steps' (the shaking's amplitude); 1e300 when the
+// solver's own instability check stops it.
+double chain_amplitude_growth(double safety, std::int64_t steps) {
+  Simulation sim;
+  sim.material = sand_with_moments();
+  sim.material.stiffness_ratio = 1e-3;  // the rotations' step far above the chain's
+  sim.material.rolling_stiffness_coefficient = 0;
+  sim.settings.damping = 0;
+  sim.settings.coordination_bound = 2;
+  sim.settings.time_step_safety_factor = safety;
+  walls_far_away(sim);
+  const int n = 20;
+  const double r = 1e-3, overlap = 1e-5;  // the shaking (about 1e-7 m) never opens a contact
+  for (int i = 0; i < n; ++i) sim.spheres.add(Vec3(i * (2 * r - overlap), 0, 0), r, 2600);
+  sim.walls.wall[0].position_m = -r + overlap;
+  sim.walls.wall[1].position_m = (n - 1) * (2 * r - overlap) + r - overlap;
+  for (int i = 0; i < n; ++i) sim.spheres.velocity[i] = Vec3(i % 2 ? 0.03 : -0.03, 0, 0);
+  sim.initialise();
+  auto amplitude = [&] {
+    double a = 0;
+    for (int i = 0; i < n; ++i) a = std::max(a, std::abs(sim.spheres.position[i].x() - i * (2 * r - overlap)));
+    return a;
+  };
+  double first = 0, worst = 0;
+  try {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      sim.run_steps(1);
+      (s < 10 ? first : worst) = std::max(s < 10 ? first : worst, amplitude());
+    }
+  } catch (const SimulationError&) {
+    return 1e300;
+  }
+  return worst / first;
+}
+}  // namespace
+
+TEST(Stability, TheStepRuleIsStableBelowSqrtTwoOfItsEstimateAndNotAbove) {
+  const double below = chain_amplitude_growth(1.38, 20000), above = chain_amplitude_growth(1.46, 2000);
+  std::printf("[ measured ] highest-mode chain: amplitude up to %.3g x its start at safety 1.38, %.3g x at 1.46\n",
+              below, above);
+  EXPECT_LT(below, 10.0);
+  EXPECT_GT(above, 1e3);
 }
 
 // A free sphere spinning at w about a fixed axis: with orientations tracked its

@@ -32,6 +32,19 @@ def test_preparation_meets_the_target_void_ratio(dense):
     assert 0 < a["preparation_friction_deg"] < 18
 
 
+def test_each_search_trial_reports_its_steps(dense):
+    # The discarded trials are a cost the run's step count leaves out.
+    a = results.load_attrs(dense)
+    steps = np.atleast_1d(a["preparation_search_steps"])
+    mu = np.atleast_1d(a["preparation_search_friction_deg"])
+    assert len(steps) == len(mu) and (steps > 0).all()
+    chosen = steps[np.argmin(np.abs(mu - a["preparation_friction_deg"]))]
+    first_loading_row = int(a["loading_start_row"])
+    s = results.load_series(dense)
+    # the run continues from the chosen trial: its steps come before the friction switch and the loading
+    assert chosen < s["step"][first_loading_row] <= a["steps"]
+
+
 def test_servo_holds_the_confining_pressure_within_one_percent(dense):
     s = loading(dense)
     after = s["eps1"] > START_UP_STRAIN

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -205,9 +206,11 @@ TriaxialDriver start_driver(const RunOptions& o, const TriaxialScene& scene, Pro
       &journal);
   if (!o.resume.quiet) {
     progress.finish();
-    std::fprintf(stderr, "triax: preparation friction %.3f deg gives e0 = %.4f (%zu trials)\n",
+    double trial_steps = 0;  // -1 entries: trials of an older journal
+    for (double n : driver.search_log().steps) trial_steps += std::max(n, 0.0);
+    std::fprintf(stderr, "triax: preparation friction %.3f deg gives e0 = %.4f (%zu trials, %.0f steps)\n",
                  driver.preparation_friction_deg(), driver.targeted_void_ratio(),
-                 driver.search_log().friction_deg.size());
+                 driver.search_log().friction_deg.size(), trial_steps);
   }
   return driver;
 }

@@ -215,6 +215,8 @@ void write_result_file(const std::string& path, const TriaxialDriver& test, cons
     h5::write_attribute(f, "preparation_friction_deg", test.preparation_friction_deg());
     h5::write_attribute(f, "preparation_search_friction_deg", test.search_log().friction_deg);
     h5::write_attribute(f, "preparation_search_void_ratio", test.search_log().void_ratio);
+    // the trials' steps (-1: unknown); the run's `steps` holds only the chosen trial's
+    h5::write_attribute(f, "preparation_search_steps", test.search_log().steps);
     h5::write_attribute(f, "loading_start_row", test.loading_start_row());
     h5::write_attribute(f, "inertial_number", test.inertial_number());
     h5::write_attribute(f, "energy_tracked", static_cast<std::int64_t>(test.scene().track_energy));
@@ -311,6 +313,7 @@ void write_state_file(const std::string& path, const TriaxialDriver& test, const
     DriverState::fields(d.scalars, [&](const char* name, auto& value) { h5::write_attribute(dg.id(), name, value); });
     h5::write_attribute(dg.id(), "search_friction_deg", d.search.friction_deg);
     h5::write_attribute(dg.id(), "search_void_ratio", d.search.void_ratio);
+    h5::write_attribute(dg.id(), "search_steps", d.search.steps);
     write_series_group(f, test.series());
     h5::Handle snaps = h5::create_group(f, "snapshots");
     for (std::size_t k = 0; k < test.snapshots().size(); ++k)
@@ -484,6 +487,9 @@ LoadedState read_state_file(const std::string& path) {
 
     d.search.friction_deg = h5::read_doubles_attribute(dg.id(), "search_friction_deg");
     d.search.void_ratio = h5::read_doubles_attribute(dg.id(), "search_void_ratio");
+    // state files of older builds have no steps: unknown
+    d.search.steps = H5Aexists(dg.id(), "search_steps") > 0 ? h5::read_doubles_attribute(dg.id(), "search_steps")
+                                                            : std::vector<double>(d.search.friction_deg.size(), -1.0);
   }
   {
     h5::Handle sg = h5::open_group(f.id(), "series");

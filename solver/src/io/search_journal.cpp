@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "../preparation/friction_search.hpp"
 #include "output_paths.hpp"
@@ -23,8 +24,13 @@ SearchJournal::SearchJournal(const std::string& output, const TriaxialScene& sce
   if (options_.no_resume) {
     remove_search_files(output);
   } else if (std::ifstream in(journal_file_); in) {
-    double mu, e;
-    while (in >> mu >> e) done_[mu] = e;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      double mu, e, steps = -1;
+      if (!(fields >> mu >> e)) break;
+      fields >> steps;
+      done_[mu] = Trial{e, steps};
+    }
     if (!done_.empty() && std::filesystem::exists(best_file_)) {
       history_.add_earlier(read_state_wall_time(best_file_));
       history_.scene_changes = read_state_scene_changes(best_file_);  // changes made in an earlier process
@@ -35,19 +41,19 @@ SearchJournal::SearchJournal(const std::string& output, const TriaxialScene& sce
   }
 }
 
-std::optional<double> SearchJournal::finished(double mu) const {
+std::optional<SearchJournal::Trial> SearchJournal::finished(double mu) const {
   auto it = done_.find(mu);
-  return it == done_.end() ? std::nullopt : std::optional<double>(it->second);
+  return it == done_.end() ? std::nullopt : std::optional<Trial>(it->second);
 }
 
-void SearchJournal::record(double mu, double e0, const TriaxialDriver& trial, bool best) {
+void SearchJournal::record(double mu, double e0, double steps, const TriaxialDriver& trial, bool best) {
   if (best) write_state_file(best_file_, trial, "search-best", history_.elapsed_s(), history_.scene_changes);
-  done_[mu] = e0;
+  done_[mu] = Trial{e0, steps};
   const std::string tmp = journal_file_ + ".tmp";
   {
     std::ofstream out(tmp);
     out.precision(17);
-    for (const auto& [m, v] : done_) out << m << " " << v << "\n";
+    for (const auto& [m, v] : done_) out << m << " " << v.void_ratio << " " << v.steps << "\n";
   }
   std::filesystem::rename(tmp, journal_file_);
 }

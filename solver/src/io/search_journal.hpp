@@ -1,7 +1,8 @@
 // The files a preparation search keeps next to its result OUT.h5, so that a
 // search killed half-way resumes with the same command (protocol in
 // ARCHITECTURE.md, "Checkpoints and the search journal"):
-//   OUT.h5.search        one line "mu e0" per finished trial (17 digits)
+//   OUT.h5.search        one line "mu e0 steps" per finished trial (17 digits;
+//                        journals of older builds lack the steps)
 //   OUT.h5.search-best   the state file of the best finished trial
 //   OUT.h5.search-trial  the state file of the trial in progress, written
 //                        every output.checkpoint_interval_s and on a signal
@@ -34,11 +35,15 @@ class SearchJournal {
   SearchJournal(const std::string& output, const TriaxialScene& scene, const ResumeOptions& options,
                 RunHistory& history, const std::atomic<int>& signal);
 
-  // e0 of a finished trial at friction mu.
-  std::optional<double> finished(double mu) const;
+  struct Trial {
+    double void_ratio = 0;
+    double steps = -1;  // -1: unknown (a journal line without them)
+  };
+  // e0 and steps of a finished trial at friction mu.
+  std::optional<Trial> finished(double mu) const;
   // A finished trial: into OUT.h5.search, and its state into
   // OUT.h5.search-best when it is the best so far.
-  void record(double mu, double e0, const TriaxialDriver& trial, bool best);
+  void record(double mu, double e0, double steps, const TriaxialDriver& trial, bool best);
   // The best trial, at friction mu, from OUT.h5.search-best.
   TriaxialDriver load_best(double mu) const;
   // The running trial into OUT.h5.search-trial, when an interval has passed
@@ -53,7 +58,7 @@ class SearchJournal {
   RunHistory& history_;
   const std::atomic<int>& signal_;
   std::string journal_file_, best_file_, trial_file_;
-  std::map<double, double> done_;  // mu -> e0
+  std::map<double, Trial> done_;  // mu -> e0, steps
   std::chrono::steady_clock::time_point last_checkpoint_;
 };
 

@@ -268,6 +268,9 @@ void validate_state_file(const std::string& path) {
     if (h5::read_doubles_attribute(dg.id(), "search_friction_deg").size() !=
         h5::read_doubles_attribute(dg.id(), "search_void_ratio").size())
       c.fail("/driver", "search_friction_deg and search_void_ratio differ in length");
+    if (H5Aexists(dg.id(), "search_steps") > 0 && h5::read_doubles_attribute(dg.id(), "search_steps").size() !=
+                                                      h5::read_doubles_attribute(dg.id(), "search_friction_deg").size())
+      c.fail("/driver", "search_steps and search_friction_deg differ in length");
   }
   // series: 1-D columns of one length, each with its unit
   {

@@ -38,9 +38,11 @@ class Search {
   double trial(double mu) {
     const double target = scene_.void_ratio;
     if (journal_) {
-      if (const std::optional<double> e = journal_->finished(mu)) {
+      if (const std::optional<SearchJournal::Trial> done = journal_->finished(mu)) {
+        const std::optional<double> e = done->void_ratio;
         log_.friction_deg.push_back(mu);
         log_.void_ratio.push_back(*e);
+        log_.steps.push_back(done->steps);
         if (std::abs(*e - target) < best_error_) {
           best_error_ = std::abs(*e - target);
           best_journal_mu_ = mu;
@@ -61,10 +63,12 @@ class Search {
       if (observe_) observe_(t);
     }
     const double e = t.targeted_void_ratio();
+    const double steps = static_cast<double>(t.simulation().step_count());
     log_.friction_deg.push_back(mu);
     log_.void_ratio.push_back(e);
+    log_.steps.push_back(steps);
     const bool is_best = std::abs(e - target) < best_error_;
-    if (journal_) journal_->record(mu, e, t, is_best);
+    if (journal_) journal_->record(mu, e, steps, t, is_best);
     if (is_best) {
       best_error_ = std::abs(e - target);
       best_journal_mu_.reset();

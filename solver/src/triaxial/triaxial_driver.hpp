@@ -51,6 +51,9 @@ struct Snapshot {
 // The trial frictions of a preparation search and the e0 each gave.
 struct SearchLog {
   std::vector<double> friction_deg, void_ratio;
+  // Steps each trial took (a cost: the discarded trials are not in the
+  // run's step count); -1 where unknown (a journal written before it).
+  std::vector<double> steps;
 };
 
 // The driver's own state, for state files (checkpoints, specimens, search
