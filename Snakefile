@@ -68,3 +68,19 @@ rule convergence:
     """Run time against error of the numerics (figures/convergence_pareto.py)."""
     input:
         convergence_targets(),
+
+
+rule cost:
+    """The estimated CPU hours and wall time of `all` at the configured scale
+    on --cores (python -m triaxdem.cost estimate; config/cost_model.yaml):
+    scripts/snakemake.sh --cores 2 cost --config scale=paper. Runs nothing else."""
+    localrule: True
+    params:
+        python=PYTHON,
+        triax=config["triax"],
+        scale=config["scale"],
+        threads=config["threads_per_run"],
+        cores=workflow.cores,
+    shell:
+        "{params.python} -m triaxdem.cost --triax {params.triax} estimate --scale {params.scale}"
+        " --cores {params.cores} --threads-per-run {params.threads}"

@@ -58,7 +58,7 @@ STUDY = {s: load_yaml(f"studies/{s}.yaml") for s in STUDIES}
 PAPER_STUDIES = [s for s in STUDIES if STUDY[s].get("paper", True)]
 SCALE = {s: load_yaml(f"config/scales/{s}.yaml") for s in SCALES}
 # Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
-RUNNABLE_GRAINS = {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C"}
+from triaxdem.cost import RUNNABLE_GRAINS  # noqa: E402  (python -m triaxdem.cost plans with the same)
 
 
 def cases(study, scale):
@@ -230,3 +230,28 @@ def convergence_targets():
     study sets its own small specimen) and the Pareto figure and table."""
     runs = [result_path("exact", "convergence", c) for c in cases("convergence", "exact")]
     return runs + [f"results/exact/figures/convergence_pareto.{ext}" for ext in ("png", "pdf", "csv")]
+
+
+def estimated_runtime(rule):
+    """The `runtime` (minutes) of a prepare or run job: its cost estimate
+    (python -m triaxdem.cost, config/cost_model.yaml) x the model's margin, at
+    least its floor. Without a solver to ask (not built yet) the flat 1 day
+    (prepare) / 7 days (run) of before, said once."""
+    from triaxdem import cost
+
+    flat = 24 * 60 if rule == "prepare" else 7 * 24 * 60
+
+    def runtime(wildcards, threads):
+        name = wildcards.specimen if rule == "prepare" else f"{wildcards.study}/{wildcards.case}"
+        try:
+            return cost.job_runtime_minutes(wildcards.scale, rule, name, threads, config["triax"])
+        except cost.CostError as e:
+            if not _RUNTIME_WARNED:
+                _RUNTIME_WARNED.append(True)
+                print(f"runtime of {rule} {name}: no estimate ({e}); asking for {flat} min", file=sys.stderr)
+            return flat
+
+    return runtime
+
+
+_RUNTIME_WARNED = []

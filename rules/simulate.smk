@@ -46,7 +46,7 @@ rule prepare:
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
-        runtime=lambda w: 30 if w.scale == "smoke" else 24 * 60,
+        runtime=estimated_runtime("prepare"),
     shell:
         "{params.triax} prepare {input} -o {output.specimen} --threads {threads} 2> {log}"
         " && {params.python} -m triaxdem.integrity write {output.specimen}"
@@ -69,6 +69,6 @@ rule run:
     threads: config["threads_per_run"]
     resources:
         mem_mb=2000,
-        runtime=lambda w: 30 if w.scale == "smoke" else 7 * 24 * 60,
+        runtime=estimated_runtime("run"),
     shell:
         "( {params.command} ) 2> {log}"  # spaced: "((" would be arithmetic

@@ -250,6 +250,64 @@ void print_summary(const TriaxialDriver& driver, const std::string& output, doub
   std::fprintf(stderr, "; %zu neighbour-list builds)\n", sim.neighbor_list().build_count());
   std::fprintf(stderr, "triax: prepared e = %.4f (interior %.4f)\n", driver.prepared_void_ratio(),
                driver.prepared_void_ratio_interior());
+  // Last: the steps (a `triax prepare` has no loading), as the result's attributes
+  // preparation_steps and loading_steps hold them.
+  const std::int64_t loading_start = driver.loading_start_step();
+  if (loading_start >= 0)
+    std::fprintf(stderr, "triax: steps: %lld preparation (stages 0 and 1), %lld loading; wall time %.1f s\n",
+                 static_cast<long long>(loading_start), static_cast<long long>(sim.step_count() - loading_start),
+                 wall_time_s);
+  else
+    std::fprintf(stderr, "triax: steps: %lld preparation (stage 0); wall time %.1f s\n",
+                 static_cast<long long>(sim.step_count()), wall_time_s);
+}
+
+// `triax check SCENE --estimate [--specimen S.h5]`: what a run of the scene
+// will take, without stepping it, as one JSON object on stdout: the grains
+// generated from the seed, the time steps of the preparation and of the
+// loading (the same critical-step estimate and safety factors the run uses),
+// the loading's steps (TriaxialDriver::loading_step_estimate, from the
+// specimen's platen gap, or before a preparation from specimen.side_m, the
+// target box edge) and what the preparation's steps scale with: it settles,
+// so its steps are known only after it ran (python -m triaxdem.cost models
+// them from measured runs).
+void print_estimate(const TriaxialScene& scene, const std::string& specimen) {
+  TriaxialDriver driver(scene);
+  std::string h0_from = "specimen.side_m (the target box edge; the prepared gap differs by a few %)";
+  double grid_side = 0;
+  if (specimen.empty()) {
+    driver.start();  // the grid of the seed: grains, masses, the preparation's step
+    const DriverState::Scalars g = driver.driver_state().scalars;
+    grid_side = static_cast<double>(g.grid_cells) * g.grid_spacing;
+  } else {
+    LoadedState st = read_state_file(specimen);
+    check_specimen(specimen, st, scene);
+    driver.restore_prepared(st.simulation, st.driver);
+    h0_from = "the prepared specimen's platen gap";
+  }
+  Simulation& sim = driver.simulation();
+  const double dt_prep = sim.time_step();
+  const double h0 = specimen.empty() ? scene.side_m : driver.platen_gap();
+  const std::int64_t friction_switch = driver.friction_switch_min_steps();  // at the preparation's masses
+  driver.apply_loading_numerics();
+  const double dt_load = sim.time_step();
+  const std::int64_t loading = TriaxialDriver::loading_step_estimate(scene, h0, dt_load);
+  std::printf("{\n");
+  std::printf("  \"scene\": \"%s\",\n", scene.file.c_str());
+  std::printf("  \"grains\": \"%s\",\n", scene.grains.c_str());
+  std::printf("  \"grain_count\": %zu,\n", sim.grain_count());
+  std::printf("  \"sphere_count\": %zu,\n", sim.spheres.size());
+  std::printf("  \"time_step_preparation_s\": %.17g,\n", dt_prep);
+  std::printf("  \"time_step_loading_s\": %.17g,\n", dt_load);
+  std::printf("  \"loading_height_m\": %.17g,\n", h0);
+  std::printf("  \"loading_height_from\": \"%s\",\n", h0_from.c_str());
+  std::printf("  \"loading_steps\": %lld,\n", static_cast<long long>(loading));
+  std::printf("  \"friction_switch_min_steps\": %lld,\n", static_cast<long long>(friction_switch));
+  std::printf("  \"preparation_search\": %s,\n", scene.preparation_friction_search ? "true" : "false");
+  // Stage 0 closes the grid box onto the specimen at up to the wall speed.
+  std::printf("  \"preparation_compression_steps\": %.17g\n",
+              specimen.empty() ? (grid_side - scene.side_m) / (scene.preparation_wall_speed_m_s * dt_prep) : 0.0);
+  std::printf("}\n");
 }
 
 // `triax run` and `triax prepare`.
@@ -322,6 +380,15 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "validate a scene file, write nothing");
   std::string check_scene;
   check_cmd->add_option("scene", check_scene, "scene file (YAML)")->required();
+  bool check_estimate = false;
+  std::string check_specimen_file;
+  check_cmd->add_flag("--estimate", check_estimate,
+                      "print, as JSON, the grains, the time steps of preparation and loading and the steps of the "
+                      "loading this scene will take (the preparation settles: its steps are not known before)");
+  check_cmd
+      ->add_option("--specimen", check_specimen_file,
+                   "with --estimate: from this prepared specimen (its grains and platen gap)")
+      ->needs("--estimate");
   auto* schema_cmd = app.add_subcommand("schema", "print the scene keys as a Markdown table");
   auto* openmp_cmd = app.add_subcommand(
       "openmp", "print the OpenMP runtime's settings (wait policy, threads) and the thread count a run would use");
@@ -398,6 +465,10 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("check")) {
       const TriaxialScene s = load_scene(check_scene);
+      if (check_estimate) {
+        print_estimate(s, check_specimen_file);
+        return 0;
+      }
       std::cout << s.file << ": ok\n";
       return 0;
     }

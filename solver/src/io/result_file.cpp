@@ -205,6 +205,10 @@ void write_result_file(const std::string& path, const TriaxialDriver& test, cons
     h5::write_attribute(f, "wall_time_s", info.wall_time_s);
     if (!info.scene_changes.empty()) h5::write_attribute(f, "scene_changes", info.scene_changes);
     h5::write_attribute(f, "steps", sim.step_count());
+    // Of `steps`: stages 0 and 1 (of the last search trial: each trial counts
+    // from zero), and the loading.
+    h5::write_attribute(f, "preparation_steps", test.loading_start_step());
+    h5::write_attribute(f, "loading_steps", sim.step_count() - test.loading_start_step());
     h5::write_attribute(f, "time_step_s", sim.time_step());
     h5::write_attribute(f, "status", std::string("complete"));
     h5::write_attribute(f, "grain_count", static_cast<std::int64_t>(sim.grain_count()));

@@ -12,6 +12,7 @@ namespace triax {
 namespace {
 constexpr int kWallsZ[2] = {wall_index(WallId::z_min), wall_index(WallId::z_max)};
 constexpr std::int64_t kSettleCheckInterval = 200;  // steps between settle checks
+constexpr double kSettleMinCrossings = 3;           // wave crossings a settled state lasts after a friction change
 constexpr int kFluctuationSteps = 50;               // fig. 8: displacement over n = 50 steps
 }  // namespace
 
@@ -117,8 +118,7 @@ void TriaxialDriver::continue_prepared() {
 // strain-controlled, lateral walls servo-controlled.
 void TriaxialDriver::enter_loading() {
   begin_stage(TestStage::loading);
-  sim_.scale_density(scene_.loading_density_scaling / scene_.preparation_density_scaling);
-  sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
+  apply_loading_numerics();
   height0_ = axial_length();
   volume0_ = specimen_volume();
   loading_void_ratio_ = void_ratio();
@@ -147,6 +147,55 @@ void TriaxialDriver::enter_loading() {
   next_snapshot_ = 0;
 }
 
+void TriaxialDriver::apply_loading_numerics() {
+  sim_.scale_density(scene_.loading_density_scaling / scene_.preparation_density_scaling);
+  sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
+}
+
+std::int64_t TriaxialDriver::loading_step_estimate(const TriaxialScene& sc, double h0_m, double dt_s) {
+  // eps1 after n steps of monotonic loading is n v dt / h0: the first step at
+  // or past strain e is ceil(e h0 / (v dt)) (at least 1: the rules run after a step).
+  const double per_step = sc.loading_speed_m_s * dt_s / h0_m;
+  auto first_step = [&](double e) {
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(e / per_step)));
+  };
+  // An unload-reload cycle: down from the step the unloading strain is
+  // passed to unload_at - unload_by, and back up: 2 k more steps to each
+  // strain past the cycle. Snapshots are not taken while unloading.
+  std::int64_t cycle = 0, unload_step = -1;
+  if (sc.unload_at_strain > 0) {
+    unload_step = first_step(sc.unload_at_strain);
+    const auto low = static_cast<std::int64_t>(std::floor((sc.unload_at_strain - sc.unload_by_strain) / per_step));
+    cycle = 2 * (unload_step - low);
+  }
+  auto reached = [&](double e) {  // first step at or past e (on the way up)
+    const std::int64_t n = first_step(e);
+    return unload_step >= 0 && n > unload_step ? n + cycle : n;
+  };
+  // Each snapshot starts a displacement fluctuation of kFluctuationSteps;
+  // the next snapshot and the end of the loading wait for it.
+  std::int64_t free_from = 1;  // the first step with no fluctuation pending
+  const std::int64_t target = reached(sc.target_strain);
+  for (double s : sc.snapshot_strains) {
+    const std::int64_t n = std::max(reached(s), free_from);
+    if (n > std::max(target, free_from)) break;  // the loading ends first
+    free_from = n + kFluctuationSteps;
+  }
+  return std::max(target, free_from);
+}
+
+std::int64_t TriaxialDriver::friction_switch_min_steps() const {
+  const double steps = kSettleMinCrossings * wave_crossing_s() / sim_.time_step();
+  return kSettleCheckInterval * static_cast<std::int64_t>(std::ceil(steps / kSettleCheckInterval));
+}
+
+std::int64_t TriaxialDriver::loading_start_step() const {
+  if (loading_start_row_ < 0) return -1;
+  for (const auto& c : series_.columns())
+    if (c.name == std::string("step")) return static_cast<std::int64_t>(c.values.at(loading_start_row_));
+  return -1;
+}
+
 // The last row, of the stage that ended.
 void TriaxialDriver::enter_done() {
   record_row();
@@ -167,7 +216,7 @@ bool TriaxialDriver::preparation_settled() {
   // A settled state must also have lasted a few wave crossings after a
   // friction change (p-wave speed from the contact modulus).
   const double crossing = wave_crossing_s();
-  const bool long_enough = sim_.time() - settle_since_step_ * sim_.time_step() > 3 * crossing;
+  const bool long_enough = sim_.time() - settle_since_step_ * sim_.time_step() > kSettleMinCrossings * crossing;
   if (long_enough && settled()) return true;
   if (sim_.time() > scene_.preparation_max_time_s) {
     std::ostringstream m;

@@ -146,6 +146,28 @@ class TriaxialDriver {
   double loading_start_void_ratio() const { return loading_void_ratio_; }
   std::int64_t loading_start_row() const { return loading_start_row_; }
   double inertial_number() const;
+  // The step count when the loading began (-1 before it began).
+  std::int64_t loading_start_step() const;
+  // Time for a p-wave to cross the specimen at the current stage's masses, s.
+  double wave_crossing_s() const;
+  // The fewest steps stage 1 takes at the current time step: it lasts
+  // kSettleMinCrossings wave crossings, checked every kSettleCheckInterval steps.
+  std::int64_t friction_switch_min_steps() const;
+  // The platen gap now (the specimen height), m.
+  double platen_gap() const { return axial_length(); }
+
+  // The loading's numerics, as entering stage 2 sets them: masses from the
+  // preparation's scaling to the loading's, then the loading's time step.
+  // enter_loading() calls it; `triax check --estimate` calls it on a driver of
+  // its own to read the loading's time step without stepping.
+  void apply_loading_numerics();
+  // The steps the loading stage takes from a platen gap h0 at time step dt:
+  // the strain path to the target at the loading speed (with the unload-reload
+  // cycle), and the steps a snapshot's displacement fluctuation holds it open
+  // (the rules of loading_step() and loading_done(), counted instead of run).
+  // Exact for a monotonic loading when h0 and dt are the run's (the platens
+  // move v dt per step); with an unload-reload cycle within a few steps.
+  static std::int64_t loading_step_estimate(const TriaxialScene& scene, double h0_m, double dt_s);
 
   // A checkpoint cannot hold a half-measured displacement fluctuation.
   bool checkpoint_safe() const { return fluctuation_end_step_ < 0; }
@@ -199,7 +221,6 @@ class TriaxialDriver {
   void record_row();
 
   bool settled();
-  double wave_crossing_s() const;
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
   double lateral_speed_cap() const;
