@@ -66,14 +66,14 @@ rates:
   spheres: 2268
   sphere_steps_per_s: 8800000.0
   source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 5 jobs (contact_modulus/Ec_0p03GPa, contact_modulus/Ec_0p3GPa,
-    damping/a0p50, loading_speed/v100mm_s, unload_reload/cycle); CPU time of the benchmark file with its unsampled tail (one thread),
-    else the solver''s wall_time_s'
+    damping/a0p50, loading_speed/v100mm_s, unload_reload/cycle); CPU time of the benchmark file with its
+    unsampled tail (one thread), else the solver''s wall_time_s'
 - kind: clusters
   threads: 1
   spheres: 4380
   sphere_steps_per_s: 7720000.0
-  source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 1 jobs (shape_mixture/B); CPU time of the benchmark file with its unsampled tail (one
-    thread), else the solver''s wall_time_s'
+  source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 1 jobs (shape_mixture/B); CPU time of the benchmark file with
+    its unsampled tail (one thread), else the solver''s wall_time_s'
 - kind: spheres
   threads: 1
   spheres: 90
@@ -84,8 +84,8 @@ rates:
   threads: 1
   spheres: 179
   sphere_steps_per_s: 5310000.0
-  source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 1 jobs (grain_range/wide); CPU time of the benchmark file with its unsampled tail (one
-    thread), else the solver''s wall_time_s'
+  source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 1 jobs (grain_range/wide); CPU time of the benchmark file with
+    its unsampled tail (one thread), else the solver''s wall_time_s'
 - kind: spheres
   threads: 1
   spheres: 215
@@ -97,7 +97,7 @@ rates:
   spheres: 256
   sphere_steps_per_s: 4880000.0
   source: 'fit: results/smoke (2026-12-18, main a98aac99929f): median of 1 jobs (grain_range/narrow); CPU time of the benchmark file
-    (one thread), else the solver''s wall_time_s'
+    with its unsampled tail (one thread), else the solver''s wall_time_s'
 preparation:
   steps_per_compression_step:
     value: 0.825

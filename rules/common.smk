@@ -6,9 +6,10 @@ from pathlib import Path
 
 import yaml
 
+# This checkout's triaxdem first (make_scene imports it too).
+sys.path.insert(0, str(Path(workflow.basedir) / "python"))
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
 from make_scene import compose as _compose, MISSING_FEATURES  # noqa: E402
-sys.path.insert(0, str(Path(workflow.basedir) / "python"))
 from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
 from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses duplicate keys)
 

@@ -24,9 +24,19 @@
 #   workflow's `threads_per_run` (config/config.yaml, default 1); raise it with
 #   `--config threads_per_run=N`.
 # * Memory and wall time: `prepare` and `run` declare `mem_mb` and `runtime`
-#   (minutes) in rules/simulate.smk; runtime is 30 min at smoke scale and
-#   1 day (prepare) / 7 days (run) otherwise. If your partition allows less,
-#   override per rule under `set-resources` below (uncomment and edit), e.g.
+#   (minutes) in rules/simulate.smk. Each job's runtime is its own cost
+#   estimate (python -m triaxdem.cost: the solver's step counts for that
+#   scene x the measured cost of a step, config/cost_model.yaml) x the
+#   model's margin (2), at least its floor (30 min); a copy of an identical
+#   scene asks for the floor. See them with a dry run (`-n`, the `resources:`
+#   line of each job) and the whole profile with
+#   `.venv/bin/python -m triaxdem.cost estimate --scale paper --cores N`.
+#   The estimate is for this kind of machine: on slower nodes raise
+#   runtime.margin in config/cost_model.yaml, or refit the rates from your own
+#   finished runs (`python -m triaxdem.cost fit results/<scale> --write`).
+#   Without a built solver to ask, a job asks for the flat 1 day (prepare) /
+#   7 days (run) of before. If your partition allows less, override per rule
+#   under `set-resources` below (uncomment and edit), e.g.
 #   `run: {runtime: 2880}`. `default-resources` only fills what a rule lacks.
 # * The scene and figure rules are `localrule`s: they run on the login node
 #   (at most `local-cores` at once) and never go through SLURM.

@@ -490,7 +490,9 @@ def measured_jobs(results_dir, triax=None) -> list[dict]:
             continue
         scene = strict_yaml.load_file(scene_file)
         with h5py.File(spec, "r") as s:
-            if len(s["driver"].attrs.get("search_friction_deg", [])) > 0:
+            trials = len(s["driver"].attrs.get("search_friction_deg", []))
+            if trials > 0:  # only the trials: each trial's steps count from zero
+                out.append(dict(rule="search", name=spec.stem, trials=trials))
                 continue
             steps = int(s["state"].attrs["step"])
             spheres = int(s["state/radius"].shape[0])
@@ -525,7 +527,7 @@ def fit(results_dirs, triax=None) -> tuple[list[dict], float, list[dict]]:
             jobs.append(j)
     groups: dict[tuple, list[dict]] = {}
     for j in jobs:
-        if j["seconds"] > 0 and j["rule"] == "run":
+        if j["rule"] == "run" and j["seconds"] > 0:
             groups.setdefault((j["kind"], j["threads"], j["spheres"]), []).append(j)
     rates = []
     for (kind, threads, spheres), js in sorted(groups.items()):
@@ -539,7 +541,7 @@ def fit(results_dirs, triax=None) -> tuple[list[dict], float, list[dict]]:
                 sphere_steps_per_s=float(f"{rate:.3g}"),
                 source=f"{FIT_SOURCE} {', '.join(folders)}: median of {len(js)} jobs "
                 f"({', '.join(j['name'] for j in js)}); CPU time of the benchmark file "
-                "(one thread), else the solver's wall_time_s",
+                "with its unsampled tail (one thread), else the solver's wall_time_s",
             )
         )
     ratios = [j["per_compression_step"] for j in jobs if j["rule"] == "prepare"]
@@ -559,8 +561,9 @@ def fit(results_dirs, triax=None) -> tuple[list[dict], float, list[dict]]:
             "steps_per_compression_step": med(ratios),
             "friction_switch_per_min_step": med(switch),
             "rate_factor": med(speed),
+            "search_trials": med([j["trials"] for j in jobs if j["rule"] == "search"]),
         },
-        jobs,
+        [j for j in jobs if j["rule"] != "search"],
     )
 
 
@@ -665,6 +668,7 @@ def main(argv=None) -> int:
                     "steps_per_compression_step": "the specimens without a search",
                     "friction_switch_per_min_step": "the runs (stage 1; copies left out)",
                     "rate_factor": "the specimens: their rate over the loading's at their size",
+                    "search_trials": "the specimens whose preparation friction was searched",
                 }
                 for key, value in prep.items():
                     if math.isfinite(value):

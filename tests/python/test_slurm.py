@@ -83,6 +83,32 @@ def test_profile_dry_run_needs_no_slurm(tmp_path, workflow_dir):
     assert "slurm_partition" not in r.stdout and "slurm_account" not in r.stdout
 
 
+def test_slurm_runtimes_come_from_the_cost_estimate(tmp_path, workflow_dir):
+    """Each prepare and run job asks for its own estimate x the margin (at
+    least the floor): python -m triaxdem.cost, not a flat 7 days."""
+    from triaxdem import cost
+
+    r = subprocess.run(
+        [SNAKEMAKE, "--profile", str(PROFILE), "-n", "all", "--forceall", "--ignore-incomplete",
+         "--config", "scale=fast", f"triax={triax_bin()}"],
+        cwd=workflow_dir, capture_output=True, text=True, env=_dry_run_env(tmp_path), timeout=300,
+    )  # fmt: skip
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    asked = {}
+    for rule, body in re.findall(r"^rule (prepare|run):\n((?: .*\n)+)", r.stdout, re.M):
+        w = dict(kv.split("=") for kv in re.search(r"wildcards: (.*)", body).group(1).split(", "))
+        name = w["specimen"] if rule == "prepare" else f"{w['study']}/{w['case']}"
+        asked[(rule, name)] = int(re.search(r"runtime=(\d+)", body).group(1))
+    specimens, runs = cost.plan("fast")
+    assert {n for rule, n in asked if rule == "prepare"} == {j.name for j in specimens}
+    model = cost.CostModel.load()
+    for (rule, name), minutes in asked.items():
+        assert minutes == cost.job_runtime_minutes("fast", rule, name, 1, triax_bin()), (rule, name)
+        assert minutes >= model.floor_minutes
+    # The slowest jobs of the scale ask for more than the floor, all for less than the flat 7 days of before.
+    assert max(asked.values()) > model.floor_minutes and max(asked.values()) < 7 * 24 * 60
+
+
 def test_profile_takes_partition_and_account_from_the_environment(tmp_path, workflow_dir):
     r = _dry_run(_dry_run_env(tmp_path, TRIAX_SLURM_PARTITION="compute", TRIAX_SLURM_ACCOUNT="proj123"), workflow_dir)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]

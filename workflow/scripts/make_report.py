@@ -48,9 +48,13 @@ def run_row(path: Path, out_dir: Path, owner=None) -> str:
     except (OSError, ValueError):
         pass
     made = f"copy of {owner}" if owner else "simulated"
+    # Steps of the preparation (stages 0 and 1) and of the loading: the step at
+    # the first loading row (results before the preparation_steps attribute too).
+    prep = int(s["step"][int(a["loading_start_row"])])
     return (
         f"| {study} | {case} | {made} | {int(a['grain_count'])} | {a['void_ratio_interior_prepared']:.3f} | "
-        f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | {int(a['steps'])} | "
+        f"{a['void_ratio_prepared']:.3f} | {phi_max:.1f} ({100 * at:.1f} %) | {psi} | "
+        f"{prep} + {int(a['steps']) - prep} | "
         f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |"
     )
 
@@ -186,8 +190,8 @@ def main(argv=None):
         f" result (made once); made by `snakemake --cores N report --config scale={a.scale}`. A copy's wall time"
         " and steps are its run's; its CPU time is the copy's.",
         "",
-        "| study | case | made | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°] | steps | wall [s] | CPU of"
-        " the loading job [s] | file |",
+        "| study | case | made | grains | e0 interior | e0 box | φmax (at ε1) [°] | ψ [°]"
+        " | steps (preparation + loading) | wall [s] | CPU of the loading job [s] | file |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     lines += [run_row(r, out.parent, owners.get(r)) for r in every]
