@@ -64,14 +64,15 @@ class CostError(Exception):
     """Bad input or a missing piece: one line for the user."""
 
 
+@functools.cache
 def _make_scene():
-    """workflow/scripts/make_scene.py: the scenes the workflow composes."""
-    scripts = str(REPO / "workflow" / "scripts")
-    if scripts not in sys.path:
-        sys.path.insert(0, scripts)
-    import make_scene
+    """workflow/scripts/make_scene.py, loaded by its path: the scenes the workflow composes."""
+    import importlib.util
 
-    return make_scene
+    spec = importlib.util.spec_from_file_location("make_scene", REPO / "workflow" / "scripts" / "make_scene.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 # Grain models the solver has (specimen.grains); studies needing others are

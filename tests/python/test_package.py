@@ -11,7 +11,7 @@ import pytest
 from cli_helpers import REPO
 
 VENV_PYTHON = REPO / ".venv" / "bin" / "python"
-COMMANDS = ["triaxdem.scorecard", "triaxdem.profile_time", "triaxdem.carry"]
+COMMANDS = ["triaxdem.scorecard", "triaxdem.profile_time", "triaxdem.carry", "triaxdem.cost"]
 
 
 def venv_python(*args, cwd):
