@@ -33,8 +33,8 @@
 namespace triax {
 
 struct SimulationSettings {
-  double time_step_s = 0;  // 0: safety_factor x the critical estimate
-  double time_step_safety_factor = 0.3;
+  double time_step_s = 0;                 // 0: safety_factor x the critical estimate
+  double time_step_safety_factor = 0.3;   // of a bare Simulation (the tests); scenes default to 0.8 (io/scene.cpp)
   double coordination_bound = 12;         // z in the critical-step estimate
   double damping = 0;                     // alpha, local non-viscous damping
   double skin_m = 0;                      // Verlet skin, m; 0: skin_fraction x the smallest sphere radius

@@ -5,6 +5,7 @@ ledger still closes, and the Pareto script compares the cases with the
 reference; the `convergence` target plans one shared specimen for all cases."""
 
 import csv
+import json
 import subprocess
 
 import numpy as np
@@ -15,6 +16,7 @@ from cli_helpers import REPO, TINY_SCENE, triax, triax_bin
 from triaxdem import analysis, results
 
 FIGURES = REPO / "figures"
+SCHEMA = json.loads((REPO / "solver" / "schema.json").read_text())
 
 
 def tiny_scene_with(section, keys):
@@ -56,10 +58,11 @@ def ladder(tmp_path_factory):
 def test_density_scaling_lengthens_the_step_by_its_square_root_and_keeps_the_ledger(ladder):
     a, b = results.load_attrs(ladder["s0p3"]), results.load_attrs(ladder["s0p3_m100"])
     assert b["time_step_s"] / a["time_step_s"] == pytest.approx(10.0, rel=1e-12)
-    # Without a loading safety factor the step follows the masses too (the
-    # tiny scene's own safety factor is 0.3).
+    # Without a loading safety factor the step follows the masses too, at the
+    # preparation's factor (the tiny scene keeps the default).
     c = results.load_attrs(ladder["m100"])
-    assert c["time_step_s"] == pytest.approx(b["time_step_s"], rel=1e-12)
+    default = next(k["default"] for k in SCHEMA if k["path"] == "numerics.time_step_safety_factor")
+    assert c["time_step_s"] == pytest.approx(b["time_step_s"] * float(default) / 0.3, rel=1e-12)
     assert b["inertial_number"] / a["inertial_number"] == pytest.approx(10.0, rel=1e-12)
     assert b["steps"] < a["steps"]
     for run in ladder.values():

@@ -73,7 +73,9 @@ const std::vector<KeySpec>& scene_schema() {
       shaping(real("material.poisson_ratio", "1", "0.25", 0, 0.5,
                    "Poisson's ratio of the grains' solid (hertz_mindlin only)", false)),
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
-      shaping(real("numerics.time_step_safety_factor", "1", "0.3", 0, 2,
+      // 0.8: stable below 1.2-1.4 under the coordination bound, and within the
+      // scatter of the run-time-versus-error study (docs/benchmarks.md)
+      shaping(real("numerics.time_step_safety_factor", "1", "0.8", 0, 2,
                    "dt = factor x critical estimate (see solver/README.md)", true)),
       shaping(real("numerics.coordination_bound", "1", "12", 1, 100,
                    "bound on contacts per sphere used by the critical-step estimate")),
