@@ -165,9 +165,13 @@ void Simulation::place_membranes(MembraneSettings s) {
     throw SceneError("membranes need material.contact_law: linear (their contacts are its normal part)");
   s.grain_contact_modulus_Pa = material.contact_modulus_Pa;
   membranes().place(s);
+  rebuild_neighbors();
+}
+
+void Simulation::retire_lateral_walls() {
   for (int w = 0; w < kWallCount; ++w)
     if (wall_axis(w) != 2) walls.wall[w].control = WallControl::retired;
-  rebuild_neighbors();
+  rebuild_neighbors();  // drops their contacts
 }
 
 // The candidate lists and, with them, the per-entry loads (zero until a

@@ -154,8 +154,10 @@ class Simulation {
     return walls;
   }
   // Flexible membranes in place of the four lateral walls (loading stage):
-  // the grids on the box's current lateral faces, then the walls retire.
+  // the grids on the box's current lateral faces; the walls stay until
+  // retire_lateral_walls() (the driver hands the pressure over first).
   void place_membranes(MembraneSettings s);
+  void retire_lateral_walls();
   const Membranes& membranes() const {
     membranes_.set_box(&walls);
     return membranes_;

@@ -16,6 +16,11 @@ inline double sign(double x) { return (x > 0) - (x < 0); }
 // lateral walls, same order). Its normal axis, the axis along its rows, the
 // sign of its inward normal along the normal axis.
 constexpr int kFaces = 4;
+// The membrane spheres' local damping (at least; the stage's if higher).
+// Rubber is viscous: at the loading's 0.08 the soft membrane never came to
+// rest on the test specimen (E_kin/E_el 0.2-0.3 after 60 p-wave crossings;
+// 0.01 with 0.7).
+constexpr double kMembraneDamping = 0.7;
 inline int normal_axis(int f) { return f / 2; }
 inline int row_axis(int f) { return 1 - f / 2; }
 inline double inward(int f) { return f % 2 == 0 ? 1.0 : -1.0; }
@@ -23,7 +28,12 @@ inline double inward(int f) { return f % 2 == 0 ? 1.0 : -1.0; }
 
 double Membranes::platen_position(int top) const { return box_->wall[top ? 5 : 4].position_m; }
 double Membranes::platen_velocity(int top) const { return box_->wall[top ? 5 : 4].velocity_m_s; }
-double Membranes::platen_previous_velocity(int top) const { return box_->wall[top ? 5 : 4].previous_velocity_m_s; }
+// Where WallBox::advance will put the platen at the end of this step (the
+// same expression, so the bits agree).
+double Membranes::platen_next_position(int top, double dt) const {
+  const Wall& w = box_->wall[top ? 5 : 4];
+  return w.position_m + dt * w.velocity_m_s;
+}
 
 void Membranes::place(const MembraneSettings& s) {
   if (!box_) throw std::logic_error("Membranes::place without a wall box");
@@ -39,6 +49,9 @@ void Membranes::place(const MembraneSettings& s) {
   const double row_span = height - 2 * radius_;
   rows_ = std::max(2, static_cast<int>(std::lround(row_span / (0.5 * std::sqrt(3.0) * s.spacing_m))) + 1);
   const double pitch = row_span / (rows_ - 1);
+  if (parts_ > rows_)
+    throw SceneError("membranes.pressure_parts: " + std::to_string(parts_) + " parts for " + std::to_string(rows_) +
+                     " rows of membrane spheres (at most one part per row); lower it, or membranes.spacing_ratio");
   position_.clear();
   face_.clear();
   part_.clear();
@@ -84,27 +97,16 @@ void Membranes::place(const MembraneSettings& s) {
     }
   }
   if (s.links) {
-    // Grid neighbours: along a row, and between consecutive rows of a face
-    // within 3/4 of a column step across.
+    // Rings only: neighbours along a row (consecutive in storage), then the
+    // corners. No links between rows: the membrane carries no axial load.
     const std::size_t n = position_.size();
     auto link = [&](std::size_t i, std::size_t k) {
       link_a_.push_back(static_cast<std::int32_t>(i));
       link_b_.push_back(static_cast<std::int32_t>(k));
       link_rest_.push_back((position_[k] - position_[i]).norm());
     };
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = i + 1; k < n; ++k) {
-        if (face_[k] != face_[i]) break;
-        if (row_[k] > row_[i] + 1) break;
-        const int t = row_axis(face_[i]);
-        const double across = std::abs(position_[k][t] - position_[i][t]);
-        const double step =
-            (box_->wall[2 * t + 1].position_m - box_->wall[2 * t].position_m) /
-            std::max(1, static_cast<int>(std::lround((box_->wall[2 * t + 1].position_m - box_->wall[2 * t].position_m) /
-                                                     s.spacing_m)));
-        if (row_[k] == row_[i] ? k == i + 1 : across < 0.75 * step) link(i, k);
-      }
-    }
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      if (face_[i + 1] == face_[i] && row_[i + 1] == row_[i]) link(i, i + 1);
     // The rings: each corner joins the row ends of two faces.
     // (x_min, y_min): first, first; (x_min, y_max): last, first;
     // (x_max, y_min): first, last; (x_max, y_max): last, last.
@@ -114,6 +116,10 @@ void Membranes::place(const MembraneSettings& s) {
   }
   velocity_.assign(position_.size(), Vec3::Zero());
   force_.assign(position_.size(), Vec3::Zero());
+  height_fraction_.resize(position_.size());
+  for (std::size_t i = 0; i < position_.size(); ++i) height_fraction_[i] = (position_[i].z() - z0) / height;
+  seating_ = true;
+  pressure_fraction_ = 0;
   index_parts();
   for (int c : part_count_)
     if (c == 0)
@@ -131,6 +137,9 @@ MembraneState Membranes::state() const {
   st.confining_pressure_Pa = pressure_;
   st.pressure_parts = parts_;
   st.rows = rows_;
+  st.seating = seating_;
+  st.pressure_fraction = pressure_fraction_;
+  st.height_fraction = height_fraction_;
   st.position = position_;
   st.velocity = velocity_;
   st.force = force_;
@@ -152,6 +161,8 @@ void Membranes::restore(const MembraneState& st) {
   pressure_ = st.confining_pressure_Pa;
   parts_ = static_cast<int>(st.pressure_parts);
   rows_ = static_cast<int>(st.rows);
+  seating_ = st.seating;
+  pressure_fraction_ = st.pressure_fraction;
   position_ = st.position;
   velocity_ = st.velocity;
   force_ = st.force;
@@ -162,6 +173,13 @@ void Membranes::restore(const MembraneState& st) {
   link_a_ = st.link_a;
   link_b_ = st.link_b;
   link_rest_ = st.link_rest_m;
+  height_fraction_ = st.height_fraction;
+  if (height_fraction_.size() != position_.size()) {
+    // A state without fractions (or a test's edited one): from the heights now.
+    const double z0 = platen_position(0), z1 = platen_position(1);
+    height_fraction_.resize(position_.size());
+    for (std::size_t i = 0; i < position_.size(); ++i) height_fraction_[i] = (position_[i].z() - z0) / (z1 - z0);
+  }
   index_parts();
   grain_.clear();
   sphere_.clear();
@@ -173,8 +191,6 @@ void Membranes::restore(const MembraneState& st) {
 }
 
 void Membranes::index_parts() {
-  clamped_.assign(position_.size(), 0);
-  for (std::size_t i = 0; i < position_.size(); ++i) clamped_[i] = row_[i] == 0 || row_[i] == rows_ - 1;
   part_count_.assign(kFaces * parts_, 0);
   part_spheres_.assign(kFaces * parts_, {});
   for (std::size_t i = 0; i < position_.size(); ++i) {
@@ -229,7 +245,20 @@ Vec3 Membranes::part_vector_area(int f, int p) const {
     if (row_[i] == row_lo) bottom += position_[i], ++n_bottom;
     if (row_[i] == row_hi) top += position_[i], ++n_top;
   }
-  const Vec3 width = last / n_last - first / n_first;
+  // The width's direction from the part's own end columns, its length the
+  // distance between the two neighbouring faces' mean inner surfaces in the
+  // same band: the section the pressure actually encloses (as the volume
+  // measures it). The part's own end spheres lag behind a face that moves
+  // in (nothing but tension-only links pulls them along): their distance
+  // overstated the width, by 10 % after seating on the test specimen.
+  const int t = row_axis(f);
+  double inner[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const int g = 2 * t + side;
+    for (std::int32_t i : part_spheres_[g * parts_ + p]) inner[side] += position_[i][t] + inward(g) * radius_;
+    inner[side] /= part_count_[g * parts_ + p];
+  }
+  const Vec3 width = (last / n_last - first / n_first).normalized() * std::max(0.0, inner[1] - inner[0]);
   Vec3 up = row_hi > row_lo ? Vec3(top / n_top - bottom / n_bottom) : Vec3(0, 0, 1);
   up /= up.z();  // unit vertical extent
   const double part_height = (platen_position(1) - platen_position(0)) / parts_;
@@ -288,7 +317,7 @@ double Membranes::mid_height_area_m2() const {
 
 double Membranes::mean_normal_stress_Pa(int axis) const {
   if (axis != 2) return pressure_;
-  const double push = box_->normal_push(4) + platen_push_[0] + box_->normal_push(5) + platen_push_[1];
+  const double push = box_->normal_push(4) + box_->normal_push(5);
   return 0.5 * push / mid_height_area_m2();
 }
 
@@ -407,92 +436,91 @@ void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
   }
 }
 
-// ---- pressure, links, platens, motion ------------------------------------
+// ---- pressure, links, motion --------------------------------------------
+
+void Membranes::pressure_forces(std::vector<Vec3>& out) const {
+  const std::size_t n = position_.size();
+  part_force_.resize(kFaces * parts_);
+  for (int f = 0; f < kFaces; ++f)
+    for (int p = 0; p < parts_; ++p)
+      part_force_[f * parts_ + p] = pressure_fraction_ * pressure_ * part_vector_area(f, p) / part_count_[f * parts_ + p];
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = part_force_[face_[i] * parts_ + part_[i]];
+  // The part areas do not close exactly (their edges are estimates): take
+  // the mean horizontal force per sphere off every sphere, so the pressure
+  // cannot push the specimen sideways (the platens are frictionless).
+  for (int k = 0; k < 2; ++k) {
+    const double mean = deterministic_sum(n, [&](std::size_t i) { return out[i][k]; }) / static_cast<double>(n);
+    for (std::size_t i = 0; i < n; ++i) out[i][k] -= mean;
+  }
+}
 
 void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   const std::size_t n = position_.size();
-  const double dt = in.dt, alpha = in.damping;
-  std::vector<Vec3> contact(n, Vec3::Zero());  // everything but the pressure
+  const double dt = in.dt, alpha = std::max(in.damping, kMembraneDamping);
+  contact_force_.assign(n, Vec3::Zero());
   // Grains on membrane spheres, in candidate order (fixed: by grain, then sphere).
   for (std::size_t q = 0; q < grain_.size(); ++q)
-    if (active_[q]) contact[sphere_[q]] -= load_[q].force_on_sphere;
-  // Links: linear springs at rest at their placed length, tension and
-  // compression, stiffness Ec_membrane x r (two equal spheres).
+    if (active_[q]) contact_force_[sphere_[q]] -= load_[q].force_on_sphere;
+  // Links: linear springs at their placed length, tension only (a membrane
+  // wrinkles), stiffness Ec_membrane x r (two equal spheres).
   const double k_link = contact_modulus_ * radius_;
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
     const Vec3 d = position_[link_b_[l]] - position_[link_a_[l]];
     const double len = d.norm();
-    const Vec3 f = k_link * (len - link_rest_[l]) / len * d;  // on a, toward b when stretched
-    contact[link_a_[l]] += f;
-    contact[link_b_[l]] -= f;
+    if (len <= link_rest_[l]) continue;
+    const Vec3 f = k_link * (len - link_rest_[l]) / len * d;  // on a, toward b
+    contact_force_[link_a_[l]] += f;
+    contact_force_[link_b_[l]] -= f;
   }
-  // Platens: the wall rule, stiffness Ec_membrane x r.
-  // Platens: the wall rule, stiffness Ec_membrane x r, for the free spheres;
-  // the clamped rows pass their vertical load to their platen.
-  platen_force_bottom_.assign(n, 0.0);
-  platen_force_top_.assign(n, 0.0);
-  const double z0 = platen_position(0), z1 = platen_position(1);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (clamped_[i]) {
-      // The sphere presses on its platen with what the others push it by.
-      if (row_[i] == 0)
-        platen_force_bottom_[i] = -contact[i].z();
-      else
-        platen_force_top_[i] = contact[i].z();
-      continue;
-    }
-    const double u0 = radius_ - (position_[i].z() - z0), u1 = radius_ - (z1 - position_[i].z());
-    if (u0 > 0) platen_force_bottom_[i] = k_link * u0;
-    if (u1 > 0) platen_force_top_[i] = k_link * u1;
-    contact[i].z() += platen_force_bottom_[i] - platen_force_top_[i];
+  // Within a face the ring links also resist a kink: a linear spring on the
+  // two spheres' offset along the face normal (zero as placed), same
+  // stiffness. Without it one sphere could be pushed into the specimen
+  // alone, held back only to third order by the tension-only links.
+  for (std::size_t l = 0; l < link_a_.size(); ++l) {
+    const int a = link_a_[l], b = link_b_[l];
+    if (face_[a] != face_[b]) continue;
+    const int ax = normal_axis(face_[a]);
+    const double f = k_link * (position_[b][ax] - position_[a][ax]);
+    contact_force_[a][ax] += f;
+    contact_force_[b][ax] -= f;
   }
-  platen_push_[0] = deterministic_sum(n, [&](std::size_t i) { return platen_force_bottom_[i]; });
-  platen_push_[1] = deterministic_sum(n, [&](std::size_t i) { return platen_force_top_[i]; });
-  // The pressure: sigma_c x each part's vector area, shared by all its
-  // spheres (a clamped sphere's share goes into its clamp: sharing it among
-  // the free ones instead broke the energy balance of the bonded runs, by 3 %
-  // at eps1 = 7 % on the test specimen, for a reason not found yet).
-  std::vector<Vec3> part_force(kFaces * parts_);
-  for (int f = 0; f < kFaces; ++f)
-    for (int p = 0; p < parts_; ++p)
-      part_force[f * parts_ + p] = pressure_ * part_vector_area(f, p) / part_count_[f * parts_ + p];
-  // Local damping as the grains', kick and drift; the work of the pressure
-  // and of the platens (force at t, mean of the half-step velocities) and the
-  // damping's, per sphere, summed in a fixed order.
-  std::vector<double> pressure_work(n), platen_work(n), damping_work(n, 0.0);
-  const double vp0 = 0.5 * (platen_velocity(0) + platen_previous_velocity(0));
-  const double vp1 = 0.5 * (platen_velocity(1) + platen_previous_velocity(1));
+  pressure_forces(pressure_force_);
+  // Horizontal: local damping as the grains', kick and drift. Vertical: the
+  // affine rule, z_i = z_bottom + s_i (z_top - z_bottom) at the end of the
+  // step (the platens' positions there, as WallBox::advance computes them),
+  // v_z from the platens' velocities; the constraint's force is what gives
+  // that motion less everything else on the sphere. Work of the pressure
+  // and of the constraint (force at t, mean of the half-step velocities, as
+  // the walls'), and the damping's, per sphere, summed in a fixed order.
+  work_.resize(n);
+  damping_work_.assign(n, 0.0);
+  const double zb = platen_next_position(0, dt), zt = platen_next_position(1, dt);
+  const double vb = platen_velocity(0), vt = platen_velocity(1);
   const double im = 1.0 / mass_;
   for (std::size_t i = 0; i < n; ++i) {
-    if (clamped_[i]) {
-      // Moved by its platen (as WallBox::advance moves the platen): the
-      // clamp's work on the grains and links is its push on them times
-      // the platen's motion.
-      const bool top = row_[i] != 0;
-      const double vz = platen_velocity(top);
-      pressure_work[i] = 0;
-      platen_work[i] = -contact[i].z() * (top ? vp1 : vp0) * dt;
-      velocity_[i] = Vec3(0, 0, vz);
-      position_[i].z() += dt * vz;
-      force_[i].setZero();
-      continue;
+    const Vec3& fp = pressure_force_[i];
+    const Vec3 f = contact_force_[i] + fp;
+    const double s = height_fraction_[i];
+    Vec3 fd, v_new;
+    for (int k = 0; k < 2; ++k) {
+      fd[k] = f[k] - alpha * sign(velocity_[i][k] + 0.5 * dt * im * f[k]) * std::abs(f[k]);
+      v_new[k] = velocity_[i][k] + dt * im * fd[k];
     }
-    const Vec3 fp = part_force[face_[i] * parts_ + part_[i]];
-    const Vec3 f = contact[i] + fp;
-    Vec3 fd;
-    for (int k = 0; k < 3; ++k) fd[k] = f[k] - alpha * sign(velocity_[i][k] + 0.5 * dt * im * f[k]) * std::abs(f[k]);
-    const Vec3 v_new = velocity_[i] + dt * im * fd;
+    v_new.z() = vb + s * (vt - vb);
+    fd.z() = mass_ * (v_new.z() - velocity_[i].z()) / dt;  // the sphere's total vertical force
+    const double constraint = fd.z() - f.z();
     const Vec3 v_mean = 0.5 * (velocity_[i] + v_new);
-    pressure_work[i] = fp.dot(v_mean) * dt;
-    damping_work[i] = -(fd - f).dot(v_mean) * dt;
-    // The platen's force on the sphere times the platen's own motion.
-    platen_work[i] = (platen_force_bottom_[i] * vp0 - platen_force_top_[i] * vp1) * dt;
+    work_[i] = (fp.dot(v_mean) + constraint * v_mean.z()) * dt;
+    damping_work_[i] = -(fd[0] - f[0]) * v_mean[0] * dt - (fd[1] - f[1]) * v_mean[1] * dt;
     velocity_[i] = v_new;
-    position_[i] += dt * v_new;
+    position_[i].x() += dt * v_new.x();
+    position_[i].y() += dt * v_new.y();
+    position_[i].z() = zb + s * (zt - zb);
     force_[i] = fd;
   }
-  ledger.boundary_work += deterministic_sum(n, [&](std::size_t i) { return pressure_work[i] + platen_work[i]; });
-  if (in.track_energy) ledger.damping += deterministic_sum(n, [&](std::size_t i) { return damping_work[i]; });
+  ledger.boundary_work += deterministic_sum(n, [&](std::size_t i) { return work_[i]; });
+  if (in.track_energy) ledger.damping += deterministic_sum(n, [&](std::size_t i) { return damping_work_[i]; });
 }
 
 // ---- bookkeeping ---------------------------------------------------------
@@ -519,12 +547,13 @@ double Membranes::own_elastic_energy() const {
   double e = 0;
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
     const double stretch = (position_[link_b_[l]] - position_[link_a_[l]]).norm() - link_rest_[l];
-    e += 0.5 * k * stretch * stretch;
+    if (stretch > 0) e += 0.5 * k * stretch * stretch;  // tension only
+    const int a = link_a_[l], b = link_b_[l];
+    if (face_[a] == face_[b]) {  // the kink spring
+      const double offset = position_[b][normal_axis(face_[a])] - position_[a][normal_axis(face_[a])];
+      e += 0.5 * k * offset * offset;
+    }
   }
-  // Platen contacts at the last force evaluation.
-  for (std::size_t i = 0; i < platen_force_bottom_.size(); ++i)
-    if (!clamped_[i])
-      e += 0.5 * (platen_force_bottom_[i] * platen_force_bottom_[i] + platen_force_top_[i] * platen_force_top_[i]) / k;
   return e;
 }
 
@@ -532,7 +561,6 @@ double Membranes::own_kinetic_energy(double dt) const {
   // 1/2 m v(t - dt/2) . v(t + dt/2), as the grains' (Simulation::kinetic_energy_of).
   double e = 0;
   for (std::size_t i = 0; i < velocity_.size(); ++i) {
-    if (clamped_[i]) continue;  // part of its platen
     const Vec3 before = velocity_[i] - dt / mass_ * force_[i];
     e += 0.5 * mass_ * velocity_[i].dot(before);
   }
@@ -545,7 +573,9 @@ std::string Membranes::overlap_violation(const SphereStore& spheres, const AnyCo
     if (!active_[q]) continue;
     const double rg = spheres.radius[grain_[q]];
     const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
-    if (normal_force_[q] / k > max_overlap_fraction * std::min(rg, radius_))
+    // Twice the grains' fraction: at 0.01 of their stiffness a membrane contact
+    // under sigma_c alone overlaps a smallest grain by about half its radius.
+    if (normal_force_[q] / k > 2 * max_overlap_fraction * std::min(rg, radius_))
       return "body " + std::to_string(grain_[q]) + " penetrates membrane sphere " + std::to_string(sphere_[q]) +
              " beyond the overlap limit";
   }

@@ -12,19 +12,26 @@
 // (part_vector_area), shared equally by its spheres.
 //
 // The rules at the edges (ARCHITECTURE.md, "Flexible membranes"):
+//   - heights: no sphere is clamped; every membrane sphere's height follows
+//     the platens affinely, z_i = z_bottom + s_i (z_top - z_bottom) with s_i
+//     fixed at placement (a membrane attached to both end caps shortens with
+//     the specimen: rubber has no useful axial stiffness). The vertical
+//     forces on a membrane sphere are taken by this constraint, and its work
+//     goes into ledger.boundary_work. The bottom and top rows start a radius
+//     from their platen and stay at their fraction, so a membrane sphere
+//     never reaches a platen: there is no membrane-platen contact.
 //   - where two faces meet, each face's grid ends with a column of spheres on
 //     the corner line of the box (its row ends); spheres of different faces
-//     never touch each other. With links (the bonded variant) the end sphere
-//     of each row is also linked to the end sphere of the neighbouring
-//     face's same row, so each row is a closed ring;
-//   - at the platens the bottom and top rows sit a radius from the platen
-//     and are clamped to it (as a membrane sealed to the end caps): they move
-//     with their platen and pass their vertical load to it. Any other
-//     membrane sphere and a platen touch by the same normal law as a grain
-//     and the membrane (a flat wall: stiffness ratio x Ec x r). Both pushes
-//     on a platen are part of the axial force (sigma1). The clamps also hold
-//     the tube in place: the part areas do not close exactly, and a free
-//     tube drifts sideways with the specimen.
+//     never touch each other. With links (the bonded variant) each row is a
+//     closed ring: neighbours along the row and, across each corner, the end
+//     spheres of the two faces' rows. No links between rows. Links are
+//     tension only (a membrane wrinkles rather than carrying compression).
+//   - the part vector areas do not close exactly: the mean horizontal
+//     pressure force per sphere is subtracted from every sphere, so the
+//     pressure's resultant is zero and the specimen cannot drift sideways.
+//   - seating: from placement until the driver ends it (end_seating) the
+//     membrane settles onto the specimen under sigma_c with the platens held;
+//     the loading's reference state is taken after it.
 #pragma once
 
 #include <array>
@@ -47,7 +54,7 @@ struct MembraneSettings {
   double density_kg_m3 = 0;  // of the membrane spheres (the grains', with the loading's mass scaling)
   double confining_pressure_Pa = 0;
   int pressure_parts = 8;  // bands along the height
-  bool links = false;      // elastic links between grid neighbours (bonded variant)
+  bool links = false;      // tension links around each row ring (bonded variant)
 };
 
 // Everything a state file needs to continue a run bit for bit.
@@ -55,7 +62,10 @@ struct MembraneState {
   bool placed = false;
   double radius_m = 0, mass_kg = 0, contact_modulus_Pa = 0, confining_pressure_Pa = 0;
   std::int64_t pressure_parts = 0, rows = 0;
-  std::vector<Vec3> position, velocity, force;            // force: the damped resultant of the last step
+  bool seating = false;  // settling onto the specimen before the loading's reference state
+  double pressure_fraction = 1;
+  std::vector<Vec3> position, velocity, force;  // force: the damped resultant of the last step
+  std::vector<double> height_fraction;          // s_i: z_i = z_bottom + s_i (z_top - z_bottom)
   std::vector<std::int32_t> face, part, row, column_end;  // column_end: -1 first, +1 last, 0 inside
   std::vector<std::int32_t> link_a, link_b;
   std::vector<double> link_rest_m;
@@ -94,14 +104,23 @@ class Membranes final : public Boundary {
   Vec3 part_vector_area(int face, int part) const;
   // Area of the horizontal section at mid-height, m^2.
   double mid_height_area_m2() const;
-  // The grains' push on each platen through the membrane spheres (N, along
-  // the platen's outward axis): 0 bottom, 1 top.
-  double platen_push_N(int top) const { return platen_push_[top]; }
+  // The pressure's force on each membrane sphere now (sigma_c x its part's
+  // vector area over the part's count, less the mean horizontal force per
+  // sphere: the horizontal resultant is zero to rounding), N.
+  void pressure_forces(std::vector<Vec3>& out) const;
+  const std::vector<double>& height_fractions() const { return height_fraction_; }
+  // Seating (see the header comment): the driver ends it.
+  bool seating() const { return seating_; }
+  void end_seating() { seating_ = false; }
+  // The share of sigma_c applied (the seating's hand-over from the walls: 0
+  // at placement, then 1).
+  void set_pressure_fraction(double f) { pressure_fraction_ = f; }
+  double pressure_fraction() const { return pressure_fraction_; }
   // Grains that have left the membrane tube: centre outside the polygon of
   // the membrane's inner surface at its height (the test counts them).
   std::size_t escaped_grains(const SphereStore& spheres) const;
-  // Elastic energy of links and platen contacts, kinetic energy (product form
-  // of the half-step velocities, as the grains'), J.
+  // Elastic energy of the stretched links, kinetic energy (product form of
+  // the half-step velocities, as the grains'), J.
   double own_elastic_energy() const;
   double own_kinetic_energy(double dt) const;
 
@@ -126,15 +145,15 @@ class Membranes final : public Boundary {
   // faces' mean inner surfaces in that row, summed by the trapezoid rule and
   // held constant from the first and last rows to the platens.
   double enclosed_volume_m3() const override;
-  // Lateral: the applied pressure; axial: the platens' push (grains and
-  // membrane spheres) over the current mid-height section.
+  // Lateral: the applied pressure; axial: the grains' push on the platens
+  // (the membrane spheres never touch them) over the current mid-height
+  // section.
   double mean_normal_stress_Pa(int axis) const override;
   std::array<Vec3, 2> bounds_m() const override;
 
  private:
   double platen_position(int top) const;
   double platen_velocity(int top) const;
-  double platen_previous_velocity(int top) const;
   // Rectangle between the four faces' mean inner surfaces in each row, and
   // the row's mean height, sorted by height.
   struct Slice {
@@ -142,6 +161,7 @@ class Membranes final : public Boundary {
   };
   std::vector<Slice> slices() const;
   void index_parts();  // part_count_, part_spheres_ from face_ and part_
+  double platen_next_position(int top, double dt) const;
 
   mutable const WallBox* box_ = nullptr;
   bool placed_ = false;
@@ -150,7 +170,9 @@ class Membranes final : public Boundary {
   // Per membrane sphere.
   std::vector<Vec3> position_, velocity_, force_;
   std::vector<std::int32_t> face_, part_, row_, column_end_;
-  std::vector<std::uint8_t> clamped_;  // bottom and top rows: held by their platen
+  std::vector<double> height_fraction_;  // s_i, fixed at placement
+  bool seating_ = false;
+  double pressure_fraction_ = 1;
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;
@@ -166,10 +188,11 @@ class Membranes final : public Boundary {
   std::vector<std::int32_t> sphere_offset_;
   std::vector<Vec3> position_at_build_;
   bool built_ = false;
-  // Platen contacts of the last step, per sphere (N, + pushes the sphere away
-  // from the platen), and the push on each platen.
-  std::vector<double> platen_force_bottom_, platen_force_top_;
-  std::array<double, 2> platen_push_{};
+  // Scratch of control(), kept to avoid allocations in the step: per sphere,
+  // the force of grains and links, the pressure's, the work terms.
+  std::vector<Vec3> contact_force_, pressure_force_;
+  std::vector<double> work_, damping_work_;
+  mutable std::vector<Vec3> part_force_;
 };
 
 }  // namespace triax

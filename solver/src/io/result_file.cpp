@@ -39,6 +39,8 @@ void write_membrane_state(hid_t parent, const MembraneState& m) {
   h5::write_attribute(g.id(), "confining_pressure_Pa", m.confining_pressure_Pa);
   h5::write_attribute(g.id(), "pressure_parts", m.pressure_parts);
   h5::write_attribute(g.id(), "rows", m.rows);
+  h5::write_attribute(g.id(), "seating", std::int64_t{m.seating ? 1 : 0});
+  h5::write_attribute(g.id(), "pressure_fraction", m.pressure_fraction);
   h5::write_vectors(g.id(), "position", m.position, "m");
   h5::write_vectors(g.id(), "velocity", m.velocity, "m/s");
   h5::write_vectors(g.id(), "force", m.force, "N");
@@ -50,6 +52,7 @@ void write_membrane_state(hid_t parent, const MembraneState& m) {
   h5::write_matrix(g.id(), "link_a", ints(m.link_a), 1);
   h5::write_matrix(g.id(), "link_b", ints(m.link_b), 1);
   h5::write_series(g.id(), "link_rest", m.link_rest_m, "m");
+  h5::write_series(g.id(), "height_fraction", m.height_fraction, "1");
 }
 
 MembraneState read_membrane_state(hid_t parent) {
@@ -76,9 +79,15 @@ MembraneState read_membrane_state(hid_t parent) {
   m.link_a = ints("link_a");
   m.link_b = ints("link_b");
   m.link_rest_m = h5::read_doubles(g.id(), "link_rest");
+  // Older state files (clamped membranes) have neither: seated, and the
+  // fractions from the heights (Membranes::restore).
+  if (H5Aexists(g.id(), "seating") > 0) m.seating = h5::read_int_attribute(g.id(), "seating") != 0;
+  if (H5Aexists(g.id(), "pressure_fraction") > 0) m.pressure_fraction = h5::read_double_attribute(g.id(), "pressure_fraction");
+  if (h5::exists(g.id(), "height_fraction")) m.height_fraction = h5::read_doubles(g.id(), "height_fraction");
   const std::size_t n = m.position.size();
   if (m.velocity.size() != n || m.force.size() != n || m.face.size() != n || m.part.size() != n || m.row.size() != n ||
       m.column_end.size() != n || m.link_a.size() != m.link_b.size() || m.link_rest_m.size() != m.link_a.size() ||
+      (!m.height_fraction.empty() && m.height_fraction.size() != n) ||
       m.pressure_parts < 1 || m.rows < 2 || !(m.mass_kg > 0))
     throw SceneError("/state/membranes: the arrays do not match (damaged state file)");
   for (std::size_t i = 0; i < n; ++i)

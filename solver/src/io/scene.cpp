@@ -203,7 +203,8 @@ const std::vector<KeySpec>& scene_schema() {
        "8",
        1,
        100,
-       "bands along the height, each receiving sigma_c x its current area (the paper: 8)",
+       "bands along the height, each receiving sigma_c x its current area (the paper: 8); at most one per row of "
+       "membrane spheres",
        {}},
       {"membranes.links",
        KeyType::boolean,
@@ -211,7 +212,8 @@ const std::vector<KeySpec>& scene_schema() {
        "true",
        0,
        0,
-       "elastic links between grid neighbours (bonded membrane); false: free spheres",
+       "bonded membrane: each row a closed ring of tension-only links (neighbours along it, and across each corner) "
+       "that also resist a kink normal to the face; no links between rows; false: free spheres",
        {}},
       real("output.interval_strain", "1", "0.001", 0, 0.1, "eps1 between rows of /series during loading", true),
       real("output.preparation_interval_s", "s", "0.002", 0, 10,

@@ -13,6 +13,12 @@ namespace {
 constexpr int kWallsZ[2] = {wall_index(WallId::z_min), wall_index(WallId::z_max)};
 constexpr std::int64_t kSettleCheckInterval = 200;  // steps between settle checks
 constexpr int kFluctuationSteps = 50;               // fig. 8: displacement over n = 50 steps
+// The membranes' seating ends at rest or after this many p-wave crossings
+// (a bound: a membrane that keeps creeping into the surface must not hold
+// the test forever), and lasts at least kSeatingMinCrossings.
+constexpr double kSeatingMaxCrossings = 60, kSeatingMinCrossings = 3;
+// The walls hand the pressure over to the membranes in this many crossings.
+constexpr double kHandoverCrossings = 20;
 }  // namespace
 
 // The stages of the test, in order. Adding a stage: a TestStage value, an
@@ -119,12 +125,8 @@ void TriaxialDriver::enter_loading() {
   begin_stage(TestStage::loading);
   sim_.scale_density(scene_.loading_density_scaling / scene_.preparation_density_scaling);
   sim_.set_time_step_safety_factor(scene_.loading_time_step_safety_factor);
-  height0_ = axial_length();
-  volume0_ = specimen_volume();
-  loading_void_ratio_ = void_ratio();
   strain_control_platens();
   set_loading_servo();
-  set_platen_speed(scene_.loading_speed_m_s);
   if (scene_.lateral_boundary == "membranes") {
     // The membranes take the lateral walls' place on the box as it is now.
     const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
@@ -137,8 +139,29 @@ void TriaxialDriver::enter_loading() {
     m.pressure_parts = scene_.membrane_pressure_parts;
     m.links = scene_.membrane_links;
     sim_.place_membranes(m);
+    // Seating (seating_step): the walls hand sigma_c over, the membrane sinks
+    // into the surface voids, the platens held at sigma_c; the reference state (eps1 = epsv = 0, e0, V0) is
+    // taken when it is at rest (start_loading_reference, from loading_step).
+    // height0 is set already, so a state saved meanwhile restores with the
+    // loading's masses; the rows start with the reference.
+    set_platen_speed(0);
+    for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::stress;  // at sigma_c, set in seating_step
+    set_seating_servo();
+    height0_ = axial_length();
     volume0_ = specimen_volume();
+    loading_void_ratio_ = void_ratio();
+    settle_since_step_ = sim_.step_count();
+    return;
   }
+  start_loading_reference();
+}
+
+// The loading's reference state and its first row; the platens start.
+void TriaxialDriver::start_loading_reference() {
+  height0_ = axial_length();
+  volume0_ = specimen_volume();
+  loading_void_ratio_ = void_ratio();
+  set_platen_speed(scene_.loading_speed_m_s);
   strain_path_ = 0;
   last_eps1_ = 0;
   loading_start_row_ = static_cast<std::int64_t>(series_.rows());
@@ -190,9 +213,47 @@ TestStage TriaxialDriver::leave_compression() {
   return stop_after_preparation_ ? TestStage::done : TestStage::friction_switch;
 }
 
+// Stage 2 with membranes, before the reference state: the seating. The
+// lateral walls hand sigma_c over to the membranes linearly (targets
+// sigma_c (1 - f), membranes f sigma_c), so the skeleton is never left
+// unconfined while the soft membrane indents; then the walls retire and the
+// membrane settles into the surface voids until at rest (E_kin below
+// settle_kinetic_ratio E_el) or for at most kSeatingMaxCrossings.
+void TriaxialDriver::seating_step() {
+  const double elapsed = (sim_.step_count() - settle_since_step_) * sim_.time_step();
+  const double crossings = elapsed / wave_crossing_s();
+  Membranes& m = sim_.membranes();
+  // The platens held at sigma_c over the membrane's mid-height section (the
+  // servo divides by the box's section).
+  for (int w : kWallsZ)
+    sim_.walls.wall[w].target_stress_Pa = scene_.confining_pressure_Pa * m.mid_height_area_m2() / sim_.walls.area(w);
+  if (sim_.walls.wall[0].control != WallControl::retired) {
+    const double f = std::min(1.0, crossings / kHandoverCrossings);
+    m.set_pressure_fraction(f);
+    for (int w = 0; w < kWallCount; ++w)
+      if (wall_axis(w) != 2) sim_.walls.wall[w].target_stress_Pa = (1 - f) * scene_.confining_pressure_Pa;
+    if (f >= 1) sim_.retire_lateral_walls();
+    return;
+  }
+  if ((sim_.step_count() - settle_since_step_) % kSettleCheckInterval != 0) return;
+  const EnergySnapshot e = sim_.energy_state();
+  const bool at_rest = crossings > kHandoverCrossings + kSeatingMinCrossings &&
+                       e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
+  if (at_rest || crossings > kSeatingMaxCrossings) {
+    m.end_seating();
+    for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
+    set_loading_servo();
+    start_loading_reference();
+  }
+}
+
 // Stage 2, after every step: the strain path, rows every
 // output.interval_strain of it, snapshots, the unload-reload cycle.
 void TriaxialDriver::loading_step() {
+  if (sim_.membranes().placed() && sim_.membranes().seating()) {
+    seating_step();
+    return;
+  }
   const double e1 = eps1();
   strain_path_ += std::abs(e1 - last_eps1_);
   last_eps1_ = e1;
@@ -218,6 +279,7 @@ void TriaxialDriver::loading_step() {
 }
 
 bool TriaxialDriver::loading_done() {
+  if (sim_.membranes().placed() && sim_.membranes().seating()) return false;
   return unload_phase_ != 1 && eps1() >= scene_.target_strain && fluctuation_end_step_ < 0;
 }
 
@@ -345,6 +407,14 @@ void TriaxialDriver::set_platen_speed(double shortening_speed) {
 void TriaxialDriver::set_preparation_servo() {
   sim_.walls.servo.gain = scene_.servo_gain;
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
+}
+
+// The seating's walls (lateral ones handing over, platens at sigma_c) move
+// at the preparation's speed cap: the loading's scales with a loading
+// speed that may be tiny.
+void TriaxialDriver::set_seating_servo() {
+  sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
+  sim_.walls.servo.gain = scene_.loading_servo_gain;
 }
 
 void TriaxialDriver::set_loading_servo() {
@@ -567,7 +637,10 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
         column.values = saved.values;
   }
   snapshots_ = snapshots;
-  if (stage_ == TestStage::loading) set_loading_servo();
+  if (stage_ == TestStage::loading) {
+    set_loading_servo();
+    if (sim_.membranes().placed() && sim_.membranes().seating()) set_seating_servo();
+  }
 }
 
 void TriaxialDriver::restore_prepared(const SimulationState& st, const DriverState& d) {

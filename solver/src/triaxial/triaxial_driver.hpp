@@ -175,9 +175,11 @@ class TriaxialDriver {
   void enter_compression();
   void enter_friction_switch();
   void enter_loading();
+  void start_loading_reference();  // after the membranes' seating, or at once with rigid walls
   void enter_done();
   void preparation_step();
   void loading_step();
+  void seating_step();  // the membranes' seating (loading stage, before the reference state)
   bool preparation_settled();
   bool loading_done();
   TestStage leave_compression();
@@ -217,6 +219,7 @@ class TriaxialDriver {
   void set_platen_speed(double shortening_speed);
   void set_preparation_servo();  // servo gain and speed cap of stage 0 (and 1)
   void set_loading_servo();      // of the lateral walls during loading
+  void set_seating_servo();      // of the walls during the membranes' seating
 
   TriaxialScene scene_;
   Simulation sim_;
