@@ -573,9 +573,11 @@ std::string Membranes::overlap_violation(const SphereStore& spheres, const AnyCo
     if (!active_[q]) continue;
     const double rg = spheres.radius[grain_[q]];
     const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
-    // Twice the grains' fraction: at 0.01 of their stiffness a membrane contact
-    // under sigma_c alone overlaps a smallest grain by about half its radius.
-    if (normal_force_[q] / k > 2 * max_overlap_fraction * std::min(rg, radius_))
+    // Of the membrane sphere's radius, twice the grains' fraction: at 0.01 of
+    // their stiffness one membrane sphere's share of sigma_c alone overlaps a
+    // smallest grain by half to two thirds of the grain's radius (the paper's
+    // SM grains: 0.84 mm of 1.25 mm), more where two spheres press one grain.
+    if (normal_force_[q] / k > 2 * max_overlap_fraction * radius_)
       return "body " + std::to_string(grain_[q]) + " penetrates membrane sphere " + std::to_string(sphere_[q]) +
              " beyond the overlap limit";
   }
