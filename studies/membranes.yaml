@@ -6,4 +6,6 @@ requires: membranes
 cases:
   rigid: {}
   membranes: {walls: {lateral: membranes}}
-smoke: [membranes]
+# The rigid case is the SM base case (the smoke run is a copy of it); both
+# cases share one prepared specimen (membranes.* does not shape it).
+smoke: [rigid, membranes]

@@ -8,6 +8,11 @@ length_factor: 0.5        # grain diameters, grid spacing and specimen edge
 side_factor: 0.3          # specimen edge once more
 speed_factor: 20          # loading speed
 target_strain: 0.10
+# The smoke SM specimen is 6 d50 tall: its membrane has 7 rows of spheres, too
+# few for the paper's 8 pressure parts (at most one part per row); 4 parts
+# of 1-2 rows each.
+case_scene:
+  membranes/membranes: {membranes: {pressure_parts: 4}}
 scene:                    # scene keys set for every run of this scale
   # A specimen 6 d50 wide cannot reach the paper's bulk e0 (see solver/README.md):
   # the smoke prepares with the case's fixed friction instead of the search.

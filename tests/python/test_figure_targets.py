@@ -7,6 +7,7 @@ import subprocess
 import yaml
 
 from cli_helpers import REPO
+from make_scene import MISSING_FEATURES
 
 SNAKEMAKE = REPO / ".venv" / "bin" / "snakemake"
 FIGURES = [f"fig{n:02d}" for n in range(1, 29)] + ["table1"]
@@ -67,8 +68,8 @@ def test_dry_run_of_all_lists_every_runnable_case_at_each_scale(workflow_dir):
             study = yaml.safe_load(path.read_text())
             if study.get("paper", True) is False:
                 continue  # `convergence` has its own target (tests/python/test_convergence.py)
-            if study.get("requires"):
-                continue  # membranes: listed, not runnable yet (test_workflow checks the message)
+            if study.get("requires") in MISSING_FEATURES:
+                continue  # a study the solver cannot run yet (test_workflow checks the message)
             cases = study["smoke"] if scale == "smoke" else list(study["cases"])
             for case in cases:
                 assert f"results/{scale}/{path.stem}/{case}/result.h5" in r.stdout, (scale, path.stem, case)

@@ -1,7 +1,7 @@
 """Figures 15-28 (shape mixtures, spheres with contact moments, membranes):
 each script's main() writes a non-empty PNG and PDF from the smoke results of
-its studies (synthetic membrane results for figures 26-28, which the solver
-cannot run yet), and its make_figure() plots the data it should: the HDF5
+its studies (figures 26-28 also from synthetic membrane results, whose
+corner cases the smoke run may not have), and its make_figure() plots the data it should: the HDF5
 curves, grading curves ending at 0 % and 100 %, the void-ratio map std, the
 energies without the rolling parts, the membrane drawn or left out."""
 
@@ -29,6 +29,9 @@ SCRIPTS = {
     "fig23_specimen_size": ["specimen_size"],
     "fig24_sm_energies": ["realisations", "grain_range", "mean_grain_size", "specimen_size"],
     "fig25_wall_roughness": ["wall_roughness"],
+    "fig26_membranes": ["membranes"],
+    "fig27_membrane_coordination": ["membranes"],
+    "fig28_membrane_specimen": ["membranes"],
 }
 MEMBRANE_SCRIPTS = ["fig26_membranes", "fig27_membrane_coordination", "fig28_membrane_specimen"]
 

@@ -9,9 +9,9 @@ import yaml
 from cli_helpers import REPO
 from make_scene import MISSING_FEATURES, compose
 
-# Distinct scenes the smoke set simulates (the membranes study, which the
-# solver cannot run yet, left out): 13 since 2026-12-18; adding a copy keeps it.
-SMOKE_SIMULATIONS = 13
+# Distinct scenes the smoke set simulates: 13 since 2026-12-18, 14 with the
+# membranes case (2026-12-20; its rigid case is a copy); adding a copy keeps it.
+SMOKE_SIMULATIONS = 14
 
 
 def studies():
@@ -20,7 +20,7 @@ def studies():
         if p.stem == "base_sets":
             continue
         s = yaml.safe_load(p.read_text())
-        if s.get("paper", True) and s.get("requires") not in MISSING_FEATURES and p.stem != "membranes":
+        if s.get("paper", True) and s.get("requires") not in MISSING_FEATURES:
             out[p.stem] = s
     return out
 

@@ -47,10 +47,18 @@ def test_dry_run_of_smoke_lists_every_runnable_case():
         assert path in r.stdout, path
 
 
-def test_study_that_needs_a_missing_feature_says_so():
-    r = snakemake("membranes", "--forceall")
-    assert r.returncode != 0
-    assert "needs flexible membranes" in r.stdout + r.stderr
+def test_study_that_needs_a_missing_feature_says_so(monkeypatch, tmp_path):
+    # No study needs a missing feature now (membranes arrived with issue #19):
+    # the refusal is checked on the membranes study with its feature marked missing.
+    import make_scene
+
+    monkeypatch.setitem(make_scene.MISSING_FEATURES, "membranes", "flexible membranes")
+    try:
+        make_scene.main(["membranes", "membranes", "smoke", "-o", str(tmp_path / "s.yaml")])
+    except SystemExit as e:
+        assert "needs flexible membranes" in str(e)
+    else:
+        raise AssertionError("make_scene composed a study whose feature is missing")
 
 
 def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):

@@ -13,8 +13,9 @@ from triaxdem.strict_yaml import load as load_yaml  # refuses duplicate keys
 
 REPO = Path(__file__).resolve().parents[2]
 
-# Study features the solver does not have yet, by the `requires:` key.
-MISSING_FEATURES = {"membranes": "flexible membranes (a later issue)"}
+# Study features the solver does not have yet, by the `requires:` key (none
+# now: flexible membranes arrived with issue #19).
+MISSING_FEATURES: dict[str, str] = {}
 
 
 def deep_merge(base: dict, over: dict) -> dict:

@@ -1,0 +1,65 @@
+"""The membranes study in the workflow (issue #19): it runs at every scale,
+its pressure parts fit the membrane's rows there (the solver refuses more
+parts than rows, naming membranes.pressure_parts), the smoke case shares the
+rigid case's specimen, and its real smoke runs feed figures 26-28."""
+
+import math
+
+import h5py
+import pytest
+
+from cli_helpers import REPO, triax
+from make_scene import MISSING_FEATURES, compose
+from triaxdem.specimen_key import specimen_id
+
+SCALES = ["smoke", "fast", "paper", "exact"]
+
+
+def membrane_rows(scene, height):
+    """Rows of membrane spheres on a specimen `height` tall, by the solver's
+    rule (Membranes::place: from a radius above the bottom platen to a radius
+    below the top, at about sqrt(3)/2 of the spacing)."""
+    spec, m = scene["specimen"], scene.get("membranes", {})
+    d50 = 0.5 * (float(spec["d_min_m"]) + float(spec["d_max_m"]))
+    radius = 0.5 * float(m.get("sphere_diameter_ratio", 1.1)) * d50
+    pitch = 0.5 * math.sqrt(3) * float(m.get("spacing_ratio", 1.0)) * d50
+    return max(2, round((height - 2 * radius) / pitch) + 1)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_membrane_parts_fit_the_rows_at_every_scale(scale):
+    assert "membranes" not in MISSING_FEATURES
+    scene = compose("membranes", "membranes", scale)
+    assert scene["walls"]["lateral"] == "membranes"
+    parts = int(scene.get("membranes", {}).get("pressure_parts", 8))
+    # The prepared specimen is about the side tall (taller when loose): 90 % of it leaves room.
+    assert parts <= membrane_rows(scene, 0.9 * float(scene["specimen"]["side_m"])), (scale, parts)
+
+
+def test_the_smoke_case_shares_the_rigid_case_specimen():
+    rigid, membranes = compose("membranes", "rigid", "smoke"), compose("membranes", "membranes", "smoke")
+    assert specimen_id(rigid) == specimen_id(membranes)
+    assert membranes["membranes"]["pressure_parts"] == 4  # 7 rows at this size
+
+
+def test_too_many_parts_is_refused_naming_the_key(tmp_path):
+    scene = (REPO / "tests/data/tiny.yaml").read_text()
+    scene += "walls: {lateral: membranes}\nmembranes: {pressure_parts: 20}\n"
+    p = tmp_path / "parts.yaml"
+    p.write_text(scene)
+    r = triax("run", p, "-o", tmp_path / "x.h5", "--threads", "1", "-q")
+    assert r.returncode != 0
+    assert "membranes.pressure_parts" in r.stderr and "rows" in r.stderr, r.stderr[-500:]
+
+
+def test_smoke_membrane_run_has_the_seated_reference_and_the_membrane(smoke_outputs):
+    """The smoke run starts its series at the seated membrane (eps1 = epsv = 0,
+    sigma1 = sigma_c from the platen servo) and its snapshots carry the grid."""
+    path = smoke_outputs / "membranes" / "membranes" / "result.h5"
+    with h5py.File(path) as f:
+        start = int(f.attrs["loading_start_row"])
+        s = f["series"]
+        assert s["eps1"][start] == 0 and s["epsv"][start] == 0
+        assert abs(s["sigma1"][start] - 2e5) < 0.05 * 2e5
+        last = sorted(f["snapshots"], key=int)[-1]
+        assert f["snapshots"][last]["membrane_nodes"].shape[1] == 3
