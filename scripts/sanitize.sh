@@ -36,12 +36,13 @@ export ASAN_OPTIONS=abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMP_WAIT_POLICY=PASSIVE
 
-# The six slowest tests (68 % of the suite's 26 s in Release, some 35x that
-# here) run in the Release suite only: they step the same loops longer
-# (damping and energy ledgers, the skin and thread-count determinism, a
-# momentum check, a membrane specimen loaded to 15 %) than the shorter tests
-# that run here do (the membranes' energy balance among them).
-gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:EnergyBalance.CompressedPackingClosesWithinOnePerMille:Determinism.ResultsDoNotDependOnTheSkin:Momentum.WallFreeCloudConservesLinearMomentum:Determinism.ResultsDoNotDependOnTheThreadCount:Membranes.LoadedToFifteenPercentNoGrainEscapes}
+# The seven slowest tests (68 % of the suite's 26 s in Release before the
+# membranes' isotropic test joined, some 35x that here) run in the Release
+# suite only: they step the same loops longer (damping and energy ledgers,
+# the skin and thread-count determinism, a momentum check, a membrane
+# specimen loaded to 15 % and one held isotropic) than the shorter tests that
+# run here do (the membranes' energy balance and resume among them).
+gtest_filter=${TRIAX_SANITIZE_GTEST_FILTER:--Damping.RemovedEnergyEqualsDampingDissipation:EnergyBalance.CompressedPackingClosesWithinOnePerMille:Determinism.ResultsDoNotDependOnTheSkin:Momentum.WallFreeCloudConservesLinearMomentum:Determinism.ResultsDoNotDependOnTheThreadCount:Membranes.LoadedToFifteenPercentNoGrainEscapes:Membranes.AnIsotropicStateHoldsSigma}
 echo "sanitize: 1/3 triax_tests ($gtest_filter), in $(nproc) shards side by side"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
