@@ -4,8 +4,8 @@ angle phi and (C) epsilon_v against epsilon_1; curve a membranes, curve b
 rigid walls. Each legend entry gives the run's phi_max and psi beside the
 paper's; in (B) dashed and dotted lines in the case's colour mark the paper's
 phi_max and phi_cr. The paper's experimental curve c is not drawn (the paper
-gives no table of it). The solver has no membranes yet, so this script is
-tested on synthetic result files."""
+gives no table of it). The membrane run starts at the seated membrane
+(solver/README.md): its eps_v excludes the seating."""
 
 import sm_panels
 import style

@@ -1,7 +1,7 @@
 """Figure 27: coordination number (grain-grain contacts per grain) against
 epsilon_1 with flexible membranes (curve a) and rigid lateral walls (curve b)
-(SM spheres with contact moments; study membranes). The solver has no
-membranes yet, so this script is tested on synthetic result files."""
+(SM spheres with contact moments; study membranes), from the start of the
+loading (for the membranes: once seated)."""
 
 import sm_panels
 import style

@@ -6,8 +6,8 @@ coloured by height; the membrane as its triangles (datasets
 /snapshots/<k>/membrane_nodes, membrane_faces and optional membrane_side,
 described in figures/sm_panels.py). A result without membrane datasets is
 drawn from its grains alone. Study membranes, case membranes (or else the
-first run given). The solver has no membranes yet, so this script is tested
-on synthetic result files."""
+first run given). The membrane is drawn through its spheres' centres, a
+sphere radius outside the surface the grains touch."""
 
 import sm_panels
 import style

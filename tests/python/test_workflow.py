@@ -79,11 +79,11 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
             if script.stem[:5] in (yaml.safe_load(p.read_text()) or {}).get("figures", [])
         ]
         if not set(feeding) & runnable_studies:
-            continue  # membranes (figures 26-28): their scripts are tested on synthetic data
+            continue  # a figure none of whose studies runs yet (none since the membranes, #19)
         for ext in ("png", "pdf"):
             assert (REPO / f"results/smoke/figures/{script.stem}.{ext}").stat().st_size > 1000, script.stem
         drawn += 1
-    assert drawn >= 24, drawn
+    assert drawn >= 27, drawn
     for ext in ("png", "pdf", "csv"):
         assert (REPO / f"results/smoke/tables/table2_study_results.{ext}").stat().st_size > 100
     # The report page lists every run and shows every figure.
