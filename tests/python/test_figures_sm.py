@@ -337,3 +337,16 @@ def test_specimen_picture_with_and_without_the_front_membrane(membrane_runs, tmp
     fig3 = mod.make_figure([str(bare["membranes"])])
     assert [_membrane_faces(ax) for ax in fig3.axes[:2]] == [0, 0]
     assert any("no membrane data" in t.get_text() for t in fig3.texts)
+
+
+def test_smoke_membrane_run_has_the_seated_reference_and_the_membrane(smoke_outputs):
+    """The smoke run starts its series at the seated membrane (eps1 = epsv = 0,
+    sigma1 = sigma_c from the platen servo) and its snapshots carry the grid."""
+    path = smoke_outputs / "membranes" / "membranes" / "result.h5"
+    with h5py.File(path) as f:
+        start = int(f.attrs["loading_start_row"])
+        s = f["series"]
+        assert s["eps1"][start] == 0 and s["epsv"][start] == 0
+        assert abs(s["sigma1"][start] - 2e5) < 0.05 * 2e5
+        last = sorted(f["snapshots"], key=int)[-1]
+        assert f["snapshots"][last]["membrane_nodes"].shape[1] == 3

@@ -1,11 +1,11 @@
 """The membranes study in the workflow (issue #19): it runs at every scale,
 its pressure parts fit the membrane's rows there (the solver refuses more
 parts than rows, naming membranes.pressure_parts), the smoke case shares the
-rigid case's specimen, and its real smoke runs feed figures 26-28."""
+rigid case's specimen (its smoke run: tests/python/test_figures_sm.py, with
+the tests that read the smoke results)."""
 
 import math
 
-import h5py
 import pytest
 
 from cli_helpers import REPO, triax
@@ -50,16 +50,3 @@ def test_too_many_parts_is_refused_naming_the_key(tmp_path):
     r = triax("run", p, "-o", tmp_path / "x.h5", "--threads", "1", "-q")
     assert r.returncode != 0
     assert "membranes.pressure_parts" in r.stderr and "rows" in r.stderr, r.stderr[-500:]
-
-
-def test_smoke_membrane_run_has_the_seated_reference_and_the_membrane(smoke_outputs):
-    """The smoke run starts its series at the seated membrane (eps1 = epsv = 0,
-    sigma1 = sigma_c from the platen servo) and its snapshots carry the grid."""
-    path = smoke_outputs / "membranes" / "membranes" / "result.h5"
-    with h5py.File(path) as f:
-        start = int(f.attrs["loading_start_row"])
-        s = f["series"]
-        assert s["eps1"][start] == 0 and s["epsv"][start] == 0
-        assert abs(s["sigma1"][start] - 2e5) < 0.05 * 2e5
-        last = sorted(f["snapshots"], key=int)[-1]
-        assert f["snapshots"][last]["membrane_nodes"].shape[1] == 3

@@ -443,7 +443,8 @@ void Membranes::pressure_forces(std::vector<Vec3>& out) const {
   part_force_.resize(kFaces * parts_);
   for (int f = 0; f < kFaces; ++f)
     for (int p = 0; p < parts_; ++p)
-      part_force_[f * parts_ + p] = pressure_fraction_ * pressure_ * part_vector_area(f, p) / part_count_[f * parts_ + p];
+      part_force_[f * parts_ + p] =
+          pressure_fraction_ * pressure_ * part_vector_area(f, p) / part_count_[f * parts_ + p];
   out.resize(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = part_force_[face_[i] * parts_ + part_[i]];
   // The part areas do not close exactly (their edges are estimates): take

@@ -64,8 +64,8 @@ struct MembraneState {
   std::int64_t pressure_parts = 0, rows = 0;
   bool seating = false;  // settling onto the specimen before the loading's reference state
   double pressure_fraction = 1;
-  std::vector<Vec3> position, velocity, force;  // force: the damped resultant of the last step
-  std::vector<double> height_fraction;          // s_i: z_i = z_bottom + s_i (z_top - z_bottom)
+  std::vector<Vec3> position, velocity, force;            // force: the damped resultant of the last step
+  std::vector<double> height_fraction;                    // s_i: z_i = z_bottom + s_i (z_top - z_bottom)
   std::vector<std::int32_t> face, part, row, column_end;  // column_end: -1 first, +1 last, 0 inside
   std::vector<std::int32_t> link_a, link_b;
   std::vector<double> link_rest_m;

@@ -82,13 +82,14 @@ MembraneState read_membrane_state(hid_t parent) {
   // Older state files (clamped membranes) have neither: seated, and the
   // fractions from the heights (Membranes::restore).
   if (H5Aexists(g.id(), "seating") > 0) m.seating = h5::read_int_attribute(g.id(), "seating") != 0;
-  if (H5Aexists(g.id(), "pressure_fraction") > 0) m.pressure_fraction = h5::read_double_attribute(g.id(), "pressure_fraction");
+  if (H5Aexists(g.id(), "pressure_fraction") > 0)
+    m.pressure_fraction = h5::read_double_attribute(g.id(), "pressure_fraction");
   if (h5::exists(g.id(), "height_fraction")) m.height_fraction = h5::read_doubles(g.id(), "height_fraction");
   const std::size_t n = m.position.size();
   if (m.velocity.size() != n || m.force.size() != n || m.face.size() != n || m.part.size() != n || m.row.size() != n ||
       m.column_end.size() != n || m.link_a.size() != m.link_b.size() || m.link_rest_m.size() != m.link_a.size() ||
-      (!m.height_fraction.empty() && m.height_fraction.size() != n) ||
-      m.pressure_parts < 1 || m.rows < 2 || !(m.mass_kg > 0))
+      (!m.height_fraction.empty() && m.height_fraction.size() != n) || m.pressure_parts < 1 || m.rows < 2 ||
+      !(m.mass_kg > 0))
     throw SceneError("/state/membranes: the arrays do not match (damaged state file)");
   for (std::size_t i = 0; i < n; ++i)
     if (m.face[i] < 0 || m.face[i] > 3 || m.part[i] < 0 || m.part[i] >= m.pressure_parts || m.row[i] < 0 ||

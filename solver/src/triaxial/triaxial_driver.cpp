@@ -237,8 +237,8 @@ void TriaxialDriver::seating_step() {
   }
   if ((sim_.step_count() - settle_since_step_) % kSettleCheckInterval != 0) return;
   const EnergySnapshot e = sim_.energy_state();
-  const bool at_rest = crossings > kHandoverCrossings + kSeatingMinCrossings &&
-                       e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
+  const bool at_rest =
+      crossings > kHandoverCrossings + kSeatingMinCrossings && e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
   if (at_rest || crossings > kSeatingMaxCrossings) {
     m.end_seating();
     for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
