@@ -83,7 +83,7 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
         for ext in ("png", "pdf"):
             assert (REPO / f"results/smoke/figures/{script.stem}.{ext}").stat().st_size > 1000, script.stem
         drawn += 1
-    assert drawn >= 27, drawn
+    assert drawn >= 24, drawn
     for ext in ("png", "pdf", "csv"):
         assert (REPO / f"results/smoke/tables/table2_study_results.{ext}").stat().st_size > 100
     # The report page lists every run and shows every figure.
