@@ -1,7 +1,7 @@
 """Figures 15-28 (shape mixtures, spheres with contact moments, membranes):
 each script's main() writes a non-empty PNG and PDF from the smoke results of
-its studies (synthetic membrane results for figures 26-28, which the solver
-cannot run yet), and its make_figure() plots the data it should: the HDF5
+its studies (figures 26-28 also from synthetic membrane results, whose
+corner cases the smoke run may not have), and its make_figure() plots the data it should: the HDF5
 curves, grading curves ending at 0 % and 100 %, the void-ratio map std, the
 energies without the rolling parts, the membrane drawn or left out."""
 
@@ -29,6 +29,9 @@ SCRIPTS = {
     "fig23_specimen_size": ["specimen_size"],
     "fig24_sm_energies": ["realisations", "grain_range", "mean_grain_size", "specimen_size"],
     "fig25_wall_roughness": ["wall_roughness"],
+    "fig26_membranes": ["membranes"],
+    "fig27_membrane_coordination": ["membranes"],
+    "fig28_membrane_specimen": ["membranes"],
 }
 MEMBRANE_SCRIPTS = ["fig26_membranes", "fig27_membrane_coordination", "fig28_membrane_specimen"]
 
@@ -334,3 +337,16 @@ def test_specimen_picture_with_and_without_the_front_membrane(membrane_runs, tmp
     fig3 = mod.make_figure([str(bare["membranes"])])
     assert [_membrane_faces(ax) for ax in fig3.axes[:2]] == [0, 0]
     assert any("no membrane data" in t.get_text() for t in fig3.texts)
+
+
+def test_smoke_membrane_run_has_the_seated_reference_and_the_membrane(smoke_outputs):
+    """The smoke run starts its series at the seated membrane (eps1 = epsv = 0,
+    sigma1 = sigma_c from the platen servo) and its snapshots carry the grid."""
+    path = smoke_outputs / "membranes" / "membranes" / "result.h5"
+    with h5py.File(path) as f:
+        start = int(f.attrs["loading_start_row"])
+        s = f["series"]
+        assert s["eps1"][start] == 0 and s["epsv"][start] == 0
+        assert abs(s["sigma1"][start] - 2e5) < 0.05 * 2e5
+        last = sorted(f["snapshots"], key=int)[-1]
+        assert f["snapshots"][last]["membrane_nodes"].shape[1] == 3
