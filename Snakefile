@@ -80,7 +80,9 @@ rule cost:
         triax=config["triax"],
         scale=config["scale"],
         threads=config["threads_per_run"],
-        cores=workflow.cores,
+        cores=lambda w: workflow.cores,  # at job time: a --report or lint run gives no --cores
+    log:
+        f"results/{config['scale']}/cost.log",
     shell:
         "{params.python} -m triaxdem.cost --triax {params.triax} estimate --scale {params.scale}"
-        " --cores {params.cores} --threads-per-run {params.threads}"
+        " --cores {params.cores} --threads-per-run {params.threads} 2>&1 | tee {log}"

@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from triaxdem import analysis, results
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "python"))
-from triaxdem import analysis, results  # noqa: E402
 
 
 def metrics(path):

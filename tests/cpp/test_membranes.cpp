@@ -305,7 +305,7 @@ LoadedRun load_with_membranes(bool links, double target) {
   };
   Vec3 c0 = Vec3::Zero();
   bool loading_seen = false;
-  while (d.advance(500)) {
+  while (d.advance(100)) {
     if (d.stage() != TestStage::loading) continue;
     const Simulation& sim = d.simulation();
     if (!loading_seen) {  // the balance over the loading stage, seating included
@@ -329,7 +329,7 @@ TEST(Membranes, EnergyBalanceClosesBelowOnePercentWithMembranes) {
   const LoadedRun r = load_with_membranes(default_links(), 0.03);
   std::printf("membranes to 3 %%: %zu rows, worst closure %.2e, centre drift %.2e m\n", r.rows, r.worst_closure,
               r.worst_drift);
-  EXPECT_GT(r.rows, 20u);  // rows seen between advance() calls of 500 steps
+  EXPECT_GT(r.rows, 20u);  // rows seen between advance() calls of 100 steps
   EXPECT_LT(r.worst_closure, 0.01);
 }
 

@@ -105,7 +105,7 @@ def test_plan_runs_each_scene_once_and_shares_specimens():
     specimens, runs = cost.plan("smoke")
     names = [j.name for j in runs] + [c for j in runs for c in j.copies]
     assert len(names) == len(set(names))
-    assert "void_ratio/dense" in names and "membranes/rigid" not in names  # membranes: not runnable yet
+    assert "void_ratio/dense" in names and "membranes/membranes" in names
     assert {j.specimen for j in runs} == {j.name for j in specimens}
     assert sum(len(j.copies) for j in runs) > 0
 

@@ -109,6 +109,7 @@ def test_write_refuses_a_missing_file(tmp_path):
 def test_sigterm_to_the_wrapper_checkpoints_the_job_and_a_rerun_resumes_to_the_same_bits(tmp_path):
     scene = yaml.safe_load(TINY_SCENE.read_text())
     scene["loading"]["target_strain"] = 0.15  # long enough to be stopped in the middle
+    scene.setdefault("numerics", {})["time_step_safety_factor"] = 0.3  # whatever the default
     (tmp_path / "long.yaml").write_text(yaml.safe_dump(scene))
     (tmp_path / "Snakefile").write_text(
         "rule run:\n"
