@@ -3,6 +3,8 @@
 
 #include <gsl/gsl_rng.h>
 
+#include <string>
+
 #include "preparation/grid_generator.hpp"
 #include "simulation.hpp"
 
@@ -13,6 +15,18 @@ inline void walls_far_away(Simulation& sim) {
     sim.walls.wall[w].position_m = wall_is_min(w) ? -10.0 : 10.0;
     sim.walls.wall[w].control = WallControl::fixed;
   }
+}
+
+// The first lines of tests/data/tiny.yaml as scene text (a 1.5 cm cube of
+// 1.25-3.75 mm spheres with moments, prepared frictionless without a search):
+// scenes for the whole driver add their numerics, loading and output.
+inline std::string tiny_scene_head() {
+  return "seed: 5\n"
+         "material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 18,\n"
+         "           rolling_stiffness_coefficient: 0.7, rolling_limit_coefficient: 0.4}\n"
+         "specimen: {side_m: 0.015, d_min_m: 0.00125, d_max_m: 0.00375, void_ratio: 0.53}\n"
+         "preparation: {friction_angle_deg: 0, friction_search: false, wall_speed_m_s: 1.0,\n"
+         "              settle_kinetic_ratio: 1.0e-2}\n";
 }
 
 inline GrainMaterial sand_with_moments() {

@@ -190,12 +190,7 @@ TEST(Membranes, MorePressurePartsThanRowsIsRefusedNamingTheKey) {
 bool default_links() { return parse_scene("walls: {lateral: membranes}\n", "d.yaml").membrane_links; }
 
 std::string membrane_scene(bool links, double target_strain) {
-  return "seed: 5\n"
-         "material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 18,\n"
-         "           rolling_stiffness_coefficient: 0.7, rolling_limit_coefficient: 0.4}\n"
-         "specimen: {side_m: 0.015, d_min_m: 0.00125, d_max_m: 0.00375, void_ratio: 0.53}\n"
-         "preparation: {friction_angle_deg: 0, friction_search: false, wall_speed_m_s: 1.0,\n"
-         "              settle_kinetic_ratio: 1.0e-2}\n"
+  return testing::tiny_scene_head() +
          "numerics: {max_overlap_fraction: 3}\n"
          "loading: {speed_m_s: 0.2, target_strain: " +
          std::to_string(target_strain) +

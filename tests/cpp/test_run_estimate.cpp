@@ -7,21 +7,18 @@
 #include <string>
 
 #include "io/scene.hpp"
+#include "scenes.hpp"
 #include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
+using triax::testing::tiny_scene_head;
 
 namespace {
 
 // tests/data/tiny.yaml (about 200 spheres with contact moments), loaded with
 // masses x 100 at safety 0.5 (a loading time step other than the preparation's).
 std::string tiny_scene(const std::string& loading_extra) {
-  return "seed: 5\n"
-         "material: {contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 18,\n"
-         "           rolling_stiffness_coefficient: 0.7, rolling_limit_coefficient: 0.4}\n"
-         "specimen: {side_m: 0.015, d_min_m: 0.00125, d_max_m: 0.00375, void_ratio: 0.53}\n"
-         "preparation: {friction_angle_deg: 0, friction_search: false, wall_speed_m_s: 1.0,\n"
-         "              settle_kinetic_ratio: 1.0e-2}\n"
+  return tiny_scene_head() +
          "loading: {speed_m_s: 0.2, target_strain: 0.03, density_scaling: 100, time_step_safety_factor: 0.5" +
          loading_extra +
          "}\n"

@@ -39,16 +39,16 @@ class Search {
     const double target = scene_.void_ratio;
     if (journal_) {
       if (const std::optional<SearchJournal::Trial> done = journal_->finished(mu)) {
-        const std::optional<double> e = done->void_ratio;
+        const double e = done->void_ratio;
         log_.friction_deg.push_back(mu);
-        log_.void_ratio.push_back(*e);
+        log_.void_ratio.push_back(e);
         log_.steps.push_back(done->steps);
-        if (std::abs(*e - target) < best_error_) {
-          best_error_ = std::abs(*e - target);
+        if (std::abs(e - target) < best_error_) {
+          best_error_ = std::abs(e - target);
           best_journal_mu_ = mu;
           best_.reset();
         }
-        return *e - target;
+        return e - target;
       }
     }
     std::optional<TriaxialDriver> resumed;
