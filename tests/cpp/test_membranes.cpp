@@ -242,15 +242,36 @@ Vec3 stress_in_grains(const Simulation& sim) {
   return (sum - boundary) / m.enclosed_volume_m3();
 }
 
+// The membrane's own share: Love's sum over its taut ring links,
+// (1/V) sum T d (x) d / |d| (tension positive). Tension-only links ratchet:
+// grains push the row spheres along the row both ways, only the pulls are
+// resisted, so some links stay taut and the ring carries a hoop stress that
+// adds to the confinement (a real triaxial test corrects for its membrane's
+// stiffness the same way).
+Vec3 stress_in_links(const Simulation& sim) {
+  const Membranes& m = sim.membranes();
+  const MembraneState st = m.state();
+  const double k_link = st.contact_modulus_Pa * m.radius_m();
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t l = 0; l < st.link_a.size(); ++l) {
+    const Vec3 d = m.positions()[st.link_b[l]] - m.positions()[st.link_a[l]];
+    const double len = d.norm();
+    if (len > st.link_rest_m[l]) sum += k_link * (len - st.link_rest_m[l]) / len * d.cwiseProduct(d);
+  }
+  return sum / m.enclosed_volume_m3();
+}
+
 // Isotropic: the membranes seated, the platens (nearly) held. The grains
 // carry about sigma_c on all three axes (the pressure reaches them whole: no
 // clamped row takes a share) and sigma1, the grains' push on the platens, is
-// sigma_c (the membrane carries no axial load). Measured on this 6 d50
-// specimen: vertical +2 %, sigma1 +2-3 %, but lateral +10 % (x) and +13 %
-// (y), not the 2 % hoped for: the contacts sit on the membrane spheres'
-// flanks, outside the mean inner surface that defines V (the sphere tips
-// sink into the surface voids), and the rings' tension presses on the
-// corners. (The clamped membrane gave -43 %; the unbonded one collapses.)
+// sigma_c (the membrane carries no axial load). The volume is the one the
+// grains' contact surface encloses (Membranes::contact_depth_m: the grains
+// touch 0.4 mm beyond the spheres' inner tips on this specimen; measured
+// from the tips the lateral excess was +15 % instead of +10 %). Measured on
+// this 6 d50 specimen: vertical +3 %, sigma1 +4 %, lateral +8 to +10 %, not
+// the 2 % hoped for: the ring links' hoop stress is +13 % of sigma_c here
+// (printed), the ends of each row a third of its spheres. (The clamped
+// membrane gave -43 %; the unbonded one collapses.)
 TEST(Membranes, AnIsotropicStateHoldsSigma) {
   TriaxialScene scene = parse_scene(membrane_scene(default_links(), 1e-4), "iso.yaml");
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
@@ -263,15 +284,17 @@ TEST(Membranes, AnIsotropicStateHoldsSigma) {
   for (int k = 0; k < 10; ++k) {
     d.advance(1000);
     const Vec3 s = stress_in_grains(d.simulation());
-    std::printf("  grains' stress %.4g %.4g %.4g Pa, sigma1 %.4g Pa, volume %.4g m3\n", s.x(), s.y(), s.z(),
-                d.axial_stress(), d.simulation().membranes().enclosed_volume_m3());
+    const Vec3 links = stress_in_links(d.simulation());
+    std::printf("  grains' stress %.4g %.4g %.4g Pa (the links' hoop %.3g %.3g), sigma1 %.4g Pa, volume %.4g m3\n",
+                s.x(), s.y(), s.z(), links.x(), links.y(), d.axial_stress(),
+                d.simulation().membranes().enclosed_volume_m3());
     for (int a = 0; a < 3; ++a) worst[a] = std::max(worst[a], std::abs(s[a] - p) / p);
     worst_sigma1 = std::max(worst_sigma1, std::abs(d.axial_stress() - p) / p);
   }
   std::printf("isotropic: worst deviation x %.1f %%, y %.1f %%, z %.1f %%, sigma1 %.1f %%\n", 100 * worst.x(),
               100 * worst.y(), 100 * worst.z(), 100 * worst_sigma1);
-  EXPECT_LT(worst.x(), 0.2);
-  EXPECT_LT(worst.y(), 0.2);
+  EXPECT_LT(worst.x(), 0.12);
+  EXPECT_LT(worst.y(), 0.12);
   EXPECT_LT(worst.z(), 0.05);
   EXPECT_LT(worst_sigma1, 0.05);
 }

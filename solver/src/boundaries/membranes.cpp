@@ -139,6 +139,7 @@ MembraneState Membranes::state() const {
   st.rows = rows_;
   st.seating = seating_;
   st.pressure_fraction = pressure_fraction_;
+  st.contact_depth_m = contact_depth_;
   st.height_fraction = height_fraction_;
   st.position = position_;
   st.velocity = velocity_;
@@ -163,6 +164,7 @@ void Membranes::restore(const MembraneState& st) {
   rows_ = static_cast<int>(st.rows);
   seating_ = st.seating;
   pressure_fraction_ = st.pressure_fraction;
+  contact_depth_ = st.contact_depth_m;
   position_ = st.position;
   velocity_ = st.velocity;
   force_ = st.force;
@@ -186,6 +188,7 @@ void Membranes::restore(const MembraneState& st) {
   active_.clear();
   load_.clear();
   normal_force_.clear();
+  depth_.clear();
   sphere_offset_.clear();
   built_ = false;
 }
@@ -246,11 +249,11 @@ Vec3 Membranes::part_vector_area(int f, int p) const {
     if (row_[i] == row_hi) top += position_[i], ++n_top;
   }
   // The width's direction from the part's own end columns, its length the
-  // distance between the two neighbouring faces' mean inner surfaces in the
-  // same band: the section the pressure actually encloses (as the volume
-  // measures it). The part's own end spheres lag behind a face that moves
-  // in (nothing but tension-only links pulls them along): their distance
-  // overstated the width, by 10 % after seating on the test specimen.
+  // distance between the two neighbouring faces' contact surfaces (their
+  // mean inner surfaces, contact_depth_m() further out) in the same band:
+  // the section the pressure actually encloses (as the volume measures it). The part's own end spheres lag behind a
+  // face that moves in (nothing but tension-only links pulls them along): their distance overstated the width, by 10 %
+  // after seating on the test specimen.
   const int t = row_axis(f);
   double inner[2] = {0, 0};
   for (int side = 0; side < 2; ++side) {
@@ -258,7 +261,8 @@ Vec3 Membranes::part_vector_area(int f, int p) const {
     for (std::int32_t i : part_spheres_[g * parts_ + p]) inner[side] += position_[i][t] + inward(g) * radius_;
     inner[side] /= part_count_[g * parts_ + p];
   }
-  const Vec3 width = (last / n_last - first / n_first).normalized() * std::max(0.0, inner[1] - inner[0]);
+  const Vec3 width =
+      (last / n_last - first / n_first).normalized() * std::max(0.0, inner[1] - inner[0] + 2 * contact_depth_);
   Vec3 up = row_hi > row_lo ? Vec3(top / n_top - bottom / n_bottom) : Vec3(0, 0, 1);
   up /= up.z();  // unit vertical extent
   const double part_height = (platen_position(1) - platen_position(0)) / parts_;
@@ -287,7 +291,9 @@ std::vector<Membranes::Slice> Membranes::slices() const {
       m[f] = inner[j][f] / count[j][f];
       total += count[j][f];
     }
-    out[j] = {z[j] / total, std::max(0.0, m[1] - m[0]) * std::max(0.0, m[3] - m[2])};
+    // The section at the grains' contact surface (contact_depth_m() beyond the tips).
+    const double widen = 2 * contact_depth_;
+    out[j] = {z[j] / total, std::max(0.0, m[1] - m[0] + widen) * std::max(0.0, m[3] - m[2] + widen)};
   }
   std::sort(out.begin(), out.end(), [](const Slice& a, const Slice& b) { return a.z < b.z; });
   return out;
@@ -330,7 +336,7 @@ std::array<Vec3, 2> Membranes::bounds_m() const {
     ++count[face_[i]];
   }
   std::array<Vec3, 2> b;
-  for (int f = 0; f < kFaces; ++f) b[f % 2][normal_axis(f)] = inner[f] / count[f];
+  for (int f = 0; f < kFaces; ++f) b[f % 2][normal_axis(f)] = inner[f] / count[f] - inward(f) * contact_depth_;
   b[0].z() = platen_position(0);
   b[1].z() = platen_position(1);
   return b;
@@ -407,6 +413,7 @@ void Membranes::build_candidates(const SphereStore& spheres, double skin_m) {
   active_.assign(grain_.size(), 0);
   load_.assign(grain_.size(), BoundaryLoad{});
   normal_force_.assign(grain_.size(), 0.0);
+  depth_.assign(grain_.size(), 0.0);
 }
 
 void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
@@ -423,12 +430,17 @@ void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
     if (overlap <= 0) {
       active_[q] = 0;
       normal_force_[q] = 0;
+      depth_[q] = 0;
       continue;
     }
     // The linear law's normal part: Kn = Ec_membrane 2 Ra Rb / (Ra + Rb).
     const double fn = modulus * 2 * rg * r / (rg + r) * overlap;
     active_[q] = 1;
     normal_force_[q] = fn;
+    // The contact point (mid-overlap, R - U/2 from the membrane centre
+    // toward the grain) beyond the sphere's inner tip, along the outward normal.
+    const int f = face_[sphere_[q]];
+    depth_[q] = r - (r - 0.5 * overlap) * (-inward(f) * d[normal_axis(f)] / dist);
     BoundaryLoad& out = load_[q];
     out.force_on_sphere = -fn / dist * d;  // pushes the grain away from the membrane
     out.torque_on_sphere.setZero();
@@ -485,6 +497,14 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
     const double f = k_link * (position_[b][ax] - position_[a][ax]);
     contact_force_[a][ax] += f;
     contact_force_[b][ax] -= f;
+  }
+  {
+    double weighted = 0, total = 0;  // in candidate order: the same bits for any thread count
+    for (std::size_t q = 0; q < grain_.size(); ++q) {
+      weighted += normal_force_[q] * depth_[q];
+      total += normal_force_[q];
+    }
+    contact_depth_ = total > 0 ? weighted / total : 0.0;
   }
   pressure_forces(pressure_force_);
   // Horizontal: local damping as the grains', kick and drift. Vertical: the

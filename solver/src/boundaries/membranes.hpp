@@ -64,6 +64,7 @@ struct MembraneState {
   std::int64_t pressure_parts = 0, rows = 0;
   bool seating = false;  // settling onto the specimen before the loading's reference state
   double pressure_fraction = 1;
+  double contact_depth_m = 0;  // of the grains' contacts beyond the inner surface (Membranes::contact_depth_m)
   std::vector<Vec3> position, velocity, force;            // force: the damped resultant of the last step
   std::vector<double> height_fraction;                    // s_i: z_i = z_bottom + s_i (z_top - z_bottom)
   std::vector<std::int32_t> face, part, row, column_end;  // column_end: -1 first, +1 last, 0 inside
@@ -111,6 +112,14 @@ class Membranes final : public Boundary {
   const std::vector<double>& height_fractions() const { return height_fraction_; }
   // Seating (see the header comment): the driver ends it.
   bool seating() const { return seating_; }
+  // How far beyond the spheres' inner surface the grains touch the
+  // membrane: the force-weighted mean, along each face's outward normal, of
+  // the contact points' offset from their membrane sphere's inner tip. The
+  // grains sink into the hollows of the sphere grid, so the specimen's
+  // lateral surface (its volume, widths and sections; the area the pressure
+  // acts on) lies this far outside the inner surface. Zero before any
+  // contact; updated every step from that step's contacts.
+  double contact_depth_m() const { return contact_depth_; }
   void end_seating() { seating_ = false; }
   // The share of sigma_c applied (the seating's hand-over from the walls: 0
   // at placement, then 1).
@@ -173,6 +182,7 @@ class Membranes final : public Boundary {
   std::vector<double> height_fraction_;  // s_i, fixed at placement
   bool seating_ = false;
   double pressure_fraction_ = 1;
+  double contact_depth_ = 0;  // m, contact_depth_m()
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;
@@ -185,6 +195,7 @@ class Membranes final : public Boundary {
   std::vector<std::uint8_t> active_;
   std::vector<BoundaryLoad> load_;
   std::vector<double> normal_force_;  // N, for the energies and the overlap guard
+  std::vector<double> depth_;         // m, each contact point beyond its membrane sphere's inner tip
   std::vector<std::int32_t> sphere_offset_;
   std::vector<Vec3> position_at_build_;
   bool built_ = false;

@@ -41,6 +41,7 @@ void write_membrane_state(hid_t parent, const MembraneState& m) {
   h5::write_attribute(g.id(), "rows", m.rows);
   h5::write_attribute(g.id(), "seating", std::int64_t{m.seating ? 1 : 0});
   h5::write_attribute(g.id(), "pressure_fraction", m.pressure_fraction);
+  h5::write_attribute(g.id(), "contact_depth_m", m.contact_depth_m);
   h5::write_vectors(g.id(), "position", m.position, "m");
   h5::write_vectors(g.id(), "velocity", m.velocity, "m/s");
   h5::write_vectors(g.id(), "force", m.force, "N");
@@ -84,6 +85,8 @@ MembraneState read_membrane_state(hid_t parent) {
   if (H5Aexists(g.id(), "seating") > 0) m.seating = h5::read_int_attribute(g.id(), "seating") != 0;
   if (H5Aexists(g.id(), "pressure_fraction") > 0)
     m.pressure_fraction = h5::read_double_attribute(g.id(), "pressure_fraction");
+  if (H5Aexists(g.id(), "contact_depth_m") > 0)
+    m.contact_depth_m = h5::read_double_attribute(g.id(), "contact_depth_m");
   if (h5::exists(g.id(), "height_fraction")) m.height_fraction = h5::read_doubles(g.id(), "height_fraction");
   const std::size_t n = m.position.size();
   if (m.velocity.size() != n || m.force.size() != n || m.face.size() != n || m.part.size() != n || m.row.size() != n ||
