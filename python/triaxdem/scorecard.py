@@ -940,6 +940,7 @@ def score_numbers(
     for raw in numbers:
         n = _number_row(raw, source)
         row = {k: n[k] for k in ("id", "quantity", "unit", "set", "study", "case")}
+        row["kind"] = number_kind(n["quantity"])
         row.update(paper=n["value"], tolerance=tolerance_of(n), ours=None, difference=None, within=None, reason="")
         try:
             _check_count_comparable(n["quantity"], m.results.get((n["study"], n["case"])))
@@ -1122,16 +1123,42 @@ def check_claims(
 # --------------------------------------------------------------------------- writing
 
 
+# A number is geometry when it follows from the grains' shapes alone (the
+# shape indexes of Table I: no simulation), simulation otherwise. The
+# headline counts the simulation numbers; geometry is reported apart.
+KIND_SIMULATION, KIND_GEOMETRY = "simulation", "geometry"
+
+
+def number_kind(quantity) -> str:
+    return KIND_GEOMETRY if quantity in SHAPE_INDEXES else KIND_SIMULATION
+
+
+def _kind_of(row):
+    return row.get("kind") or number_kind(row["quantity"])
+
+
+def _count(number_rows, kind):
+    rows = [r for r in number_rows if _kind_of(r) == kind]
+    measured = [r for r in rows if r["ours"] is not None]
+    return sum(1 for r in measured if r["within"]), len(measured), len(rows) - len(measured)
+
+
 def summary_line(number_rows, claim_rows) -> str:
-    """'12 of 40 numbers within tolerance (87 not measurable at this scale);
-    5 of 9 checkable claims hold (30 not checkable)'."""
-    measured = [r for r in number_rows if r["ours"] is not None]
-    within = sum(1 for r in measured if r["within"])
+    """'12 of 40 simulation numbers within tolerance (47 not measurable at this
+    scale); geometry: 36 of 39 shape indexes within tolerance; 5 of 9
+    checkable claims hold (30 not checkable)'. The geometry part is left out
+    when the rows have no shape index."""
+    within, measured, unmeasured = _count(number_rows, KIND_SIMULATION)
+    g_within, g_measured, g_unmeasured = _count(number_rows, KIND_GEOMETRY)
     checkable = [r for r in claim_rows if r["status"] != STATUS_UNCHECKABLE]
     holds = sum(1 for r in checkable if r["status"] == STATUS_HOLDS)
+    geometry = ""
+    if g_measured or g_unmeasured:
+        geometry = f"geometry: {g_within} of {g_measured} shape indexes within tolerance"
+        geometry += f" ({g_unmeasured} not measured); " if g_unmeasured else "; "
     return (
-        f"{within} of {len(measured)} numbers within tolerance "
-        f"({len(number_rows) - len(measured)} not measurable at this scale); "
+        f"{within} of {measured} simulation numbers within tolerance "
+        f"({unmeasured} not measurable at this scale); {geometry}"
         f"{holds} of {len(checkable)} checkable claims hold "
         f"({len(claim_rows) - len(checkable)} not checkable)"
     )
@@ -1162,31 +1189,39 @@ def markdown_section(number_rows, claim_rows, scale=None, heading="##") -> str:
     unmeasured = [r for r in number_rows if r["ours"] is None]
     sets = {}
     for r in measured:
-        sets.setdefault(r["set"], []).append(bool(r["within"]))
+        if _kind_of(r) == KIND_SIMULATION:
+            sets.setdefault(r["set"], []).append(bool(r["within"]))
     if sets:
         lines += [
-            "Within tolerance by set (`none`: the Table I shapes): "
+            "Simulation numbers within tolerance by set: "
             + "; ".join(f"{name} {sum(v)} of {len(v)}" for name, v in sets.items())
             + ".",
             "",
         ]
-    lines += [f"{sub} Numbers measured ({len(measured)})", ""]
-    if measured:
+    if not measured:
+        lines += [f"{sub} Numbers measured (0)", "", "No number could be measured."]
+    for kind, heading_text in (
+        (KIND_SIMULATION, "Simulation numbers measured"),
+        (KIND_GEOMETRY, "Geometry: shape indexes measured (Table I, from the grains' shapes alone)"),
+    ):
+        rows = [r for r in measured if _kind_of(r) == kind]
+        if not rows:
+            continue
         lines += [
+            f"{sub} {heading_text} ({len(rows)})",
+            "",
             "| id | quantity | study/case | set | paper | ours | ours − paper | ± tol | within |",
             "|---|---|---|---|---|---|---|---|---|",
         ]
-        for r in measured:
+        for r in rows:
             unit = "" if r["unit"] == "1" else f" {r['unit']}"
             lines.append(
                 f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {r['set']} | "
                 f"{_fmt(r['paper'])}{unit} | {_fmt(r['ours'])} | {_fmt(r['difference'])} | "
                 f"{_fmt(r['tolerance'])} | {'yes' if r['within'] else '**no**'} |"
             )
-    else:
-        lines.append("No number could be measured.")
+        lines.append("")
     lines += [
-        "",
         f"{sub} Claims",
         "",
         "| id | kind | claim | status | numbers | missing |",
@@ -1215,6 +1250,7 @@ NUMBER_CSV_COLUMNS = (
     "quantity",
     "unit",
     "set",
+    "kind",
     "study",
     "case",
     "paper",

@@ -419,9 +419,32 @@ def test_score_numbers_within_outside_and_missing(run30):
         assert by[rid]["ours"] is None and by[rid]["within"] is None and by[rid]["reason"]
     assert S.NO_RUN in by["gone"]["reason"]
     assert S.summary_line(rows, []) == (
-        "2 of 4 numbers within tolerance (2 not measurable at this scale); "
+        "2 of 4 simulation numbers within tolerance (2 not measurable at this scale); "
         "0 of 0 checkable claims hold (0 not checkable)"
     )
+
+
+def test_the_headline_counts_simulation_numbers_and_geometry_apart():
+    # Two simulation rows (one within), two shape indexes (both within), one
+    # shape index not measured: the headline's first count is the simulation's.
+    def row(rid, quantity, within, ours=1.0):
+        return {"id": rid, "quantity": quantity, "ours": ours, "within": within}
+
+    rows = [
+        row("a", "phi_max", True),
+        row("b", "youngs_modulus", False),
+        row("c", "aspect_index", True),
+        row("d", "convexity_c1", True),
+        row("e", "convexity_c2", None, ours=None),
+    ]
+    assert [S.number_kind(r["quantity"]) for r in rows] == ["simulation"] * 2 + ["geometry"] * 3
+    line = S.summary_line(rows, [])
+    assert line.startswith("1 of 2 simulation numbers within tolerance (0 not measurable at this scale); ")
+    assert "geometry: 2 of 2 shape indexes within tolerance (1 not measured); " in line
+    for r in rows:
+        r.update(unit="1", set="C6", study="s", case="c", paper=1.0, difference=0.0, tolerance=1.0, reason="")
+    text = S.markdown_section(rows, [])
+    assert text.index("Simulation numbers measured (2)") < text.index("Geometry: shape indexes measured (Table I, from the grains' shapes alone) (2)")
 
 
 def test_study_level_quantities_need_every_case():
