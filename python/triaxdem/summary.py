@@ -15,6 +15,49 @@ from . import analysis, results
 START_UP_STRAIN = 0.005  # servo error counted after 0.5 % of strain
 
 
+def scalars(path) -> dict:
+    """The loading's scalars of one result file: phi_max (deg), its eps1,
+    phi_cr (deg, None before 30 %), psi (deg, None if undefined), E (MPa),
+    nu, the coordination number at the start and end of loading, e0
+    (interior, box), the worst energy closure and the lateral stray (the
+    worst |sigma_lateral / sigma_c - 1| after START_UP_STRAIN)."""
+    a = results.load_attrs(path)
+    s = results.load_series(path)
+    load = s["stage"] == 2
+    e1, ev = s["eps1"][load], s["epsv"][load]
+    s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
+    phi = analysis.mobilised_friction_angle(s["sigma1"][load], s3)
+    phi_max, at = analysis.peak_friction(e1, phi)
+    out = {
+        "grains": int(a["grain_count"]),
+        "e0_interior": float(a["void_ratio_interior_prepared"]),
+        "e0_box": float(a["void_ratio_prepared"]),
+        "phi_max_deg": float(phi_max),
+        "eps1_at_peak": float(at),
+        "phi_cr_deg": float(analysis.residual_friction(e1, phi)) if e1.max() >= 0.30 - 1e-9 else None,
+        "psi_deg": None,
+        "E_MPa": float(analysis.youngs_modulus_loading(e1, s["sigma1"][load], s3) / 1e6),
+        "nu": float(analysis.poisson_ratio(e1, ev)),
+        "coordination_start": float(s["coordination"][load][0]),
+        "coordination_end": float(s["coordination"][load][-1]),
+        "energy_closure": float(analysis.energy_closure(s)[load].max()),
+        "lateral_stray": None,
+        "eps1_reached": float(e1[-1]),
+        "steps": int(a["steps"]),
+        "wall_time_s": float(a["wall_time_s"]),
+    }
+    try:
+        out["psi_deg"] = float(analysis.dilatancy_angle(e1, ev)[0])
+    except ValueError:
+        pass
+    after = e1 > START_UP_STRAIN
+    if after.any():
+        out["lateral_stray"] = float(
+            max(np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max())
+        )
+    return out
+
+
 def summary(path) -> str:
     a = results.load_attrs(path)
     s = results.load_series(path)

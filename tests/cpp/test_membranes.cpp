@@ -270,8 +270,11 @@ Vec3 stress_in_links(const Simulation& sim) {
 // from the tips the lateral excess was +15 % instead of +10 %). Measured on
 // this 6 d50 specimen: vertical +3 %, sigma1 +4 %, lateral +8 to +10 %, not
 // the 2 % hoped for: the ring links' hoop stress is +13 % of sigma_c here
-// (printed), the ends of each row a third of its spheres. (The clamped
-// membrane gave -43 %; the unbonded one collapses.)
+// (printed), the ends of each row a third of its spheres. The same test on
+// a 3 cm specimen (12 d50, 8 parts, run by hand): lateral +5.6/+4.6 %,
+// vertical +1.8 %, sigma1 +1.2 %, the hoop stress 7.5 %: the excess halves
+// with the width. (The clamped membrane gave -43 %; the unbonded one
+// collapses.)
 TEST(Membranes, AnIsotropicStateHoldsSigma) {
   TriaxialScene scene = parse_scene(membrane_scene(default_links(), 1e-4), "iso.yaml");
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state

@@ -1,0 +1,155 @@
+"""Why the reproduction misses where it misses: one run per hypothesis and case,
+each against its baseline on the same build (issue [fidelity], docs/fidelity.md).
+
+A case is a study case of the workflow at a scale (the scene that
+workflow/scripts/make_scene.py composes); a hypothesis is a set of scene keys
+laid over it. A hypothesis that only touches the loading reuses the case's
+baseline specimen (`triax run --specimen`: the solver refuses a specimen whose
+stage-0 keys differ), one that changes the preparation prepares its own.
+Everything lands in --workdir and is reused when there: a killed campaign
+goes on where it stopped (each `triax run` resumes from its checkpoint).
+
+    .venv/bin/python bench/fidelity_hypotheses.py --workdir /tmp/hyp \\
+        [--cases c6_dense,c6_loose,sm] [--only damping_off] [--triax build/solver/triax]
+
+It prints, and writes to WORKDIR/hypotheses.csv and hypotheses.md, for each
+case and hypothesis psi, phi_max, phi_cr, E and the coordination number at
+the start of loading, with the change from the case's baseline.
+"""
+
+import argparse
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+import make_scene  # noqa: E402  (the workflow's own scene composer)
+
+from triaxdem.summary import scalars  # noqa: E402
+
+CASES = {
+    "c6_dense": ("void_ratio", "dense"),
+    "c6_loose": ("void_ratio", "loose"),
+    "sm": ("grain_range", "base"),
+}
+
+# name: (what it tests, the keys laid over the case's scene, cases it applies
+# to (None: all), whether it changes the preparation)
+HYPOTHESES = {
+    "baseline": ("the case as the workflow runs it", {}, None, False),
+    "damping_off": (
+        "no local damping during the loading (alpha 0; the preparation keeps its own)",
+        {"loading": {"local_damping": 0.0}},
+        None,
+        False,
+    ),
+    "e0_on_box": (
+        "the target e0 met by the whole box's void ratio, not the interior's",
+        {"preparation": {"void_ratio_measure": "box"}},
+        None,
+        True,
+    ),
+}
+
+COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
+
+
+def scene_of(case, hypothesis, scale):
+    study, name = CASES[case]
+    base = make_scene.compose(study, name, scale)
+    return make_scene.deep_merge(base, HYPOTHESES[hypothesis][1])
+
+
+def run(cmd, log):
+    with open(log, "w") as fh:
+        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise SystemExit(f"fidelity_hypotheses: {' '.join(map(str, cmd))} failed (rc {r.returncode}); see {log}")
+
+
+def one(case, hypothesis, a, work):
+    scene = scene_of(case, hypothesis, a.scale)
+    stem = work / f"{case}.{hypothesis}"
+    scene_file = stem.with_suffix(".yaml")
+    scene_file.write_text(yaml.safe_dump(scene, sort_keys=False))
+    own_specimen = HYPOTHESES[hypothesis][3]
+    spec = work / (f"{case}.{hypothesis}.spec.h5" if own_specimen else f"{case}.baseline.spec.h5")
+    if not spec.exists():
+        source = scene_file if own_specimen else work / f"{case}.baseline.yaml"
+        if not source.exists():
+            source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale), sort_keys=False))
+        print(f"  prepare {spec.name}", flush=True)
+        run([a.triax, "prepare", source, "-o", spec, "--threads", str(a.threads)], spec.with_suffix(".log"))
+    out = stem.with_suffix(".h5")
+    if not out.exists():
+        print(f"  run {out.name}", flush=True)
+        run(
+            [a.triax, "run", scene_file, "--specimen", spec, "-o", out, "--threads", str(a.threads), "-q"],
+            stem.with_suffix(".log"),
+        )
+    return scalars(out)
+
+
+def fmt(v, d=2):
+    return "–" if v is None else f"{v:.{d}f}"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--workdir", required=True, type=Path)
+    p.add_argument("--scale", default="fast")
+    p.add_argument("--cases", default=",".join(CASES))
+    p.add_argument("--only", default="", help="comma-separated hypotheses (the baseline always runs)")
+    p.add_argument("--triax", default=str(REPO / "build" / "solver" / "triax"))
+    p.add_argument("--threads", type=int, default=1)
+    a = p.parse_args(argv)
+    a.workdir.mkdir(parents=True, exist_ok=True)
+    cases = [c for c in a.cases.split(",") if c]
+    wanted = ["baseline"] + [h for h in (a.only.split(",") if a.only else HYPOTHESES) if h and h != "baseline"]
+    for c in cases:
+        if c not in CASES:
+            p.error(f"--cases: unknown case {c!r} (known: {', '.join(CASES)})")
+    for h in wanted:
+        if h not in HYPOTHESES:
+            p.error(f"--only: unknown hypothesis {h!r} (known: {', '.join(HYPOTHESES)})")
+    rows = []
+    for case in cases:
+        base = None
+        for h in wanted:
+            applies = HYPOTHESES[h][2]
+            if applies is not None and case not in applies:
+                continue
+            print(f"{case} / {h}", flush=True)
+            v = one(case, h, a, a.workdir)
+            base = base or v
+            row = {"case": case, "hypothesis": h, **{k: v[k] for k in COLUMNS}}
+            for k in COLUMNS:
+                row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
+            row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
+            rows.append(row)
+    with open(a.workdir / "hypotheses.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    lines = [
+        "| case | hypothesis | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) | coordination at ε1 = 0 (Δ) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        cells = [
+            f"{fmt(r[k], 1 if k == 'E_MPa' else 2)} ({fmt(r['d_' + k], 1 if k == 'E_MPa' else 2)})" for k in COLUMNS
+        ]
+        lines.append(
+            f"| {r['case']} | {r['hypothesis']} | {r['grains']} | {r['e0_interior']:.3f} | " + " | ".join(cells) + " |"
+        )
+    text = "\n".join(lines) + "\n"
+    (a.workdir / "hypotheses.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
