@@ -25,11 +25,9 @@ from pathlib import Path
 
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "workflow" / "scripts"))
-import make_scene  # noqa: E402  (the workflow's own scene composer)
+from triaxdem.summary import scalars
 
-from triaxdem.summary import scalars  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 CASES = {
     "c6_dense": ("void_ratio", "dense"),
@@ -58,10 +56,24 @@ HYPOTHESES = {
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
 
 
-def scene_of(case, hypothesis, scale):
+def deep_merge(base, over):
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def scene_of(case, hypothesis, scale, work):
+    """The workflow's scene of the case (workflow/scripts/make_scene.py), the
+    hypothesis's keys laid over it."""
     study, name = CASES[case]
-    base = make_scene.compose(study, name, scale)
-    return make_scene.deep_merge(base, HYPOTHESES[hypothesis][1])
+    composed = work / f"{case}.{scale}.composed.yaml"
+    if not composed.exists():
+        subprocess.run(
+            [sys.executable, REPO / "workflow" / "scripts" / "make_scene.py", study, name, scale, "-o", composed],
+            check=True,
+        )
+    return deep_merge(yaml.safe_load(composed.read_text()), HYPOTHESES[hypothesis][1])
 
 
 def run(cmd, log):
@@ -72,7 +84,7 @@ def run(cmd, log):
 
 
 def one(case, hypothesis, a, work):
-    scene = scene_of(case, hypothesis, a.scale)
+    scene = scene_of(case, hypothesis, a.scale, work)
     stem = work / f"{case}.{hypothesis}"
     scene_file = stem.with_suffix(".yaml")
     scene_file.write_text(yaml.safe_dump(scene, sort_keys=False))
@@ -81,7 +93,7 @@ def one(case, hypothesis, a, work):
     if not spec.exists():
         source = scene_file if own_specimen else work / f"{case}.baseline.yaml"
         if not source.exists():
-            source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale), sort_keys=False))
+            source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale, work), sort_keys=False))
         print(f"  prepare {spec.name}", flush=True)
         run([a.triax, "prepare", source, "-o", spec, "--threads", str(a.threads)], spec.with_suffix(".log"))
     out = stem.with_suffix(".h5")
@@ -136,16 +148,14 @@ def main(argv=None):
         w.writeheader()
         w.writerows(rows)
     lines = [
-        "| case | hypothesis | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) | coordination at ε1 = 0 (Δ) |",
+        "| case | hypothesis | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) | coordination (Δ) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        cells = [
-            f"{fmt(r[k], 1 if k == 'E_MPa' else 2)} ({fmt(r['d_' + k], 1 if k == 'E_MPa' else 2)})" for k in COLUMNS
-        ]
-        lines.append(
-            f"| {r['case']} | {r['hypothesis']} | {r['grains']} | {r['e0_interior']:.3f} | " + " | ".join(cells) + " |"
-        )
+        digits = {k: 1 if k == "E_MPa" else 2 for k in COLUMNS}
+        cells = [f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])})" for k in COLUMNS]
+        head = f"| {r['case']} | {r['hypothesis']} | {r['grains']} | {r['e0_interior']:.3f} | "
+        lines.append(head + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
     (a.workdir / "hypotheses.md").write_text(text)
     print(text)
