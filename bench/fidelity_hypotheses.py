@@ -51,7 +51,32 @@ HYPOTHESES = {
         None,
         True,
     ),
+    "grid_count": (
+        "the paper's grain count (a full grid of 10 mm sites: 22^3 clusters, 19^3 spheres in its 10 cm box, "
+        "scaled with the box's volume), the box following (side from the baseline's count)",
+        "grid_count",
+        None,
+        True,
+    ),
 }
+
+# The grid sites of the paper's 10 cm specimens (its grain counts: about
+# 11,000 clusters and 6,600 spheres; PAPER-SPEC section 2, issue [fidelity]).
+PAPER_GRID_COUNT = {"C6": 22**3, "spheres": 19**3}
+
+
+def grid_count_keys(scene, work, case):
+    """specimen.side_m scaled so that the grain count becomes the paper's
+    grid count at this box size: side x (target / baseline count)^(1/3)."""
+    baseline = work / f"{case}.baseline.h5"
+    if not baseline.exists():
+        raise SystemExit(f"fidelity_hypotheses: grid_count needs {baseline.name} first")
+    count = scalars(baseline)["grains"]
+    side = float(scene["specimen"]["side_m"])
+    kind = "C6" if scene["specimen"].get("grains") == "C6" else "spheres"
+    target = PAPER_GRID_COUNT[kind] * (side / 0.1) ** 3
+    return {"specimen": {"side_m": round(side * (target / count) ** (1 / 3), 6)}}
+
 
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
 
@@ -73,7 +98,11 @@ def scene_of(case, hypothesis, scale, work):
             [sys.executable, REPO / "workflow" / "scripts" / "make_scene.py", study, name, scale, "-o", composed],
             check=True,
         )
-    return deep_merge(yaml.safe_load(composed.read_text()), HYPOTHESES[hypothesis][1])
+    scene = yaml.safe_load(composed.read_text())
+    keys = HYPOTHESES[hypothesis][1]
+    if keys == "grid_count":
+        keys = grid_count_keys(scene, work, case)
+    return deep_merge(scene, keys)
 
 
 def run(cmd, log):
@@ -85,8 +114,7 @@ def run(cmd, log):
 
 def one(case, hypothesis, a, work):
     scene = scene_of(case, hypothesis, a.scale, work)
-    stem = work / f"{case}.{hypothesis}"
-    scene_file = stem.with_suffix(".yaml")
+    scene_file = work / f"{case}.{hypothesis}.yaml"
     scene_file.write_text(yaml.safe_dump(scene, sort_keys=False))
     own_specimen = HYPOTHESES[hypothesis][3]
     spec = work / (f"{case}.{hypothesis}.spec.h5" if own_specimen else f"{case}.baseline.spec.h5")
@@ -95,13 +123,13 @@ def one(case, hypothesis, a, work):
         if not source.exists():
             source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale, work), sort_keys=False))
         print(f"  prepare {spec.name}", flush=True)
-        run([a.triax, "prepare", source, "-o", spec, "--threads", str(a.threads)], spec.with_suffix(".log"))
-    out = stem.with_suffix(".h5")
+        run([a.triax, "prepare", source, "-o", spec, "--threads", str(a.threads)], work / f"{spec.stem}.log")
+    out = work / f"{case}.{hypothesis}.h5"
     if not out.exists():
         print(f"  run {out.name}", flush=True)
         run(
             [a.triax, "run", scene_file, "--specimen", spec, "-o", out, "--threads", str(a.threads), "-q"],
-            stem.with_suffix(".log"),
+            work / f"{case}.{hypothesis}.log",
         )
     return scalars(out)
 
