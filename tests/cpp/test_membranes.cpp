@@ -307,6 +307,7 @@ struct LoadedRun {
   double worst_closure = 0;
   std::size_t rows = 0;
   double worst_drift = 0;  // of the grains' horizontal centre from its start, m
+  double coordination_start = 0, coordination_end = 0;
 };
 LoadedRun load_with_membranes(bool links, double target) {
   TriaxialDriver d(parse_scene(membrane_scene(links, target), "m.yaml"));
@@ -343,6 +344,19 @@ LoadedRun load_with_membranes(bool links, double target) {
     const double w = sim.ledger().boundary_work - w0;
     if (w > 0) out.worst_closure = std::max(out.worst_closure, std::abs(w - (total(sim) - e0)) / w);
   }
+  auto column = [&](const std::string& name) -> const std::vector<double>& {
+    for (const auto& c : d.series().columns())
+      if (c.name == name) return c.values;
+    throw std::logic_error("no column " + name);
+  };
+  const std::vector<double>& coordination = column("coordination");
+  const std::vector<double>& stage = column("stage");
+  for (std::size_t i = 0; i < stage.size(); ++i)
+    if (stage[i] == 2) {
+      out.coordination_start = coordination[i];
+      break;
+    }
+  out.coordination_end = coordination.back();
   return out;
 }
 
@@ -359,8 +373,10 @@ TEST(Membranes, EnergyBalanceClosesBelowOnePercentWithMembranes) {
 // where it is (no net pressure force; d50 is 2.5 mm).
 TEST(Membranes, LoadedToFifteenPercentNoGrainEscapes) {
   const LoadedRun r = load_with_membranes(default_links(), 0.15);
-  std::printf("membranes to 15 %%: %zu rows, worst escaped %zu, worst closure %.2e, centre drift %.2e m\n", r.rows,
-              r.worst_escaped, r.worst_closure, r.worst_drift);
+  std::printf(
+      "membranes to 15 %%: %zu rows, worst escaped %zu, worst closure %.2e, centre drift %.2e m, coordination %.2f -> "
+      "%.2f\n",
+      r.rows, r.worst_escaped, r.worst_closure, r.worst_drift, r.coordination_start, r.coordination_end);
   EXPECT_GT(r.rows, 100u);
   EXPECT_EQ(r.worst_escaped, 0u);
   EXPECT_LT(r.worst_closure, 0.01);
