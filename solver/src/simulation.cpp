@@ -74,6 +74,8 @@ void Simulation::initialise() {
   if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
   if (material.contact_law == ContactLawKind::hertz_mindlin && material.has_rolling_resistance())
     throw SimulationError("the Hertz-Mindlin law here carries no contact moment: set material.rolling_* to 0");
+  if (material.twisting != Twisting::with_rolling && !material.has_rolling_resistance())
+    throw SimulationError("material.twisting off or separate splits the contact moment: it needs rolling resistance");
   law_ = make_contact_law(material, settings.max_overlap_fraction);
 
   dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * critical_step();
@@ -245,6 +247,7 @@ template <class Law, bool Energy>
   ContactHistory* history = pairs_.history.data();
   std::uint8_t* active = pairs_.active.data();
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
+  const double eta_twist = material.twisting_lever_coefficient();  // read by Twisting::separate only
   const std::int32_t* slot = neighbors_.pair_entry_slot.data();
   BodyLoad* load = pair_load_.data();
   const ContactStiffness* stiffness = pair_stiffness_.data();
@@ -305,7 +308,8 @@ template <class Law, bool Energy>
         s = stiffness[p];  // the same bits: the same function of the same radii
       else
         s = law.pair_stiffness(rad[a], rad[b], kin.overlap);
-      const ContactResult r = law.template evaluate<Energy>(kin, s, tan_mu, eta * 0.5 * reach, dt, is_new, h);
+      const ContactResult r =
+          law.template evaluate<Energy>(kin, s, tan_mu, eta * 0.5 * reach, dt, is_new, h, eta_twist * 0.5 * reach);
       const ContactTorques t = contact_torques(kin, r);
       BodyLoad& on_a = load[slot[2 * p]];
       BodyLoad& on_b = load[slot[2 * p + 1]];
@@ -613,7 +617,7 @@ EnergySnapshot Simulation::energy_state() const {
                 law.pair_elastic_energy(pairs_.history[p], spheres.radius[pairs_.a[p]], spheres.radius[pairs_.b[p]]);
             e[0] += 0.5 * c.normal;
             e[1] += 0.5 * c.shear;
-            e[2] += 0.5 * c.rolling;
+            e[2] += 0.5 * (c.rolling + c.twisting);  // the contact moment's springs
           }
           for (int b = 0; b < n_boundaries; ++b) {
             const BoundaryLoadView& bl = boundary_load[b];

@@ -127,6 +127,9 @@ TEST(SceneDefaults, ADefaultMaterialIsTheDefaultScenesMaterial) {
   EXPECT_EQ(plain.friction_angle_deg, scene.friction_angle_deg);
   EXPECT_EQ(plain.rolling_stiffness_coefficient, scene.rolling_stiffness_coefficient);
   EXPECT_EQ(plain.rolling_limit_coefficient, scene.rolling_limit_coefficient);
+  EXPECT_EQ(plain.twisting, scene.twisting);
+  EXPECT_EQ(plain.twisting_stiffness_coefficient, scene.twisting_stiffness_coefficient);
+  EXPECT_EQ(plain.twisting_limit_coefficient, scene.twisting_limit_coefficient);
   EXPECT_EQ(plain.density_kg_m3, scene.density_kg_m3);
   EXPECT_EQ(plain.contact_law, scene.contact_law);
   EXPECT_EQ(plain.poisson_ratio, scene.poisson_ratio);

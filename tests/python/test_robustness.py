@@ -100,6 +100,10 @@ def test_a_specimen_beyond_the_grain_cap_is_refused_before_the_run(tmp_path):
         ("seed: 4294967296\n", "value 4294967296 is outside the allowed range [0, 4294967295]"),
         ("seed: 1\n[a, b]: 2\n", ":2: key '(root)': a key must be a plain word, not a list"),
         ("material:\n  contact_modulus_Pa: 1.0e5\n", "contact too soft for the confining pressure"),
+        (
+            "material: {rolling_stiffness_coefficient: 0.7, twisting_limit_coefficient: 0.4}\n",
+            "key 'material.twisting_limit_coefficient': is read only with material.twisting: separate",
+        ),
     ],
 )
 def test_messages_name_the_problem(tmp_path, text, words):

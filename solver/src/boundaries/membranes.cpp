@@ -534,7 +534,7 @@ std::size_t Membranes::contact_count() const {
 
 void Membranes::contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw&,
                                          std::vector<ContactElasticEnergy>& out) const {
-  out.assign(grain_.size(), ContactElasticEnergy{0, 0, 0});
+  out.assign(grain_.size(), ContactElasticEnergy{0, 0, 0, 0});
   for (std::size_t q = 0; q < grain_.size(); ++q) {
     if (!active_[q]) continue;
     const double rg = spheres.radius[grain_[q]];

@@ -194,7 +194,7 @@ std::size_t WallBox::contact_count() const {
 
 void WallBox::contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw& any_law,
                                        std::vector<ContactElasticEnergy>& out) const {
-  out.assign(contacts_.size(), ContactElasticEnergy{0, 0, 0});
+  out.assign(contacts_.size(), ContactElasticEnergy{0, 0, 0, 0});
   std::visit(
       [&](const auto& law) {
         for (std::size_t q = 0; q < contacts_.size(); ++q)

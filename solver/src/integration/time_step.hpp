@@ -18,6 +18,8 @@ namespace triax {
 // translational stiffness is bounded by z Kn(Ri, Rmax) and its rotational
 // stiffness by z (Ks Ri^2 + Kr) (shear springs on the lever Ri plus the
 // rolling spring; leaving Kr out lets the smallest spheres go unstable).
+// With a separate twist spring Kt (about the normal, where the shear springs
+// and Kr do not act) max(Kr, Kt) bounds the moment's stiffness about any axis.
 // z is a bound on the number of simultaneous contacts. A wall contact
 // (Kn = Ec Ri) is never stiffer than Kn(Ri, Rmax). The step is
 // min_i sqrt(m_i/k_i) over both modes.
@@ -28,7 +30,7 @@ double critical_time_step(const SphereStore& s, const Law& law, double coordinat
   for (std::size_t i = 0; i < s.first_member(); ++i) {
     const ContactStiffness k = law.stiffest(s.radius[i], r_max);
     const double k_trans = coordination_bound * k.normal;
-    const double k_rot = coordination_bound * (k.shear * s.radius[i] * s.radius[i] + k.rolling);
+    const double k_rot = coordination_bound * (k.shear * s.radius[i] * s.radius[i] + std::max(k.rolling, k.twisting));
     dt = std::min({dt, std::sqrt(s.mass[i] / k_trans), std::sqrt(s.inertia[i] / k_rot)});
   }
   return dt;

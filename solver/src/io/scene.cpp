@@ -60,6 +60,22 @@ const std::vector<KeySpec>& scene_schema() {
       shaping(real("material.rolling_stiffness_coefficient", "1", "0", 0, 100,
                    "beta: Kr = beta Ks Ra Rb; 0 switches contact moments off")),
       shaping(real("material.rolling_limit_coefficient", "1", "0", 0, 10, "eta: |M| <= eta (Ra+Rb)/2 |Fn|")),
+      shaping({"material.twisting",
+               KeyType::text,
+               "",
+               "with_rolling",
+               0,
+               0,
+               "the contact moment and the twist (relative rotation about the normal): with_rolling (Kr and its cap on "
+               "the whole rotation, the paper's eq. 5), off (Kr and its cap on the bending part only, twist free) or "
+               "separate (bending as off, twist on its own spring and cap; counted in E_el_roll and D_plastic_roll). "
+               "off and separate need rolling_stiffness_coefficient > 0",
+               {"with_rolling", "off", "separate"}}),
+      shaping(real("material.twisting_stiffness_coefficient", "1", "0", 0, 100,
+                   "twisting: separate only: Kt = coefficient Ks Ra Rb (YADE's alphaKtw); must be > 0")),
+      shaping(real("material.twisting_limit_coefficient", "1", "0", 0, 10,
+                   "twisting: separate only: |Mt| <= coefficient (Ra+Rb)/2 |Fn|; 0 = no cap, elastic twist (YADE's "
+                   "etaTwist < 0)")),
       shaping(real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true)),
       shaping({"material.contact_law",
                KeyType::text,
@@ -438,6 +454,9 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"material.friction_angle_deg", &M::friction_angle_deg},
       {"material.rolling_stiffness_coefficient", &M::rolling_stiffness_coefficient},
       {"material.rolling_limit_coefficient", &M::rolling_limit_coefficient},
+      {"material.twisting", &S::twisting},
+      {"material.twisting_stiffness_coefficient", &M::twisting_stiffness_coefficient},
+      {"material.twisting_limit_coefficient", &M::twisting_limit_coefficient},
       {"material.density_kg_m3", &M::density_kg_m3},
       {"material.contact_law", &S::contact_law},
       {"material.poisson_ratio", &M::poisson_ratio},
@@ -622,6 +641,22 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   if (s.material.contact_law == ContactLawKind::hertz_mindlin && s.material.has_rolling_resistance())
     r.fail("material.contact_law",
            "hertz_mindlin carries no contact moment: material.rolling_stiffness_coefficient must be 0");
+  s.material.twisting = s.twisting == "off"        ? Twisting::off
+                        : s.twisting == "separate" ? Twisting::separate
+                                                   : Twisting::with_rolling;
+  if (s.material.twisting != Twisting::with_rolling && !s.material.has_rolling_resistance())
+    r.fail("material.twisting",
+           clipped(s.twisting) + " splits the contact moment: it needs material.rolling_stiffness_coefficient > 0");
+  for (const char* key : {"material.twisting_stiffness_coefficient", "material.twisting_limit_coefficient"})
+    if (r.has(key) && s.material.twisting != Twisting::separate)
+      r.fail(key, "is read only with material.twisting: separate (the scene has " + clipped(s.twisting) + ")");
+  if (s.material.twisting == Twisting::separate && !(s.material.twisting_stiffness_coefficient > 0)) {
+    if (r.has("material.twisting_stiffness_coefficient"))
+      r.fail("material.twisting_stiffness_coefficient",
+             "must be > 0 with material.twisting: separate (no twist spring is material.twisting: off)");
+    r.fail("material.twisting",
+           "'separate' needs material.twisting_stiffness_coefficient > 0 (Kt = coefficient Ks Ra Rb)");
+  }
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
     r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");

@@ -57,6 +57,7 @@ struct TriaxialScene {
   // specimen
   std::string grains{};
   std::string contact_law{};  // material.contact_law, resolved into material.contact_law
+  std::string twisting{};     // material.twisting, resolved into material.twisting
   double side_m{};
   double d_min_m{}, d_max_m{};
   double grid_spacing_m{};  // 0: d_min + d_max

@@ -27,8 +27,9 @@ concept ContactLaw = requires(const L& law, const ContactKinematics& k, const Co
   // Stiffnesses of a sphere pair and of a sphere-wall contact at overlap x.
   { law.pair_stiffness(r, r, x) } -> std::same_as<ContactStiffness>;
   { law.wall_stiffness(r, x) } -> std::same_as<ContactStiffness>;
-  // One touching contact (with and without energy tracking); walls carry no moment.
-  { law.template evaluate<true>(k, s, x, x, x, true, h) } -> std::same_as<ContactResult>;
+  // One touching contact (with and without energy tracking; the last
+  // argument the lever of the twist cap); walls carry no moment.
+  { law.template evaluate<true>(k, s, x, x, x, true, h, x) } -> std::same_as<ContactResult>;
   { law.template evaluate<false, false>(k, s, x, x, x, true, h) } -> std::same_as<ContactResult>;
   // Bookkeeping: stored energy, overlap from the normal force (the overlap
   // guard), the energy of an unseen overlap, the servo's and the critical
@@ -42,9 +43,15 @@ concept ContactLaw = requires(const L& law, const ContactKinematics& k, const Co
   { law.stiffest(r, r) } -> std::same_as<ContactStiffness>;
 };
 
-using AnyContactLaw = std::variant<LinearContactLaw<false>, LinearContactLaw<true>, HertzMindlinLaw>;
+// The linear law without a moment, with one (twist in it: the default), with
+// a bending-only moment and with bending and a separate twist spring.
+using AnyContactLaw =
+    std::variant<LinearContactLaw<false>, LinearContactLaw<true>, LinearContactLaw<true, Twisting::off>,
+                 LinearContactLaw<true, Twisting::separate>, HertzMindlinLaw>;
 
-static_assert(ContactLaw<LinearContactLaw<false>> && ContactLaw<LinearContactLaw<true>> && ContactLaw<HertzMindlinLaw>);
+static_assert(ContactLaw<LinearContactLaw<false>> && ContactLaw<LinearContactLaw<true>> &&
+              ContactLaw<LinearContactLaw<true, Twisting::off>> &&
+              ContactLaw<LinearContactLaw<true, Twisting::separate>> && ContactLaw<HertzMindlinLaw>);
 
 // The law of a scene's material (max_overlap_fraction: the overlap guard,
 // which bounds the stiffness of a nonlinear law).
@@ -55,8 +62,16 @@ inline AnyContactLaw make_contact_law(const GrainMaterial& m, double max_overlap
     case ContactLawKind::linear:
       break;
   }
-  if (m.has_rolling_resistance()) return LinearContactLaw<true>(m, max_overlap_fraction);
-  return LinearContactLaw<false>(m, max_overlap_fraction);
+  if (!m.has_rolling_resistance()) return LinearContactLaw<false>(m, max_overlap_fraction);
+  switch (m.twisting) {
+    case Twisting::off:
+      return LinearContactLaw<true, Twisting::off>(m, max_overlap_fraction);
+    case Twisting::separate:
+      return LinearContactLaw<true, Twisting::separate>(m, max_overlap_fraction);
+    case Twisting::with_rolling:
+      break;
+  }
+  return LinearContactLaw<true>(m, max_overlap_fraction);
 }
 
 }  // namespace triax

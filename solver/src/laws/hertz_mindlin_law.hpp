@@ -40,7 +40,7 @@ struct HertzMindlinLaw {
   // Secant normal and tangent shear stiffness at overlap u.
   ContactStiffness stiffness_at(double r_eff, double u) const {
     const double a = std::sqrt(r_eff * u);
-    return {4.0 / 3.0 * effective_modulus_Pa * a, 8.0 * effective_shear_modulus_Pa * a, 0.0};
+    return {4.0 / 3.0 * effective_modulus_Pa * a, 8.0 * effective_shear_modulus_Pa * a, 0.0, 0.0};
   }
   double overlap_at(double r_eff, double fn) const {
     const double c = 4.0 / 3.0 * effective_modulus_Pa * std::sqrt(r_eff);
@@ -49,7 +49,7 @@ struct HertzMindlinLaw {
   ContactElasticEnergy elastic_energy_at(const ContactHistory& h, double r_eff) const {
     const double u = overlap_at(r_eff, h.normal_force);
     const ContactStiffness s = stiffness_at(r_eff, u);
-    return {0.4 * h.normal_force * u, s.shear > 0 ? 0.5 * h.shear_force.squaredNorm() / s.shear : 0.0, 0.0};
+    return {0.4 * h.normal_force * u, s.shear > 0 ? 0.5 * h.shear_force.squaredNorm() / s.shear : 0.0, 0.0, 0.0};
   }
 
   ContactStiffness pair_stiffness(double ra, double rb, double u) const {
@@ -59,7 +59,7 @@ struct HertzMindlinLaw {
   template <bool Energy, bool WithMoment = false>
   [[gnu::always_inline]] ContactResult evaluate(const ContactKinematics& k, const ContactStiffness& s,
                                                 double tan_friction, double /*rolling_limit*/, double dt, bool is_new,
-                                                ContactHistory& h) const {
+                                                ContactHistory& h, double /*twisting_limit*/ = 0.0) const {
     static_assert(!WithMoment, "Hertz-Mindlin here carries no contact moment");
     return evaluate_contact<false, Energy>(k, s, tan_friction, 0.0, dt, is_new, h);
   }
@@ -82,7 +82,7 @@ struct HertzMindlinLaw {
   ContactStiffness stiffest(double ra, double rb) const {
     const double r_eff = effective_radius(ra, rb);
     const double a = std::sqrt(r_eff * max_overlap_fraction * std::min(ra, rb));
-    return {2.0 * effective_modulus_Pa * a, 8.0 * effective_shear_modulus_Pa * a, 0.0};
+    return {2.0 * effective_modulus_Pa * a, 8.0 * effective_shear_modulus_Pa * a, 0.0, 0.0};
   }
 };
 

@@ -1,18 +1,31 @@
 // The paper's contact law (spec section 1): linear normal spring without
 // tension, incremental tangential spring with a Coulomb cap, and an optional
-// contact moment (rolling resistance) with its own cap.
+// contact moment (rolling resistance) with its own cap; the twist about the
+// normal either part of that moment (the paper's law as written), free, or a
+// spring with a cap of its own (YADE's CohFrict law).
 //
 // One function evaluates one contact; it is templated on the features so the
 // contact loop carries no per-contact branch on them.
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "../core_types.hpp"
 
 namespace triax {
 
 enum class ContactLawKind { linear, hertz_mindlin };
+
+// What the contact moment does with the twist, the part of the relative
+// rotation along the contact normal (material.twisting; solver/README.md):
+//  with_rolling  one spring Kr and one cap on the whole relative rotation,
+//                twist included (the paper's eq. 5 as written; the default)
+//  off           Kr and its cap act on the bending part (tangent) only: the
+//                twist is free (YADE's CohFrict with alphaKtw = 0)
+//  separate      bending as in off, plus a twist spring Kt with a cap of its
+//                own (YADE's CohFrict: ktw = alphaKtw Ks Ra Rb, etaTwist)
+enum class Twisting { with_rolling, off, separate };
 
 // Material of the grains (one material per scene). The initialisers are the
 // scene schema's defaults (io/scene.cpp, the one source; a test checks that
@@ -23,27 +36,36 @@ struct GrainMaterial {
   double friction_angle_deg = 30.0;          // mu (inter-particle)
   double rolling_stiffness_coefficient = 0;  // beta: Kr = beta Ks Ra Rb
   double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
-  double density_kg_m3 = 2600.0;             // rho
+  Twisting twisting = Twisting::with_rolling;
+  double twisting_stiffness_coefficient = 0;  // separate: Kt = coefficient Ks Ra Rb
+  double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|; 0: no cap
+  double density_kg_m3 = 2600.0;              // rho
   // Which law the contacts follow (laws/contact_law.hpp): the paper's linear
   // law, or Hertz-Mindlin (contact_modulus_Pa is then Young's modulus E).
   ContactLawKind contact_law = ContactLawKind::linear;
   double poisson_ratio = 0.25;  // nu of the grains' solid (Hertz-Mindlin only)
 
   bool has_rolling_resistance() const { return rolling_stiffness_coefficient > 0; }
+  // The coefficient of the twist cap's lever as the contact loop uses it:
+  // 0 (no cap) becomes infinity, which no moment reaches.
+  double twisting_lever_coefficient() const {
+    return twisting_limit_coefficient > 0 ? twisting_limit_coefficient : std::numeric_limits<double>::infinity();
+  }
 };
 
 // Stiffnesses of one contact between radii ra and rb.
 struct ContactStiffness {
-  double normal;   // Kn, N/m
-  double shear;    // Ks, N/m
-  double rolling;  // Kr, N m/rad
+  double normal;    // Kn, N/m
+  double shear;     // Ks, N/m
+  double rolling;   // Kr, N m/rad
+  double twisting;  // Kt, N m/rad (used by Twisting::separate only)
 };
 
 // Sphere-sphere: Kn = Ec 2 Ra Rb / (Ra + Rb) (paper eq. 3).
 inline ContactStiffness pair_stiffness(const GrainMaterial& m, double ra, double rb) {
   const double kn = m.contact_modulus_Pa * 2.0 * ra * rb / (ra + rb);
   const double ks = m.stiffness_ratio * kn;
-  return {kn, ks, m.rolling_stiffness_coefficient * ks * ra * rb};
+  return {kn, ks, m.rolling_stiffness_coefficient * ks * ra * rb, m.twisting_stiffness_coefficient * ks * ra * rb};
 }
 
 // Sphere-wall: the wall acts as a virtual sphere of the same radius, as in
@@ -73,7 +95,7 @@ struct ContactResult {
   Vec3 force_on_b;       // -force_on_a
   Vec3 moment_on_b;      // -moment_on_a (the contact moment only)
   double plastic_slide;  // J dissipated by Coulomb slip in this step
-  double plastic_roll;   // J dissipated by rolling beyond the cap in this step
+  double plastic_roll;   // J dissipated by rolling beyond the cap in this step (and by twisting beyond its own)
 };
 
 // Torques of one contact about the two centres. Only the shear force has a
@@ -106,13 +128,29 @@ template <bool TrackEnergy>
   return capped;
 }
 
+// The same for a scalar (the twist moment) on the interval |M| <= limit. A
+// limit of infinity (no cap) or NaN (infinity x 0) leaves the trial as it is.
+template <bool TrackEnergy>
+[[gnu::always_inline]] inline double cap_to_interval(double old, double trial, double limit, double stiffness,
+                                                     double& dissipated) {
+  if (!(std::abs(trial) > limit)) return trial;
+  const double capped = std::copysign(limit, trial);
+  if constexpr (TrackEnergy)
+    dissipated += (0.5 * (old + capped) * (trial - old) - 0.5 * (capped * capped - old * old)) / stiffness;
+  return capped;
+}
+
 // Evaluate one touching contact and update its history.
 //  tan_friction: tan(mu) of this contact (grain or wall friction)
 //  rolling_limit: eta (Ra+Rb)/2, the lever of the rolling cap (m)
-template <bool Rolling, bool TrackEnergy>
+//  twisting_limit: eta_t (Ra+Rb)/2, the lever of the twist cap (m; infinity:
+//    no cap), read by Twisting::separate only
+template <bool Rolling, bool TrackEnergy, Twisting Twist = Twisting::with_rolling>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s,
                                                              double tan_friction, double rolling_limit, double dt,
-                                                             bool is_new, ContactHistory& h) {
+                                                             bool is_new, ContactHistory& h,
+                                                             double twisting_limit = 0.0) {
+  static_assert(Rolling || Twist == Twisting::with_rolling, "the twisting modes split a contact moment");
   ContactResult r{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
   const Vec3& n = k.normal;
   if (is_new) {
@@ -152,30 +190,61 @@ template <bool Rolling, bool TrackEnergy>
   if constexpr (Rolling) {
     // Contact moment from the incremental relative rotation (paper eq. 5).
     const Vec3 relative_rotation = dt * (k.angular_velocity_b - k.angular_velocity_a);
-    const Vec3 trial_moment = h.moment - s.rolling * relative_rotation;
-    h.moment =
-        cap_to_cone<TrackEnergy>(h.moment, trial_moment, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
+    if constexpr (Twist == Twisting::with_rolling) {
+      const Vec3 trial_moment = h.moment - s.rolling * relative_rotation;
+      h.moment =
+          cap_to_cone<TrackEnergy>(h.moment, trial_moment, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
+    } else {
+      // Split the stored moment and the rotation into their parts along n
+      // (twist) and tangent to it (bending); each part has its own spring.
+      const double twist = h.moment.dot(n), twist_rotation = relative_rotation.dot(n);
+      const Vec3 bending = h.moment - twist * n;
+      const Vec3 trial_bending = bending - s.rolling * (relative_rotation - twist_rotation * n);
+      h.moment =
+          cap_to_cone<TrackEnergy>(bending, trial_bending, rolling_limit * h.normal_force, s.rolling, r.plastic_roll);
+      if constexpr (Twist == Twisting::separate) {
+        const double trial_twist = twist - s.twisting * twist_rotation;
+        h.moment += cap_to_interval<TrackEnergy>(twist, trial_twist, twisting_limit * h.normal_force, s.twisting,
+                                                 r.plastic_roll) *
+                    n;
+      }
+    }
     r.moment_on_b = h.moment;
   }
   return r;
 }
 
-// Elastic energy stored in one contact (paper eq. 10), split in parts.
+// Elastic energy stored in one contact (paper eq. 10), split in parts:
+// rolling is the moment's spring Kr (with Twisting::with_rolling the whole
+// moment, otherwise its bending part), twisting the twist spring Kt
+// (Twisting::separate only; the ledger counts it with the rolling part).
 struct ContactElasticEnergy {
-  double normal, shear, rolling;
+  double normal, shear, rolling, twisting;
 };
+template <Twisting Twist = Twisting::with_rolling>
 inline ContactElasticEnergy contact_elastic_energy(const ContactHistory& h, const ContactStiffness& s) {
-  return {0.5 * h.normal_force * h.normal_force / s.normal, 0.5 * h.shear_force.squaredNorm() / s.shear,
-          s.rolling > 0 ? 0.5 * h.moment.squaredNorm() / s.rolling : 0.0};
+  const double normal = 0.5 * h.normal_force * h.normal_force / s.normal,
+               shear = 0.5 * h.shear_force.squaredNorm() / s.shear;
+  if constexpr (Twist == Twisting::separate) {
+    const double twist = h.moment.dot(h.normal);
+    return {normal, shear, s.rolling > 0 ? 0.5 * (h.moment - twist * h.normal).squaredNorm() / s.rolling : 0.0,
+            s.twisting > 0 ? 0.5 * twist * twist / s.twisting : 0.0};
+  } else {
+    // off keeps the moment tangent: all of it is bending.
+    return {normal, shear, s.rolling > 0 ? 0.5 * h.moment.squaredNorm() / s.rolling : 0.0, 0.0};
+  }
 }
 
 // The paper's law as a contact-law type (the ContactLaw concept of
-// contact_law.hpp). Moment: the scene has rolling resistance, chosen once.
+// contact_law.hpp). Moment: the scene has rolling resistance, chosen once;
+// Twist: what that moment does with the twist (a choice with a moment only).
 // The stiffnesses do not depend on the overlap.
-template <bool Moment>
+template <bool Moment, Twisting Twist = Twisting::with_rolling>
 struct LinearContactLaw {
+  static_assert(Moment || Twist == Twisting::with_rolling, "the twisting modes split a contact moment");
   static constexpr const char* kName = "linear";
   static constexpr bool kHasMoment = Moment;
+  static constexpr Twisting kTwisting = Twist;
   // The pair stiffnesses depend on the radii only: the step computes them
   // once per candidate pair, when the lists are built.
   static constexpr bool kStiffnessOfRadiiOnly = true;
@@ -187,14 +256,17 @@ struct LinearContactLaw {
     return triax::pair_stiffness(material, ra, rb);
   }
   ContactStiffness wall_stiffness(double r, double /*overlap*/) const { return triax::wall_stiffness(material, r); }
+  // Walls (WithMoment false) carry no moment, so no twist either.
   template <bool Energy, bool WithMoment = Moment>
   [[gnu::always_inline]] ContactResult evaluate(const ContactKinematics& k, const ContactStiffness& s,
                                                 double tan_friction, double rolling_limit, double dt, bool is_new,
-                                                ContactHistory& h) const {
-    return evaluate_contact<WithMoment, Energy>(k, s, tan_friction, rolling_limit, dt, is_new, h);
+                                                ContactHistory& h, double twisting_limit = 0.0) const {
+    constexpr Twisting kTwist = WithMoment ? Twist : Twisting::with_rolling;
+    return evaluate_contact<WithMoment, Energy, kTwist>(k, s, tan_friction, rolling_limit, dt, is_new, h,
+                                                        twisting_limit);
   }
   ContactElasticEnergy pair_elastic_energy(const ContactHistory& h, double ra, double rb) const {
-    return contact_elastic_energy(h, triax::pair_stiffness(material, ra, rb));
+    return contact_elastic_energy<Twist>(h, triax::pair_stiffness(material, ra, rb));
   }
   ContactElasticEnergy wall_elastic_energy(const ContactHistory& h, double r) const {
     return contact_elastic_energy(h, triax::wall_stiffness(material, r));
