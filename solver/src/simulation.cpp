@@ -76,6 +76,9 @@ void Simulation::initialise() {
     throw SimulationError("the Hertz-Mindlin law here carries no contact moment: set material.rolling_* to 0");
   if (material.twisting != Twisting::with_rolling && !material.has_rolling_resistance())
     throw SimulationError("material.twisting off or separate splits the contact moment: it needs rolling resistance");
+  if (material.twisting == Twisting::separate &&
+      !(material.twisting_stiffness_coefficient > 0 && material.twisting_limit_coefficient > 0))
+    throw SimulationError("material.twisting separate needs twisting stiffness and limit coefficients > 0");
   law_ = make_contact_law(material, settings.max_overlap_fraction);
 
   dt_ = settings.time_step_s > 0 ? settings.time_step_s : settings.time_step_safety_factor * critical_step();
@@ -247,7 +250,7 @@ template <class Law, bool Energy>
   ContactHistory* history = pairs_.history.data();
   std::uint8_t* active = pairs_.active.data();
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
-  const double eta_twist = material.twisting_lever_coefficient();  // read by Twisting::separate only
+  const double eta_twist = material.twisting_limit_coefficient;  // read by Twisting::separate only
   const std::int32_t* slot = neighbors_.pair_entry_slot.data();
   BodyLoad* load = pair_load_.data();
   const ContactStiffness* stiffness = pair_stiffness_.data();

@@ -54,7 +54,7 @@ Path drive(const GrainMaterial& m, const ContactKinematics& k, int steps) {
   Path p;
   for (int i = 0; i < steps; ++i) {
     p.last = law.template evaluate<true>(k, s, 0.3, m.rolling_limit_coefficient * half_reach, kDt, i == 0, p.h,
-                                         m.twisting_lever_coefficient() * half_reach);
+                                         m.twisting_limit_coefficient * half_reach);
     p.plastic_roll += p.last.plastic_roll;
     p.plastic_slide += p.last.plastic_slide;
   }
@@ -142,15 +142,34 @@ TEST(Twisting, SeparateTwistsWithKtUpToItsCapThenSlidesDissipatingTheClosedForm)
   EXPECT_EQ(e.rolling, 0.0);
 }
 
-TEST(Twisting, SeparateWithoutACapIsElastic) {
-  const GrainMaterial m = with_twisting(Twisting::separate, 2.0, 0.0);  // 0: no cap (YADE's etaTwist < 0)
-  const ContactStiffness s = pair_stiffness(m, kRa, kRb);
-  const int steps = 2000;
-  const double w = 1000.0;  // 2 rad: far beyond any cap eta (Ra+Rb)/2 Fn with eta <= 10
-  const Path p = drive<Twisting::separate>(m, turning(0, w), steps);
-  EXPECT_LT(rel(p.last.moment_on_b.z(), -s.twisting * steps * w * kDt), 1e-12);
-  EXPECT_GT(-p.last.moment_on_b.z(), 10.0 * 0.5 * (kRa + kRb) * s.normal * kOverlap);
-  EXPECT_EQ(p.plastic_roll, 0.0);
+TEST(Twisting, AnOpeningContactLeavesNoTwistEnergyBehind) {
+  // Twist elastically to 0.9 of the cap, then unload the normal spring to
+  // 1e-4 of its overlap without turning: the cap follows Fn down, and what the
+  // twist spring stored is dissipated, none of it left in the contact.
+  const GrainMaterial m = with_twisting(Twisting::separate, 2.0, 0.1);
+  const LinearContactLaw<true, Twisting::separate> law(m, 0.5);
+  const ContactStiffness s = law.pair_stiffness(kRa, kRb, kOverlap);
+  const double lever = 0.1 * 0.5 * (kRa + kRb), cap = lever * s.normal * kOverlap;
+  const int n = 100;
+  const double w = 0.9 * cap / (n * s.twisting * kDt);
+  ContactHistory h;
+  ContactKinematics k = turning(0, w);
+  for (int i = 0; i < n; ++i) law.evaluate<true>(k, s, 0.3, 0.0, kDt, i == 0, h, lever);
+  const double stored = contact_elastic_energy<Twisting::separate>(h, s).twisting;
+  ASSERT_LT(rel(stored, 0.5 * 0.81 * cap * cap / s.twisting), 1e-12);
+  k = turning(0, 0);
+  double dissipated = 0;
+  for (int i = 1; i <= 1000; ++i) {
+    const double u = kOverlap * (1 - (1 - 1e-4) * i / 1000.0);
+    k.overlap = u;
+    dissipated += law.evaluate<true>(k, s, 0.3, 0.0, kDt, false, h, lever).plastic_roll;
+  }
+  const double left = contact_elastic_energy<Twisting::separate>(h, s).twisting;
+  std::printf("[ measured ] opening contact: twist energy %.6g J stored, %.6g J dissipated, %.3g J left\n", stored,
+              dissipated, left);
+  EXPECT_LT(rel(left + dissipated, stored), 1e-12);
+  EXPECT_LT(left, 1e-7 * stored);
+  EXPECT_LT(std::abs(h.moment.z()), 1.0001e-4 * cap);
 }
 
 TEST(Twisting, ACombinedRotationSplitsIntoBendingAndTwistExactly) {
@@ -322,6 +341,10 @@ TEST(TwistingScene, WrongValuesAreRefusedNamingTheKey) {
       {"twisting: separate", "key 'material.twisting': 'separate' needs material.twisting_stiffness_coefficient > 0"},
       {"twisting: separate, twisting_stiffness_coefficient: 0",
        "key 'material.twisting_stiffness_coefficient': must be > 0 with material.twisting: separate"},
+      {"twisting: separate, twisting_stiffness_coefficient: 2",
+       "key 'material.twisting': 'separate' needs material.twisting_limit_coefficient > 0"},
+      {"twisting: separate, twisting_stiffness_coefficient: 2, twisting_limit_coefficient: 0",
+       "key 'material.twisting_limit_coefficient': must be > 0 with material.twisting: separate"},
       {"twisting: separate, twisting_stiffness_coefficient: 1, twisting_limit_coefficient: 11",
        "key 'material.twisting_limit_coefficient': value 11 is outside the allowed range [0, 10]"},
       {"twisting: separate, twisting_stiffness_coefficient: -1",

@@ -74,8 +74,7 @@ const std::vector<KeySpec>& scene_schema() {
       shaping(real("material.twisting_stiffness_coefficient", "1", "0", 0, 100,
                    "twisting: separate only: Kt = coefficient Ks Ra Rb (YADE's alphaKtw); must be > 0")),
       shaping(real("material.twisting_limit_coefficient", "1", "0", 0, 10,
-                   "twisting: separate only: |Mt| <= coefficient (Ra+Rb)/2 |Fn|; 0 = no cap, elastic twist (YADE's "
-                   "etaTwist < 0)")),
+                   "twisting: separate only: |Mt| <= coefficient (Ra+Rb)/2 |Fn| (YADE's etaTwist); must be > 0")),
       shaping(real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true)),
       shaping({"material.contact_law",
                KeyType::text,
@@ -656,6 +655,16 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
              "must be > 0 with material.twisting: separate (no twist spring is material.twisting: off)");
     r.fail("material.twisting",
            "'separate' needs material.twisting_stiffness_coefficient > 0 (Kt = coefficient Ks Ra Rb)");
+  }
+  // An uncapped twist spring would keep its moment, and its energy, to the
+  // moment its contact opens, and that energy would leave the ledger there.
+  if (s.material.twisting == Twisting::separate && !(s.material.twisting_limit_coefficient > 0)) {
+    if (r.has("material.twisting_limit_coefficient"))
+      r.fail(
+          "material.twisting_limit_coefficient",
+          "must be > 0 with material.twisting: separate (the twist cap must vanish with Fn, as the rolling cap does)");
+    r.fail("material.twisting",
+           "'separate' needs material.twisting_limit_coefficient > 0 (|Mt| <= coefficient (Ra+Rb)/2 |Fn|)");
   }
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)

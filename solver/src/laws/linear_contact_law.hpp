@@ -9,7 +9,6 @@
 #pragma once
 
 #include <cmath>
-#include <limits>
 
 #include "../core_types.hpp"
 
@@ -38,7 +37,7 @@ struct GrainMaterial {
   double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
   Twisting twisting = Twisting::with_rolling;
   double twisting_stiffness_coefficient = 0;  // separate: Kt = coefficient Ks Ra Rb
-  double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|; 0: no cap
+  double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|
   double density_kg_m3 = 2600.0;              // rho
   // Which law the contacts follow (laws/contact_law.hpp): the paper's linear
   // law, or Hertz-Mindlin (contact_modulus_Pa is then Young's modulus E).
@@ -46,11 +45,6 @@ struct GrainMaterial {
   double poisson_ratio = 0.25;  // nu of the grains' solid (Hertz-Mindlin only)
 
   bool has_rolling_resistance() const { return rolling_stiffness_coefficient > 0; }
-  // The coefficient of the twist cap's lever as the contact loop uses it:
-  // 0 (no cap) becomes infinity, which no moment reaches.
-  double twisting_lever_coefficient() const {
-    return twisting_limit_coefficient > 0 ? twisting_limit_coefficient : std::numeric_limits<double>::infinity();
-  }
 };
 
 // Stiffnesses of one contact between radii ra and rb.
@@ -128,12 +122,11 @@ template <bool TrackEnergy>
   return capped;
 }
 
-// The same for a scalar (the twist moment) on the interval |M| <= limit. A
-// limit of infinity (no cap) or NaN (infinity x 0) leaves the trial as it is.
+// The same for a scalar (the twist moment) on the interval |M| <= limit.
 template <bool TrackEnergy>
 [[gnu::always_inline]] inline double cap_to_interval(double old, double trial, double limit, double stiffness,
                                                      double& dissipated) {
-  if (!(std::abs(trial) > limit)) return trial;
+  if (std::abs(trial) <= limit) return trial;
   const double capped = std::copysign(limit, trial);
   if constexpr (TrackEnergy)
     dissipated += (0.5 * (old + capped) * (trial - old) - 0.5 * (capped * capped - old * old)) / stiffness;
@@ -143,8 +136,11 @@ template <bool TrackEnergy>
 // Evaluate one touching contact and update its history.
 //  tan_friction: tan(mu) of this contact (grain or wall friction)
 //  rolling_limit: eta (Ra+Rb)/2, the lever of the rolling cap (m)
-//  twisting_limit: eta_t (Ra+Rb)/2, the lever of the twist cap (m; infinity:
-//    no cap), read by Twisting::separate only
+//  twisting_limit: eta_t (Ra+Rb)/2, the lever of the twist cap (m), read by
+//    Twisting::separate only. Every part of the moment has a cap that vanishes
+//    with Fn, so a contact that opens holds no elastic energy (an uncapped
+//    twist spring, YADE's etaTwist < 0, would take its energy out of the
+//    ledger when its contact opens).
 template <bool Rolling, bool TrackEnergy, Twisting Twist = Twisting::with_rolling>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactKinematics& k, const ContactStiffness& s,
                                                              double tan_friction, double rolling_limit, double dt,
