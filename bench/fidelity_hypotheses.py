@@ -51,6 +51,24 @@ HYPOTHESES = {
         None,
         True,
     ),
+    "twist_off": (
+        "no resistance to twisting: the rolling spring and cap act on the bending part only (material.twisting off)",
+        {"material": {"twisting": "off"}},
+        ["sm"],
+        True,
+    ),
+    "twist_separate": (
+        "YADE's CohFrict twist: its own spring (alphaKtw 2, YADE's default) and cap (eta 0.4, the rolling one's)",
+        {
+            "material": {
+                "twisting": "separate",
+                "twisting_stiffness_coefficient": 2.0,
+                "twisting_limit_coefficient": 0.4,
+            }
+        },
+        ["sm"],
+        True,
+    ),
     "grid_count": (
         "the paper's grain count (a full grid of 10 mm sites: 22^3 clusters, 19^3 spheres in its 10 cm box, "
         "scaled with the box's volume), the box following (side from the baseline's count)",
