@@ -123,11 +123,17 @@ def scene_of(case, hypothesis, scale, work):
     return deep_merge(scene, keys)
 
 
+class NotRun(Exception):
+    """A hypothesis's specimen or run failed (the solver's last line says why,
+    e.g. a target e0 no preparation reaches): a finding, kept in the table."""
+
+
 def run(cmd, log):
     with open(log, "w") as fh:
         r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
     if r.returncode != 0:
-        raise SystemExit(f"fidelity_hypotheses: {' '.join(map(str, cmd))} failed (rc {r.returncode}); see {log}")
+        lines = [x for x in Path(log).read_text().splitlines() if x.strip()]
+        raise NotRun(lines[-1] if lines else f"rc {r.returncode}")
 
 
 def one(case, hypothesis, a, work):
@@ -182,15 +188,23 @@ def main(argv=None):
             if applies is not None and case not in applies:
                 continue
             print(f"{case} / {h}", flush=True)
-            v = one(case, h, a, a.workdir)
+            try:
+                v = one(case, h, a, a.workdir)
+            except NotRun as why:
+                print(f"  not run: {why}", flush=True)
+                rows.append({"case": case, "hypothesis": h, "not_run": str(why)})
+                continue
             base = base or v
             row = {"case": case, "hypothesis": h, **{k: v[k] for k in COLUMNS}}
             for k in COLUMNS:
                 row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
             row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
             rows.append(row)
+    fields = []
+    for r in rows:
+        fields += [k for k in r if k not in fields]
     with open(a.workdir / "hypotheses.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w = csv.DictWriter(fh, fieldnames=fields)
         w.writeheader()
         w.writerows(rows)
     lines = [
@@ -198,6 +212,9 @@ def main(argv=None):
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
+        if "not_run" in r:
+            lines.append(f"| {r['case']} | {r['hypothesis']} | not run: {r['not_run']} |||||||")
+            continue
         digits = {k: 1 if k == "E_MPa" else 2 for k in COLUMNS}
         cells = [f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])})" for k in COLUMNS]
         head = f"| {r['case']} | {r['hypothesis']} | {r['grains']} | {r['e0_interior']:.3f} | "
