@@ -88,7 +88,7 @@ def grid_count_keys(scene, work, case):
     grid count at this box size: side x (target / baseline count)^(1/3)."""
     baseline = work / f"{case}.baseline.h5"
     if not baseline.exists():
-        raise SystemExit(f"fidelity_hypotheses: grid_count needs {baseline.name} first")
+        raise NotRun(f"grid_count needs {baseline.name} (the baseline did not run)")
     count = scalars(baseline)["grains"]
     side = float(scene["specimen"]["side_m"])
     kind = "C6" if scene["specimen"].get("grains") == "C6" else "spheres"
