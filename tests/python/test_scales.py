@@ -35,6 +35,9 @@ def test_inertial_number_is_rate_times_d50_times_root_density_over_pressure():
     assert density_scaling_for(scene, 2e-3, 1e8) == pytest.approx((2e-3 / inertial_number(scene)) ** 2, rel=1e-3)
     assert density_scaling_for(scene, 2e-3, 1000) == 1000
     assert density_scaling_for(scene, 1e-6, 1000) == 1
+    # At a strain rate (loading.control: strain_rate) the rate is the key's.
+    scene["loading"] = {"speed_m_s": 0.01, "control": "strain_rate", "strain_rate_per_s": 0.25}
+    assert inertial_number(scene) == pytest.approx(0.25 * 0.005 * (2600 / 2e5) ** 0.5, rel=1e-12)
 
 
 @pytest.mark.parametrize("name, scale", [("fast", FAST), ("paper", PAPER)])

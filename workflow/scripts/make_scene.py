@@ -33,11 +33,18 @@ def _read(path: Path) -> dict:
 
 
 def inertial_number(scene: dict, density_scaling: float = 1.0) -> float:
-    """I = strain rate x d50 x sqrt(rho / p) of a scene's loading, as the
-    solver reports it (d50 = (d_min + d_max) / 2, p = sigma_c)."""
+    """I = strain rate x d50 x sqrt(rho / p) of a scene's loading (d50 =
+    (d_min + d_max) / 2, p = sigma_c), before it runs: the rate is
+    loading.strain_rate_per_s with loading.control: strain_rate, else the
+    platen speed over specimen.side_m. The solver's attribute divides the
+    speed by the prepared height h0 instead, which is a few per cent larger
+    (10.6 cm for 10 cm): its I is that much lower than this one."""
     spec, load = scene["specimen"], scene["loading"]
     # float(): YAML 1.1 reads "2.0e5" (no exponent sign) as a string.
-    rate = float(load["speed_m_s"]) / float(spec["side_m"])
+    if load.get("control") == "strain_rate":
+        rate = float(load["strain_rate_per_s"])
+    else:
+        rate = float(load["speed_m_s"]) / float(spec["side_m"])
     d50 = 0.5 * (float(spec["d_min_m"]) + float(spec["d_max_m"]))
     rho = float(scene["material"]["density_kg_m3"]) * density_scaling
     return rate * d50 * (rho / float(scene["test"]["confining_pressure_Pa"])) ** 0.5
@@ -73,6 +80,7 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     scene = deep_merge(scene, study["cases"][case] or {})
     # Scale: lengths, then the edge once more, speed, strain, fixed keys.
     spec = scene["specimen"]
+    side = spec["side_m"]
     for key in ("d_min_m", "d_max_m", "side_m"):
         spec[key] = spec[key] * scale["length_factor"]
     if "grid_spacing_m" in spec:
@@ -80,6 +88,8 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     spec["side_m"] = max(spec["side_m"] * scale["side_factor"], 3 * spec["d_max_m"])
     load = scene["loading"]
     load["speed_m_s"] = load["speed_m_s"] * scale["speed_factor"]
+    if load.get("control") == "strain_rate":  # the rate the scaled speed gives on the scaled edge
+        load["strain_rate_per_s"] = float(load["strain_rate_per_s"]) * scale["speed_factor"] * side / spec["side_m"]
     load["target_strain"] = min(load.get("target_strain", 0.3), scale["target_strain"])
     # A scale may set scene keys of one case (what that case needs at this size)
     # and stop one case earlier (the `fast` scale's slowest loading).

@@ -167,7 +167,23 @@ const std::vector<KeySpec>& scene_schema() {
       shaping(real("test.confining_pressure_Pa", "Pa", "2.0e5", 1, 1e9,
                    "sigma_c, isotropic during preparation, lateral during loading", true)),
       real("loading.speed_m_s", "m/s", "0.01", 1e-7, 100,
-           "rate of shortening of the specimen height (each platen moves at half)", true),
+           "rate of shortening of the specimen height (each platen moves at half) with loading.control: "
+           "platen_speed",
+           true),
+      {"loading.control",
+       KeyType::text,
+       "",
+       "platen_speed",
+       0,
+       0,
+       "how the platens are driven: platen_speed (the height shortens at loading.speed_m_s, the paper's constant "
+       "speed) or strain_rate (at loading.strain_rate_per_s of the current height, as YADE's triaxial controller: "
+       "h = h0 exp(-rate t))",
+       {"platen_speed", "strain_rate"}},
+      real("loading.strain_rate_per_s", "1/s", "0.1", 0, 1e4,
+           "true (logarithmic) axial strain rate -d(ln h)/dt with loading.control: strain_rate (0.1/s: the paper's "
+           "10 mm/s on a 10 cm specimen at its start)",
+           true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
       real("loading.local_damping", "1", "numerics.local_damping", 0, 0.99,
            "alpha during the loading (stage 2) only: runs that differ only in it share one prepared specimen"),
@@ -471,6 +487,8 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"preparation.density_scaling", &S::preparation_density_scaling},
       {"test.confining_pressure_Pa", &S::confining_pressure_Pa},
       {"loading.speed_m_s", &S::loading_speed_m_s},
+      {"loading.control", &S::loading_control},
+      {"loading.strain_rate_per_s", &S::loading_strain_rate_per_s},
       {"loading.target_strain", &S::target_strain},
       {"loading.local_damping", &S::loading_damping},
       {"loading.lateral_max_speed_m_s", &S::lateral_max_speed_m_s},

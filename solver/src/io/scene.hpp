@@ -77,7 +77,9 @@ struct TriaxialScene {
   double preparation_density_scaling{};  // mass factor during stages 0 and 1
   // test
   double confining_pressure_Pa{};
-  double loading_speed_m_s{};
+  double loading_speed_m_s{};                // loading.control: platen_speed
+  std::string loading_control{};             // platen_speed or strain_rate
+  double loading_strain_rate_per_s{};        // loading.control: strain_rate (true strain rate)
   double loading_time_step_safety_factor{};  // 0: keep the preparation's step
   double loading_density_scaling{};          // mass factor during loading
   double target_strain{};

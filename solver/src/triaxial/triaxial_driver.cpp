@@ -126,7 +126,6 @@ void TriaxialDriver::enter_loading() {
   begin_stage(TestStage::loading);
   apply_loading_numerics();
   strain_control_platens();
-  set_loading_servo();
   if (scene_.lateral_boundary == "membranes") {
     // The membranes take the lateral walls' place on the box as it is now.
     const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
@@ -156,12 +155,14 @@ void TriaxialDriver::enter_loading() {
   start_loading_reference();
 }
 
-// The loading's reference state and its first row; the platens start.
+// The loading's reference state and its first row; the platens start, the
+// lateral servo takes its loading settings (its speed cap follows h0).
 void TriaxialDriver::start_loading_reference() {
   height0_ = axial_length();
   volume0_ = specimen_volume();
   loading_void_ratio_ = void_ratio();
-  set_platen_speed(scene_.loading_speed_m_s);
+  drive_platens(1);
+  set_loading_servo();
   strain_path_ = 0;
   last_eps1_ = 0;
   loading_start_row_ = static_cast<std::int64_t>(series_.rows());
@@ -176,19 +177,24 @@ void TriaxialDriver::apply_loading_numerics() {
 }
 
 std::int64_t TriaxialDriver::loading_step_estimate(const TriaxialScene& sc, double h0_m, double dt_s) {
-  // eps1 after n steps of monotonic loading is n v dt / h0: the first step at
-  // or past strain e is ceil(e h0 / (v dt)) (at least 1: the rules run after a step).
-  const double per_step = sc.loading_speed_m_s * dt_s / h0_m;
+  // A measure of strain that each step of monotonic loading advances by the
+  // same amount: eps1 itself at a platen speed (n v dt / h0 after n steps),
+  // -ln(1 - eps1) at a strain rate (n rate dt). The first step at or past
+  // strain e is ceil(q(e) / per_step) (at least 1: the rules run after a step).
+  const bool by_rate = sc.loading_control == "strain_rate";
+  const double per_step = by_rate ? sc.loading_strain_rate_per_s * dt_s : sc.loading_speed_m_s * dt_s / h0_m;
+  auto q = [&](double e) { return by_rate ? -std::log1p(-e) : e; };
   auto first_step = [&](double e) {
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(e / per_step)));
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(q(e) / per_step)));
   };
   // An unload-reload cycle: down from the step the unloading strain is
   // passed to unload_at - unload_by, and back up: 2 k more steps to each
-  // strain past the cycle. Snapshots are not taken while unloading.
+  // strain past the cycle (unloading undoes a loading step exactly, in q).
+  // Snapshots are not taken while unloading.
   std::int64_t cycle = 0, unload_step = -1;
   if (sc.unload_at_strain > 0) {
     unload_step = first_step(sc.unload_at_strain);
-    const auto low = static_cast<std::int64_t>(std::floor((sc.unload_at_strain - sc.unload_by_strain) / per_step));
+    const auto low = static_cast<std::int64_t>(std::floor(q(sc.unload_at_strain - sc.unload_by_strain) / per_step));
     cycle = 2 * (unload_step - low);
   }
   auto reached = [&](double e) {  // first step at or past e (on the way up)
@@ -291,7 +297,6 @@ void TriaxialDriver::seating_step() {
   if (at_rest || crossings > kSeatingMaxCrossings) {
     m.end_seating();
     for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
-    set_loading_servo();
     start_loading_reference();
   }
 }
@@ -319,12 +324,14 @@ void TriaxialDriver::loading_step() {
   if (scene_.unload_at_strain > 0) {
     if (unload_phase_ == 0 && e1 >= scene_.unload_at_strain) {
       unload_phase_ = 1;
-      set_platen_speed(-scene_.loading_speed_m_s);
+      drive_platens(-1);
     } else if (unload_phase_ == 1 && e1 <= scene_.unload_at_strain - scene_.unload_by_strain) {
       unload_phase_ = 2;
-      set_platen_speed(scene_.loading_speed_m_s);
+      drive_platens(1);
     }
   }
+  // At a strain rate the speed follows the gap, every step.
+  if (strain_rate_control()) drive_platens(unload_phase_ == 1 ? -1 : 1);
 }
 
 bool TriaxialDriver::loading_done() {
@@ -453,6 +460,26 @@ void TriaxialDriver::set_platen_speed(double shortening_speed) {
   sim_.walls.wall[kWallsZ[1]].velocity_m_s = -0.5 * shortening_speed;
 }
 
+// At a strain rate r the gap h goes to h exp(-r dt) over the step (exactly,
+// up to rounding, so h(t) = h0 exp(-r t) with t the loading's time): the
+// platens close at h (1 - exp(-r dt)) / dt, about r h. This is the true
+// (logarithmic) strain rate -d(ln h)/dt that YADE's TriaxialStressController
+// imposes (its platen speed is 0.5 rate x the current height).
+void TriaxialDriver::drive_platens(int direction) {
+  if (!strain_rate_control()) {
+    set_platen_speed(direction * scene_.loading_speed_m_s);
+    return;
+  }
+  const double dt = sim_.time_step();
+  const double h = sim_.walls.length(2);
+  set_platen_speed(-std::expm1(-direction * scene_.loading_strain_rate_per_s * dt) * h / dt);
+}
+
+double TriaxialDriver::initial_platen_speed() const {
+  if (!strain_rate_control()) return scene_.loading_speed_m_s;
+  return scene_.loading_strain_rate_per_s * (height0_ > 0 ? height0_ : axial_length());
+}
+
 void TriaxialDriver::set_preparation_servo() {
   sim_.walls.servo.gain = scene_.servo_gain;
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
@@ -507,8 +534,9 @@ double TriaxialDriver::progress() const {
 }
 
 double TriaxialDriver::inertial_number() const {
-  // I = strain rate x d50 x sqrt(rho / p)
-  const double rate = scene_.loading_speed_m_s / scene_.side_m;
+  // I = strain rate x d50 x sqrt(rho / p), the rate at the start of the loading
+  const double h0 = height0_ > 0 ? height0_ : axial_length();
+  const double rate = strain_rate_control() ? scene_.loading_strain_rate_per_s : scene_.loading_speed_m_s / h0;
   const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
   const double density = scene_.material.density_kg_m3 * scene_.loading_density_scaling;
   return rate * d50 * std::sqrt(density / scene_.confining_pressure_Pa);
@@ -546,9 +574,10 @@ bool TriaxialDriver::settled() {
 }
 
 // A dilating specimen pushes each lateral wall out at up to about
-// (1 + tan psi)/2 of the platen speed; twice the loading speed leaves room.
+// (1 + tan psi)/2 of the platen speed; twice the loading speed (at a strain
+// rate: its speed at h0, the fastest) leaves room.
 double TriaxialDriver::lateral_speed_cap() const {
-  return scene_.lateral_max_speed_m_s > 0 ? scene_.lateral_max_speed_m_s : 2.0 * scene_.loading_speed_m_s;
+  return scene_.lateral_max_speed_m_s > 0 ? scene_.lateral_max_speed_m_s : 2.0 * initial_platen_speed();
 }
 
 void TriaxialDriver::take_snapshot() {

@@ -148,6 +148,9 @@ class TriaxialDriver {
   double prepared_void_ratio_interior() const { return prepared_void_ratio_interior_; }
   double loading_start_void_ratio() const { return loading_void_ratio_; }
   std::int64_t loading_start_row() const { return loading_start_row_; }
+  // I = strain rate x d50 x sqrt(rho f / sigma_c) of the loading: the rate is
+  // loading.strain_rate_per_s, or loading.speed_m_s / h0 with h0 the platen
+  // gap at the start of the loading (the gap now before that).
   double inertial_number() const;
   // The step count when the loading began (-1 before it began).
   std::int64_t loading_start_step() const;
@@ -241,6 +244,13 @@ class TriaxialDriver {
   void servo_all_walls(double stress_Pa);    // stage 0: six stress-controlled smooth walls
   void strain_control_platens();             // loading: platens at the loading speed, wall friction on
   void set_platen_speed(double shortening_speed);
+  // The platens for the next step by loading.control: at the loading speed,
+  // or (strain_rate) so that the gap shrinks by exp(-rate dt) over the step;
+  // `direction` +1 loading, -1 the unloading of the unload-reload cycle.
+  void drive_platens(int direction);
+  bool strain_rate_control() const { return scene_.loading_control == "strain_rate"; }
+  // The platens' shortening speed at the start of the loading (h0 set), m/s.
+  double initial_platen_speed() const;
   void set_preparation_servo();  // servo gain and speed cap of stage 0 (and 1)
   void set_loading_servo();      // of the lateral walls during loading
   void set_seating_servo();      // of the walls during the membranes' seating
