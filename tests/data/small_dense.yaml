@@ -10,5 +10,8 @@ numerics: {local_damping: 0.08}
 specimen: {side_m: 0.02, d_min_m: 0.00125, d_max_m: 0.00375, void_ratio: 0.60}
 preparation: {wall_speed_m_s: 1.0, settle_kinetic_ratio: 1.0e-3}
 test: {confining_pressure_Pa: 2.0e5}
-loading: {speed_m_s: 0.2, target_strain: 0.10}
+# The servo at gain 1.0: the check of its accuracy (test_triaxial.py: 0.7 %
+# at 1.0, 1.4 % at the default 0.5, which the fast loose C6 specimen needs:
+# with its masses scaled it blew up at 0.8 and 1.0, not at 0.7).
+loading: {speed_m_s: 0.2, target_strain: 0.10, servo_gain: 1.0}
 output: {interval_strain: 0.0005, snapshot_strains: [0, 0.05, 0.10]}

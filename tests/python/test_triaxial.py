@@ -193,9 +193,9 @@ def test_a_killed_search_resumes_with_a_changed_target_and_records_it(tmp_path, 
     stops at 5 %, every row it records is the uninterrupted 10 % run's, bit
     for bit, and the change is in the result."""
     text = SCENE.read_text()
-    assert "target_strain: 0.10}" in text
+    assert "target_strain: 0.10," in text
     shorter = tmp_path / "shorter.yaml"
-    shorter.write_text(text.replace("target_strain: 0.10}", "target_strain: 0.05}"))
+    shorter.write_text(text.replace("target_strain: 0.10,", "target_strain: 0.05,"))
     out = tmp_path / "run.h5"
     _kill_after_the_first_trial(out)
     assert (tmp_path / "run.h5.search-trial").exists()

@@ -206,7 +206,7 @@ const std::vector<KeySpec>& scene_schema() {
            "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       // 1.0: the servo corrects per step, and 0.8 of the critical step takes 2.67x fewer
       // steps per second than 0.3 did (at 0.5 the lateral stress strayed 1.4 %, at 1.0 0.7 %)
-      real("loading.servo_gain", "1", "1.0", 0, 1, "servo gain of the lateral walls during loading", true),
+      real("loading.servo_gain", "1", "0.5", 0, 1, "servo gain of the lateral walls during loading", true),
       real("loading.time_step_safety_factor", "1", "0", 0, 2,
            "dt during loading = factor x critical estimate; 0 = the preparation's safety factor (the "
            "run-time-versus-error study varies it on one specimen)"),
