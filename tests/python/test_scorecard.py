@@ -444,7 +444,8 @@ def test_the_headline_counts_simulation_numbers_and_geometry_apart():
     for r in rows:
         r.update(unit="1", set="C6", study="s", case="c", paper=1.0, difference=0.0, tolerance=1.0, reason="")
     text = S.markdown_section(rows, [])
-    assert text.index("Simulation numbers measured (2)") < text.index("Geometry: shape indexes measured (Table I, from the grains' shapes alone) (2)")
+    geometry = "Geometry: shape indexes measured (Table I, from the grains' shapes alone) (2)"
+    assert text.index("Simulation numbers measured (2)") < text.index(geometry)
 
 
 def test_study_level_quantities_need_every_case():
