@@ -60,41 +60,28 @@ def scalars(path) -> dict:
 
 def summary(path) -> str:
     a = results.load_attrs(path)
-    s = results.load_series(path)
-    load = s["stage"] == 2
-    e1, ev = s["eps1"][load], s["epsv"][load]
-    s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
-    phi = analysis.mobilised_friction_angle(s["sigma1"][load], s3)
-    phi_max, at = analysis.peak_friction(e1, phi)
+    v = scalars(path)
     lines = [
-        f"grains {int(a['grain_count'])} (spheres {int(a.get('sphere_count', a['grain_count']))}), "
-        f"e0 interior {a['void_ratio_interior_prepared']:.4f}, box {a['void_ratio_prepared']:.4f}, "
+        f"grains {v['grains']} (spheres {int(a.get('sphere_count', a['grain_count']))}), "
+        f"e0 interior {v['e0_interior']:.4f}, box {v['e0_box']:.4f}, "
         f"mu_prep {a['preparation_friction_deg']:.3f} deg"
     ]
     mu = np.atleast_1d(a.get("preparation_search_friction_deg", []))
     if mu.size:
         e = np.atleast_1d(a["preparation_search_void_ratio"])
         lines.append("search trials " + ", ".join(f"{m:.3f} deg -> {x:.4f}" for m, x in zip(mu, e)))
-    lines.append(f"phi_max {phi_max:.2f} deg at eps1 {100 * at:.2f} %")
-    if e1.max() >= 0.30 - 1e-9:
-        lines.append(f"phi_cr {analysis.residual_friction(e1, phi):.2f} deg")
-    try:
-        lines.append(f"psi {analysis.dilatancy_angle(e1, ev)[0]:.2f} deg")
-    except ValueError:
-        pass
-    lines.append(
-        f"E {analysis.youngs_modulus_loading(e1, s['sigma1'][load], s3) / 1e6:.1f} MPa, "
-        f"nu {analysis.poisson_ratio(e1, ev):.3f}"
-    )
-    lines.append(f"coordination {s['coordination'][load][0]:.2f} -> {s['coordination'][load][-1]:.2f}")
-    lines.append(f"energy closure max {analysis.energy_closure(s)[load].max():.2e}")
-    after = e1 > START_UP_STRAIN
-    if after.any():
-        dev = max(
-            np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max()
-        )
-        lines.append(f"lateral stress within {100 * dev:.3f} % of sigma_c after {100 * START_UP_STRAIN:.1f} % strain")
-    lines.append(f"steps {int(a['steps'])}, wall {a['wall_time_s']:.0f} s, eps1 reached {100 * e1[-1]:.1f} %")
+    lines.append(f"phi_max {v['phi_max_deg']:.2f} deg at eps1 {100 * v['eps1_at_peak']:.2f} %")
+    if v["phi_cr_deg"] is not None:
+        lines.append(f"phi_cr {v['phi_cr_deg']:.2f} deg")
+    if v["psi_deg"] is not None:
+        lines.append(f"psi {v['psi_deg']:.2f} deg")
+    lines.append(f"E {v['E_MPa']:.1f} MPa, nu {v['nu']:.3f}")
+    lines.append(f"coordination {v['coordination_start']:.2f} -> {v['coordination_end']:.2f}")
+    lines.append(f"energy closure max {v['energy_closure']:.2e}")
+    if v["lateral_stray"] is not None:
+        stray, start = 100 * v["lateral_stray"], 100 * START_UP_STRAIN
+        lines.append(f"lateral stress within {stray:.3f} % of sigma_c after {start:.1f} % strain")
+    lines.append(f"steps {v['steps']}, wall {v['wall_time_s']:.0f} s, eps1 reached {100 * v['eps1_reached']:.1f} %")
     return "\n".join(lines)
 
 
