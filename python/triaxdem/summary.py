@@ -1,7 +1,10 @@
 """The paper's scalar results of one triaxial result file, on a terminal:
 grains, e0 reached (interior and box), the preparation search, phi_max and its
 strain, phi_cr (if the run reached 30 %), psi, E, nu, coordination at the
-start and end of loading, the worst energy closure and lateral-stress error.
+start and end of loading, the worst energy closure and lateral-stress error
+(against sigma_c of the scene: before 2026-12-20 against the first loading
+row's lateral stress, which the preparation leaves only within its settle
+tolerance of sigma_c).
 
     .venv/bin/python -m triaxdem.summary result.h5
 """
@@ -9,10 +12,29 @@ start and end of loading, the worst energy closure and lateral-stress error.
 import argparse
 
 import numpy as np
+import yaml
 
 from . import analysis, results
 
 START_UP_STRAIN = 0.005  # servo error counted after 0.5 % of strain
+DEFAULT_SIGMA_C = 2.0e5  # test.confining_pressure_Pa's default (solver/schema.json)
+
+
+def confining_pressure(attrs) -> float:
+    """sigma_c of a result: test.confining_pressure_Pa of its scene_yaml."""
+    scene = yaml.safe_load(attrs.get("scene_yaml", "")) or {}
+    return float((scene.get("test") or {}).get("confining_pressure_Pa", DEFAULT_SIGMA_C))
+
+
+def lateral_stray(series, sigma_c: float):
+    """The worst |sigma_lateral - sigma_c| / sigma_c over the loading's rows
+    with eps1 > START_UP_STRAIN, each lateral stress (sigma2, sigma3) the mean
+    of two opposite walls; None when the loading never got that far."""
+    load = series["stage"] == 2
+    after = series["eps1"][load] > START_UP_STRAIN
+    if not after.any():
+        return None
+    return max(float(np.abs(series[k][load][after] / sigma_c - 1).max()) for k in ("sigma2", "sigma3"))
 
 
 def summary(path) -> str:
@@ -45,11 +67,8 @@ def summary(path) -> str:
     )
     lines.append(f"coordination {s['coordination'][load][0]:.2f} -> {s['coordination'][load][-1]:.2f}")
     lines.append(f"energy closure max {analysis.energy_closure(s)[load].max():.2e}")
-    after = e1 > START_UP_STRAIN
-    if after.any():
-        dev = max(
-            np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max()
-        )
+    dev = lateral_stray(s, confining_pressure(a))
+    if dev is not None:
         lines.append(f"lateral stress within {100 * dev:.3f} % of sigma_c after {100 * START_UP_STRAIN:.1f} % strain")
     lines.append(f"steps {int(a['steps'])}, wall {a['wall_time_s']:.0f} s, eps1 reached {100 * e1[-1]:.1f} %")
     return "\n".join(lines)

@@ -268,3 +268,21 @@ def test_a_sample_exactly_half_a_window_away_is_inside():
     assert np.all((hi - lo)[2:-2] == 5)
     y = np.arange(200.0)
     np.testing.assert_allclose(A.moving_average(x, y, 0.4)[2:-2], y[2:-2], rtol=0, atol=1e-9)
+
+
+def test_the_lateral_stray_is_against_sigma_c_after_half_a_percent():
+    """summary's lateral stray: the worst |sigma2 or sigma3 - sigma_c| / sigma_c
+    over the loading's rows past 0.5 % strain (not against the first loading
+    row's stress, which the preparation leaves only within its tolerance)."""
+    from triaxdem.summary import confining_pressure, lateral_stray
+
+    s = {
+        "stage": np.array([0, 2, 2, 2, 2]),
+        "eps1": np.array([0.0, 0.0, 0.004, 0.006, 0.01]),
+        "sigma2": np.array([1e5, 2.02e5, 2.03e5, 2.002e5, 1.999e5]),
+        "sigma3": np.array([1e5, 2.02e5, 1.97e5, 1.997e5, 2.001e5]),
+    }
+    assert lateral_stray(s, 2e5) == pytest.approx(0.0015, rel=1e-9)
+    assert lateral_stray({**s, "eps1": s["eps1"] / 10}, 2e5) is None  # never past 0.5 %
+    assert confining_pressure({"scene_yaml": "test: {confining_pressure_Pa: 1.0e5}\n"}) == 1e5
+    assert confining_pressure({"scene_yaml": "seed: 1\n"}) == 2e5  # the schema's default

@@ -231,7 +231,10 @@ def test_preparation_density_scaling_lengthens_only_the_preparation_step(tmp_pat
     assert steps_scaled < steps_true
     a, b = results.load_attrs(runs["true"]), results.load_attrs(runs["scaled"])
     assert b["time_step_s"] == pytest.approx(a["time_step_s"], rel=1e-12)
-    assert b["inertial_number"] == pytest.approx(a["inertial_number"], rel=1e-12)
+    # I = (v / h0) d50 sqrt(rho / sigma_c) with each specimen's own h0 (the
+    # two preparations differ): the same I h0, the loading's true masses.
+    h0 = {k: results.load_series(p)["box_z"][int(results.load_attrs(p)["loading_start_row"])] for k, p in runs.items()}
+    assert b["inertial_number"] * h0["scaled"] == pytest.approx(a["inertial_number"] * h0["true"], rel=1e-12)
     s = results.load_loading(runs["scaled"])
     assert np.nanmax(analysis.energy_closure(s)) < 1e-2
     # The same physics prepared the specimen: a similar dense packing.

@@ -216,6 +216,12 @@ def _nan_velocity(f):
     _replace(f, "state/velocity", v)
 
 
+def _nan_feed_forward(f):
+    v = f["state/wall_servo_feed_forward"][:]
+    v[2] = np.nan
+    _replace(f, "state/wall_servo_feed_forward", v)
+
+
 def _short_series(f):
     _replace(f, "series/time", f["series/time"][:-1])
 
@@ -237,6 +243,7 @@ def _snapshot_box(f):
         (_swapped_pair, "/state/pair_bodies", "the first body must be the smaller"),
         (_wall_seven, "/state/wall_contact_bodies", "wall index outside 0..5"),
         (_nan_velocity, "/state/velocity", "non-finite value"),
+        (_nan_feed_forward, "/state/wall_servo_feed_forward", "non-finite value"),
         (_short_series, "/series/", "rows, expected"),
         (_snapshot_box, "", "values, expected"),
     ],

@@ -45,12 +45,14 @@ def test_each_search_trial_reports_its_steps(dense):
     assert chosen < s["step"][first_loading_row] <= a["steps"]
 
 
-def test_servo_holds_the_confining_pressure_within_one_percent(dense):
+def test_servo_holds_the_confining_pressure_within_half_a_percent(dense):
+    # The feed-forward servo (solver/README.md, "Servo"): 0.05 % measured on
+    # this scene (the proportional servo alone: 0.7 %, under a bound of 1 %).
     s = loading(dense)
     after = s["eps1"] > START_UP_STRAIN
     for key in ("sigma2", "sigma3"):
         deviation = np.abs(s[key][after] / SIGMA_C - 1)
-        assert deviation.max() < 0.01, (key, deviation.max())
+        assert deviation.max() < 0.005, (key, deviation.max())
 
 
 def test_dense_sand_contracts_then_dilates_with_a_realistic_peak(dense):

@@ -163,11 +163,22 @@ void WallBox::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
         break;  // set by the test driver
       case WallControl::stress: {
         // Move by the fraction `gain` of the displacement that would cancel
-        // the force error through the wall's current contact stiffness.
+        // the force error through the wall's current contact stiffness, on
+        // top of the feed-forward (ServoSettings).
         const double error_N = normal_push(wi) - w.target_stress_Pa * area(wi);
         double outward =
             w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt : -servo.max_speed_m_s;
-        outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+        if (servo.feed_forward_time_s > 0) {
+          if (w.contact_stiffness_N_m > 0) outward += w.servo_feed_forward_m_s;
+          outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+          // The mean of the speed it moves at (clamped: no wind-up), over
+          // at least 4 steps (ServoSettings).
+          const double weight = std::min(kServoFeedForwardMaxWeight, dt / servo.feed_forward_time_s);
+          w.servo_feed_forward_m_s += weight * (outward - w.servo_feed_forward_m_s);
+        } else {
+          outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+          w.servo_feed_forward_m_s = 0;
+        }
         w.velocity_m_s = wall_is_min(wi) ? -outward : outward;
         break;
       }

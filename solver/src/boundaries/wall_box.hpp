@@ -36,6 +36,9 @@ struct Wall {
   double target_stress_Pa = 0;  // for stress control, compression positive
   double friction_angle_deg = 0;
   double tan_friction = 0;
+  // Stress control's feed-forward: the exponential mean of the wall's own
+  // outward speed over the servo's feed_forward_time_s (0 while that is off).
+  double servo_feed_forward_m_s = 0;
   // Measured at the last force evaluation:
   Vec3 force_N = Vec3::Zero();       // total force exerted by the grains on the wall
   double contact_stiffness_N_m = 0;  // sum of dFn/dU of its contacts (servo gain)
@@ -59,10 +62,26 @@ struct WallContacts {
   }
 };
 
-// Servo parameters shared by the stress-controlled walls.
+// Servo parameters shared by the stress-controlled walls. Each step a wall's
+// outward speed is
+//   v = clamp(v_ff + gain (F - sigma A) / (K dt), +-max_speed)
+// (F the grains' push, A the wall's area, K the stiffness of its contacts):
+// the proportional part moves it by the fraction `gain` of the displacement
+// that would cancel the force error through its contacts; the feed-forward
+// v_ff is the mean of the wall's own speed v over the last
+// feed_forward_time_s (v_ff += dt / T (v - v_ff)), the speed at which the
+// grains have been pushing it, so that the proportional part needs no error
+// to keep up with them. T = 0: no feed-forward (the proportional servo).
+// T is never taken below 4 dt (the weight dt/T at most 1/4): with the
+// grains as a spring behind the wall, the loop's error then obeys
+// e' = (1 - gain) e - w, w' = w + (dt/T) gain e, whose roots are real
+// (no ringing) for gain = 1 up to dt/T = 1/4 and inside the unit circle for
+// any 0 < gain <= 1, dt/T < 1 (solver/README.md, "Servo").
+constexpr double kServoFeedForwardMaxWeight = 0.25;
 struct ServoSettings {
   double gain = 0.05;          // fraction of the stiffness-estimated correction applied per step
   double max_speed_m_s = 0.5;  // |wall velocity| cap
+  double feed_forward_time_s = 0;
 };
 
 class WallBox final : public Boundary {

@@ -313,6 +313,11 @@ void write_state_file(const std::string& path, const TriaxialDriver& test, const
                    {w.position_m, w.velocity_m_s, w.previous_velocity_m_s,
                     static_cast<double>(static_cast<int>(w.control)), w.target_stress_Pa, w.friction_angle_deg});
     h5::write_matrix(g.id(), "walls", walls, 6, "");
+    // the stress servo's feed-forward speed of each wall (a dataset of its
+    // own: files written before it have none, and read as zeros)
+    std::vector<double> feed_forward;
+    for (const Wall& w : st.walls) feed_forward.push_back(w.servo_feed_forward_m_s);
+    h5::write_series(g.id(), "wall_servo_feed_forward", feed_forward, "m/s");
     h5::write_attribute(g.id(), "ledger",
                         std::vector<double>{st.ledger.boundary_work, st.ledger.plastic_slide, st.ledger.plastic_roll,
                                             st.ledger.damping});
@@ -477,6 +482,10 @@ LoadedState read_state_file(const std::string& path) {
     x.control = static_cast<WallControl>(static_cast<int>(walls[6 * w + 3]));
     x.target_stress_Pa = walls[6 * w + 4];
     x.friction_angle_deg = walls[6 * w + 5];
+  }
+  if (h5::exists(g.id(), "wall_servo_feed_forward")) {
+    const auto feed_forward = h5::read_doubles(g.id(), "wall_servo_feed_forward");
+    for (int w = 0; w < kWallCount; ++w) st.walls[w].servo_feed_forward_m_s = feed_forward.at(w);
   }
   {
     const auto l = h5::read_doubles_attribute(g.id(), "ledger");

@@ -191,7 +191,16 @@ const std::vector<KeySpec>& scene_schema() {
            "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
       // 1.0: the servo corrects per step, and 0.8 of the critical step takes 2.67x fewer
       // steps per second than 0.3 did (at 0.5 the lateral stress strayed 1.4 %, at 1.0 0.7 %)
-      real("loading.servo_gain", "1", "1.0", 0, 1, "servo gain of the lateral walls during loading", true),
+      real("loading.servo_gain", "1", "1.0", 0, 1,
+           "proportional gain of the lateral walls' servo during loading: the fraction of the stiffness-estimated "
+           "correction of the force error applied per step",
+           true),
+      // 0.25: within 0.2 % of sigma_c after 0.5 % strain on small_dense and the
+      // fast C6 and SM cases (0.7-1.5 % without); 0.1-1 do as well (solver/README.md, "Servo")
+      real("loading.servo_feed_forward_crossings", "1", "0.25", 0, 1000,
+           "time T over which the lateral servo averages each wall's own speed into its feed-forward, in p-wave "
+           "crossings of the specimen h0 / sqrt(Ec / (rho density_scaling)) (at least 4 time steps); 0 = none "
+           "(the proportional servo alone)"),
       real("loading.time_step_safety_factor", "1", "0", 0, 2,
            "dt during loading = factor x critical estimate; 0 = the preparation's safety factor (the "
            "run-time-versus-error study varies it on one specimen)"),
@@ -493,6 +502,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"loading.local_damping", &S::loading_damping},
       {"loading.lateral_max_speed_m_s", &S::lateral_max_speed_m_s},
       {"loading.servo_gain", &S::loading_servo_gain},
+      {"loading.servo_feed_forward_crossings", &S::loading_servo_feed_forward_crossings},
       {"loading.time_step_safety_factor", &S::loading_time_step_safety_factor},
       {"loading.density_scaling", &S::loading_density_scaling},
       {"loading.unload_at_strain", &S::unload_at_strain},

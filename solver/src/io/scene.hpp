@@ -85,7 +85,8 @@ struct TriaxialScene {
   double target_strain{};
   double lateral_max_speed_m_s{};  // 0: 2 x loading speed
   double loading_servo_gain{};
-  double unload_at_strain{};  // 0: no unload-reload cycle
+  double loading_servo_feed_forward_crossings{};  // 0: the proportional servo alone
+  double unload_at_strain{};                      // 0: no unload-reload cycle
   double unload_by_strain{};
   double top_bottom_friction_deg{};
   double lateral_friction_deg{};

@@ -203,6 +203,10 @@ void check_state_group(const Checker& c, hid_t g) {
       c.fail(G + "/walls",
              "row " + std::to_string(w) + ": control mode " + std::to_string(mode) + " is not 0, 1, 2 or 3");
   }
+  if (h5::exists(g, "wall_servo_feed_forward")) {  // optional: files written before it have none
+    c.shape(g, G, "wall_servo_feed_forward", kWallCount, 0);
+    c.finite(g, G, "wall_servo_feed_forward");
+  }
   c.attribute(g, G, "ledger", 4);
   c.attribute(g, G, "time");
   if (!(c.attribute(g, G, "time_step") > 0)) c.fail(G, "attribute time_step is not positive");

@@ -491,11 +491,23 @@ void TriaxialDriver::set_preparation_servo() {
 void TriaxialDriver::set_seating_servo() {
   sim_.walls.servo.max_speed_m_s = scene_.preparation_wall_speed_m_s;
   sim_.walls.servo.gain = scene_.loading_servo_gain;
+  sim_.walls.servo.feed_forward_time_s = 0;
 }
 
 void TriaxialDriver::set_loading_servo() {
   sim_.walls.servo.max_speed_m_s = lateral_speed_cap();
   sim_.walls.servo.gain = scene_.loading_servo_gain;
+  sim_.walls.servo.feed_forward_time_s = servo_feed_forward_time_s();
+}
+
+// loading.servo_feed_forward_crossings p-wave crossings of the specimen at
+// the loading's masses (h0 / sqrt(Ec / (rho f))): a physical time, the same
+// at any time step, and one that grows with the masses as the specimen's
+// response does.
+double TriaxialDriver::servo_feed_forward_time_s() const {
+  const double h0 = height0_ > 0 ? height0_ : axial_length();
+  const double density = scene_.material.density_kg_m3 * scene_.loading_density_scaling;
+  return scene_.loading_servo_feed_forward_crossings * h0 / std::sqrt(scene_.material.contact_modulus_Pa / density);
 }
 
 // ---- measurements ------------------------------------------------------

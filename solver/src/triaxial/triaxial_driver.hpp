@@ -232,6 +232,7 @@ class TriaxialDriver {
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
   double lateral_speed_cap() const;
+  double servo_feed_forward_time_s() const;  // of the lateral servo during loading
 
   // The driver's only views of the box and its walls (every query and
   // command on the walls goes through these).
