@@ -1,7 +1,10 @@
 """The paper's scalar results of one triaxial result file, on a terminal:
 grains, e0 reached (interior and box), the preparation search, phi_max and its
 strain, phi_cr (if the run reached 30 %), psi, E, nu, coordination at the
-start and end of loading, the worst energy closure and lateral-stress error.
+start and end of loading, the worst energy closure and lateral-stress error
+(against sigma_c of the scene: before 2026-12-20 against the first loading
+row's lateral stress, which the preparation leaves only within its settle
+tolerance of sigma_c).
 
     .venv/bin/python -m triaxdem.summary result.h5
 """
@@ -9,18 +12,37 @@ start and end of loading, the worst energy closure and lateral-stress error.
 import argparse
 
 import numpy as np
+import yaml
 
 from . import analysis, results
 
 START_UP_STRAIN = 0.005  # servo error counted after 0.5 % of strain
+DEFAULT_SIGMA_C = 2.0e5  # test.confining_pressure_Pa's default (solver/schema.json)
+
+
+def confining_pressure(attrs) -> float:
+    """sigma_c of a result: test.confining_pressure_Pa of its scene_yaml."""
+    scene = yaml.safe_load(attrs.get("scene_yaml", "")) or {}
+    return float((scene.get("test") or {}).get("confining_pressure_Pa", DEFAULT_SIGMA_C))
+
+
+def lateral_stray(series, sigma_c: float):
+    """The worst |sigma_lateral - sigma_c| / sigma_c over the loading's rows
+    with eps1 > START_UP_STRAIN, each lateral stress (sigma2, sigma3) the mean
+    of two opposite walls; None when the loading never got that far."""
+    load = series["stage"] == 2
+    after = series["eps1"][load] > START_UP_STRAIN
+    if not after.any():
+        return None
+    return max(float(np.abs(series[k][load][after] / sigma_c - 1).max()) for k in ("sigma2", "sigma3"))
 
 
 def scalars(path) -> dict:
     """The loading's scalars of one result file: phi_max (deg), its eps1,
     phi_cr (deg, None before 30 %), psi (deg, None if undefined), E (MPa),
     nu, the coordination number at the start and end of loading, e0
-    (interior, box), the worst energy closure and the lateral stray (the
-    worst |sigma_lateral / sigma_c - 1| after START_UP_STRAIN)."""
+    (interior, box), the worst energy closure and the lateral stray
+    (lateral_stray: against sigma_c of the scene)."""
     a = results.load_attrs(path)
     s = results.load_series(path)
     load = s["stage"] == 2
@@ -50,11 +72,7 @@ def scalars(path) -> dict:
         out["psi_deg"] = float(analysis.dilatancy_angle(e1, ev)[0])
     except ValueError:
         pass
-    after = e1 > START_UP_STRAIN
-    if after.any():
-        out["lateral_stray"] = float(
-            max(np.abs(s["sigma2"][load][after] / s3[0] - 1).max(), np.abs(s["sigma3"][load][after] / s3[0] - 1).max())
-        )
+    out["lateral_stray"] = lateral_stray(s, confining_pressure(a))
     return out
 
 
