@@ -64,6 +64,25 @@ for _figure in PAPER_FIGURES:
             figure_targets(config["scale"], _figure),
 
 
+rule record:
+    """reproduction/<scale>/: the scale's finished runs (attributes and series,
+    no snapshots), its report page, scorecard and figures, compact, to commit
+    (python -m triaxdem.record add; a later sitting adds to it, and it refuses
+    other bits for a recorded scene). Runs no simulation: it records what the
+    scale has run, with the report page remade first when every run is there:
+    scripts/snakemake.sh --cores 2 record --config scale=fast."""
+    input:
+        report_if_complete(config["scale"]),
+    params:
+        python=PYTHON,
+        scale=config["scale"],
+    log:
+        f"results/{config['scale']}/record.log",
+    localrule: True
+    shell:
+        "{params.python} -m triaxdem.record add --scale {params.scale} 2>&1 | tee {log}"
+
+
 rule convergence:
     """Run time against error of the numerics (figures/convergence_pareto.py)."""
     input:

@@ -10,11 +10,12 @@ Everything lands in --workdir and is reused when there: a killed campaign
 goes on where it stopped (each `triax run` resumes from its checkpoint).
 
     .venv/bin/python bench/fidelity_hypotheses.py --workdir /tmp/hyp \\
-        [--cases c6_dense,c6_loose,sm] [--only damping_off] [--triax build/solver/triax]
+        [--cases c6_dense,c6_loose,sm] [--only damping_off] [--seeds 1,2,3] [--triax build/solver/triax]
 
 It prints, and writes to WORKDIR/hypotheses.csv and hypotheses.md, for each
 case and hypothesis psi, phi_max, phi_cr, E and the coordination number at
-the start of loading, with the change from the case's baseline.
+the start of loading, with the change from the case's baseline at the same
+seed; with several seeds also the mean change and its standard deviation.
 """
 
 import argparse
@@ -23,6 +24,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from triaxdem.summary import scalars
@@ -69,6 +71,27 @@ HYPOTHESES = {
         ["sm"],
         True,
     ),
+    "wall_flat": (
+        "walls as flat half-spaces: Kn = 2 Ec R (the pair law's Rb -> infinity limit) against YADE's virtual "
+        "sphere of the grain's radius, Ec R (walls.contact_stiffness; in preparation and loading)",
+        {"walls": {"contact_stiffness": "flat"}},
+        None,
+        True,
+    ),
+    "strain_rate": (
+        "the platens driven at a constant true strain rate (YADE's triaxial controller), the rate of the "
+        "case's platen speed at the start (loading.control strain_rate)",
+        "strain_rate",
+        None,
+        False,
+    ),
+    "prep_real_masses": (
+        "the preparation at the grains' real masses (preparation.density_scaling 1; the workflow's is 10): a "
+        "slower, more nearly quasi-static isotropic compression",
+        {"preparation": {"density_scaling": 1.0}},
+        None,
+        True,
+    ),
     "grid_count": (
         "the paper's grain count (a full grid of 10 mm sites: 22^3 clusters, 19^3 spheres in its 10 cm box, "
         "scaled with the box's volume), the box following (side from the baseline's count)",
@@ -96,19 +119,39 @@ def grid_count_keys(scene, work, case):
     return {"specimen": {"side_m": round(side * (target / count) ** (1 / 3), 6)}}
 
 
+def strain_rate_keys(scene, work, case):
+    """loading.control strain_rate at the rate the case's platen speed has at
+    the start (speed / side: the specimen's height at the start of loading is
+    within a few per mille of the side)."""
+    loading = scene.get("loading", {})
+    rate = float(loading.get("speed_m_s", 0.01)) / float(scene["specimen"]["side_m"])
+    return {"loading": {"control": "strain_rate", "strain_rate_per_s": round(rate, 9), "speed_m_s": None}}
+
+
+KEY_FUNCTIONS = {"grid_count": grid_count_keys, "strain_rate": strain_rate_keys}
+
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
 
 
 def deep_merge(base, over):
+    """`over` laid over `base`; a None in `over` removes the key."""
     out = dict(base)
     for k, v in over.items():
-        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        if v is None:
+            out.pop(k, None)
+        else:
+            out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out
 
 
-def scene_of(case, hypothesis, scale, work):
+def stem(case, hypothesis, seed):
+    """File stem of a case's run: seed 1 (the workflow's) keeps the plain name."""
+    return f"{case}.{hypothesis}" if seed == 1 else f"{case}.seed{seed}.{hypothesis}"
+
+
+def scene_of(case, hypothesis, scale, work, seed=1):
     """The workflow's scene of the case (workflow/scripts/make_scene.py), the
-    hypothesis's keys laid over it."""
+    hypothesis's keys laid over it, at `seed`."""
     study, name = CASES[case]
     composed = work / f"{case}.{scale}.composed.yaml"
     if not composed.exists():
@@ -118,9 +161,12 @@ def scene_of(case, hypothesis, scale, work):
         )
     scene = yaml.safe_load(composed.read_text())
     keys = HYPOTHESES[hypothesis][1]
-    if keys == "grid_count":
-        keys = grid_count_keys(scene, work, case)
-    return deep_merge(scene, keys)
+    if isinstance(keys, str):
+        keys = KEY_FUNCTIONS[keys](scene, work, case)
+    scene = deep_merge(scene, keys)
+    if seed != 1:
+        scene["seed"] = seed
+    return scene
 
 
 class NotRun(Exception):
@@ -136,26 +182,52 @@ def run(cmd, log):
         raise NotRun(lines[-1] if lines else f"rc {r.returncode}")
 
 
-def one(case, hypothesis, a, work):
-    scene = scene_of(case, hypothesis, a.scale, work)
-    scene_file = work / f"{case}.{hypothesis}.yaml"
+def one(case, hypothesis, a, work, seed=1):
+    scene = scene_of(case, hypothesis, a.scale, work, seed)
+    name = stem(case, hypothesis, seed)
+    scene_file = work / f"{name}.yaml"
     scene_file.write_text(yaml.safe_dump(scene, sort_keys=False))
     own_specimen = HYPOTHESES[hypothesis][3]
-    spec = work / (f"{case}.{hypothesis}.spec.h5" if own_specimen else f"{case}.baseline.spec.h5")
+    spec = work / f"{name if own_specimen else stem(case, 'baseline', seed)}.spec.h5"
     if not spec.exists():
-        source = scene_file if own_specimen else work / f"{case}.baseline.yaml"
+        source = scene_file if own_specimen else work / f"{stem(case, 'baseline', seed)}.yaml"
         if not source.exists():
-            source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale, work), sort_keys=False))
+            source.write_text(yaml.safe_dump(scene_of(case, "baseline", a.scale, work, seed), sort_keys=False))
         print(f"  prepare {spec.name}", flush=True)
         run([a.triax, "prepare", source, "-o", spec, "--threads", str(a.threads)], work / f"{spec.stem}.log")
-    out = work / f"{case}.{hypothesis}.h5"
+    out = work / f"{name}.h5"
     if not out.exists():
         print(f"  run {out.name}", flush=True)
         run(
             [a.triax, "run", scene_file, "--specimen", spec, "-o", out, "--threads", str(a.threads), "-q"],
-            work / f"{case}.{hypothesis}.log",
+            work / f"{name}.log",
         )
     return scalars(out)
+
+
+def seed_means(rows):
+    """Per case and hypothesis run at more than one seed: the mean and the
+    sample standard deviation over seeds of each change from the same seed's
+    baseline (a paired comparison: the realisation scatter cancels as far as
+    the hypothesis leaves the packing alone)."""
+    out = []
+    groups = {}
+    for r in rows:
+        if "not_run" not in r and r["hypothesis"] != "baseline":
+            groups.setdefault((r["case"], r["hypothesis"]), []).append(r)
+    for (case, h), rs in groups.items():
+        if len(rs) < 2:
+            continue
+        m = {"case": case, "hypothesis": h, "seed": f"mean of {len(rs)}"}
+        for k in COLUMNS:
+            d = [r["d_" + k] for r in rs if r["d_" + k] is not None]
+            m["d_" + k] = float(np.mean(d)) if d else None
+            m["sd_" + k] = float(np.std(d, ddof=1)) if len(d) > 1 else None
+            v = [r[k] for r in rs if r[k] is not None]
+            m[k] = float(np.mean(v)) if v else None
+        m.update(grains=rs[0]["grains"], e0_interior=float(np.mean([r["e0_interior"] for r in rs])))
+        out.append(m)
+    return out
 
 
 def fmt(v, d=2):
@@ -170,7 +242,12 @@ def main(argv=None):
     p.add_argument("--only", default="", help="comma-separated hypotheses (the baseline always runs)")
     p.add_argument("--triax", default=str(REPO / "build" / "solver" / "triax"))
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--seeds", default="1", help="comma-separated seeds: each hypothesis against its seed's baseline")
     a = p.parse_args(argv)
+    try:
+        seeds = [int(s) for s in a.seeds.split(",") if s]
+    except ValueError:
+        p.error(f"--seeds: not a list of integers: {a.seeds!r}")
     a.workdir.mkdir(parents=True, exist_ok=True)
     cases = [c for c in a.cases.split(",") if c]
     wanted = ["baseline"] + [h for h in (a.only.split(",") if a.only else HYPOTHESES) if h and h != "baseline"]
@@ -182,24 +259,26 @@ def main(argv=None):
             p.error(f"--only: unknown hypothesis {h!r} (known: {', '.join(HYPOTHESES)})")
     rows = []
     for case in cases:
-        base = None
-        for h in wanted:
-            applies = HYPOTHESES[h][2]
-            if applies is not None and case not in applies:
-                continue
-            print(f"{case} / {h}", flush=True)
-            try:
-                v = one(case, h, a, a.workdir)
-            except NotRun as why:
-                print(f"  not run: {why}", flush=True)
-                rows.append({"case": case, "hypothesis": h, "not_run": str(why)})
-                continue
-            base = base or v
-            row = {"case": case, "hypothesis": h, **{k: v[k] for k in COLUMNS}}
-            for k in COLUMNS:
-                row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
-            row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
-            rows.append(row)
+        for seed in seeds:
+            base = None
+            for h in wanted:
+                applies = HYPOTHESES[h][2]
+                if applies is not None and case not in applies:
+                    continue
+                print(f"{case} / seed {seed} / {h}", flush=True)
+                try:
+                    v = one(case, h, a, a.workdir, seed)
+                except NotRun as why:
+                    print(f"  not run: {why}", flush=True)
+                    rows.append({"case": case, "hypothesis": h, "seed": seed, "not_run": str(why)})
+                    continue
+                base = base or v
+                row = {"case": case, "hypothesis": h, "seed": seed, **{k: v[k] for k in COLUMNS}}
+                for k in COLUMNS:
+                    row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
+                row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
+                rows.append(row)
+    rows += seed_means(rows)
     fields = []
     for r in rows:
         fields += [k for k in r if k not in fields]
@@ -208,16 +287,20 @@ def main(argv=None):
         w.writeheader()
         w.writerows(rows)
     lines = [
-        "| case | hypothesis | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) | coordination (Δ) |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| case | hypothesis | seed | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) "
+        "| coordination (Δ) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "not_run" in r:
-            lines.append(f"| {r['case']} | {r['hypothesis']} | not run: {r['not_run']} |||||||")
+            lines.append(f"| {r['case']} | {r['hypothesis']} | {r['seed']} | not run: {r['not_run']} |||||||")
             continue
         digits = {k: 1 if k == "E_MPa" else 2 for k in COLUMNS}
-        cells = [f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])})" for k in COLUMNS]
-        head = f"| {r['case']} | {r['hypothesis']} | {r['grains']} | {r['e0_interior']:.3f} | "
+        cells = []
+        for k in COLUMNS:
+            sd = f" ± {fmt(r['sd_' + k], digits[k])}" if r.get("sd_" + k) is not None else ""
+            cells.append(f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])}{sd})")
+        head = f"| {r['case']} | {r['hypothesis']} | {r['seed']} | {r['grains']} | {r['e0_interior']:.3f} | "
         lines.append(head + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
     (a.workdir / "hypotheses.md").write_text(text)

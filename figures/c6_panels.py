@@ -12,6 +12,7 @@ from matplotlib.lines import Line2D
 
 import style
 from style import analysis, results
+from triaxdem import summary
 
 #: The initial void ratio each case of studies/void_ratio.yaml prepares for.
 E0 = {"dense": 0.53, "loose": 0.79}
@@ -104,7 +105,8 @@ def d50(path):
 
 
 def confining_pressure(path):
-    return float(scene(path)["test"]["confining_pressure_Pa"])
+    """sigma_c of a run: its scene's test.confining_pressure_Pa, else the default."""
+    return summary.confining_pressure(results.load_attrs(path))
 
 
 # ------------------------------------------------------------------ energies

@@ -6,11 +6,14 @@ Which keys those are, and their defaults, come from the solver's schema
 table (`shapes_specimen`), committed as solver/schema.json (`triax schema
 --json`; a test keeps the two the same): the solver's `specimen_key`, which
 it checks when a run starts from a specimen, is made from the same flag, so
-the two cannot disagree. The loading, the walls, the output, the test
-friction, threads, the Verlet skin and the overlap guard are not in it. The
-workflow names specimen files after it (rules/common.smk) and
-`triaxdem.profile_time` uses it to tell the specimens a profile's scenes use
-from ones left over from earlier settings.
+the two cannot disagree. The loading, the walls (their contact stiffness
+apart), the output, the test friction, threads, the Verlet skin and the
+overlap guard are not in it. The workflow names specimen files after it
+(rules/common.smk) and `triaxdem.profile_time` uses it to tell the specimens
+a profile's scenes use from ones left over from earlier settings. A new
+stage-0 key changes every id (the workflow prepares its specimens again);
+the solver itself still loads a specimen file made before a key existed
+when the scene leaves that key at its default.
 """
 
 from __future__ import annotations

@@ -192,6 +192,40 @@ def test_prepared_specimen_is_reused_and_checked(tmp_path):
     assert r.returncode == 0, r.stderr
 
 
+def test_a_specimen_made_before_a_stage0_key_existed_serves_scenes_at_its_default(tmp_path):
+    """A specimen file whose key lacks a stage-0 key (made by a solver before
+    the key was added) was made at that key's default: a scene leaving the key
+    at its default may load it, a scene setting it otherwise is refused with
+    the key named, and a key the solver does not know is refused."""
+    spec = tmp_path / "spec.h5"
+    assert triax("prepare", TINY_SCENE, "-o", spec, "-q").returncode == 0
+    with h5py.File(spec, "r+") as f:
+        key = f.attrs["specimen_key"]
+        key = key.decode() if isinstance(key, bytes) else key
+        assert "walls.contact_stiffness=virtual_sphere\n" in key
+        f.attrs["specimen_key"] = key.replace("walls.contact_stiffness=virtual_sphere\n", "")
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "old.h5", "--specimen", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    flat = write(tmp_path, TINY_SCENE.read_text() + "walls: {contact_stiffness: flat}\n", "flat.yaml")
+    r = triax("run", flat, "-o", tmp_path / "flat.h5", "--specimen", spec)
+    assert r.returncode == 2 and "before walls.contact_stiffness existed" in r.stderr, r.stderr
+    assert not (tmp_path / "flat.h5").exists()
+    with h5py.File(spec, "r+") as f:
+        f.attrs["specimen_key"] = key + "material.colour=red\n"
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "unknown.h5", "--specimen", spec)
+    assert r.returncode == 2 and "material.colour" in r.stderr, r.stderr
+
+
+def test_flat_walls_are_read_with_the_linear_law_only(tmp_path):
+    text = TINY_SCENE.read_text().replace("rolling_stiffness_coefficient: 0.7", "rolling_stiffness_coefficient: 0")
+    text = text.replace("rolling_limit_coefficient: 0.4", "rolling_limit_coefficient: 0")
+    text = text.replace("material:\n", "material:\n  contact_law: hertz_mindlin\n")
+    r = triax("check", write(tmp_path, text, "hertz_walls.yaml"))
+    assert r.returncode == 0, r.stderr
+    r = triax("check", write(tmp_path, text + "walls: {contact_stiffness: flat}\n", "hertz.yaml"))
+    assert r.returncode != 0 and "walls.contact_stiffness" in r.stderr and "linear" in r.stderr, r.stderr
+
+
 def test_a_run_ends_its_progress_with_strain_speed_and_time_left(tmp_path):
     import re
 

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -155,15 +156,34 @@ struct RunOptions {
 };
 
 // Stage 0 of another scene cannot start this one: name the first key of the
-// specimen key that differs.
+// specimen key that differs. A key the specimen file lacks was added to the
+// solver after it was made, so the file was made at that key's default: the
+// scene must have the default too (so specimens outlive new stage-0 keys).
 void check_specimen(const std::string& file, const LoadedState& st, const TriaxialScene& scene) {
   if (st.kind != "specimen") throw SceneError(file + ": not a prepared specimen (kind " + st.kind + ")");
   if (st.specimen_key == specimen_key(scene)) return;
-  std::istringstream a(st.specimen_key), b(specimen_key(scene));
-  std::string la, lb;
-  while (std::getline(a, la) && std::getline(b, lb))
-    if (la != lb) break;
-  throw SceneError(file + ": prepared with " + la + ", but the scene has " + lb);
+  std::map<std::string, std::string> made;
+  std::istringstream a(st.specimen_key);
+  for (std::string line; std::getline(a, line);)
+    if (const auto eq = line.find('='); eq != std::string::npos) made[line.substr(0, eq)] = line.substr(eq + 1);
+  const TriaxialScene defaults = parse_scene("{}", "(defaults)");
+  std::istringstream b(specimen_key(scene));
+  for (std::string line; std::getline(b, line);) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    const auto it = made.find(key);
+    if (it == made.end()) {
+      if (value != scene_value_text(defaults, key))
+        throw SceneError(file + ": prepared before " + key + " existed (at its default " +
+                         scene_value_text(defaults, key) + "), but the scene has " + line);
+    } else if (it->second != value) {
+      throw SceneError(file + ": prepared with " + key + "=" + it->second + ", but the scene has " + line);
+    }
+    made.erase(key);
+  }
+  if (!made.empty())
+    throw SceneError(file + ": prepared with " + made.begin()->first + ", a key this solver does not know");
 }
 
 // The driver a run starts with: from its checkpoint (OUT.h5.checkpoint), from

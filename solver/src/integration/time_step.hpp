@@ -20,8 +20,9 @@ namespace triax {
 // rolling spring; leaving Kr out lets the smallest spheres go unstable).
 // With a separate twist spring Kt (about the normal, where the shear springs
 // and Kr do not act) max(Kr, Kt) bounds the moment's stiffness about any axis.
-// z is a bound on the number of simultaneous contacts. A wall contact
-// (Kn = Ec Ri) is never stiffer than Kn(Ri, Rmax). The step is
+// z is a bound on the number of simultaneous contacts. A virtual-sphere wall
+// contact (Kn = Ec Ri) is never stiffer than Kn(Ri, Rmax); a flat one (2 Ec Ri)
+// is, and the linear law's stiffest() then returns it. The step is
 // min_i sqrt(m_i/k_i) over both modes.
 template <ContactLaw Law>
 double critical_time_step(const SphereStore& s, const Law& law, double coordination_bound) {

@@ -235,6 +235,17 @@ const std::vector<KeySpec>& scene_schema() {
        "lateral boundary during loading: rigid (four servo walls) or membranes (spheres confined by sigma_c; "
        "membranes.*); the preparation always uses the six walls",
        {"rigid", "membranes"}},
+      // A stage-0 key: the preparation's walls press with the same stiffness.
+      shaping({"walls.contact_stiffness",
+               KeyType::text,
+               "",
+               "virtual_sphere",
+               0,
+               0,
+               "stiffness of a grain's contact with a wall (linear law): virtual_sphere (the wall as a sphere of the "
+               "grain's radius, Kn = Ec R, as in YADE) or flat (the Rb -> infinity limit, Kn = 2 Ec R, Ks, Kr and Kt "
+               "doubled alike); in preparation and loading",
+               {"virtual_sphere", "flat"}}),
       real("membranes.sphere_diameter_ratio", "1", "1.1", 0.2, 5, "membrane sphere diameter / d50 (the paper: 1.1)",
            true),
       real("membranes.spacing_ratio", "1", "1.0", 0.1, 5,
@@ -528,6 +539,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"walls.top_bottom_friction_deg", &S::top_bottom_friction_deg},
       {"walls.lateral_friction_deg", &S::lateral_friction_deg},
       {"walls.lateral", &S::lateral_boundary},
+      {"walls.contact_stiffness", &S::wall_contact_stiffness},
       {"membranes.sphere_diameter_ratio", &S::membrane_sphere_diameter_ratio},
       {"membranes.spacing_ratio", &S::membrane_spacing_ratio},
       {"membranes.stiffness_ratio", &S::membrane_stiffness_ratio},
@@ -694,6 +706,10 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     r.fail("material.twisting",
            "'separate' needs material.twisting_limit_coefficient > 0 (|Mt| <= coefficient (Ra+Rb)/2 |Fn|)");
   }
+  s.material.wall_contact_stiffness =
+      s.wall_contact_stiffness == "flat" ? WallContactStiffness::flat : WallContactStiffness::virtual_sphere;
+  if (r.has("walls.contact_stiffness") && s.material.contact_law != ContactLawKind::linear)
+    r.fail("walls.contact_stiffness", "is read with material.contact_law: linear only (hertz_mindlin's wall is flat)");
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
     r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");

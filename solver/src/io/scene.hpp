@@ -92,6 +92,7 @@ struct TriaxialScene {
   double top_bottom_friction_deg{};
   double lateral_friction_deg{};
   std::string lateral_boundary{};           // walls.lateral: rigid or membranes
+  std::string wall_contact_stiffness{};     // walls.contact_stiffness, resolved into material
   double membrane_sphere_diameter_ratio{};  // x d50
   double membrane_spacing_ratio{};          // x d50
   double membrane_stiffness_ratio{};

@@ -26,6 +26,13 @@ enum class ContactLawKind { linear, hertz_mindlin };
 //                own (YADE's CohFrict: ktw = alphaKtw Ks Ra Rb, etaTwist)
 enum class Twisting { with_rolling, off, separate };
 
+// How stiff a grain's contact with a wall is (walls.contact_stiffness):
+//  virtual_sphere  the wall acts as a sphere of the grain's own radius, as in
+//                  YADE (the paper's code): Kn = Ec R (the default)
+//  flat            the Rb -> infinity limit of the pair law: Kn = 2 Ec R, and
+//                  Ks, Kr, Kt in proportion (twice the virtual sphere's)
+enum class WallContactStiffness { virtual_sphere, flat };
+
 // Material of the grains (one material per scene). The initialisers are the
 // scene schema's defaults (io/scene.cpp, the one source; a test checks that
 // they agree), so a default material is the default scene's.
@@ -38,6 +45,7 @@ struct GrainMaterial {
   Twisting twisting = Twisting::with_rolling;
   double twisting_stiffness_coefficient = 0;  // separate: Kt = coefficient Ks Ra Rb
   double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|
+  WallContactStiffness wall_contact_stiffness = WallContactStiffness::virtual_sphere;
   double density_kg_m3 = 2600.0;              // rho
   // Which law the contacts follow (laws/contact_law.hpp): the paper's linear
   // law, or Hertz-Mindlin (contact_modulus_Pa is then Young's modulus E).
@@ -62,9 +70,19 @@ inline ContactStiffness pair_stiffness(const GrainMaterial& m, double ra, double
   return {kn, ks, m.rolling_stiffness_coefficient * ks * ra * rb, m.twisting_stiffness_coefficient * ks * ra * rb};
 }
 
-// Sphere-wall: the wall acts as a virtual sphere of the same radius, as in
-// YADE, so Kn = Ec R (not the Rb -> infinity limit 2 Ec R).
-inline ContactStiffness wall_stiffness(const GrainMaterial& m, double r) { return pair_stiffness(m, r, r); }
+// Sphere-wall: by default the wall acts as a virtual sphere of the same
+// radius, as in YADE, so Kn = Ec R; `flat` takes the Rb -> infinity limit,
+// 2 Ec R, with every stiffness doubled alike (Ks/Kn and Kr/Ks unchanged).
+inline ContactStiffness wall_stiffness(const GrainMaterial& m, double r) {
+  ContactStiffness k = pair_stiffness(m, r, r);
+  if (m.wall_contact_stiffness == WallContactStiffness::flat) {
+    k.normal *= 2.0;
+    k.shear *= 2.0;
+    k.rolling *= 2.0;
+    k.twisting *= 2.0;
+  }
+  return k;
+}
 
 // Persistent state of one contact (kept while the contact lasts).
 struct ContactHistory {
@@ -278,8 +296,18 @@ struct LinearContactLaw {
   }
   // dFn/dU of a wall contact carrying fn: the wall servo's gain.
   double wall_tangent_stiffness(double r, double /*fn*/) const { return triax::wall_stiffness(material, r).normal; }
-  // The stiffest a contact between radii ra and rb can be (critical step).
-  ContactStiffness stiffest(double ra, double rb) const { return triax::pair_stiffness(material, ra, rb); }
+  // The stiffest a contact of a sphere of radius ra can be when rb is the
+  // largest partner (critical step): the pair, or a flat wall (2 Ec ra, stiffer
+  // than any pair); a virtual-sphere wall (Ec ra) never is.
+  ContactStiffness stiffest(double ra, double rb) const {
+    ContactStiffness k = triax::pair_stiffness(material, ra, rb);
+    if (material.wall_contact_stiffness == WallContactStiffness::flat) {
+      const ContactStiffness w = triax::wall_stiffness(material, ra);
+      k = {std::max(k.normal, w.normal), std::max(k.shear, w.shear), std::max(k.rolling, w.rolling),
+           std::max(k.twisting, w.twisting)};
+    }
+    return k;
+  }
 };
 
 }  // namespace triax

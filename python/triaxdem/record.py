@@ -1,0 +1,407 @@
+"""The reproduction on record: a compact, committed copy of one scale's results
+under reproduction/<scale>/, so that a fresh clone shows the numbers with no run.
+
+    python -m triaxdem.record add --scale fast      # results/fast -> reproduction/fast
+    python -m triaxdem.record show --scale fast     # what the record holds
+    python -m triaxdem.record check --scale fast    # size cap, files against the manifest
+
+(the workflow's `record` target runs `add` for its scale). The record holds:
+
+* ``runs.csv``: one row per run (study, case, the solver commit and version
+  that made it, the machine, seed, grains, e0 interior and box, steps, wall
+  time, threads, the loading's scalars of :func:`triaxdem.summary.scalars`,
+  digests of its scene text and of its series' bits, and which run an
+  identical scene's result copies);
+* ``runs/<study>/<case>/result.h5``: the run's root attributes and its
+  ``/series`` (gzip), no snapshots, laid out as results/<scale>/ is: the
+  figure scripts read it as they read a result file, so every series-based
+  figure can be redrawn from the record alone (``figures/fig02_void_ratio.py
+  -o fig02.png reproduction/fast/runs/void_ratio/*/result.h5``);
+* ``report.md`` (the scale's report page, its links pointing into the record),
+  ``figures/`` and ``tables/`` (the page's PNGs, at most 1600 px wide; no PDF),
+  ``scorecard.csv``, ``scorecard_claims.csv``, ``table2_study_results.csv``;
+* ``record.json``: the scorecard's headline, the runs and commits it holds,
+  whether it mixes commits, and when each sitting added what.
+
+A record grows over sittings: ``add`` keeps the runs it holds and adds or
+replaces from results/<scale>/ what is new. It refuses (exit 2, nothing
+written) a result whose scene text is the same as a recorded run's but whose
+series bits differ: the two solver builds disagree, and mixing them would
+make the record's numbers depend on which sitting ran what. The report page,
+scorecard and figures are taken from results/<scale>/ only when its report
+lists every run the record then holds (otherwise the earlier ones are kept).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime
+import hashlib
+import json
+import os
+import platform
+import re
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from . import summary
+
+REPO = Path(__file__).resolve().parents[2]
+SIZE_CAP_BYTES = 20 * 1024 * 1024  # per scale (the project's rule for reproduction/<scale>/)
+PNG_MAX_WIDTH_PX = 1600
+MANIFEST_COLUMNS = (
+    "study",
+    "case",
+    "git_commit",
+    "solver_version",
+    "machine",
+    "seed",
+    "grains",
+    "e0_interior",
+    "e0_box",
+    "steps",
+    "wall_time_s",
+    "threads",
+    "phi_max_deg",
+    "eps1_at_peak",
+    "phi_cr_deg",
+    "psi_deg",
+    "E_MPa",
+    "nu",
+    "coordination_start",
+    "coordination_end",
+    "energy_closure",
+    "lateral_stray",
+    "eps1_reached",
+    "scene_sha1",
+    "series_sha1",
+    "copy_of",
+    "recorded",
+)
+
+
+class RecordError(Exception):
+    """A result the record refuses, with the file and the reason."""
+
+
+def _text(v):
+    return v.decode() if isinstance(v, bytes) else v
+
+
+def series_digest(path) -> str:
+    """SHA-1 of a result's /series: every dataset's name, dtype and bytes."""
+    h = hashlib.sha1()
+    with h5py.File(path, "r") as f:
+        for name in sorted(f["series"]):
+            a = np.ascontiguousarray(f["series"][name][()])
+            h.update(name.encode() + b"\0" + str(a.dtype).encode() + b"\0" + a.tobytes())
+    return h.hexdigest()
+
+
+def scene_digest(path) -> str:
+    with h5py.File(path, "r") as f:
+        return hashlib.sha1(_text(f.attrs["scene_yaml"]).encode()).hexdigest()
+
+
+def this_machine() -> str:
+    """CPU model and logical CPUs of the machine running this (Linux)."""
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} logical CPUs"
+
+
+def write_compact(result: Path, out: Path) -> None:
+    """The result's root attributes and /series (gzip, shuffled) in `out`,
+    written to a temporary file and renamed."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".tmp")
+    os.close(fd)
+    try:
+        with h5py.File(result, "r") as src, h5py.File(tmp, "w") as dst:
+            for k, v in src.attrs.items():
+                dst.attrs[k] = v
+            g = dst.create_group("series")
+            for name, ds in src["series"].items():
+                d = g.create_dataset(name, data=ds[()], compression="gzip", compression_opts=9, shuffle=True)
+                for k, v in ds.attrs.items():
+                    d.attrs[k] = v
+            dst.create_group("snapshots")  # kept out of the record: an empty group
+        os.replace(tmp, out)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def run_row(result: Path, study: str, case: str, recorded: str) -> dict:
+    with h5py.File(result, "r") as f:
+        a = {k: _text(v) for k, v in f.attrs.items()}
+    v = summary.scalars(result)
+    row = {
+        "study": study,
+        "case": case,
+        "git_commit": a.get("git_commit", ""),
+        "solver_version": a.get("solver_version", ""),
+        "machine": a.get("machine") or f"{this_machine()} (the recording machine: the file names none)",
+        "seed": int(a.get("seed", 0)),
+        "grains": v["grains"],
+        "e0_interior": v["e0_interior"],
+        "e0_box": v["e0_box"],
+        "steps": v["steps"],
+        "wall_time_s": v["wall_time_s"],
+        "threads": int(a.get("threads", 0)),
+        "scene_sha1": scene_digest(result),
+        "series_sha1": series_digest(result),
+        "copy_of": "",
+        "recorded": recorded,
+    }
+    for k in MANIFEST_COLUMNS:
+        if k not in row:
+            row[k] = v.get(k)
+    return row
+
+
+def read_manifest(record: Path) -> dict[tuple[str, str], dict]:
+    path = record / "runs.csv"
+    if not path.exists():
+        return {}
+    with open(path, newline="") as fh:
+        return {(r["study"], r["case"]): r for r in csv.DictReader(fh)}
+
+
+def result_files(results: Path) -> dict[tuple[str, str], Path]:
+    """results/<scale>/<study>/<case>/result.h5 of the finished runs."""
+    out = {}
+    for p in sorted(results.glob("*/*/result.h5")):
+        with h5py.File(p, "r") as f:
+            if _text(f.attrs.get("status", "")) != "complete":
+                continue
+        out[(p.parent.parent.name, p.parent.name)] = p
+    return out
+
+
+def _mark_copies(rows: dict) -> None:
+    """copy_of: the first run (in study/case order) with the same scene and bits."""
+    first = {}
+    for key in sorted(rows):
+        r = rows[key]
+        owner = first.setdefault((r["scene_sha1"], r["series_sha1"]), key)
+        r["copy_of"] = "" if owner == key else f"{owner[0]}/{owner[1]}"
+
+
+def _check_consistent(rows: dict, sources: dict) -> None:
+    """One scene, one set of bits: refuse a record whose runs of one scene text
+    disagree in their series (different solver builds)."""
+    by_scene = {}
+    for key in sorted(rows):
+        by_scene.setdefault(rows[key]["scene_sha1"], []).append(key)
+    for keys in by_scene.values():
+        bits = {rows[k]["series_sha1"] for k in keys}
+        if len(bits) > 1:
+            a, b = keys[0], next(k for k in keys if rows[k]["series_sha1"] != rows[keys[0]]["series_sha1"])
+            where = sources.get(b) or sources.get(a) or f"{b[0]}/{b[1]}"
+            raise RecordError(
+                f"{where}: the same scene as {a[0]}/{a[1]} (commit {rows[a]['git_commit']}) gives other bits "
+                f"(commit {rows[b]['git_commit']}): rerun them with one build, or `add --replace` after "
+                "rerunning all of them"
+            )
+
+
+def _resized_png(src: Path, dst: Path) -> None:
+    from PIL import Image
+
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    with Image.open(src) as im:
+        if im.width > PNG_MAX_WIDTH_PX:
+            im = im.resize((PNG_MAX_WIDTH_PX, round(im.height * PNG_MAX_WIDTH_PX / im.width)), Image.LANCZOS)
+        im.save(dst, optimize=True)
+
+
+def _page(results: Path, record: Path, rows: dict) -> str | None:
+    """The report page with its links into the record, its PNGs copied; None
+    when results/<scale>/report.md is missing or does not list every run."""
+    page = results / "report.md"
+    if not page.exists():
+        return None
+    text = page.read_text()
+    if any(f"({s}/{c}/result.h5)" not in text for s, c in rows):
+        return None
+    for png in sorted(set(re.findall(r"\]\(((?:figures|tables)/[^)]+\.png)\)", text))):
+        if (results / png).exists():
+            _resized_png(results / png, record / png)
+    text = re.sub(r"\(([\w.-]+)/([\w.-]+)/result\.h5\)", r"(runs/\1/\2/result.h5)", text)
+    text = re.sub(r"\]\(((?:figures|tables)/[^)]+)\.pdf\)", r"](\1.png)", text)
+    return text
+
+
+def headline(report_text: str) -> str:
+    """The scorecard's summary line (the first bold line of the page)."""
+    m = re.search(r"^\*\*(.+)\*\*$", report_text, flags=re.M)
+    return m.group(1) if m else ""
+
+
+def add(scale: str, results: Path, record: Path, replace: bool = False) -> dict:
+    """Add results/<scale>'s finished runs to the record; returns record.json."""
+    now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%MZ")
+    rows = read_manifest(record)
+    sources = result_files(results)
+    added, replaced = [], []
+    fresh = {key: run_row(path, *key, now) for key, path in sources.items()}
+    for key, new in fresh.items():
+        old = rows.get(key)
+        if old and old["scene_sha1"] == new["scene_sha1"] and old["series_sha1"] == new["series_sha1"]:
+            continue  # already on record
+        if old and old["scene_sha1"] == new["scene_sha1"] and not replace:
+            raise RecordError(
+                f"{sources[key]}: the record's run of this scene (commit {old['git_commit']}) has other bits than "
+                f"this one (commit {new['git_commit']}): one build per record; `add --replace` to take the new ones"
+            )
+        (replaced if old else added).append(key)
+        rows[key] = new
+    _check_consistent(rows, sources)
+    _mark_copies(rows)
+    staging = Path(tempfile.mkdtemp(dir=record.parent if record.parent.exists() else None, prefix=".record-"))
+    try:
+        if record.exists():
+            shutil.copytree(record, staging, dirs_exist_ok=True)
+        for key in added + replaced:
+            write_compact(sources[key], staging / "runs" / key[0] / key[1] / "result.h5")
+        page = _page(results, staging, rows)
+        meta_path = staging / "record.json"
+        meta = json.loads(meta_path.read_text()) if meta_path.exists() else {"scale": scale, "sittings": []}
+        if page is not None:
+            (staging / "report.md").write_text(page)
+            for src, dst in (
+                ("report_scorecard.csv", "scorecard.csv"),
+                ("report_scorecard_claims.csv", "scorecard_claims.csv"),
+                ("tables/table2_study_results.csv", "table2_study_results.csv"),
+            ):
+                if (results / src).exists():
+                    shutil.copyfile(results / src, staging / dst)
+            meta["scorecard"] = headline(page)
+            meta["scorecard_from"] = now
+        commits = sorted({r["git_commit"] for r in rows.values()})
+        meta.update(
+            runs=len(rows),
+            simulated=sum(1 for r in rows.values() if not r["copy_of"]),
+            commits={c: sum(1 for r in rows.values() if r["git_commit"] == c) for c in commits},
+            mixed=len(commits) > 1,
+        )
+        if added or replaced or page is not None:
+            meta["sittings"].append(
+                {
+                    "at": now,
+                    "added": [f"{s}/{c}" for s, c in added],
+                    "replaced": [f"{s}/{c}" for s, c in replaced],
+                    "machine": this_machine(),
+                }
+            )
+        with open(staging / "runs.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=MANIFEST_COLUMNS)
+            w.writeheader()
+            w.writerows(rows[k] for k in sorted(rows))
+        meta_path.write_text(json.dumps(meta, indent=1) + "\n")
+        problems = check(staging, rows_expected=rows)
+        if problems:
+            raise RecordError("; ".join(problems))
+        if record.exists():
+            old = record.with_name(record.name + ".old")
+            record.rename(old)
+            staging.rename(record)
+            shutil.rmtree(old)
+        else:
+            record.parent.mkdir(parents=True, exist_ok=True)
+            staging.rename(record)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return meta
+
+
+def size_bytes(record: Path) -> int:
+    return sum(p.stat().st_size for p in record.rglob("*") if p.is_file())
+
+
+def check(record: Path, rows_expected=None) -> list[str]:
+    """What is wrong with a record: over the size cap, a manifest row without
+    its file or a file without its row, a PDF or a snapshot in it."""
+    out = []
+    size = size_bytes(record)
+    if size > SIZE_CAP_BYTES:
+        out.append(f"{record}: {size / 2**20:.1f} MiB, over the cap of {SIZE_CAP_BYTES / 2**20:.0f} MiB")
+    rows = rows_expected if rows_expected is not None else read_manifest(record)
+    files = {(p.parent.parent.name, p.parent.name) for p in (record / "runs").glob("*/*/result.h5")}
+    for key in sorted(set(rows) - files):
+        out.append(f"{record}/runs.csv: {key[0]}/{key[1]} has no runs/{key[0]}/{key[1]}/result.h5")
+    for key in sorted(files - set(rows)):
+        out.append(f"{record}/runs/{key[0]}/{key[1]}/result.h5: not in runs.csv")
+    for p in record.rglob("*.pdf"):
+        out.append(f"{p}: PDFs stay out of the record")
+    for p in (record / "runs").glob("*/*/result.h5"):
+        with h5py.File(p, "r") as f:
+            if len(f.get("snapshots", {})):
+                out.append(f"{p}: holds snapshots")
+    return out
+
+
+def show(record: Path) -> str:
+    meta = json.loads((record / "record.json").read_text())
+    rows = read_manifest(record)
+    lines = [
+        f"record of scale `{meta['scale']}`: {meta['runs']} runs ({meta['simulated']} simulated), "
+        f"{size_bytes(record) / 2**20:.1f} MiB",
+        "scorecard: " + meta.get("scorecard", "(no report page recorded)"),
+        "commits: " + ", ".join(f"{c} ({n} runs)" for c, n in meta["commits"].items())
+        + (" -- mixed" if meta["mixed"] else ""),
+    ]
+    for (s, c), r in sorted(rows.items()):
+        made = f"copy of {r['copy_of']}" if r["copy_of"] else f"{float(r['wall_time_s']):.0f} s"
+        lines.append(f"  {s}/{c}: {r['grains']} grains, commit {r['git_commit']}, {made}")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("command", choices=("add", "show", "check"))
+    p.add_argument("--scale", required=True)
+    p.add_argument("--results", type=Path, help="default results/<scale>")
+    p.add_argument("--record", type=Path, help="default reproduction/<scale>")
+    p.add_argument("--replace", action="store_true", help="take new bits for a recorded scene")
+    a = p.parse_args(argv)
+    results = a.results or REPO / "results" / a.scale
+    record = a.record or REPO / "reproduction" / a.scale
+    try:
+        if a.command == "add":
+            if not results.is_dir():
+                raise RecordError(f"{results}: no such results directory")
+            meta = add(a.scale, results, record, a.replace)
+            print(f"{record}: {meta['runs']} runs; {meta['sittings'][-1] if meta['sittings'] else 'unchanged'}")
+            print(show(record))
+        elif a.command == "show":
+            if not (record / "record.json").exists():
+                raise RecordError(f"{record}: no record (record.json missing)")
+            print(show(record))
+        else:
+            problems = check(record)
+            for line in problems:
+                print(line, file=sys.stderr)
+            return 1 if problems else 0
+    except RecordError as e:
+        print(f"record: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,151 @@
+"""The reproduction on record (triaxdem.record): compact copies of a scale's
+runs that redraw its figures, grow over sittings, refuse mixed bits, stay
+under the size cap; the committed records agree with the README."""
+
+import json
+import re
+import shutil
+
+import h5py
+import numpy as np
+import pytest
+
+from cli_helpers import REPO, TINY_SCENE, run_scene
+from triaxdem import record, results, summary
+
+
+@pytest.fixture(scope="module")
+def tiny_result(tmp_path_factory):
+    return run_scene(tmp_path_factory, "tiny", TINY_SCENE)
+
+
+def results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"), ("grain_range", "base"))):
+    """results/<scale>/ with the tiny run under each study/case (identical
+    scenes: the second is a copy), and a report page listing them."""
+    res = tmp_path / "results"
+    for study, case in cases:
+        (res / study / case).mkdir(parents=True)
+        shutil.copyfile(tiny_result, res / study / case / "result.h5")
+    (res / "figures").mkdir()
+    from PIL import Image
+
+    Image.new("RGB", (2400, 1200), "white").save(res / "figures" / "fig02_void_ratio.png")
+    page = ["# report", "", "**3 of 4 simulation numbers within tolerance**", ""]
+    page += [f"[h5]({s}/{c}/result.h5)" for s, c in cases]
+    page += ["![](figures/fig02_void_ratio.png) [pdf](figures/fig02_void_ratio.pdf)"]
+    (res / "report.md").write_text("\n".join(page) + "\n")
+    (res / "report_scorecard.csv").write_text("id,within\nx,yes\n")
+    return res
+
+
+def test_a_record_holds_each_run_series_and_scalars_without_snapshots(tmp_path, tiny_result):
+    res, rec = results_dir(tmp_path, tiny_result), tmp_path / "reproduction" / "test"
+    meta = record.add("test", res, rec)
+    assert meta["runs"] == 2 and meta["simulated"] == 1 and not meta["mixed"]
+    assert meta["scorecard"] == "3 of 4 simulation numbers within tolerance"
+    compact = rec / "runs" / "void_ratio" / "dense" / "result.h5"
+    a, b = results.load_series(tiny_result), results.load_series(compact)
+    assert set(a) == set(b)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+    assert results.list_snapshots(compact) == [] and results.list_snapshots(tiny_result)
+    assert summary.scalars(compact) == summary.scalars(tiny_result)
+    rows = record.read_manifest(rec)
+    assert rows[("grain_range", "base")]["copy_of"] == "" and rows[("void_ratio", "dense")]["copy_of"] == (
+        "grain_range/base"
+    )
+    assert rows[("void_ratio", "dense")]["git_commit"] == results.load_attrs(tiny_result)["git_commit"]
+    page = (rec / "report.md").read_text()
+    assert "(runs/void_ratio/dense/result.h5)" in page and ".pdf" not in page
+    from PIL import Image
+
+    with Image.open(rec / "figures" / "fig02_void_ratio.png") as im:
+        assert im.size == (record.PNG_MAX_WIDTH_PX, 800)  # sized for reading
+    assert (rec / "scorecard.csv").exists()
+    assert record.check(rec) == []
+    assert compact.stat().st_size < tiny_result.stat().st_size
+
+
+def test_a_later_sitting_adds_runs_and_keeps_the_recorded_ones(tmp_path, tiny_result):
+    res, rec = results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"),)), tmp_path / "rec"
+    record.add("test", res, rec)
+    first = (rec / "runs" / "void_ratio" / "dense" / "result.h5").stat().st_mtime_ns
+    shutil.rmtree(res / "void_ratio")  # a new machine: the earlier results are gone
+    (res / "wall_roughness" / "smooth").mkdir(parents=True)
+    shutil.copyfile(tiny_result, res / "wall_roughness" / "smooth" / "result.h5")
+    meta = record.add("test", res, rec)
+    assert meta["runs"] == 2 and meta["sittings"][-1]["added"] == ["wall_roughness/smooth"]
+    assert (rec / "runs" / "void_ratio" / "dense" / "result.h5").stat().st_mtime_ns == first
+    # the page lists a run the record holds no longer on disk: the earlier page is kept
+    assert "void_ratio/dense" in (rec / "report.md").read_text()
+    # nothing new: no sitting added
+    assert len(record.add("test", res, rec)["sittings"]) == 2
+
+
+def test_other_bits_for_a_recorded_scene_are_refused_and_nothing_is_written(tmp_path, tiny_result):
+    res, rec = results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"),)), tmp_path / "rec"
+    record.add("test", res, rec)
+    before = {p: p.read_bytes() for p in rec.rglob("*") if p.is_file()}
+    with h5py.File(res / "void_ratio" / "dense" / "result.h5", "r+") as f:
+        f["series"]["sigma1"][-1] *= 1 + 1e-12  # another build's last bits
+    with pytest.raises(record.RecordError, match="other bits"):
+        record.add("test", res, rec)
+    assert {p: p.read_bytes() for p in rec.rglob("*") if p.is_file()} == before
+    assert record.main(["add", "--scale", "test", "--results", str(res), "--record", str(rec)]) == 2
+    # two cases of one scene with different bits in one sitting: refused too
+    (res / "grain_range" / "base").mkdir(parents=True)
+    shutil.copyfile(tiny_result, res / "grain_range" / "base" / "result.h5")
+    with pytest.raises(record.RecordError, match="other bits"):
+        record.add("test", res, tmp_path / "rec2")
+    assert not (tmp_path / "rec2").exists()
+    # --replace takes the new bits (after rerunning everything with the new build)
+    shutil.rmtree(res / "grain_range")
+    meta = record.add("test", res, rec, replace=True)
+    assert meta["sittings"][-1]["replaced"] == ["void_ratio/dense"]
+
+
+def test_the_size_cap_and_the_manifest_are_checked(tmp_path, tiny_result, monkeypatch):
+    res, rec = results_dir(tmp_path, tiny_result), tmp_path / "rec"
+    record.add("test", res, rec)
+    monkeypatch.setattr(record, "SIZE_CAP_BYTES", 1000)
+    assert any("over the cap" in p for p in record.check(rec))
+    monkeypatch.undo()
+    (rec / "runs" / "void_ratio" / "dense" / "result.h5").unlink()
+    (rec / "figures" / "x.pdf").write_bytes(b"%PDF")
+    problems = record.check(rec)
+    assert any("has no runs/void_ratio/dense/result.h5" in p for p in problems)
+    assert any("PDFs stay out" in p for p in problems)
+    assert record.main(["check", "--scale", "test", "--record", str(rec)]) == 1
+
+
+def test_a_series_figure_is_redrawn_from_the_record_alone(tmp_path, tiny_result):
+    import subprocess
+    import sys
+
+    res, rec = results_dir(tmp_path, tiny_result), tmp_path / "rec"
+    record.add("test", res, rec)
+    out = tmp_path / "fig02.png"
+    r = subprocess.run(
+        [sys.executable, REPO / "figures" / "fig02_void_ratio.py", "-o", out, rec / "runs/void_ratio/dense/result.h5"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert out.stat().st_size > 10_000
+
+
+COMMITTED = sorted(p for p in (REPO / "reproduction").glob("*") if (p / "record.json").exists())
+
+
+@pytest.mark.parametrize("rec", COMMITTED, ids=[p.name for p in COMMITTED])
+def test_each_committed_record_is_whole_and_under_the_cap(rec):
+    assert record.check(rec) == []
+
+
+@pytest.mark.parametrize("rec", COMMITTED, ids=[p.name for p in COMMITTED])
+def test_the_readme_quotes_each_committed_records_scorecard(rec):
+    meta = json.loads((rec / "record.json").read_text())
+    rows = [line for line in (REPO / "README.md").read_text().splitlines() if line.startswith(f"| `{rec.name}` |")]
+    quoted = [line for line in rows if re.search(r"within tolerance", line)]
+    assert quoted, f"README.md has no scorecard row for `{rec.name}`"
+    assert any(meta["scorecard"] in line for line in quoted), (meta["scorecard"], quoted)
