@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from triaxdem import analysis, results
 from triaxdem.summary import scalars
 
 REPO = Path(__file__).resolve().parents[1]
@@ -92,6 +93,13 @@ HYPOTHESES = {
         None,
         True,
     ),
+    "fine_output": (
+        "the same loading written every 0.01 % of strain to eps1 = 2 % (the workflow's: every 0.1 %), so that E "
+        "can be fitted over 0-0.1 % and 0-0.2 % as well as the scorecard's 0-0.7 % (a measurement, not a model)",
+        {"output": {"interval_strain": 0.0001}, "loading": {"target_strain": 0.02}},
+        None,
+        False,
+    ),
     "grid_count": (
         "the paper's grain count (a full grid of 10 mm sites: 22^3 clusters, 19^3 spheres in its 10 cm box, "
         "scaled with the box's volume), the box following (side from the baseline's count)",
@@ -131,6 +139,22 @@ def strain_rate_keys(scene, work, case):
 KEY_FUNCTIONS = {"grid_count": grid_count_keys, "strain_rate": strain_rate_keys}
 
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
+#: E fitted over shorter windows of the initial loading (eps1 from 0 to each):
+#: the loose specimens' curve bends early, so E depends on the window.
+E_WINDOWS = {"E_0p1pct_MPa": 0.001, "E_0p2pct_MPa": 0.002}
+
+
+def windowed_moduli(path) -> dict:
+    """E_WINDOWS for a result (None where the window holds fewer than three rows)."""
+    s = results.load_series(path)
+    load = s["stage"] == 2
+    e1 = s["eps1"][load] - s["eps1"][load][0]
+    s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
+    out = {}
+    for name, hi in E_WINDOWS.items():
+        enough = (e1 <= hi).sum() >= 3
+        out[name] = analysis.youngs_modulus_loading(e1, s["sigma1"][load], s3, (0, hi)) / 1e6 if enough else None
+    return out
 
 
 def deep_merge(base, over):
@@ -202,7 +226,7 @@ def one(case, hypothesis, a, work, seed=1):
             [a.triax, "run", scene_file, "--specimen", spec, "-o", out, "--threads", str(a.threads), "-q"],
             work / f"{name}.log",
         )
-    return scalars(out)
+    return {**scalars(out), **windowed_moduli(out)}
 
 
 def seed_means(rows):
@@ -277,6 +301,7 @@ def main(argv=None):
                 for k in COLUMNS:
                     row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
                 row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
+                row.update({k: v[k] for k in E_WINDOWS})
                 rows.append(row)
     rows += seed_means(rows)
     fields = []
@@ -288,8 +313,8 @@ def main(argv=None):
         w.writerows(rows)
     lines = [
         "| case | hypothesis | seed | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) "
-        "| coordination (Δ) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| coordination (Δ) | E 0–0.1 % | E 0–0.2 % |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "not_run" in r:
@@ -300,6 +325,7 @@ def main(argv=None):
         for k in COLUMNS:
             sd = f" ± {fmt(r['sd_' + k], digits[k])}" if r.get("sd_" + k) is not None else ""
             cells.append(f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])}{sd})")
+        cells += [fmt(r.get(k), 1) for k in E_WINDOWS]
         head = f"| {r['case']} | {r['hypothesis']} | {r['seed']} | {r['grains']} | {r['e0_interior']:.3f} | "
         lines.append(head + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"

@@ -129,7 +129,9 @@ def write_compact(result: Path, out: Path) -> None:
     fd, tmp = tempfile.mkstemp(dir=out.parent, suffix=".tmp")
     os.close(fd)
     try:
-        with h5py.File(result, "r") as src, h5py.File(tmp, "w") as dst:
+        # libver latest: the compact B-trees of HDF5 1.10 (a third of the size
+        # for a few hundred rows of 27 series)
+        with h5py.File(result, "r") as src, h5py.File(tmp, "w", libver="latest") as dst:
             for k, v in src.attrs.items():
                 dst.attrs[k] = v
             g = dst.create_group("series")
@@ -138,6 +140,7 @@ def write_compact(result: Path, out: Path) -> None:
                 for k, v in ds.attrs.items():
                     d.attrs[k] = v
             dst.create_group("snapshots")  # kept out of the record: an empty group
+        os.chmod(tmp, 0o644)
         os.replace(tmp, out)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
