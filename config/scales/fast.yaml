@@ -27,9 +27,12 @@ case_target_strain:
 # What a case needs at half size: the narrow grading cannot reach e0 = 0.53 in
 # a 5 cm cube (frictionless preparation leaves its interior at 0.554, the
 # densest it gets): it is prepared frictionless, at that densest state, and
-# says so in its e0.
+# says so in its e0. So is the SM realisation of seed 4: its frictionless
+# interior e0 is 0.5375 at the time step's default of 2026-12-20 (the search's
+# tolerance ends at 0.535; at the earlier step it reached 0.53).
 case_scene:
   grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}}
+  realisations/seed4: {preparation: {friction_search: false, friction_angle_deg: 0}}
 scene:
   preparation: {density_scaling: 10}
   output: {interval_strain: 0.001}
