@@ -365,7 +365,8 @@ def show(record: Path) -> str:
         f"record of scale `{meta['scale']}`: {meta['runs']} runs ({meta['simulated']} simulated), "
         f"{size_bytes(record) / 2**20:.1f} MiB",
         "scorecard: " + meta.get("scorecard", "(no report page recorded)"),
-        "commits: " + ", ".join(f"{c} ({n} runs)" for c, n in meta["commits"].items())
+        "commits: "
+        + ", ".join(f"{c} ({n} runs)" for c, n in meta["commits"].items())
         + (" -- mixed" if meta["mixed"] else ""),
     ]
     for (s, c), r in sorted(rows.items()):

@@ -46,7 +46,7 @@ struct GrainMaterial {
   double twisting_stiffness_coefficient = 0;  // separate: Kt = coefficient Ks Ra Rb
   double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|
   WallContactStiffness wall_contact_stiffness = WallContactStiffness::virtual_sphere;
-  double density_kg_m3 = 2600.0;              // rho
+  double density_kg_m3 = 2600.0;  // rho
   // Which law the contacts follow (laws/contact_law.hpp): the paper's linear
   // law, or Hertz-Mindlin (contact_modulus_Pa is then Young's modulus E).
   ContactLawKind contact_law = ContactLawKind::linear;
