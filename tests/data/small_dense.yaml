@@ -10,5 +10,7 @@ numerics: {local_damping: 0.08}
 specimen: {side_m: 0.02, d_min_m: 0.00125, d_max_m: 0.00375, void_ratio: 0.60}
 preparation: {wall_speed_m_s: 1.0, settle_kinetic_ratio: 1.0e-3}
 test: {confining_pressure_Pa: 2.0e5}
-loading: {speed_m_s: 0.2, target_strain: 0.10}
+# servo_gain: the default since the feed-forward servo, written out for the
+# servo-accuracy test (test_triaxial.py)
+loading: {speed_m_s: 0.2, target_strain: 0.10, servo_gain: 1.0}
 output: {interval_strain: 0.0005, snapshot_strains: [0, 0.05, 0.10]}

@@ -203,7 +203,8 @@ def test_a_specimen_made_before_a_stage0_key_existed_serves_scenes_at_its_defaul
         key = f.attrs["specimen_key"]
         key = key.decode() if isinstance(key, bytes) else key
         assert "walls.contact_stiffness=virtual_sphere\n" in key
-        f.attrs["specimen_key"] = key.replace("walls.contact_stiffness=virtual_sphere\n", "")
+        # as the solver writes it: a fixed-length string
+        f.attrs["specimen_key"] = np.bytes_(key.replace("walls.contact_stiffness=virtual_sphere\n", ""))
     r = triax("run", TINY_SCENE, "-o", tmp_path / "old.h5", "--specimen", spec, "-q")
     assert r.returncode == 0, r.stderr
     flat = write(tmp_path, TINY_SCENE.read_text() + "walls: {contact_stiffness: flat}\n", "flat.yaml")
@@ -211,7 +212,7 @@ def test_a_specimen_made_before_a_stage0_key_existed_serves_scenes_at_its_defaul
     assert r.returncode == 2 and "before walls.contact_stiffness existed" in r.stderr, r.stderr
     assert not (tmp_path / "flat.h5").exists()
     with h5py.File(spec, "r+") as f:
-        f.attrs["specimen_key"] = key + "material.colour=red\n"
+        f.attrs["specimen_key"] = np.bytes_(key + "material.colour=red\n")
     r = triax("run", TINY_SCENE, "-o", tmp_path / "unknown.h5", "--specimen", spec)
     assert r.returncode == 2 and "material.colour" in r.stderr, r.stderr
 

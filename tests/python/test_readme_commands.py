@@ -7,6 +7,8 @@ is in the pytest_workflow entry, after the smoke run)."""
 
 import re
 import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -29,6 +31,7 @@ NOT_RUN = {
     "table1": "a target name",
     "triax check": "a subcommand named (test_cli.py)",
     "triax schema": "a subcommand named (test_docs.py)",
+    "reproduction/fast/": "a path (test_record.py checks each committed record)",
 }
 
 
@@ -86,5 +89,14 @@ def test_every_command_of_the_how_do_i_table_runs(command, checkout_copy, smoke_
     if command.startswith(".venv/bin/python -m triaxdem."):
         r = subprocess.run(outputs_to_tmp(command.split()), cwd=REPO, capture_output=True, text=True)
         assert r.returncode == 0, (command, r.stdout[-1000:], r.stderr[-2000:])
+        return
+    if command.startswith(".venv/bin/python figures/"):
+        # A figure redrawn from committed files (the record): globs expand in the checkout.
+        args = []
+        for a in command.split()[1:]:
+            args += sorted(str(p) for p in REPO.glob(a)) if "*" in a else [a]
+        args = [str(tmp_path / Path(a).name) if i and args[i - 1] == "-o" else a for i, a in enumerate(args)]
+        r = subprocess.run([sys.executable, *args], cwd=REPO, capture_output=True, text=True)
+        assert r.returncode == 0, (command, r.stderr[-2000:])
         return
     pytest.fail(f"README command {command!r} is neither run here nor listed in NOT_RUN with a reason")
