@@ -144,8 +144,13 @@ def test_each_committed_record_is_whole_and_under_the_cap(rec):
 
 @pytest.mark.parametrize("rec", COMMITTED, ids=[p.name for p in COMMITTED])
 def test_the_readme_quotes_each_committed_records_scorecard(rec):
+    """The status table's row of a recorded scale quotes the record's scorecard
+    headline, or, while the record holds no report page yet, its run count."""
     meta = json.loads((rec / "record.json").read_text())
     rows = [line for line in (REPO / "README.md").read_text().splitlines() if line.startswith(f"| `{rec.name}` |")]
-    quoted = [line for line in rows if re.search(r"within tolerance", line)]
-    assert quoted, f"README.md has no scorecard row for `{rec.name}`"
-    assert any(meta["scorecard"] in line for line in quoted), (meta["scorecard"], quoted)
+    if meta.get("scorecard"):
+        quoted = [line for line in rows if re.search(r"within tolerance", line)]
+        assert quoted, f"README.md has no scorecard row for `{rec.name}`"
+        assert any(meta["scorecard"] in line for line in quoted), (meta["scorecard"], quoted)
+    else:
+        assert any(f"{meta['runs']} runs on record" in line for line in rows), (meta["runs"], rows)
