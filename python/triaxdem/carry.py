@@ -46,6 +46,19 @@ class CarryError(Exception):
     """One line naming the archive, part or file."""
 
 
+def replace_directory(new: Path, dest: Path) -> None:
+    """Put the finished directory `new` at `dest` (beside it, same file
+    system), the old `dest` moved aside first and removed last, so that a
+    reader sees the old or the new one, never half of either."""
+    if dest.exists():
+        old = dest.with_name(dest.name + ".old.carry-tmp")
+        dest.rename(old)
+        new.rename(dest)
+        shutil.rmtree(old)
+    else:
+        new.rename(dest)
+
+
 def _files_under(root: Path) -> list[Path]:
     """Regular files below root, relative, sorted; hidden files and folders skipped."""
     out = []
@@ -128,13 +141,7 @@ def save(results_dir, archive_dir, producer: str = "", part_bytes: int = PART_BY
             "parts": [{"name": n, "bytes": (tmp / n).stat().st_size, "sha256": sha256(tmp / n)} for n in writer.names],
         }
         (tmp / MANIFEST).write_text(json.dumps(manifest, indent=1) + "\n")
-        if dest.exists():
-            old = dest.with_name(dest.name + ".old.carry-tmp")
-            dest.rename(old)
-            tmp.rename(dest)
-            shutil.rmtree(old)
-        else:
-            tmp.rename(dest)
+        replace_directory(tmp, dest)
         return manifest
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

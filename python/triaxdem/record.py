@@ -51,6 +51,7 @@ import h5py
 import numpy as np
 
 from . import summary
+from .carry import replace_directory
 
 REPO = Path(__file__).resolve().parents[2]
 SIZE_CAP_BYTES = 20 * 1024 * 1024  # per scale (the project's rule for reproduction/<scale>/)
@@ -318,14 +319,8 @@ def add(scale: str, results: Path, record: Path, replace: bool = False) -> dict:
         problems = check(staging, rows_expected=rows)
         if problems:
             raise RecordError("; ".join(problems))
-        if record.exists():
-            old = record.with_name(record.name + ".old")
-            record.rename(old)
-            staging.rename(record)
-            shutil.rmtree(old)
-        else:
-            record.parent.mkdir(parents=True, exist_ok=True)
-            staging.rename(record)
+        record.parent.mkdir(parents=True, exist_ok=True)
+        replace_directory(staging, record)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
