@@ -94,7 +94,9 @@ def test_every_command_of_the_how_do_i_table_runs(command, checkout_copy, smoke_
         # A figure redrawn from committed files (the record): globs expand in the checkout.
         args = []
         for a in command.split()[1:]:
-            args += sorted(str(p) for p in REPO.glob(a)) if "*" in a else [a]
+            matched = sorted(str(p) for p in REPO.glob(a)) if "*" in a else [a]
+            assert matched, (command, f"{a} matches no file in the checkout")
+            args += matched
         args = [str(tmp_path / Path(a).name) if i and args[i - 1] == "-o" else a for i, a in enumerate(args)]
         r = subprocess.run([sys.executable, *args], cwd=REPO, capture_output=True, text=True)
         assert r.returncode == 0, (command, r.stderr[-2000:])
