@@ -33,6 +33,11 @@ case_target_strain:
 case_scene:
   grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}}
   realisations/seed4: {preparation: {friction_search: false, friction_angle_deg: 0}}
+  # At the default step (0.8 of the critical estimate) these preparations
+  # stopped on the energy ledger (closure 6.4e-3 and 5.7e-3 of the energy
+  # scale, above its 5e-3): the 10 mm grains in a 5 cm box, the softest Ec.
+  mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
+  contact_modulus/Ec_0p03GPa: {numerics: {time_step_safety_factor: 0.5}}
 scene:
   preparation: {density_scaling: 10}
   output: {interval_strain: 0.001}
