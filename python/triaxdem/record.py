@@ -249,13 +249,26 @@ def _page(results: Path, record: Path, rows: dict) -> str | None:
     return text
 
 
+def partial_scorecard(results: Path, out: Path) -> tuple[str, int]:
+    """The scorecard of the finished runs under `results` (triaxdem.scorecard;
+    snapshot-based rows need the results' snapshots), written as CSVs into
+    `out`; its headline and the number of rows."""
+    from . import scorecard
+
+    library = results / "figures" / "shape_library.h5"
+    numbers, claims = scorecard.build(scorecard.collect_results(results), library if library.exists() else None)
+    scorecard.write_csv(numbers, out / "scorecard.csv")
+    scorecard.write_csv(claims, out / "scorecard_claims.csv", scorecard.CLAIM_CSV_COLUMNS)
+    return headline(scorecard.markdown_section(numbers, claims, results.name)), len(numbers)
+
+
 def headline(report_text: str) -> str:
     """The scorecard's summary line (the first bold line of the page)."""
     m = re.search(r"^\*\*(.+)\*\*$", report_text, flags=re.M)
     return m.group(1) if m else ""
 
 
-def add(scale: str, results: Path, record: Path, replace: bool = False) -> dict:
+def add(scale: str, results: Path, record: Path, replace: bool = False, note: str = "") -> dict:
     """Add results/<scale>'s finished runs to the record; returns record.json."""
     now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%MZ")
     rows = read_manifest(record)
@@ -295,6 +308,11 @@ def add(scale: str, results: Path, record: Path, replace: bool = False) -> dict:
                     shutil.copyfile(results / src, staging / dst)
             meta["scorecard"] = headline(page)
             meta["scorecard_from"] = now
+        elif not (staging / "report.md").exists() and rows:
+            # No report page yet (the scale is not finished): the scorecard
+            # over the runs finished so far, said to be partial.
+            meta["scorecard"], _ = partial_scorecard(results, staging)
+            meta["scorecard_from"] = f"{now}, over the {len(sources)} runs in {results.name}/ (no report page yet)"
         commits = sorted({r["git_commit"] for r in rows.values()})
         meta.update(
             runs=len(rows),
@@ -309,6 +327,7 @@ def add(scale: str, results: Path, record: Path, replace: bool = False) -> dict:
                     "added": [f"{s}/{c}" for s, c in added],
                     "replaced": [f"{s}/{c}" for s, c in replaced],
                     "machine": this_machine(),
+                    **({"note": note} if note else {}),
                 }
             )
         with open(staging / "runs.csv", "w", newline="") as fh:
@@ -377,6 +396,7 @@ def main(argv=None) -> int:
     p.add_argument("--results", type=Path, help="default results/<scale>")
     p.add_argument("--record", type=Path, help="default reproduction/<scale>")
     p.add_argument("--replace", action="store_true", help="take new bits for a recorded scene")
+    p.add_argument("--note", default="", help="a line kept with this sitting in record.json")
     a = p.parse_args(argv)
     results = a.results or REPO / "results" / a.scale
     record = a.record or REPO / "reproduction" / a.scale
@@ -384,7 +404,7 @@ def main(argv=None) -> int:
         if a.command == "add":
             if not results.is_dir():
                 raise RecordError(f"{results}: no such results directory")
-            meta = add(a.scale, results, record, a.replace)
+            meta = add(a.scale, results, record, a.replace, a.note)
             print(f"{record}: {meta['runs']} runs; {meta['sittings'][-1] if meta['sittings'] else 'unchanged'}")
             print(show(record))
         elif a.command == "show":

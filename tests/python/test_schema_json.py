@@ -51,3 +51,23 @@ def test_the_solver_specimen_key_holds_the_same_keys_and_values(tmp_path):
         want = resolved_value(scene, k)
         got = {"1": True, "0": False}[v] if isinstance(want, bool) else type(want)(v)
         assert got == want, k
+
+
+def test_a_stage0_key_newer_than_the_ids_keeps_them_at_its_default():
+    """walls.contact_stiffness came after the ids of 2026-12-20: at its default
+    it leaves a scene's specimen id as it was (the hash of the keys of that
+    day), set away from it the id changes; an old key at its default still
+    counts (its value is part of the id as it always was)."""
+    import hashlib
+    import json
+
+    from triaxdem.specimen_key import KEYS_OF_2026_12_20, resolved_value, shaping_keys, specimen_id
+
+    scene = {"seed": 3, "specimen": {"void_ratio": 0.6}}
+    old = {p: resolved_value(scene, p) for p in shaping_keys() if p in KEYS_OF_2026_12_20}
+    assert specimen_id(scene) == hashlib.sha1(json.dumps(old, sort_keys=True).encode()).hexdigest()[:12]
+    assert "walls.contact_stiffness" in shaping_keys() and "walls.contact_stiffness" not in KEYS_OF_2026_12_20
+    same = {**scene, "walls": {"contact_stiffness": "virtual_sphere"}}
+    assert specimen_id(same) == specimen_id(scene)
+    assert specimen_id({**scene, "walls": {"contact_stiffness": "flat"}}) != specimen_id(scene)
+    assert specimen_id({**scene, "seed": 1}) != specimen_id({"specimen": {"void_ratio": 0.6}, "seed": 2})
