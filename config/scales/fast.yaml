@@ -36,7 +36,8 @@ case_scene:
   # At the default step (0.8 of the critical estimate) these preparations
   # stopped on the energy ledger (closure 6.4e-3 and 5.7e-3 of the energy
   # scale, above its 5e-3): the 10 mm grains in a 5 cm box, the softest Ec,
-  # the narrow grading (1.6e-2 at 0.8, 9.9e-3 at 0.5: it runs at 0.3, the step of 2026-12-18).
+  # the narrow grading (1.6e-2 at 0.8, 9.9e-3 at 0.5, 5.9e-3 at 0.3: still
+  # above, though it prepared at 0.3 on 2026-12-18; open).
   mean_grain_size/d50_10mm:
     numerics: {time_step_safety_factor: 0.5}
     preparation: {friction_search: false, friction_angle_deg: 0}  # frictionless interior e0 0.542
