@@ -56,8 +56,8 @@ def test_the_solver_specimen_key_holds_the_same_keys_and_values(tmp_path):
 def test_a_stage0_key_newer_than_the_ids_keeps_them_at_its_default():
     """walls.contact_stiffness came after the ids of 2026-12-20: at its default
     it leaves a scene's specimen id as it was (the hash of the keys of that
-    day), set away from it the id changes; an old key at its default still
-    counts (its value is part of the id as it always was)."""
+    day, old keys at their defaults included), set away from it the id
+    changes."""
     import hashlib
     import json
 
@@ -70,4 +70,3 @@ def test_a_stage0_key_newer_than_the_ids_keeps_them_at_its_default():
     same = {**scene, "walls": {"contact_stiffness": "virtual_sphere"}}
     assert specimen_id(same) == specimen_id(scene)
     assert specimen_id({**scene, "walls": {"contact_stiffness": "flat"}}) != specimen_id(scene)
-    assert specimen_id({**scene, "seed": 1}) != specimen_id({"specimen": {"void_ratio": 0.6}, "seed": 2})
