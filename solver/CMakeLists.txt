@@ -1,14 +1,21 @@
 # The solver: a core library (physics, I/O) and the `triax` executable.
-set(TRIAX_GIT_COMMIT "unknown")
+# generated/version.hpp names the commit the binary is built from; it is
+# written at every build (solver/version.cmake), with "-dirty" when the
+# solver's sources differ from that commit, so a result's git_commit is the
+# source it came from.
+set(TRIAX_VERSION_HPP ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp)
+set(TRIAX_VERSION_GIT "")
 if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE TRIAX_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT TRIAX_GIT_COMMIT)
-    set(TRIAX_GIT_COMMIT "unknown")
-  endif()
+  set(TRIAX_VERSION_GIT ${GIT_EXECUTABLE})
 endif()
-configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
+add_custom_target(triax_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/version.hpp.in -DOUTPUT=${TRIAX_VERSION_HPP}
+          -DGIT=${TRIAX_VERSION_GIT} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${TRIAX_VERSION_HPP}
+  COMMENT "version.hpp: the commit of the solver's sources"
+  VERBATIM)
 
 # The cluster-shape library (bodies/cluster_shape.cpp) is compiled in: the
 # YAML text becomes a raw string literal in a generated header, regenerated
@@ -46,6 +53,7 @@ endif()
 file(GLOB_RECURSE TRIAX_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER TRIAX_CORE_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 add_library(triax_core STATIC ${TRIAX_CORE_SOURCES})
+add_dependencies(triax_core triax_version)
 target_include_directories(triax_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_link_libraries(triax_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl yaml-cpp ${HDF5_C_LIBRARIES})
 target_link_libraries(triax_core PRIVATE ${TRIAX_QHULL_LIBRARY})
