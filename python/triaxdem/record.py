@@ -30,6 +30,10 @@ series bits differ: the two solver builds disagree, and mixing them would
 make the record's numbers depend on which sitting ran what. The report page,
 scorecard and figures are taken from results/<scale>/ only when its report
 lists every run the record then holds (otherwise the earlier ones are kept).
+It also refuses a run made by a binary that names no commit it was built
+from (``git_commit`` "unknown", or "<commit>-dirty": the solver's sources
+differed from that commit) unless ``--allow-dirty`` says so; record.json then
+lists such runs under ``dirty``.
 """
 
 from __future__ import annotations
@@ -268,7 +272,14 @@ def headline(report_text: str) -> str:
     return m.group(1) if m else ""
 
 
-def add(scale: str, results: Path, record: Path, replace: bool = False, note: str = "") -> dict:
+def unbuilt_from_a_commit(commit: str) -> bool:
+    """True for a label that names no commit the binary was built from."""
+    return commit in ("", "unknown") or commit.endswith("-dirty")
+
+
+def add(
+    scale: str, results: Path, record: Path, replace: bool = False, note: str = "", allow_dirty: bool = False
+) -> dict:
     """Add results/<scale>'s finished runs to the record; returns record.json."""
     now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%MZ")
     rows = read_manifest(record)
@@ -283,6 +294,11 @@ def add(scale: str, results: Path, record: Path, replace: bool = False, note: st
             raise RecordError(
                 f"{sources[key]}: the record's run of this scene (commit {old['git_commit']}) has other bits than "
                 f"this one (commit {new['git_commit']}): one build per record; `add --replace` to take the new ones"
+            )
+        if unbuilt_from_a_commit(new["git_commit"]) and not allow_dirty:
+            raise RecordError(
+                f"{sources[key]}: made by a solver built from no commit (git_commit {new['git_commit']!r}): "
+                "rebuild from a committed tree and rerun, or `add --allow-dirty`"
             )
         (replaced if old else added).append(key)
         rows[key] = new
@@ -319,6 +335,7 @@ def add(scale: str, results: Path, record: Path, replace: bool = False, note: st
             simulated=sum(1 for r in rows.values() if not r["copy_of"]),
             commits={c: sum(1 for r in rows.values() if r["git_commit"] == c) for c in commits},
             mixed=len(commits) > 1,
+            dirty=sorted(f"{s}/{c}" for (s, c), r in rows.items() if unbuilt_from_a_commit(r["git_commit"])),
         )
         if added or replaced or page is not None:
             meta["sittings"].append(
@@ -383,6 +400,8 @@ def show(record: Path) -> str:
         + ", ".join(f"{c} ({n} runs)" for c, n in meta["commits"].items())
         + (" -- mixed" if meta["mixed"] else ""),
     ]
+    if meta.get("dirty"):
+        lines.append(f"built from uncommitted sources: {', '.join(meta['dirty'])}")
     for (s, c), r in sorted(rows.items()):
         made = f"copy of {r['copy_of']}" if r["copy_of"] else f"{float(r['wall_time_s']):.0f} s"
         lines.append(f"  {s}/{c}: {r['grains']} grains, commit {r['git_commit']}, {made}")
@@ -397,6 +416,9 @@ def main(argv=None) -> int:
     p.add_argument("--record", type=Path, help="default reproduction/<scale>")
     p.add_argument("--replace", action="store_true", help="take new bits for a recorded scene")
     p.add_argument("--note", default="", help="a line kept with this sitting in record.json")
+    p.add_argument(
+        "--allow-dirty", action="store_true", help="take runs whose solver was built from uncommitted sources"
+    )
     a = p.parse_args(argv)
     results = a.results or REPO / "results" / a.scale
     record = a.record or REPO / "reproduction" / a.scale
@@ -404,7 +426,7 @@ def main(argv=None) -> int:
         if a.command == "add":
             if not results.is_dir():
                 raise RecordError(f"{results}: no such results directory")
-            meta = add(a.scale, results, record, a.replace, a.note)
+            meta = add(a.scale, results, record, a.replace, a.note, a.allow_dirty)
             print(f"{record}: {meta['runs']} runs; {meta['sittings'][-1] if meta['sittings'] else 'unchanged'}")
             print(show(record))
         elif a.command == "show":

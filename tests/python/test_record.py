@@ -19,6 +19,15 @@ def tiny_result(tmp_path_factory):
     return run_scene(tmp_path_factory, "tiny", TINY_SCENE)
 
 
+CLEAN_COMMIT = "0123456789ab"  # the label of a build from a committed tree
+
+
+def set_commit(path, label):
+    """The solver's label in a result (the tests' own build may be dirty)."""
+    with h5py.File(path, "r+") as f:
+        f.attrs["git_commit"] = label
+
+
 def results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"), ("grain_range", "base"))):
     """results/<scale>/ with the tiny run under each study/case (identical
     scenes: the second is a copy), and a report page listing them."""
@@ -26,6 +35,7 @@ def results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"), ("grain_r
     for study, case in cases:
         (res / study / case).mkdir(parents=True)
         shutil.copyfile(tiny_result, res / study / case / "result.h5")
+        set_commit(res / study / case / "result.h5", CLEAN_COMMIT)
     (res / "figures").mkdir()
     from PIL import Image
 
@@ -54,7 +64,7 @@ def test_a_record_holds_each_run_series_and_scalars_without_snapshots(tmp_path, 
     assert rows[("grain_range", "base")]["copy_of"] == "" and rows[("void_ratio", "dense")]["copy_of"] == (
         "grain_range/base"
     )
-    assert rows[("void_ratio", "dense")]["git_commit"] == results.load_attrs(tiny_result)["git_commit"]
+    assert rows[("void_ratio", "dense")]["git_commit"] == CLEAN_COMMIT
     page = (rec / "report.md").read_text()
     assert "(runs/void_ratio/dense/result.h5)" in page and ".pdf" not in page
     from PIL import Image
@@ -73,6 +83,7 @@ def test_a_later_sitting_adds_runs_and_keeps_the_recorded_ones(tmp_path, tiny_re
     shutil.rmtree(res / "void_ratio")  # a new machine: the earlier results are gone
     (res / "wall_roughness" / "smooth").mkdir(parents=True)
     shutil.copyfile(tiny_result, res / "wall_roughness" / "smooth" / "result.h5")
+    set_commit(res / "wall_roughness" / "smooth" / "result.h5", CLEAN_COMMIT)
     meta = record.add("test", res, rec)
     assert meta["runs"] == 2 and meta["sittings"][-1]["added"] == ["wall_roughness/smooth"]
     assert (rec / "runs" / "void_ratio" / "dense" / "result.h5").stat().st_mtime_ns == first
@@ -95,6 +106,7 @@ def test_other_bits_for_a_recorded_scene_are_refused_and_nothing_is_written(tmp_
     # two cases of one scene with different bits in one sitting: refused too
     (res / "grain_range" / "base").mkdir(parents=True)
     shutil.copyfile(tiny_result, res / "grain_range" / "base" / "result.h5")
+    set_commit(res / "grain_range" / "base" / "result.h5", CLEAN_COMMIT)
     with pytest.raises(record.RecordError, match="other bits"):
         record.add("test", res, tmp_path / "rec2")
     assert not (tmp_path / "rec2").exists()
@@ -102,6 +114,19 @@ def test_other_bits_for_a_recorded_scene_are_refused_and_nothing_is_written(tmp_
     shutil.rmtree(res / "grain_range")
     meta = record.add("test", res, rec, replace=True)
     assert meta["sittings"][-1]["replaced"] == ["void_ratio/dense"]
+
+
+@pytest.mark.parametrize("label", [CLEAN_COMMIT + "-dirty", "unknown"])
+def test_a_run_built_from_no_commit_is_refused_unless_allowed(tmp_path, tiny_result, label):
+    res, rec = results_dir(tmp_path, tiny_result), tmp_path / "rec"
+    set_commit(res / "void_ratio" / "dense" / "result.h5", label)
+    with pytest.raises(record.RecordError, match="built from no commit"):
+        record.add("test", res, rec)
+    assert not rec.exists()
+    assert record.main(["add", "--scale", "test", "--results", str(res), "--record", str(rec)]) == 2
+    meta = record.add("test", res, rec, allow_dirty=True)
+    assert meta["dirty"] == ["void_ratio/dense"] and meta["mixed"]
+    assert "built from uncommitted sources: void_ratio/dense" in record.show(rec)
 
 
 def test_the_size_cap_and_the_manifest_are_checked(tmp_path, tiny_result, monkeypatch):
