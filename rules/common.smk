@@ -9,7 +9,7 @@ import yaml
 # This checkout's triaxdem first (make_scene imports it too).
 sys.path.insert(0, str(Path(workflow.basedir) / "python"))
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
-from make_scene import compose as _compose, MISSING_FEATURES  # noqa: E402
+from make_scene import compose as _compose, scene_text, MISSING_FEATURES  # noqa: E402
 from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
 from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses duplicate keys)
 
@@ -60,6 +60,33 @@ PAPER_STUDIES = [s for s in STUDIES if STUDY[s].get("paper", True)]
 SCALE = {s: load_yaml(f"config/scales/{s}.yaml") for s in SCALES}
 # Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
 from triaxdem.cost import RUNNABLE_GRAINS  # noqa: E402  (python -m triaxdem.cost plans with the same)
+
+
+def stale_scenes(results_root=Path("results")):
+    """Scene files on disk that differ from what their study, case and scale
+    compose to now (a study or scale file changed since): the scene rule has
+    no input files to say so, so Snakemake would keep them and their runs."""
+    for path in sorted(results_root.glob("*/*/*/scene.yaml")):
+        scale, study, case = path.parts[-4:-1]
+        if scale in SCALE and study in STUDY and case in STUDY[study]["cases"]:
+            if path.read_text() != scene_text(study, case, scale):
+                yield path
+
+
+# A stale scene file is written anew before the plan is made (atomically),
+# so that its run, older than it now, is made again; invocations that change
+# nothing only list it. (Removing it would not do: Snakemake leaves a missing
+# input alone while the output that needs it exists.)
+if workflow.is_main_process:
+    for _stale in stale_scenes():
+        _scale, _study, _case = _stale.parts[-4:-1]
+        _verb = "would be composed again" if _only_plans() else "composed again"
+        print(f"{_stale}: stale (its study or scale changed since it was composed): {_verb}; its run is made again",
+              file=sys.stderr)
+        if not _only_plans():
+            _tmp = _stale.with_suffix(".yaml.tmp")
+            _tmp.write_text(scene_text(_study, _case, _scale))
+            _tmp.replace(_stale)
 
 
 def cases(study, scale):

@@ -18,7 +18,7 @@ import pytest
 import yaml
 
 from cli_helpers import REPO, TINY_SCENE, triax_bin, triax_env, workflow_copy
-from triaxdem import integrity
+from triaxdem import integrity, results
 
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 WRAPPER = REPO / "scripts" / "snakemake.sh"
@@ -220,3 +220,25 @@ def test_a_moved_checkout_is_up_to_date(flow, tmp_path):
     r = snakemake(moved, "-n", f"{CASE}/result.h5")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "Nothing to be done" in r.stdout + r.stderr, r.stdout[-3000:]
+
+
+def test_a_scene_left_stale_by_a_scale_change_is_made_again_with_its_run(flow, tmp_path):
+    wf = tmp_path / "changed"
+    shutil.copytree(flow, wf, symlinks=True)
+    scene, result = wf / CASE / "scene.yaml", wf / CASE / "result.h5"
+    before = scene.read_text(), result.stat().st_mtime_ns
+    scale = wf / "config/scales/smoke.yaml"
+    text = scale.read_text()
+    assert "target_strain: 0.10" in text
+    scale.write_text(text.replace("target_strain: 0.10", "target_strain: 0.02"))  # a loading key only
+    r = snakemake(wf, "-n", f"{CASE}/result.h5")
+    assert r.returncode == 0 and "scene.yaml: stale" in r.stderr and "would be composed again" in r.stderr, r.stderr
+    assert scene.read_text() == before[0]  # a dry run changes nothing
+    r = snakemake(wf, f"{CASE}/result.h5")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "target_strain: 0.02" in scene.read_text()
+    assert result.stat().st_mtime_ns > before[1]
+    assert results.load_series(result)["eps1"][-1] == pytest.approx(0.02, abs=2e-3)
+    # made again once: the next plan has nothing to do and names nothing stale
+    r = snakemake(wf, "-n", f"{CASE}/result.h5")
+    assert "stale" not in r.stderr and "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]

@@ -109,6 +109,13 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     return scene
 
 
+def scene_text(study: str, case: str, scale: str) -> str:
+    """The scene file of one run, as written (the workflow compares a scene
+    file on disk with it to find one that a config change left stale)."""
+    header = f"# {study}/{case} at scale {scale}: composed by workflow/scripts/make_scene.py\n"
+    return header + yaml.safe_dump(compose(study, case, scale), sort_keys=False)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("study")
@@ -122,11 +129,9 @@ def main(argv=None):
             f"make_scene: study '{a.study}' needs {MISSING_FEATURES[study['requires']]}, "
             "which the solver does not have yet"
         )
-    scene = compose(a.study, a.case, a.scale)
-    header = f"# {a.study}/{a.case} at scale {a.scale}: composed by workflow/scripts/make_scene.py\n"
     out = Path(a.output)
     tmp = out.with_suffix(out.suffix + ".tmp")
-    tmp.write_text(header + yaml.safe_dump(scene, sort_keys=False))
+    tmp.write_text(scene_text(a.study, a.case, a.scale))
     tmp.replace(out)
 
 
