@@ -69,10 +69,11 @@ rule record:
     no snapshots), its report page, scorecard and figures, compact, to commit
     (python -m triaxdem.record add; a later sitting adds to it, and it refuses
     other bits for a recorded scene). Runs no simulation: it records what the
-    scale has run, with the report page remade first when every run is there:
+    scale has run, with the report page remade first when every run is there
+    (else the page of the runs so far, results/<scale>/report_so_far.md):
     scripts/snakemake.sh --cores 2 record --config scale=fast."""
     input:
-        report_if_complete(config["scale"]),
+        record_inputs(config["scale"]),
     params:
         python=PYTHON,
         scale=config["scale"],
@@ -80,7 +81,8 @@ rule record:
         f"results/{config['scale']}/record.log",
     localrule: True
     shell:
-        "{params.python} -m triaxdem.record add --scale {params.scale} 2>&1 | tee {log}"
+        "{params.python} -m triaxdem.record add --scale {params.scale} --results results/{params.scale}"
+        " --record reproduction/{params.scale} 2>&1 | tee {log}"
 
 
 rule convergence:

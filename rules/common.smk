@@ -247,6 +247,29 @@ def table2_product(scale):
     return f"results/{scale}/tables/table2_study_results.png"
 
 
+def runs_so_far(scale):
+    """The report's runs that are on disk now."""
+    return [r for r in report_inputs(scale)[0] if Path(r).exists()]
+
+
+def figures_so_far(scale):
+    """The PNGs of the paper figures (and their studies' overviews) whose runs
+    are all on disk now; Table I, figures 1 and 14 need no run."""
+    figs = [f"results/{scale}/tables/table1_shape_indexes.png", f"results/{scale}/figures/fig14_grain_shapes.png",
+            f"results/{scale}/figures/fig01_contact_law.png"]
+    for f in PAPER_FIGURES:
+        targets = figure_targets(scale, f, explain_missing=False)
+        if all(Path(t).exists() for t in targets if t.endswith("result.h5")):
+            figs += [t for t in targets if t.endswith(".png")]
+    return sorted(set(figs))
+
+
+def record_inputs(scale):
+    """What the record takes its page from: the report page when every run is
+    on disk, else the page of the runs finished so far."""
+    return report_if_complete(scale) or [f"results/{scale}/report_so_far.md"]
+
+
 def report_if_complete(scale):
     """The report page of `scale` when every run it lists exists (else nothing)."""
     runs, _ = report_inputs(scale)

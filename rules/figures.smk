@@ -139,6 +139,27 @@ rule paper_figure:
         "{params.python} {input.script} -o {output.png} {input.results} 2> {log}"
 
 
+rule report_so_far:
+    """results/<scale>/report_so_far.md: the report page of the runs finished
+    so far (a scale run over several sittings) and of the figures whose runs
+    are all among them; the record takes it while the scale is unfinished."""
+    input:
+        runs=lambda w: runs_so_far(w.scale),
+        figures=lambda w: figures_so_far(w.scale),
+        shapes="results/{scale}/figures/shape_library.h5",
+    output:
+        "results/{scale}/report_so_far.md",
+    log:
+        "results/{scale}/report_so_far.log",
+    params:
+        python=PYTHON,
+        planned=lambda w: len(report_inputs(w.scale)[0]),
+    localrule: True
+    shell:
+        "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
+        " --figures {input.figures} --shape-library {input.shapes} --planned {params.planned} -o {output} 2> {log}"
+
+
 rule table2_study_results:
     """The scalar results of every runnable study run of the scale, one row each."""
     input:

@@ -29,6 +29,7 @@ written) a result whose scene text is the same as a recorded run's but whose
 series bits differ: the two solver builds disagree, and mixing them would
 make the record's numbers depend on which sitting ran what. The report page,
 scorecard and figures are taken from results/<scale>/ only when its report
+(or, for a scale run in part, its page of the runs so far, report_so_far.md)
 lists every run the record then holds (otherwise the earlier ones are kept).
 It also refuses a run made by a binary that names no commit it was built
 from (``git_commit`` "unknown", or "<commit>-dirty": the solver's sources
@@ -236,15 +237,27 @@ def _resized_png(src: Path, dst: Path) -> None:
         im.save(dst, optimize=True)
 
 
+#: The pages a record takes, in order: the scale's report, else the page of
+#: the runs finished so far (rule report_so_far).
+PAGES = ("report.md", "report_so_far.md")
+
+
+def _source_page(results: Path, rows: dict) -> Path | None:
+    """The first of PAGES under `results` that lists every run of `rows`."""
+    for name in PAGES:
+        page = results / name
+        if page.exists() and all(f"({s}/{c}/result.h5)" in page.read_text() for s, c in rows):
+            return page
+    return None
+
+
 def _page(results: Path, record: Path, rows: dict) -> str | None:
     """The report page with its links into the record, its PNGs copied; None
-    when results/<scale>/report.md is missing or does not list every run."""
-    page = results / "report.md"
-    if not page.exists():
+    when no page under `results` lists every run (see PAGES)."""
+    page = _source_page(results, rows)
+    if page is None:
         return None
     text = page.read_text()
-    if any(f"({s}/{c}/result.h5)" not in text for s, c in rows):
-        return None
     for png in sorted(set(re.findall(r"\]\(((?:figures|tables)/[^)]+\.png)\)", text))):
         if (results / png).exists():
             _resized_png(results / png, record / png)
@@ -310,20 +323,21 @@ def add(
             shutil.copytree(record, staging, dirs_exist_ok=True)
         for key in added + replaced:
             write_compact(sources[key], staging / "runs" / key[0] / key[1] / "result.h5")
+        source = _source_page(results, rows)
         page = _page(results, staging, rows)
         meta_path = staging / "record.json"
         meta = json.loads(meta_path.read_text()) if meta_path.exists() else {"scale": scale, "sittings": []}
         if page is not None:
             (staging / "report.md").write_text(page)
             for src, dst in (
-                ("report_scorecard.csv", "scorecard.csv"),
-                ("report_scorecard_claims.csv", "scorecard_claims.csv"),
+                (f"{source.stem}_scorecard.csv", "scorecard.csv"),
+                (f"{source.stem}_scorecard_claims.csv", "scorecard_claims.csv"),
                 ("tables/table2_study_results.csv", "table2_study_results.csv"),
             ):
                 if (results / src).exists():
                     shutil.copyfile(results / src, staging / dst)
             meta["scorecard"] = headline(page)
-            meta["scorecard_from"] = now
+            meta["scorecard_from"] = now if source.name == "report.md" else f"{now}, {source.name} (the runs so far)"
         elif not (staging / "report.md").exists() and rows:
             # No report page yet (the scale is not finished): the scorecard
             # over the runs finished so far, said to be partial.

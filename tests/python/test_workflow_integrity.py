@@ -4,6 +4,7 @@ uninterrupted run; a damaged specimen or result (even with its modification
 time kept) is moved aside before the plan is made, good results are kept, and
 no side file outlives its result."""
 
+import json
 import os
 import shutil
 import signal
@@ -242,3 +243,24 @@ def test_a_scene_left_stale_by_a_scale_change_is_made_again_with_its_run(flow, t
     # made again once: the next plan has nothing to do and names nothing stale
     r = snakemake(wf, "-n", f"{CASE}/result.h5")
     assert "stale" not in r.stderr and "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]
+
+
+def test_the_record_of_a_scale_run_in_part_takes_the_page_of_the_runs_so_far(flow, tmp_path):
+    wf = tmp_path / "part"
+    shutil.copytree(flow, wf, symlinks=True)
+    shutil.rmtree(wf / "reproduction", ignore_errors=True)
+    r = snakemake(wf, "record", "--config", "scale=smoke")  # one smoke run of 17 is on disk
+    assert r.returncode == 0, r.stderr[-3000:]
+    page = (wf / "results/smoke/report_so_far.md").read_text()
+    assert "The runs finished so far: 1 of the" in page
+    assert "(specimen_size/cube_5cm/result.h5)" in page
+    assert "![Table I" in page  # needs no run: made
+    assert "**Not made at scale `smoke`:**" in page  # figures whose runs are missing say so
+    rec = wf / "reproduction/smoke"
+    meta = json.loads((rec / "record.json").read_text())
+    assert meta["runs"] == 1 and "report_so_far.md" in meta["scorecard_from"]
+    assert meta["scorecard"] and meta["scorecard"] in (rec / "report.md").read_text()
+    assert (rec / "scorecard.csv").exists() and "(runs/specimen_size/cube_5cm/result.h5)" in (
+        rec / "report.md"
+    ).read_text()
+    assert list((rec / "tables").glob("table1_*.png"))

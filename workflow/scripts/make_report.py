@@ -171,9 +171,21 @@ def main(argv=None):
         help="shape library for the Table I indexes (default: figures/shape_library.h5 beside the page, if present)",
     )
     p.add_argument("--no-scorecard", action="store_true", help="leave the scorecard out")
+    p.add_argument(
+        "--planned",
+        type=int,
+        default=None,
+        help="the number of runs the scale has: a page over fewer says it covers the runs so far",
+    )
     a = p.parse_args(argv)
     out = Path(a.output)
     lines = [f"# triax-dem report: scale `{a.scale}`", ""]
+    if a.planned is not None and len(a.results) < a.planned:
+        lines += [
+            f"The runs finished so far: {len(a.results)} of the {a.planned} of the scale, and the figures whose"
+            " runs are all among them; the scorecard below is over these runs only.",
+            "",
+        ]
     if not a.no_scorecard:
         library = Path(a.shape_library) if a.shape_library else out.parent / "figures" / "shape_library.h5"
         runs = {(Path(r).parent.parent.name, Path(r).parent.name): Path(r) for r in a.results}
