@@ -16,3 +16,10 @@ inertial_number_max: 3.6e-3
 density_scaling_max: 4000
 scene:
   preparation: {density_scaling: 10}
+# What a case needs at this size. The 10 mm grains in the 10 cm box (997
+# spheres, the `fast` scale's SM cube at twice its size): at the default step
+# (0.8 of the critical estimate) the preparation stopped on the energy ledger
+# at step 1019 (closure 5.4e-3 of the energy scale, above its 5e-3); at 0.5 it
+# prepares (interior e0 0.5326, 78,600 steps; 2026-12-22).
+case_scene:
+  mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
