@@ -21,5 +21,30 @@ scene:
 # (0.8 of the critical estimate) the preparation stopped on the energy ledger
 # at step 1019 (closure 5.4e-3 of the energy scale, above its 5e-3); at 0.5 it
 # prepares (interior e0 0.5326, 78,600 steps; 2026-12-22).
+#
+# The C6 specimens prepare at a fixed preparation friction, not by the search:
+# at 80,040 spheres one search trial costs 25-60 min on one core (four to six
+# trials, 2-4 h, more than a sitting), and the search's answers are known. The
+# dense one at 2.83 deg, the angle the `fast` scale's search found for these
+# grains (interior e0 0.5331; a paper-size search of 2026-12-14 found 3.00 deg
+# -> 0.535); the loose one at 29.08 deg (`fast`: 0.7941; near 29 deg e0 jumps
+# between 0.78 and 0.83 from one trial to the next). Every case that loads the
+# dense C6 specimen carries the same keys, so they share it. The e0 each gets
+# is in its result (and in the record), against the paper's 0.53 and 0.79.
+# Mixture A (51,973 spheres) likewise, at the 5.66 deg the `fast` search found
+# (interior e0 0.5310).
 case_scene:
   mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
+  void_ratio/dense: &c6_dense {preparation: {friction_search: false, friction_angle_deg: 2.83}}
+  contact_modulus/Ec_0p3GPa: *c6_dense
+  damping/a0p01: *c6_dense
+  damping/a0p04: *c6_dense
+  damping/a0p08: *c6_dense
+  damping/a0p20: *c6_dense
+  damping/a0p50: *c6_dense
+  loading_speed/v100mm_s: *c6_dense
+  loading_speed/v10mm_s: *c6_dense
+  loading_speed/v1mm_s: *c6_dense
+  unload_reload/cycle: *c6_dense
+  shape_mixture/A: {preparation: {friction_search: false, friction_angle_deg: 5.66}}
+  void_ratio/loose: {preparation: {friction_search: false, friction_angle_deg: 29.08}}
