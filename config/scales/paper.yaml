@@ -31,8 +31,12 @@ scene:
 # between 0.78 and 0.83 from one trial to the next). Every case that loads the
 # dense C6 specimen carries the same keys, so they share it. The e0 each gets
 # is in its result (and in the record), against the paper's 0.53 and 0.79.
-# Mixture A (51,973 spheres) likewise, at the 5.66 deg the `fast` search found
-# (interior e0 0.5310).
+# The mixtures likewise, at the angles the `fast` search found: A (51,973
+# spheres) 5.66 deg (interior e0 0.5310), B (158,550) 6.87 deg (0.5259), C
+# (156,779) 3.55 deg (0.5318); the other contact moduli, Ec 3 GPa 2.37 deg
+# (0.5320) and 0.03 GPa 7.54 deg (0.5297); SM with d50 = 2.5 mm (63,995
+# spheres) 0.457 deg, the angle of the SM packing at 7,982 spheres (0.5305 at
+# `fast` and at `paper`).
 case_scene:
   mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
   void_ratio/dense: &c6_dense {preparation: {friction_search: false, friction_angle_deg: 2.83}}
@@ -47,4 +51,9 @@ case_scene:
   loading_speed/v1mm_s: *c6_dense
   unload_reload/cycle: *c6_dense
   shape_mixture/A: {preparation: {friction_search: false, friction_angle_deg: 5.66}}
+  shape_mixture/B: {preparation: {friction_search: false, friction_angle_deg: 6.87}}
+  shape_mixture/C: {preparation: {friction_search: false, friction_angle_deg: 3.55}}
+  contact_modulus/Ec_3GPa: {preparation: {friction_search: false, friction_angle_deg: 2.37}}
+  contact_modulus/Ec_0p03GPa: {preparation: {friction_search: false, friction_angle_deg: 7.54}}
+  mean_grain_size/d50_2p5mm: {preparation: {friction_search: false, friction_angle_deg: 0.457}}
   void_ratio/loose: {preparation: {friction_search: false, friction_angle_deg: 29.08}}
