@@ -37,8 +37,15 @@ scene:
 # (0.5320) and 0.03 GPa 7.54 deg (0.5297); SM with d50 = 2.5 mm (63,995
 # spheres) 0.457 deg, the angle of the SM packing at 7,982 spheres (0.5305 at
 # `fast` and at `paper`).
+# The narrow grading (9,401 spheres) stopped the same way at 0.8 (step 691,
+# closure 1.8e-2; 2026-12-22): it prepares at 0.2 of the step, as at `fast`
+# (where 0.5 gave 9.9e-3 and 0.3 5.9e-3); not yet run at this size. Both
+# stops are in the first rows of the compaction (a row every 0.002 s, so at
+# 10 cm a row comes after half the steps of the 5 cm cube's), where the
+# grains meet at the wall's speed.
 case_scene:
   mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
+  grain_range/narrow: {numerics: {time_step_safety_factor: 0.2}}
   void_ratio/dense: &c6_dense {preparation: {friction_search: false, friction_angle_deg: 2.83}}
   contact_modulus/Ec_0p3GPa: *c6_dense
   damping/a0p01: *c6_dense
