@@ -43,6 +43,11 @@ scene:
 # stops are in the first rows of the compaction (a row every 0.002 s, so at
 # 10 cm a row comes after half the steps of the 5 cm cube's), where the
 # grains meet at the wall's speed.
+# The unload-reload cycle loads with masses x 100, not the x 3990 the
+# inertial number gives: at x 3990 the platen's reversal at 0.4 % dropped q
+# from 313 to 116 kPa within 0.015 % strain and q rose again while still
+# unloading (E_ur -103 MPa, an artefact); at x 100, 12,929 loading steps, the
+# loop is clean: E_ur 81 MPa (2026-12-22).
 case_scene:
   mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
   grain_range/narrow: {numerics: {time_step_safety_factor: 0.2}}
@@ -56,7 +61,7 @@ case_scene:
   loading_speed/v100mm_s: *c6_dense
   loading_speed/v10mm_s: *c6_dense
   loading_speed/v1mm_s: *c6_dense
-  unload_reload/cycle: *c6_dense
+  unload_reload/cycle: {preparation: {friction_search: false, friction_angle_deg: 2.83}, loading: {density_scaling: 100}}
   shape_mixture/A: {preparation: {friction_search: false, friction_angle_deg: 5.66}}
   shape_mixture/B: {preparation: {friction_search: false, friction_angle_deg: 6.87}}
   shape_mixture/C: {preparation: {friction_search: false, friction_angle_deg: 3.55}}

@@ -50,7 +50,9 @@ def test_scaled_scales_run_every_loading_at_most_at_their_inertial_number(name, 
         assert 1 <= f <= most, (study, case, f)
         i = inertial_number(scene, f)
         assert i <= bound * 1.002, (study, case, i)
-        if 1 < f < most:
+        # a case whose scale sets its masses keeps them (below the bound)
+        own = "density_scaling" in ((scale.get("case_scene") or {}).get(f"{study}/{case}") or {}).get("loading", {})
+        if 1 < f < most and not own:
             assert i == pytest.approx(bound, rel=2e-3), (study, case)
         seen.add(f)
         assert scene["preparation"]["density_scaling"] == scale["scene"]["preparation"]["density_scaling"]
