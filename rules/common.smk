@@ -63,14 +63,16 @@ from triaxdem.cost import RUNNABLE_GRAINS  # noqa: E402  (python -m triaxdem.cos
 
 
 def stale_scenes(results_root=Path("results")):
-    """Scene files on disk that differ from what their study, case and scale
-    compose to now (a study or scale file changed since): the scene rule has
-    no input files to say so, so Snakemake would keep them and their runs."""
+    """(path, text now) of each scene file on disk that differs from what its
+    study, case and scale compose to now (a study or scale file changed
+    since): the scene rule has no input files to say so, so Snakemake would
+    keep them and their runs."""
     for path in sorted(results_root.glob("*/*/*/scene.yaml")):
         scale, study, case = path.parts[-4:-1]
         if scale in SCALE and study in STUDY and case in STUDY[study]["cases"]:
-            if path.read_text() != scene_text(study, case, scale):
-                yield path
+            text = scene_text(study, case, scale)
+            if path.read_text() != text:
+                yield path, text
 
 
 # A stale scene file is written anew before the plan is made (atomically),
@@ -78,14 +80,13 @@ def stale_scenes(results_root=Path("results")):
 # nothing only list it. (Removing it would not do: Snakemake leaves a missing
 # input alone while the output that needs it exists.)
 if workflow.is_main_process:
-    for _stale in stale_scenes():
-        _scale, _study, _case = _stale.parts[-4:-1]
+    for _stale, _text in stale_scenes():
         _verb = "would be composed again" if _only_plans() else "composed again"
         print(f"{_stale}: stale (its study or scale changed since it was composed): {_verb}; its run is made again",
               file=sys.stderr)
         if not _only_plans():
             _tmp = _stale.with_suffix(".yaml.tmp")
-            _tmp.write_text(scene_text(_study, _case, _scale))
+            _tmp.write_text(_text)
             _tmp.replace(_stale)
 
 

@@ -61,7 +61,7 @@ case_scene:
   loading_speed/v100mm_s: *c6_dense
   loading_speed/v10mm_s: *c6_dense
   loading_speed/v1mm_s: *c6_dense
-  unload_reload/cycle: {preparation: {friction_search: false, friction_angle_deg: 2.83}, loading: {density_scaling: 100}}
+  unload_reload/cycle: {<<: *c6_dense, loading: {density_scaling: 100}}  # the dense specimen, its own masses
   shape_mixture/A: {preparation: {friction_search: false, friction_angle_deg: 5.66}}
   shape_mixture/B: {preparation: {friction_search: false, friction_angle_deg: 6.87}}
   shape_mixture/C: {preparation: {friction_search: false, friction_angle_deg: 3.55}}

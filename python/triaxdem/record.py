@@ -251,10 +251,9 @@ def _source_page(results: Path, rows: dict) -> Path | None:
     return None
 
 
-def _page(results: Path, record: Path, rows: dict) -> str | None:
-    """The report page with its links into the record, its PNGs copied; None
-    when no page under `results` lists every run (see PAGES)."""
-    page = _source_page(results, rows)
+def _page(results: Path, record: Path, page: Path | None) -> str | None:
+    """The report page (`_source_page`'s) with its links into the record, its
+    PNGs copied; None when no page under `results` lists every run."""
     if page is None:
         return None
     text = page.read_text()
@@ -324,7 +323,7 @@ def add(
         for key in added + replaced:
             write_compact(sources[key], staging / "runs" / key[0] / key[1] / "result.h5")
         source = _source_page(results, rows)
-        page = _page(results, staging, rows)
+        page = _page(results, staging, source)
         meta_path = staging / "record.json"
         meta = json.loads(meta_path.read_text()) if meta_path.exists() else {"scale": scale, "sittings": []}
         if page is not None:
