@@ -9,4 +9,4 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 scripts/snakemake.sh --cores 2 smoke "$@"
 echo "smoke: HDF5 results in results/smoke/<study>/<case>/result.h5, figures in results/smoke/figures/"
 # the report and its scorecard line
-echo "smoke: report results/smoke/report.md: $(grep -m1 -o '[0-9]* of [0-9]* simulation numbers within tolerance.*claims hold[^*]*' results/smoke/report.md || echo 'no scorecard line')"
+echo "smoke: report results/smoke/report.md: $(grep -m1 -o '[0-9]* of [0-9]* pass marks within tolerance.*claims hold[^*]*' results/smoke/report.md || echo 'no scorecard line')"

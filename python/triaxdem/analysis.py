@@ -119,6 +119,27 @@ def residual_friction(eps1, phi, window=(0.25, 0.30)):
     return float(np.mean(p[sel]))
 
 
+# --------------------------------------------------------------------------- strain measures
+
+
+def logarithmic_strains(eps1, epsv):
+    """YADE's strains from the solver's: ``(ln(h0/h), ln(V/V0))``.
+
+    The solver records engineering strains, ε1 = 1 − h/h0 (compression
+    positive) and εv = V/V0 − 1 (dilation positive). YADE's
+    TriaxialStressController, the triaxial engine of the paper's years
+    (2010–2014), computes each axis as log(L0/L) and the volumetric strain as
+    their sum, i.e. ln(V0/V); with the study's signs that is
+    ε1 = −ln(1 − ε1_eng) and εv = ln(1 + εv_eng). The two agree to first
+    order; at ε1 = 30 % the logarithmic strain is 35.7 %.
+    """
+    e1 = np.asarray(eps1, dtype=float)
+    ev = np.asarray(epsv, dtype=float)
+    if np.any(e1 >= 1.0) or np.any(ev <= -1.0):
+        raise ValueError("a strain at or beyond a vanishing length or volume has no logarithm")
+    return -np.log1p(-e1), np.log1p(ev)
+
+
 # --------------------------------------------------------------------------- dilatancy
 
 
@@ -156,6 +177,22 @@ def dilatancy_angle(eps1, epsv, window=DILATANCY_WINDOW):
     x, psi = dilatancy_curve(eps1, epsv, window)
     i = int(np.nanargmax(psi))
     return float(psi[i]), float(x[i])
+
+
+def contractancy_secant(eps1, epsv):
+    """Mean contractancy of the contractant phase ``(psi_c_deg, eps1_at_min)``.
+
+    ψc = arctan(εv,min/ε1 at εv,min): the secant of the volume curve from the
+    start of loading to its point of largest contraction (εv dilation
+    positive, so ψc < 0). Raises ValueError if εv never falls below its
+    start.
+    """
+    x, y = _virgin(eps1, epsv)
+    y = y - y[0]
+    i = int(np.argmin(y))
+    if y[i] >= 0 or x[i] <= x[0]:
+        raise ValueError("no contractant phase: the volume never falls below its start")
+    return float(np.degrees(np.arctan(y[i] / (x[i] - x[0])))), float(x[i])
 
 
 def contractancy_angle(eps1, epsv, window=DILATANCY_WINDOW):
@@ -345,6 +382,24 @@ def void_ratio_map(positions, radii, box_min, box_max, d50, axis_normal=1, cell=
     centres_u = lo[au] + (su + 0.5 * m) * h
     centres_v = lo[av] + (sv + 0.5 * m) * h
     return centres_u, centres_v, e_map
+
+
+def without_wall_cells(centres_u, centres_v, e_map, box_min, box_max, d50, margin, axis_normal=1, cell=5):
+    """A copy of a :func:`void_ratio_map` with every cell that comes within
+    ``margin`` of a wall set to NaN (the layering of the grains against a
+    flat wall makes those cells looser than the specimen's interior)."""
+    lo = np.asarray(box_min, dtype=float)
+    hi = np.asarray(box_max, dtype=float)
+    au, av = _plane_axes(axis_normal)
+    half = 0.5 * cell * d50
+    tol = 1e-9 * d50
+    cu = np.asarray(centres_u, dtype=float)
+    cv = np.asarray(centres_v, dtype=float)
+    keep_u = (cu - half >= lo[au] + margin - tol) & (cu + half <= hi[au] - margin + tol)
+    keep_v = (cv - half >= lo[av] + margin - tol) & (cv + half <= hi[av] - margin + tol)
+    out = np.array(e_map, dtype=float, copy=True)
+    out[~np.outer(keep_u, keep_v)] = np.nan
+    return out
 
 
 def void_ratio_map_stats(e_map):

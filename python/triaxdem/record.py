@@ -146,11 +146,44 @@ def write_compact(result: Path, out: Path) -> None:
                 for k, v in ds.attrs.items():
                     d.attrs[k] = v
             dst.create_group("snapshots")  # kept out of the record: an empty group
+            _write_maps(result, dst)
         os.chmod(tmp, 0o644)
         os.replace(tmp, out)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _write_maps(result: Path, dst: h5py.File) -> None:
+    """The whole mid-section void-ratio map of each snapshot (a few hundred
+    cells each), so that the scorecard's map quantities can be had from the
+    record, which keeps no snapshots (triaxdem.scorecard.MAPS_GROUP)."""
+    from . import scorecard
+
+    try:
+        maps = scorecard.midsection_maps(result)
+    except (scorecard.NotMeasurable, ValueError, KeyError):
+        return  # no snapshots, or a scene without a grading: nothing to keep
+    for m in maps:
+        g = dst.require_group(f"{scorecard.MAPS_GROUP}/{m['k']}")
+        for name in ("centres_u", "centres_v", "e_map"):
+            g.create_dataset(name, data=np.asarray(m[name], dtype=float), compression="gzip", compression_opts=9)
+        g.attrs["eps1"] = float(m["eps1"])
+        g.attrs["box_min"] = np.asarray(m["box_min"], dtype=float)
+        g.attrs["box_max"] = np.asarray(m["box_max"], dtype=float)
+        g.attrs["d50_m"] = float(m["d50_m"])
+
+
+def has_maps(path: Path) -> bool:
+    from . import scorecard
+
+    with h5py.File(path, "r") as f:
+        return scorecard.MAPS_GROUP in f
+
+
+def has_snapshots(path: Path) -> bool:
+    with h5py.File(path, "r") as f:
+        return len(f.get("snapshots", {})) > 0
 
 
 def run_row(result: Path, study: str, case: str, recorded: str) -> dict:
@@ -296,12 +329,17 @@ def add(
     now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%MZ")
     rows = read_manifest(record)
     sources = result_files(results)
-    added, replaced = [], []
+    added, replaced, mapped = [], [], []
     fresh = {key: run_row(path, *key, now) for key, path in sources.items()}
     for key, new in fresh.items():
         old = rows.get(key)
         if old and old["scene_sha1"] == new["scene_sha1"] and old["series_sha1"] == new["series_sha1"]:
-            continue  # already on record
+            # already on record; a record made before it kept maps gets them
+            # from the same bits (its row, commit and series stay)
+            kept = record / "runs" / key[0] / key[1] / "result.h5"
+            if kept.exists() and not has_maps(kept) and has_snapshots(sources[key]):
+                mapped.append(key)
+            continue
         if old and old["scene_sha1"] == new["scene_sha1"] and not replace:
             raise RecordError(
                 f"{sources[key]}: the record's run of this scene (commit {old['git_commit']}) has other bits than "
@@ -322,6 +360,12 @@ def add(
             shutil.copytree(record, staging, dirs_exist_ok=True)
         for key in added + replaced:
             write_compact(sources[key], staging / "runs" / key[0] / key[1] / "result.h5")
+        for key in mapped:  # the recorded file as it is, plus the maps of the same bits' snapshots
+            with h5py.File(staging / "runs" / key[0] / key[1] / "result.h5", "r+") as dst:
+                _write_maps(sources[key], dst)
+        library = results / "figures" / SHAPE_LIBRARY
+        if library.exists():
+            shutil.copyfile(library, staging / SHAPE_LIBRARY)
         source = _source_page(results, rows)
         page = _page(results, staging, source)
         meta_path = staging / "record.json"
@@ -350,12 +394,13 @@ def add(
             mixed=len(commits) > 1,
             dirty=sorted(f"{s}/{c}" for (s, c), r in rows.items() if unbuilt_from_a_commit(r["git_commit"])),
         )
-        if added or replaced or page is not None:
+        if added or replaced or mapped or page is not None:
             meta["sittings"].append(
                 {
                     "at": now,
                     "added": [f"{s}/{c}" for s, c in added],
                     "replaced": [f"{s}/{c}" for s, c in replaced],
+                    **({"maps_added": [f"{s}/{c}" for s, c in mapped]} if mapped else {}),
                     "machine": this_machine(),
                     **({"note": note} if note else {}),
                 }
@@ -402,17 +447,97 @@ def check(record: Path, rows_expected=None) -> list[str]:
     return out
 
 
-def show(record: Path) -> str:
+#: The shape library a record keeps (`triax shapes -o`, 30 kB): the Table I
+#: indexes of the scorecard's geometry rows, with no solver at hand.
+SHAPE_LIBRARY = "shape_library.h5"
+
+
+def record_results(scale: str, record: Path) -> dict[tuple[str, str], Path]:
+    """The record's runs by (study, case), and every case of the scale whose
+    scene is one of theirs (the workflow runs a scene once and copies it:
+    triaxdem.cost.plan), pointed at the recorded run."""
+    out = {(p.parent.parent.name, p.parent.name): p for p in sorted((record / "runs").glob("*/*/result.h5"))}
+    from . import cost
+
+    try:
+        _, runs = cost.plan(scale)
+    except cost.CostError:
+        return out  # a scale the workflow does not know: the recorded runs only
+    for job in runs:
+        group = [tuple(job.name.split("/", 1))] + [tuple(c.split("/", 1)) for c in job.copies]
+        have = next((out[k] for k in group if k in out), None)
+        if have is not None:
+            for k in group:
+                out.setdefault(k, have)
+    return out
+
+
+def rescore(scale: str, record: Path):
+    """The scorecard of a record from its own files alone (the runs' series,
+    the maps it keeps, its shape library): (number rows, claim rows)."""
+    from . import scorecard
+
+    library = record / SHAPE_LIBRARY
+    return scorecard.build(record_results(scale, record), library if library.exists() else None)
+
+
+def _replace_scorecard_section(page: str, section: str) -> str:
+    """The report page with its scorecard section (from its heading to the
+    next heading of the same level) replaced by `section`."""
+    m = re.search(r"^## Reproduction scorecard.*?(?=^## |\Z)", page, flags=re.M | re.S)
+    if not m:
+        return page.rstrip("\n") + "\n\n" + section
+    return page[: m.start()] + section.rstrip("\n") + "\n\n" + page[m.end() :]
+
+
+def write_rescored(scale: str, record: Path) -> str:
+    """Rescore a record in place (scorecard CSVs, the report page's scorecard
+    section, record.json's headline), each file replaced atomically; the headline."""
+    from . import scorecard
+
+    numbers, claims = rescore(scale, record)
+    section = scorecard.markdown_section(numbers, claims, scale)
+    now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%MZ")
+
+    def atomic(path: Path, write) -> None:
+        tmp = path.with_name(path.name + ".tmp")
+        write(tmp)
+        os.replace(tmp, path)
+
+    atomic(record / "scorecard.csv", lambda p: scorecard.write_csv(numbers, p))
+    atomic(record / "scorecard_claims.csv", lambda p: scorecard.write_csv(claims, p, scorecard.CLAIM_CSV_COLUMNS))
+    page = record / "report.md"
+    if page.exists():
+        text = _replace_scorecard_section(page.read_text(), section)
+        atomic(page, lambda p: p.write_text(text))
+    meta_path = record / "record.json"
+    meta = json.loads(meta_path.read_text())
+    meta["scorecard"] = headline(section)
+    meta["scorecard_from"] = f"{now}, rescored from the record's own files (python -m triaxdem.record rescore)"
+    atomic(meta_path, lambda p: p.write_text(json.dumps(meta, indent=1) + "\n"))
+    return meta["scorecard"]
+
+
+def show(record: Path, scale: str | None = None) -> str:
+    """What a record holds, with its scorecard computed now from its own
+    files (and the stored headline, where that differs)."""
+    from . import scorecard
+
     meta = json.loads((record / "record.json").read_text())
     rows = read_manifest(record)
+    numbers, claims = rescore(scale or meta["scale"], record)
+    now = scorecard.summary_line(numbers, claims)
+    stored = meta.get("scorecard", "")
     lines = [
         f"record of scale `{meta['scale']}`: {meta['runs']} runs ({meta['simulated']} simulated), "
         f"{size_bytes(record) / 2**20:.1f} MiB",
-        "scorecard: " + meta.get("scorecard", "(no report page recorded)"),
+        "scorecard: " + now,
         "commits: "
         + ", ".join(f"{c} ({n} runs)" for c, n in meta["commits"].items())
         + (" -- mixed" if meta["mixed"] else ""),
     ]
+    if stored != now:
+        lines.insert(2, "stored scorecard (older definitions; `rescore` to update): " + (stored or "none"))
     if meta.get("dirty"):
         lines.append(f"built from uncommitted sources: {', '.join(meta['dirty'])}")
     for (s, c), r in sorted(rows.items()):
@@ -423,7 +548,7 @@ def show(record: Path) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("command", choices=("add", "show", "check"))
+    p.add_argument("command", choices=("add", "show", "check", "rescore"))
     p.add_argument("--scale", required=True)
     p.add_argument("--results", type=Path, help="default results/<scale>")
     p.add_argument("--record", type=Path, help="default reproduction/<scale>")
@@ -441,11 +566,13 @@ def main(argv=None) -> int:
                 raise RecordError(f"{results}: no such results directory")
             meta = add(a.scale, results, record, a.replace, a.note, a.allow_dirty)
             print(f"{record}: {meta['runs']} runs; {meta['sittings'][-1] if meta['sittings'] else 'unchanged'}")
-            print(show(record))
-        elif a.command == "show":
+            print(show(record, a.scale))
+        elif a.command in ("show", "rescore"):
             if not (record / "record.json").exists():
                 raise RecordError(f"{record}: no record (record.json missing)")
-            print(show(record))
+            if a.command == "rescore":
+                print(f"{record}: rescored: {write_rescored(a.scale, record)}")
+            print(show(record, a.scale))
         else:
             problems = check(record)
             for line in problems:

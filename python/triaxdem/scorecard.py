@@ -123,6 +123,14 @@ NUMBER_COLUMNS = (
 )
 
 
+#: What a row of paper_numbers.csv is to the scorecard (column `role`): a
+#: pass mark (counted in the headline), a comparison target (the experiments:
+#: reported apart) or a number the paper contradicts (reported with the
+#: computation in `role_reason`, not scored).
+ROLE_PASS_MARK, ROLE_COMPARISON, ROLE_CONTRADICTED = "pass_mark", "comparison", "contradicted"
+ROLES = (ROLE_PASS_MARK, ROLE_COMPARISON, ROLE_CONTRADICTED)
+
+
 def _number_row(row, source) -> dict:
     rid = row.get("id", "?")
     for col in NUMBER_COLUMNS:
@@ -134,6 +142,12 @@ def _number_row(row, source) -> dict:
             out[col] = float(row[col])
         except (TypeError, ValueError):
             raise ValueError(f"{source}: row {rid!r}: column {col!r} is not a number ({row[col]!r})") from None
+    out["role"] = row.get("role") or ROLE_PASS_MARK
+    out["role_reason"] = row.get("role_reason") or ""
+    if out["role"] not in ROLES:
+        raise ValueError(f"{source}: row {rid!r}: column 'role' is {out['role']!r}, expected one of {', '.join(ROLES)}")
+    if out["role"] != ROLE_PASS_MARK and not out["role_reason"]:
+        raise ValueError(f"{source}: row {rid!r}: a {out['role']} row needs its role_reason")
     if out["tolerance_unit"] not in ("abs", "rel_pct"):
         raise ValueError(
             f"{source}: row {rid!r}: column 'tolerance_unit' is {out['tolerance_unit']!r}, expected 'abs' or 'rel_pct'"
@@ -289,10 +303,23 @@ def _crossing(x, g, i):
     return float(x[i] + (x[i + 1] - x[i]) * (0.0 - g0) / (g1 - g0))
 
 
-class Run:
-    """The loading stage of one result file, read once; the measurements of it."""
+#: The two readings the scorecard computes of every quantity: the one it
+#: scores (quantities.yaml's `definition`: YADE's logarithmic strains, the
+#: contractancy secant, maps without wall cells) and the other reading
+#: (quantities.yaml's `alternative`: engineering strains, the tangent's
+#: minimum, maps to the walls), shown beside the scored value.
+READING_SCORED, READING_ALTERNATIVE = "scored", "alternative"
+READINGS = (READING_SCORED, READING_ALTERNATIVE)
 
-    def __init__(self, path):
+
+class Run:
+    """The loading stage of one result file, read once; the measurements of it
+    in one reading (READING_SCORED or READING_ALTERNATIVE)."""
+
+    def __init__(self, path, reading=READING_SCORED):
+        if reading not in READINGS:
+            raise ValueError(f"unknown reading {reading!r} (one of {', '.join(READINGS)})")
+        self.reading = reading
         self.path = Path(path)
         try:
             self.attrs = results.load_attrs(self.path)
@@ -302,7 +329,13 @@ class Run:
         self.rows = rows
         if rows["eps1"].size < 2:
             raise ValueError(f"{self.path}: fewer than two loading rows in /series")
-        self.eps1 = rows["eps1"]
+        if reading == READING_SCORED:
+            try:
+                self.eps1, self.epsv = analysis.logarithmic_strains(rows["eps1"], rows["epsv"])
+            except ValueError as err:
+                raise ValueError(f"{self.path}: {err}") from None
+        else:
+            self.eps1, self.epsv = rows["eps1"], rows["epsv"]
         self.sigma3 = 0.5 * (rows["sigma2"] + rows["sigma3"])
         self.phi = analysis.mobilised_friction_angle(rows["sigma1"], self.sigma3)
         self.e_max = float(np.max(self.eps1))
@@ -403,20 +436,41 @@ class Run:
     def rate(self, y):
         return np.gradient(analysis.moving_average(self.x, y, ENERGY_RATE_SMOOTHING), self.x)
 
+    def d_max(self, quantity):
+        try:
+            return float(self.scene["specimen"]["d_max_m"])
+        except (KeyError, TypeError, ValueError):
+            raise NotMeasurable(quantity, f"{self.path}: scene_yaml has no specimen.d_max_m") from None
+
+    def map_snapshots(self):
+        """``(k, eps1)`` of the snapshots of a result file, or of the maps a
+        record keeps in their place (``/maps/midsection``, see :func:`midsection_maps`)."""
+        snaps = results.list_snapshots(self.path)
+        return snaps if snaps else [(m["k"], m["eps1"]) for m in stored_maps(self.path)]
+
     def void_ratio_map(self, quantity, k):
+        """The mid-section map at snapshot k in this run's reading: wall cells
+        left out (NaN) when scored, every cell for the alternative."""
         if k not in self._maps:
-            snap = results.load_snapshot(self.path, k)
-            d50 = self.d50(quantity)
-            try:
-                self._maps[k] = analysis.void_ratio_map(
-                    snap["position"], snap["radius"], snap["box_min"], snap["box_max"], d50
-                )[2]
-            except ValueError as err:
-                raise NotMeasurable(quantity, f"snapshot {k}: {err}") from None
+            full = midsection_map(self.path, k, self.d50(quantity), quantity)
+            e_map = full["e_map"]
+            if self.reading == READING_SCORED:
+                e_map = analysis.without_wall_cells(
+                    full["centres_u"],
+                    full["centres_v"],
+                    e_map,
+                    full["box_min"],
+                    full["box_max"],
+                    full["d50_m"],
+                    self.d_max(quantity),
+                )
+                if not np.any(np.isfinite(e_map)):
+                    raise NotMeasurable(quantity, f"snapshot {k}: no cell of the map lies d_max away from the walls")
+            self._maps[k] = e_map
         return self._maps[k]
 
     def snapshot_at(self, quantity, strain):
-        snaps = results.list_snapshots(self.path)
+        snaps = self.map_snapshots()
         near = [(abs(e - strain), k) for k, e in snaps if abs(e - strain) <= SNAPSHOT_SLACK]
         if not near:
             have = ", ".join(f"{100 * e:.1f}" for _, e in snaps) or "none"
@@ -425,12 +479,73 @@ class Run:
 
     def std_void_ratio(self, quantity):
         """(eps1 of each snapshot, std of its mid-section map)."""
-        snaps = results.list_snapshots(self.path)
+        snaps = self.map_snapshots()
         if not snaps:
-            raise NotMeasurable(quantity, "the run has no snapshots")
+            raise NotMeasurable(quantity, "the run has no snapshots (and, a record's run, no maps of them)")
         e = np.array([s[1] for s in snaps])
         std = np.array([analysis.void_ratio_map_stats(self.void_ratio_map(quantity, k))[1] for k, _ in snaps])
         return e, std
+
+
+#: Where a record keeps the mid-section maps of a run's snapshots (it keeps
+#: no snapshots): one group per snapshot k with datasets centres_u,
+#: centres_v, e_map (every cell) and attributes eps1, box_min, box_max, d50_m.
+MAPS_GROUP = "maps/midsection"
+
+
+def stored_maps(path) -> list[dict]:
+    """The maps a record's file keeps, in order of k (none for a result file)."""
+    out = []
+    with h5py.File(path, "r") as f:
+        if MAPS_GROUP not in f:
+            return out
+        for name in sorted(f[MAPS_GROUP], key=int):
+            g = f[MAPS_GROUP][name]
+            out.append(
+                {
+                    "k": int(name),
+                    "eps1": float(g.attrs["eps1"]),
+                    "box_min": np.asarray(g.attrs["box_min"], dtype=float),
+                    "box_max": np.asarray(g.attrs["box_max"], dtype=float),
+                    "d50_m": float(g.attrs["d50_m"]),
+                    **{d: np.asarray(g[d][()], dtype=float) for d in ("centres_u", "centres_v", "e_map")},
+                }
+            )
+    return out
+
+
+def midsection_map(path, k, d50, quantity="void_ratio_midsection_min") -> dict:
+    """The whole mid-section map of snapshot k (every cell): from the
+    snapshot of a result file, else from the maps a record keeps."""
+    if any(kk == k for kk, _ in results.list_snapshots(path)):
+        snap = results.load_snapshot(path, k)
+        try:
+            cu, cv, e_map = analysis.void_ratio_map(
+                snap["position"], snap["radius"], snap["box_min"], snap["box_max"], d50
+            )
+        except ValueError as err:
+            raise NotMeasurable(quantity, f"snapshot {k}: {err}") from None
+        return dict(
+            k=k,
+            eps1=float(snap["eps1"]),
+            box_min=snap["box_min"],
+            box_max=snap["box_max"],
+            d50_m=d50,
+            centres_u=cu,
+            centres_v=cv,
+            e_map=e_map,
+        )
+    for m in stored_maps(path):
+        if m["k"] == k:
+            return m
+    raise NotMeasurable(quantity, f"{path}: no snapshot {k} and no map of it")
+
+
+def midsection_maps(path) -> list[dict]:
+    """Every snapshot's whole mid-section map of a result file (what a record keeps)."""
+    run = Run(path)
+    d50 = run.d50("void_ratio_midsection_min")
+    return [midsection_map(path, k, d50) for k, _ in results.list_snapshots(path)]
 
 
 # ---------------------------------------------------------------- per-run scalar quantities
@@ -473,7 +588,7 @@ def _measured(q, fn, *args):
 
 
 def _psi_curve(run, q):
-    return _measured(q, analysis.dilatancy_curve, run.eps1, run.rows["epsv"])
+    return _measured(q, analysis.dilatancy_curve, run.eps1, run.epsv)
 
 
 @_scalar("psi_max")
@@ -484,7 +599,9 @@ def _psi_max(run, q):
 
 @_scalar("contractancy_angle")
 def _contractancy(run, q):
-    x, psi = _psi_curve(run, q)
+    if run.reading == READING_SCORED:  # the secant over the contractant phase
+        return _measured(q, analysis.contractancy_secant, run.eps1, run.epsv)[0]
+    x, psi = _psi_curve(run, q)  # the tangent's minimum
     return float(np.nanmin(psi))
 
 
@@ -533,7 +650,7 @@ def _youngs_ur(run, q):
 @_scalar("poisson_ratio")
 def _poisson(run, q):
     run.need(q, analysis.INITIAL_RANGE[1], "the initial range 0–0.7 % needs")
-    return _measured(q, analysis.poisson_ratio, run.eps1, run.rows["epsv"])
+    return _measured(q, analysis.poisson_ratio, run.eps1, run.epsv)
 
 
 @_scalar("coordination_start")
@@ -554,6 +671,18 @@ def _z_mean(run, q):
 @_scalar("n_contacts_at_5pct", "n_contacts_at_25pct")
 def _contacts_at(run, q):
     return run.at(q, "n_contacts", {"n_contacts_at_5pct": 0.05, "n_contacts_at_25pct": 0.25}[q])
+
+
+@_scalar("contacts_per_grain_at_5pct", "contacts_per_grain_at_25pct")
+def _contacts_per_grain_at(run, q):
+    try:
+        grains = int(run.attrs["grain_count"])
+    except (KeyError, TypeError, ValueError):
+        raise NotMeasurable(q, f"{run.path}: no root attribute 'grain_count'") from None
+    if grains <= 0:
+        raise NotMeasurable(q, f"{run.path}: grain_count is {grains}")
+    strain = {"contacts_per_grain_at_5pct": 0.05, "contacts_per_grain_at_25pct": 0.25}[q]
+    return run.at(q, "n_contacts", strain) / grains
 
 
 @_scalar("void_ratio_midsection_min", "void_ratio_midsection_max")
@@ -716,17 +845,17 @@ NOT_FROM_RUNS = {
 _RUNS = {}
 
 
-def _run(path) -> Run:
-    """The Run of a file, cached while the file is unchanged."""
+def _run(path, reading=READING_SCORED) -> Run:
+    """The Run of a file in a reading, cached while the file is unchanged."""
     p = Path(path).resolve()
     try:
-        key = (str(p), p.stat().st_mtime_ns)
+        key = (str(p), p.stat().st_mtime_ns, reading)
     except OSError:
         raise ValueError(f"{path}: no such result file") from None
     if key not in _RUNS:
-        if len(_RUNS) > 64:
+        if len(_RUNS) > 128:
             _RUNS.clear()
-        _RUNS[key] = Run(p)
+        _RUNS[key] = Run(p, reading)
     return _RUNS[key]
 
 
@@ -736,8 +865,10 @@ def _unknown(quantity):
         raise ValueError(f"unknown quantity {quantity!r} (not in {QUANTITIES_FILE.name})")
 
 
-def measure(quantity, result_path) -> float:
-    """One scalar quantity of one result file, in the unit of quantities.yaml.
+def measure(quantity, result_path, reading=READING_SCORED) -> float:
+    """One scalar quantity of one result file, in the unit of quantities.yaml,
+    in the scored reading (quantities.yaml's `definition`) or the other
+    (its `alternative`).
 
     Raises :class:`NotMeasurable` if the file cannot give it, ValueError for a
     quantity quantities.yaml does not know or a file that cannot be read.
@@ -751,15 +882,15 @@ def measure(quantity, result_path) -> float:
         raise NotMeasurable(quantity, "a grain-shape index of Table I, read from the shape library, not a run")
     if quantity in NOT_FROM_RUNS:
         raise NotMeasurable(quantity, NOT_FROM_RUNS[quantity])
-    return float(_SCALARS[quantity](_run(result_path), quantity))
+    return float(_SCALARS[quantity](_run(result_path, reading), quantity))
 
 
-def measure_series(quantity, result_path):
+def measure_series(quantity, result_path, reading=READING_SCORED):
     """A series quantity of one result file: ``(eps1 in %, values)``."""
     _unknown(quantity)
     if quantity not in _SERIES:
         raise NotMeasurable(quantity, "not a series quantity (see measure)")
-    return _SERIES[quantity](_run(result_path), quantity)
+    return _SERIES[quantity](_run(result_path, reading), quantity)
 
 
 def shape_index(quantity, case, library):
@@ -784,11 +915,16 @@ class Measurer:
     a mapping ``{quantity: value}`` of given values (a series as ``(eps1 %, values)``).
     """
 
-    def __init__(self, results_by_study_case, shape_library=None, studies_dir=STUDIES_DIR):
+    def __init__(self, results_by_study_case, shape_library=None, studies_dir=STUDIES_DIR, reading=READING_SCORED):
         self.results = dict(results_by_study_case)
         self.shape_library = shape_library
         self.studies_dir = studies_dir
+        self.reading = reading
         self.memo = {}
+
+    def other_reading(self) -> Measurer:
+        """The same results measured in the alternative reading."""
+        return Measurer(self.results, self.shape_library, self.studies_dir, READING_ALTERNATIVE)
 
     def value(self, quantity, study, case):
         key = (quantity, study, case)
@@ -827,7 +963,7 @@ class Measurer:
         entry = self._given(quantity, study, case)
         if isinstance(entry, Mapping):
             raise NotMeasurable(quantity, f"{study}/{case}: no value given")
-        return measure(quantity, entry)
+        return measure(quantity, entry, self.reading)
 
     def series(self, quantity, study, case):
         entry = self._given(quantity, study, case)
@@ -836,7 +972,7 @@ class Measurer:
                 raise NotMeasurable(quantity, f"{study}/{case}: no series given")
             x, y = entry[quantity]
             return np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-        return measure_series(quantity, entry)
+        return measure_series(quantity, entry, self.reading)
 
     def _all_cases(self, quantity, study):
         cases = study_cases(study, self.studies_dir)
@@ -859,7 +995,7 @@ class Measurer:
             entries = [self._given(quantity, "void_ratio", c) for c in ("dense", "loose")]
             if any(isinstance(e, Mapping) for e in entries):
                 raise NotMeasurable(quantity, "computed from result files only; no value given")
-            runs = [_run(e) for e in entries]
+            runs = [_run(e, self.reading) for e in entries]
             means = [run.window_mean(quantity, run.energies(quantity)[part], RATIO_WINDOW) for run in runs]
             return _ratio(quantity, means[0], means[1], "loose case's mean over ε1 = 5–30 %")
         if quantity == "ek_c6_dense_over_ek":
@@ -926,22 +1062,33 @@ def score_numbers(
 ) -> list[dict]:
     """Score every reference number against the results.
 
-    Returns one dict per number: id, quantity, unit, set, study, case, paper,
-    ours (None if not measurable), difference (ours − paper), tolerance (the
-    half width, in the unit), within (True/False, None if not measured) and
-    reason (why not measurable, else "").
+    Returns one dict per number: id, quantity, unit, set, study, case, role
+    (pass_mark, comparison or contradicted) and role_reason, paper, ours
+    (None if not measurable), difference (ours − paper), tolerance (the half
+    width, in the unit), within (True/False, None if not measured), reason
+    (why not measurable, else ""), and ours_alternative: the value in the
+    other reading, for a quantity whose quantities.yaml entry names an
+    `alternative` (None otherwise or if not measurable).
     """
     m = (
         results_by_study_case
         if isinstance(results_by_study_case, Measurer)
         else Measurer(results_by_study_case, shape_library, studies_dir)
     )
+    other = m.other_reading()
+    with_alternative = {name for name, q in load_quantities().items() if q.get("alternative")}
     rows = []
     for raw in numbers:
         n = _number_row(raw, source)
-        row = {k: n[k] for k in ("id", "quantity", "unit", "set", "study", "case")}
+        row = {k: n[k] for k in ("id", "quantity", "unit", "set", "study", "case", "role", "role_reason")}
         row["kind"] = number_kind(n["quantity"])
         row.update(paper=n["value"], tolerance=tolerance_of(n), ours=None, difference=None, within=None, reason="")
+        row["ours_alternative"] = None
+        if n["quantity"] in with_alternative:
+            try:
+                row["ours_alternative"] = other.value(n["quantity"], n["study"], n["case"])
+            except NotMeasurable:
+                pass
         try:
             _check_count_comparable(n["quantity"], m.results.get((n["study"], n["case"])))
             ours = m.value(n["quantity"], n["study"], n["case"])
@@ -1137,29 +1284,43 @@ def _kind_of(row):
     return row.get("kind") or number_kind(row["quantity"])
 
 
-def _count(number_rows, kind):
-    rows = [r for r in number_rows if _kind_of(r) == kind]
+def role_of(row) -> str:
+    return row.get("role") or ROLE_PASS_MARK
+
+
+def _count(number_rows, kind, role=ROLE_PASS_MARK):
+    rows = [r for r in number_rows if _kind_of(r) == kind and role_of(r) == role]
     measured = [r for r in rows if r["ours"] is not None]
     return sum(1 for r in measured if r["within"]), len(measured), len(rows) - len(measured)
 
 
 def summary_line(number_rows, claim_rows) -> str:
-    """'12 of 40 simulation numbers within tolerance (47 not measurable at this
-    scale); geometry: 36 of 39 shape indexes within tolerance; 5 of 9
-    checkable claims hold (30 not checkable)'. The geometry part is left out
-    when the rows have no shape index."""
+    """'12 of 40 pass marks within tolerance (47 not measurable at this
+    scale); apart: comparison targets (the experiment) 1 of 4 within, 4 rows
+    the paper contradicts; geometry: 36 of 39 shape indexes within
+    tolerance; 5 of 9 checkable claims hold (30 not checkable)'. Only the
+    simulation pass marks count in the first number; the parts on comparison
+    targets, contradicted rows and geometry are left out when there are none."""
     within, measured, unmeasured = _count(number_rows, KIND_SIMULATION)
     g_within, g_measured, g_unmeasured = _count(number_rows, KIND_GEOMETRY)
+    c_within, c_measured, _ = _count(number_rows, KIND_SIMULATION, ROLE_COMPARISON)
+    contradicted = sum(1 for r in number_rows if role_of(r) == ROLE_CONTRADICTED)
     checkable = [r for r in claim_rows if r["status"] != STATUS_UNCHECKABLE]
     holds = sum(1 for r in checkable if r["status"] == STATUS_HOLDS)
+    apart = []
+    if c_measured:
+        apart.append(f"comparison targets (the experiment) {c_within} of {c_measured} within")
+    if contradicted:
+        apart.append(f"{contradicted} rows the paper contradicts")
     geometry = ""
     if g_measured or g_unmeasured:
         geometry = f"geometry: {g_within} of {g_measured} shape indexes within tolerance"
         geometry += f" ({g_unmeasured} not measured); " if g_unmeasured else "; "
     return (
-        f"{within} of {measured} simulation numbers within tolerance "
-        f"({unmeasured} not measurable at this scale); {geometry}"
-        f"{holds} of {len(checkable)} checkable claims hold "
+        f"{within} of {measured} pass marks within tolerance "
+        f"({unmeasured} not measurable at this scale); "
+        + (f"apart: {', '.join(apart)}; " if apart else "")
+        + f"{geometry}{holds} of {len(checkable)} checkable claims hold "
         f"({len(claim_rows) - len(checkable)} not checkable)"
     )
 
@@ -1168,8 +1329,30 @@ def _cell(text):
     return str(text).replace("|", "\\|").replace("\n", " ")
 
 
+def _number_table(rows, with_reason=False):
+    head = "| id | quantity | study/case | set | paper | ours | ours − paper | ± tol | within | other reading |"
+    rule = "|---|---|---|---|---|---|---|---|---|---|"
+    if with_reason:
+        head, rule = head + " why not scored |", rule + "---|"
+    lines = [head, rule]
+    for r in rows:
+        unit = "" if r["unit"] == "1" else f" {r['unit']}"
+        within = "–" if r["ours"] is None else ("yes" if r["within"] else "**no**")
+        line = (
+            f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {r['set']} | "
+            f"{_fmt(r['paper'])}{unit} | {_fmt(r['ours'])} | {_fmt(r['difference'])} | "
+            f"{_fmt(r['tolerance'])} | {within} | {_fmt(r.get('ours_alternative'))} |"
+        )
+        if with_reason:
+            line += f" {_cell(r.get('role_reason', ''))} |"
+        lines.append(line)
+    return lines + [""]
+
+
 def markdown_section(number_rows, claim_rows, scale=None, heading="##") -> str:
-    """The scorecard as Markdown: the summary line first, then the tables."""
+    """The scorecard as Markdown: the summary line first, then the tables:
+    pass marks, comparison targets, rows the paper contradicts, geometry,
+    claims, numbers not measured."""
     sub = heading + "#"
     title = f"{heading} Reproduction scorecard" + (f" (scale `{scale}`)" if scale else "")
     lines = [
@@ -1178,49 +1361,54 @@ def markdown_section(number_rows, claim_rows, scale=None, heading="##") -> str:
         f"**{summary_line(number_rows, claim_rows)}**",
         "",
         "Paper values from `data-reference/paper_numbers.csv` and claims from `data-reference/claims.yaml`, "
-        "measured as `data-reference/quantities.yaml` defines them (`python -m triaxdem.scorecard`). "
-        "A number is within tolerance if |ours − paper| ≤ tol. Energies of the loading stage count work "
-        "and dissipation from ε1 = 0; contact counts are member–member contact points (two clusters touching "
-        "at two points count twice). Rows of set `experiment` are Wu's (1992) tests: comparison targets, "
-        "not pass marks.",
+        "measured as `data-reference/quantities.yaml` defines them, each definition with its source "
+        "(`python -m triaxdem.scorecard`). Strains are YADE's logarithmic ones (ε1 = ln(h0/h), "
+        "εv = ln(V/V0)). A number is within tolerance if |ours − paper| ≤ tol. The headline counts pass "
+        "marks only: Wu's (1992) experiments are comparison targets, and a number the paper contradicts "
+        "is reported with the computation that shows it, not scored. *Other reading*: the value under "
+        "the definition the sources leave open (quantities.yaml's `alternative`: engineering strains, "
+        "the contractancy tangent's minimum, maps to the walls). Energies of the loading stage count work "
+        "and dissipation from ε1 = 0; contact counts are member–member contact points, per grain.",
         "",
     ]
     measured = [r for r in number_rows if r["ours"] is not None]
     unmeasured = [r for r in number_rows if r["ours"] is None]
     sets = {}
     for r in measured:
-        if _kind_of(r) == KIND_SIMULATION:
+        if _kind_of(r) == KIND_SIMULATION and role_of(r) == ROLE_PASS_MARK:
             sets.setdefault(r["set"], []).append(bool(r["within"]))
     if sets:
         lines += [
-            "Simulation numbers within tolerance by set: "
+            "Pass marks within tolerance by set: "
             + "; ".join(f"{name} {sum(v)} of {len(v)}" for name, v in sets.items())
             + ".",
             "",
         ]
     if not measured:
-        lines += [f"{sub} Numbers measured (0)", "", "No number could be measured."]
-    for kind, heading_text in (
-        (KIND_SIMULATION, "Simulation numbers measured"),
-        (KIND_GEOMETRY, "Geometry: shape indexes measured (Table I, from the grains' shapes alone)"),
-    ):
-        rows = [r for r in measured if _kind_of(r) == kind]
-        if not rows:
-            continue
+        lines += [f"{sub} Numbers measured (0)", "", "No number could be measured.", ""]
+    groups = (
+        ("Pass marks measured", lambda r: _kind_of(r) == KIND_SIMULATION and role_of(r) == ROLE_PASS_MARK, False),
+        (
+            "Comparison targets measured (Wu's experiments; not pass marks)",
+            lambda r: _kind_of(r) == KIND_SIMULATION and role_of(r) == ROLE_COMPARISON,
+            False,
+        ),
+        (
+            "Geometry: shape indexes measured (Table I, from the grains' shapes alone)",
+            lambda r: _kind_of(r) == KIND_GEOMETRY,
+            False,
+        ),
+    )
+    for heading_text, keep, reason in groups:
+        rows = [r for r in measured if keep(r)]
+        if rows:
+            lines += [f"{sub} {heading_text} ({len(rows)})", ""] + _number_table(rows, reason)
+    contradicted = [r for r in number_rows if role_of(r) == ROLE_CONTRADICTED]
+    if contradicted:
         lines += [
-            f"{sub} {heading_text} ({len(rows)})",
+            f"{sub} Rows the paper contradicts (reported, not scored) ({len(contradicted)})",
             "",
-            "| id | quantity | study/case | set | paper | ours | ours − paper | ± tol | within |",
-            "|---|---|---|---|---|---|---|---|---|",
-        ]
-        for r in rows:
-            unit = "" if r["unit"] == "1" else f" {r['unit']}"
-            lines.append(
-                f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {r['set']} | "
-                f"{_fmt(r['paper'])}{unit} | {_fmt(r['ours'])} | {_fmt(r['difference'])} | "
-                f"{_fmt(r['tolerance'])} | {'yes' if r['within'] else '**no**'} |"
-            )
-        lines.append("")
+        ] + _number_table(contradicted, with_reason=True)
     lines += [
         f"{sub} Claims",
         "",
@@ -1233,14 +1421,15 @@ def markdown_section(number_rows, claim_rows, scale=None, heading="##") -> str:
             f"| {r['id']} | {r['kind']} | {_cell(r['text'])} | {status} | {_cell(r['numbers']) or '–'} | "
             f"{_cell(r['reason']) or '–'} |"
         )
-    lines += ["", f"{sub} Numbers not measured ({len(unmeasured)})", ""]
-    if unmeasured:
-        lines += ["| id | quantity | study/case | paper | why not |", "|---|---|---|---|---|"]
-        for r in unmeasured:
+    unscored = [r for r in unmeasured if role_of(r) != ROLE_CONTRADICTED]
+    lines += ["", f"{sub} Numbers not measured ({len(unscored)})", ""]
+    if unscored:
+        lines += ["| id | quantity | study/case | role | paper | why not |", "|---|---|---|---|---|---|"]
+        for r in unscored:
             unit = "" if r["unit"] == "1" else f" {r['unit']}"
             lines.append(
-                f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {_fmt(r['paper'])}{unit} | "
-                f"{_cell(r['reason'])} |"
+                f"| {r['id']} | {r['quantity']} | {r['study']}/{r['case']} | {role_of(r)} | "
+                f"{_fmt(r['paper'])}{unit} | {_cell(r['reason'])} |"
             )
     return "\n".join(lines) + "\n"
 
@@ -1259,6 +1448,9 @@ NUMBER_CSV_COLUMNS = (
     "tolerance",
     "within",
     "reason",
+    "role",
+    "role_reason",
+    "ours_alternative",
 )
 CLAIM_CSV_COLUMNS = ("id", "kind", "status", "numbers", "reason", "text")
 
@@ -1276,7 +1468,7 @@ def write_csv(number_rows, path, columns=NUMBER_CSV_COLUMNS):
         w = csv.writer(fh)
         w.writerow(columns)
         for r in number_rows:
-            w.writerow([_csv_value(r[c]) for c in columns])
+            w.writerow([_csv_value(r.get(c)) for c in columns])
 
 
 def build(

@@ -32,7 +32,10 @@ COLUMNS = [
     "tolerance",
     "tolerance_unit",
     "tolerance_reason",
+    "role",
+    "role_reason",
 ]
+ROLES = {"pass_mark", "comparison", "contradicted"}
 SETS = {"C6", "MIX", "SM", "experiment", "none"}
 TOLERANCE_UNITS = {"abs", "rel_pct"}
 QUANTITY_KINDS = {"scalar", "series"}
@@ -115,11 +118,31 @@ def test_quantities_are_well_formed(quantities):
     assert quantities, "quantities.yaml lists no quantity"
     for name, q in quantities.items():
         assert SNAKE.match(name), name
-        assert set(q) == {"kind", "unit", "definition"}, name
+        assert (
+            {"kind", "unit", "definition", "source"}
+            <= set(q)
+            <= {
+                "kind",
+                "unit",
+                "definition",
+                "source",
+                "alternative",
+            }
+        ), name
         assert q["kind"] in QUANTITY_KINDS, name
         assert isinstance(q["unit"], str) and q["unit"], name
-        assert isinstance(q["definition"], str) and q["definition"].strip(), name
-        assert "|" not in q["definition"] and "\n" not in q["definition"], name
+        for key in ("definition", "source", "alternative"):
+            if key in q:
+                assert isinstance(q[key], str) and q[key].strip(), (name, key)
+                assert "|" not in q[key] and "\n" not in q[key], (name, key)
+
+
+def test_every_definition_names_its_source(quantities):
+    """A source is the paper (a section, figure or table), YADE (a class and
+    member) or says that the choice is the project's."""
+    for name, q in quantities.items():
+        src = q["source"]
+        assert re.search(r"sec\. \d|fig\. \d|Table I|YADE [A-Za-z]+::|the project's", src), (name, src)
 
 
 def test_readme_table_mirrors_quantities_yaml(quantities):
@@ -131,7 +154,8 @@ def test_readme_table_mirrors_quantities_yaml(quantities):
     assert listed == list(quantities), "README table and quantities.yaml list different names or order"
     for name, line in zip(listed, lines):
         q = quantities[name]
-        expected = f"| `{name}` | {q['kind']} | {q['unit']} | {q['definition']} |"
+        cells = (f"`{name}`", q["kind"], q["unit"], q["definition"], q["source"], q.get("alternative", "–"))
+        expected = "| " + " | ".join(cells) + " |"
         assert line == expected, f"README row of {name} should read:\n{expected}"
 
 
@@ -154,12 +178,14 @@ def test_csv_fields_are_filled_and_numeric(rows):
     for r in rows:
         assert None not in r.values() and None not in r, f"{r.get('id')}: wrong number of fields"
         for col in COLUMNS:
-            assert r[col].strip() == r[col] and r[col] != "", f"{r['id']}: empty or padded {col}"
+            assert r[col].strip() == r[col], f"{r['id']}: padded {col}"
+            assert r[col] != "" or col == "role_reason", f"{r['id']}: empty {col}"
         value, tol = float(r["value"]), float(r["tolerance"])
         assert math.isfinite(value), r["id"]
         assert math.isfinite(tol) and tol >= 0, r["id"]
         assert r["tolerance_unit"] in TOLERANCE_UNITS, r["id"]
         assert r["set"] in SETS, r["id"]
+        assert r["role"] in ROLES, r["id"]
 
 
 def test_csv_quantities_and_units_come_from_the_vocabulary(rows, quantities):
@@ -238,8 +264,9 @@ def test_csv_min_max_pairs_are_ordered(values):
         ("c6_dense_phi_max", 43.1),
         ("c6_dense_psi_max", 40),
         ("c6_dense_youngs_modulus", 65),
-        ("c6_dense_n_contacts_at_5pct", 36751),
-        ("c6_loose_n_contacts_at_25pct", 25713),
+        ("c6_dense_contacts_per_grain_at_5pct", 3.341),
+        ("c6_loose_contacts_per_grain_at_25pct", 2.7348),
+        ("c6_dense_eps1_at_peak", 3),
         ("c6_dense_coordination_start", 8.5),
         ("c6_loose_contractancy_angle", -10),
         ("mix_c_phi_max", 49),
@@ -428,3 +455,43 @@ def test_the_paper_passes_its_own_claims(claims, values):
     failed = [cid for cid, ok in evaluated.items() if ok is False]
     assert not failed, f"claims contradicted by the paper's own numbers: {failed}"
     assert sum(ok is True for ok in evaluated.values()) >= 10
+
+
+# --------------------------------------------------------------------------- roles
+
+
+def test_roles_comparison_targets_are_the_experiments(rows):
+    for r in rows:
+        assert (r["role"] == "comparison") == (r["set"] == "experiment"), r["id"]
+        assert (r["role_reason"] == "") == (r["role"] == "pass_mark"), r["id"]
+
+
+def test_contradicted_rows_state_the_computation_that_shows_it(rows):
+    """The Rowe constant K = R_max/(1 + tan psi) stated in the reason of the
+    mixture A rows is recomputed from the CSV's own values."""
+    from triaxdem.paper_consistency import friction_angle_of_ratio, rowe_k
+
+    v = {r["id"]: float(r["value"]) for r in rows}
+    contradicted = {r["id"]: r["role_reason"] for r in rows if r["role"] == "contradicted"}
+    assert set(contradicted) == {"mix_a_phi_max", "mix_a_psi_max", "sm_smooth_psi_max", "sm_rigid_psi_max"}
+    k_a = rowe_k(v["mix_a_phi_max"], v["mix_a_psi_max"])
+    assert f"K = {k_a:.2f}" in contradicted["mix_a_phi_max"]
+    assert f"phi_f = {friction_angle_of_ratio(k_a):.1f} deg" in contradicted["mix_a_phi_max"]
+    others = [
+        rowe_k(v[f"{c}_phi_max"], v[f"{c}_psi_max"]) for c in ("c6_dense", "sm_rigid", "mix_b", "mix_c", "sm_membranes")
+    ]
+    assert k_a < 0.6 * min(others)  # far outside the paper's other cases
+    assert f"K = {min(others):.2f}-{max(others):.2f}" in contradicted["mix_a_phi_max"]
+    # the one SM baseline, given two psi values: scored once at their centre
+    assert v["sm_base_psi_max"] == 0.5 * (v["sm_smooth_psi_max"] + v["sm_rigid_psi_max"])
+
+
+def test_contacts_per_grain_are_the_stated_counts_over_the_stated_grain_count(rows):
+    n_dense = 11000.0
+    n_loose = n_dense * (1 + 0.53) / (1 + 0.79)  # the same box and grading at the loose void ratio
+    counts = {("dense", "5pct"): 36751, ("dense", "25pct"): 30323, ("loose", "5pct"): 24219, ("loose", "25pct"): 25713}
+    for (case, at), count in counts.items():
+        r = _row(rows, f"c6_{case}_contacts_per_grain_at_{at}")
+        grains = n_dense if case == "dense" else n_loose
+        assert float(r["value"]) == pytest.approx(count / grains, abs=5e-5), r["id"]
+        assert f"{count:,}" in r["source"], r["id"]

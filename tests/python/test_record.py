@@ -159,6 +159,55 @@ def test_a_series_figure_is_redrawn_from_the_record_alone(tmp_path, tiny_result)
     assert out.stat().st_size > 10_000
 
 
+def test_a_record_keeps_the_midsection_maps_and_is_rescored_from_its_own_files(tmp_path, tiny_result, monkeypatch):
+    """The record keeps no snapshots, but the map of each (what the map
+    quantities need); `rescore` rewrites the scorecard from the record alone,
+    and a case whose scene is a recorded run's (the workflow's copies) is
+    scored from that run."""
+    from triaxdem import cost, scorecard
+
+    res, rec = results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"),)), tmp_path / "rec"
+    record.add("test", res, rec)
+    kept = rec / "runs" / "void_ratio" / "dense" / "result.h5"
+    assert [m["k"] for m in scorecard.stored_maps(kept)] == [k for k, _ in results.list_snapshots(tiny_result)]
+    for k, _ in results.list_snapshots(tiny_result):
+        d50 = scorecard.Run(tiny_result).d50("void_ratio_midsection_min")
+        np.testing.assert_array_equal(
+            scorecard.midsection_map(kept, k, d50)["e_map"], scorecard.midsection_map(tiny_result, k, d50)["e_map"]
+        )
+    # the workflow runs void_ratio/dense once and copies it to void_ratio/loose (as a plan would say)
+    job = cost.Job("run", "void_ratio/dense", {}, "x", "void_ratio", copies=["void_ratio/loose"])
+    monkeypatch.setattr(cost, "plan", lambda scale, target="all": ([], [job]))
+    mapping = record.record_results("test", rec)
+    assert mapping[("void_ratio", "loose")] == mapping[("void_ratio", "dense")] == kept
+    head = record.write_rescored("test", rec)
+    meta = json.loads((rec / "record.json").read_text())
+    assert meta["scorecard"] == head and "pass marks within tolerance" in head
+    assert "rescored from the record's own files" in meta["scorecard_from"]
+    page = (rec / "report.md").read_text()
+    assert page.count("## Reproduction scorecard") == 1 and head in page and "(runs/void_ratio/dense/result.h5)" in page
+    with open(rec / "scorecard.csv") as fh:
+        header = fh.readline().strip().split(",")
+    assert {"role", "role_reason", "ours_alternative"} <= set(header)
+    shown = record.show(rec, "test")
+    assert f"scorecard: {head}" in shown and "stored scorecard" not in shown
+    assert record.check(rec) == []
+
+
+def test_a_record_made_before_the_maps_gets_them_from_the_same_bits(tmp_path, tiny_result):
+    res, rec = results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"),)), tmp_path / "rec"
+    record.add("test", res, rec)
+    kept = rec / "runs" / "void_ratio" / "dense" / "result.h5"
+    with h5py.File(kept, "r+") as f:
+        del f["maps"]
+        f.attrs["git_commit"] = "feedfacecafe"  # the recorded run's own label stays
+    meta = record.add("test", res, rec)
+    assert meta["sittings"][-1]["maps_added"] == ["void_ratio/dense"] and not meta["sittings"][-1]["added"]
+    assert record.has_maps(kept)
+    with h5py.File(kept, "r") as f:
+        assert f.attrs["git_commit"] == "feedfacecafe"
+
+
 COMMITTED = sorted(p for p in (REPO / "reproduction").glob("*") if (p / "record.json").exists())
 
 

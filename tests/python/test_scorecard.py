@@ -24,12 +24,24 @@ SIGMA_C = 2.0e5
 # --------------------------------------------------------------------------- synthetic result files
 
 
-def write_result(path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=(), side_m=0.1):
+def write_result(
+    path, eps1, phi_deg, epsv=None, energies=None, coordination=None, d50=0.005, snapshots=(), side_m=0.1, strains="log"
+):
     """A minimal result file: one stage-1 row, then the loading rows (eps1 as a
     fraction, phi in degrees at constant lateral stress SIGMA_C); snapshots as
-    (eps1, positions, radii, box_min, box_max)."""
+    (eps1, positions, radii, box_min, box_max), their eps1 the solver's.
+
+    strains="log": eps1 and epsv are the scorecard's (YADE's logarithmic)
+    strains, written as the solver records them (engineering: 1 − e^−ε1,
+    e^εv − 1), so that the scored reading sees exactly the curves given;
+    strains="engineering": written as given."""
     eps1 = np.asarray(eps1, dtype=float)
     n = eps1.size
+    if epsv is not None:
+        epsv = np.asarray(epsv, dtype=float)
+    if strains == "log":
+        eps1 = -np.expm1(-eps1)
+        epsv = None if epsv is None else np.expm1(epsv)
     s = np.sin(np.radians(np.asarray(phi_deg, dtype=float)))
     sigma1 = SIGMA_C * (1 + s) / (1 - s)
 
@@ -419,7 +431,7 @@ def test_score_numbers_within_outside_and_missing(run30):
         assert by[rid]["ours"] is None and by[rid]["within"] is None and by[rid]["reason"]
     assert S.NO_RUN in by["gone"]["reason"]
     assert S.summary_line(rows, []) == (
-        "2 of 4 simulation numbers within tolerance (2 not measurable at this scale); "
+        "2 of 4 pass marks within tolerance (2 not measurable at this scale); "
         "0 of 0 checkable claims hold (0 not checkable)"
     )
 
@@ -439,13 +451,13 @@ def test_the_headline_counts_simulation_numbers_and_geometry_apart():
     ]
     assert [S.number_kind(r["quantity"]) for r in rows] == ["simulation"] * 2 + ["geometry"] * 3
     line = S.summary_line(rows, [])
-    assert line.startswith("1 of 2 simulation numbers within tolerance (0 not measurable at this scale); ")
+    assert line.startswith("1 of 2 pass marks within tolerance (0 not measurable at this scale); ")
     assert "geometry: 2 of 2 shape indexes within tolerance (1 not measured); " in line
     for r in rows:
         r.update(unit="1", set="C6", study="s", case="c", paper=1.0, difference=0.0, tolerance=1.0, reason="")
     text = S.markdown_section(rows, [])
     geometry = "Geometry: shape indexes measured (Table I, from the grains' shapes alone) (2)"
-    assert text.index("Simulation numbers measured (2)") < text.index(geometry)
+    assert text.index("Pass marks measured (2)") < text.index(geometry)
 
 
 def test_study_level_quantities_need_every_case():
@@ -513,7 +525,7 @@ def test_scorecard_cli_on_the_smoke_results(smoke_outputs, tmp_path):
     )
     assert r.returncode == 0, r.stderr
     line = r.stdout.strip()
-    assert "numbers within tolerance" in line and "checkable claims hold" in line, line
+    assert "pass marks within tolerance" in line and "checkable claims hold" in line, line
     text = out.read_text()
     assert line in text and "| id | quantity |" in text and "### Claims" in text
     with open(tmp_path / "scorecard.csv", newline="") as fh:
@@ -547,7 +559,7 @@ def test_report_page_leads_with_the_scorecard_and_keeps_the_runs(smoke_outputs, 
     )
     lines = out.read_text().splitlines()
     body = [x for x in lines[1:] if x.strip() and not x.startswith("#")]
-    assert "numbers within tolerance" in body[0]
+    assert "pass marks within tolerance" in body[0]
     text = "\n".join(lines)
     assert text.index("Reproduction scorecard") < text.index("## Runs") < text.index("## Figures")
     assert "| void_ratio | dense |" in text and "![" in text
@@ -592,3 +604,113 @@ def test_table2_on_the_smoke_results(smoke_outputs, tmp_path):
     assert float(row["phi_max_deg"]) == pytest.approx(phi_max, rel=1e-9)
     assert float(row["eps1_at_peak_pct"]) == pytest.approx(100 * at, rel=1e-9)
     assert int(row["grains"]) == results.load_attrs(dense)["grain_count"]
+
+
+# --------------------------------------------------------------------------- the paper's definitions
+
+
+def test_psi_is_taken_on_yades_logarithmic_strains_and_the_engineering_reading_is_shown_beside(tmp_path):
+    # An affine path whose logarithmic strains keep εv = k·ε1 throughout: the
+    # scored ψ is arctan k at every strain. In engineering strains the same
+    # path has d(e^{kε} − 1)/d(1 − e^{−ε}) = k·e^{(k+1)ε}, steeper as it goes.
+    k, e = 0.6, np.linspace(0.0, 0.2, 401)
+    path = write_result(tmp_path / "affine.h5", e, peak_curve(0.2, n=e.size)[1], epsv=k * e)
+    assert S.measure("psi_max", path) == pytest.approx(math.degrees(math.atan(k)), abs=1e-6)
+    # the alternative's largest window slope is the last full 1 % window's
+    x_eng, y_eng = -np.expm1(-e), np.expm1(k * e)
+    last = x_eng >= x_eng[-1] - 0.01 - 1e-12
+    expected_eng = math.degrees(math.atan(np.polyfit(x_eng[last], y_eng[last], 1)[0]))
+    assert S.measure("psi_max", path, S.READING_ALTERNATIVE) == pytest.approx(expected_eng, abs=0.05)
+    row = S.score_numbers({("void_ratio", "dense"): path}, [number("psi", 31, 3, quantity="psi_max")])[0]
+    assert row["ours"] == pytest.approx(math.degrees(math.atan(k)), abs=1e-6) and row["within"] is True
+    assert row["ours_alternative"] == pytest.approx(expected_eng, abs=0.05)
+
+
+def test_strain_windows_are_logarithmic_strains(tmp_path):
+    # φ jumps at an engineering strain of 25 %: that is ε1 = −ln(0.75) = 28.77 % in
+    # YADE's measure, inside the residual window 25–30 %, so φcr mixes both levels.
+    e_eng = np.linspace(0.0, 0.30, 3001)
+    phi = np.where(e_eng < 0.25, 30.0, 40.0)
+    path = write_result(tmp_path / "jump.h5", e_eng, phi, strains="engineering")
+    x = -np.log1p(-e_eng)
+    scored = S.measure("phi_cr", path)
+    assert scored == pytest.approx(analysis.residual_friction(x, phi, (0.25, 0.30)), abs=1e-9)
+    assert 31.0 < scored < 39.0  # both levels in the window: 28.77 % lies inside 25–30 %
+    assert S.measure("phi_cr", path, S.READING_ALTERNATIVE) == pytest.approx(40.0, abs=0.05)
+
+
+def test_the_contractancy_angle_is_the_secant_of_the_contractant_phase(tmp_path):
+    # Elastic start at dεv/dε1 = −(1 − 2ν) = −0.5 (ν = 0.25) up to 1 %, then a
+    # slow contraction (−0.1) to the largest contraction at 10 %, then dilation.
+    e = np.linspace(0.0, 0.20, 2001)
+    epsv = np.where(e < 0.01, -0.5 * e, np.where(e < 0.10, -0.005 - 0.1 * (e - 0.01), -0.014 + 0.05 * (e - 0.10)))
+    path = write_result(tmp_path / "loose.h5", e, peak_curve(0.2, n=e.size)[1], epsv=epsv)
+    secant = math.degrees(math.atan(-0.014 / 0.10))
+    assert S.measure("contractancy_angle", path) == pytest.approx(secant, abs=0.01)
+    # the other reading, the tangent's minimum, is the elastic start's slope
+    assert S.measure("contractancy_angle", path, S.READING_ALTERNATIVE) == pytest.approx(-26.57, abs=0.3)
+    dilating = write_result(tmp_path / "dense.h5", e, peak_curve(0.2, n=e.size)[1], epsv=0.3 * e)
+    with pytest.raises(S.NotMeasurable, match="no contractant phase"):
+        S.measure("contractancy_angle", dilating)
+
+
+def test_contact_counts_are_compared_per_grain(tmp_path):
+    e, phi = peak_curve()
+    small = write_result(tmp_path / "small.h5", e, phi, side_m=0.05)  # 500 contacts, 200 grains
+    assert S.measure("contacts_per_grain_at_5pct", small) == pytest.approx(2.5)
+    row = S.score_numbers(
+        {("void_ratio", "dense"): small}, [number("c", 2.6, 10, "rel_pct", quantity="contacts_per_grain_at_5pct")]
+    )[0]
+    assert row["within"] is True and row["reason"] == ""  # any specimen size: a count per grain
+
+
+def _lattice_with_loose_walls(d):
+    """A simple cubic lattice (e = 6/π − 1) in a 10 d box, every second sphere
+    of the two outer layers taken away (looser next to the walls)."""
+    g = (np.arange(10) + 0.5) * d
+    pos = np.column_stack([a.ravel() for a in np.meshgrid(g, g, g, indexing="ij")])
+    idx = np.round(pos / d - 0.5).astype(int)
+    outer = np.any((idx == 0) | (idx == 9), axis=1)
+    checker = idx.sum(axis=1) % 2 == 0
+    keep = ~(outer & checker)
+    return pos[keep], np.full(int(keep.sum()), d / 2), [0, 0, 0], [10 * d] * 3
+
+
+def test_midsection_maps_leave_out_the_cells_at_the_walls(tmp_path):
+    d = 0.01
+    lattice = _lattice_with_loose_walls(d)
+    e, phi = peak_curve()
+    path = write_result(tmp_path / "walls.h5", e, phi, d50=d, snapshots=[(x, *lattice) for x in (0.0, 0.25)])
+    interior = 6 / np.pi - 1
+    assert S.measure("void_ratio_midsection_max", path) == pytest.approx(interior, abs=0.015)
+    assert S.measure("void_ratio_midsection_max", path, S.READING_ALTERNATIVE) > interior + 0.1
+    # A record keeps the maps in place of the snapshots; they give the same values.
+    from triaxdem import record
+
+    kept = tmp_path / "kept.h5"
+    record.write_compact(path, kept)
+    assert not results.list_snapshots(kept) and S.stored_maps(kept)
+    for reading in S.READINGS:
+        assert S.measure("void_ratio_midsection_max", kept, reading) == pytest.approx(
+            S.measure("void_ratio_midsection_max", path, reading), abs=1e-12
+        )
+
+
+def test_comparison_targets_and_contradicted_rows_never_enter_the_headline(run30):
+    numbers = [
+        number("mark", 40.0, 2),
+        dict(number("wu", 40.0, 2), role="comparison", role_reason="an experiment", set="experiment"),
+        dict(number("wu_off", 10.0, 2), role="comparison", role_reason="an experiment", set="experiment"),
+        dict(number("contra", 10.0, 2), role="contradicted", role_reason="the paper says otherwise elsewhere"),
+    ]
+    rows = S.score_numbers({("void_ratio", "dense"): run30}, numbers)
+    line = S.summary_line(rows, [])
+    assert line.startswith("1 of 1 pass marks within tolerance (0 not measurable at this scale); ")
+    assert "comparison targets (the experiment) 1 of 2 within, 1 rows the paper contradicts" in line
+    text = S.markdown_section(rows, [])
+    assert "Rows the paper contradicts (reported, not scored) (1)" in text
+    assert "the paper says otherwise elsewhere" in text
+    with pytest.raises(ValueError, match="needs its role_reason"):
+        S.score_numbers({}, [dict(number("bad", 1, 1), role="comparison")])
+    with pytest.raises(ValueError, match="column 'role'"):
+        S.score_numbers({}, [dict(number("bad", 1, 1), role="maybe", role_reason="x")])

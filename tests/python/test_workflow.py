@@ -91,7 +91,7 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
     for study, case in runnable_smoke_cases():
         assert f"| {study} | {case} |" in report, (study, case)
     assert report.count("![") >= len(figures) + drawn + 3
-    assert "numbers within tolerance" in report and "claims hold" in report  # the scorecard
+    assert "pass marks within tolerance" in report and "claims hold" in report  # the scorecard
 
 
 def _composed_scene_groups(scale, runs):
