@@ -58,9 +58,8 @@ def table(before: dict, after: dict, renames: dict[str, str]) -> list[str]:
         if a and (not b or a["paper"] != b["paper"]):
             paper += f" → {_fmt(_num(a['paper']))}"
         other = _fmt(_num(a.get("ours_alternative"))) if a else "–"
-        lines.append(
-            f"| {rid} | {row['quantity']} | {paper} | {_fmt(vb)} | {_fmt(va)} | {other} | {_verdict(b)} | {_verdict(a)} |"
-        )
+        cells = (rid, row["quantity"], paper, _fmt(vb), _fmt(va), other, _verdict(b), _verdict(a))
+        lines.append("| " + " | ".join(cells) + " |")
     return lines
 
 

@@ -21,7 +21,8 @@ from style import analysis, plt, results
 
 STUDY = "void_ratio"
 ROWS = [("loose", "A"), ("dense", "B")]
-COLUMNS = [(0.05, "a", "n_contacts_at_5pct"), (0.25, "b", "n_contacts_at_25pct")]
+# the paper's counts are compared per grain (its 10 cm specimens of about 11,000 clusters)
+COLUMNS = [(0.05, "a", "contacts_per_grain_at_5pct"), (0.25, "b", "contacts_per_grain_at_25pct")]
 SLICE_M = 0.02
 MIN_WIDTH, MAX_WIDTH = 0.15, 3.0  # line widths (points) of the weakest and the largest force
 MEDIUM_FORCE_N = 10.0
@@ -102,10 +103,12 @@ def make_figure(paths):
             )
             net, cls = draw_network(axis, results.load_snapshot(path, k), f"{case}:{k}")
             n_run = float(np.interp(eps, series["eps1"], series["n_contacts"]))
+            grains = int(results.load_attrs(path)["grain_count"])
             ref = P.reference(STUDY, case, count_quantity)
             lines = [
                 f"drawn {int((cls >= 0).sum())}, ≥ {P.STRONG_FORCE_N:g} N: {int((cls == 2).sum())}",
-                f"contacts in specimen: {n_run:.0f}" + (f" (paper {ref['value']:.0f})" if ref else ""),
+                f"contacts: {n_run:.0f}, {n_run / grains:.2f} per grain"
+                + (f" (paper {ref['value']:.2f})" if ref else ""),
             ]
             axis.set_xlabel("x [mm]\n" + "; ".join(lines), fontsize=7)
             axis.set_ylabel("z [mm]")

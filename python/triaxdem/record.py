@@ -454,22 +454,10 @@ SHAPE_LIBRARY = "shape_library.h5"
 
 def record_results(scale: str, record: Path) -> dict[tuple[str, str], Path]:
     """The record's runs by (study, case), and every case of the scale whose
-    scene is one of theirs (the workflow runs a scene once and copies it:
-    triaxdem.cost.plan), pointed at the recorded run."""
-    out = {(p.parent.parent.name, p.parent.name): p for p in sorted((record / "runs").glob("*/*/result.h5"))}
-    from . import cost
+    scene is one of theirs, pointed at that run (scorecard.with_copies)."""
+    from . import scorecard
 
-    try:
-        _, runs = cost.plan(scale)
-    except cost.CostError:
-        return out  # a scale the workflow does not know: the recorded runs only
-    for job in runs:
-        group = [tuple(job.name.split("/", 1))] + [tuple(c.split("/", 1)) for c in job.copies]
-        have = next((out[k] for k in group if k in out), None)
-        if have is not None:
-            for k in group:
-                out.setdefault(k, have)
-    return out
+    return scorecard.with_copies(scorecard.collect_results(record / "runs"), scale)
 
 
 def rescore(scale: str, record: Path):

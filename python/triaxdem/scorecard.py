@@ -283,6 +283,29 @@ def collect_results(directory) -> dict:
     return out
 
 
+def with_copies(found: dict, scale: str | None) -> dict:
+    """`found` ({(study, case): path}) and every case of the scale whose scene
+    is one of theirs (the workflow runs a scene once and copies its result:
+    triaxdem.cost.plan), pointed at that result; `found` alone for no scale
+    or a scale the workflow does not know."""
+    out = dict(found)
+    if not scale:
+        return out
+    from . import cost
+
+    try:
+        _, runs = cost.plan(scale)
+    except cost.CostError:
+        return out
+    for job in runs:
+        group = [tuple(job.name.split("/", 1))] + [tuple(c.split("/", 1)) for c in job.copies]
+        have = next((out[k] for k in group if k in out), None)
+        if have is not None:
+            for k in group:
+                out.setdefault(k, have)
+    return out
+
+
 # --------------------------------------------------------------------------- one run
 
 
@@ -1520,7 +1543,8 @@ def main(argv=None) -> int:
     if not Path(a.results).is_dir():
         p.error(f"--results {a.results}: not a directory")
     library = a.shape_library or Path(a.results) / "figures" / "shape_library.h5"
-    number_rows, claim_rows = build(collect_results(a.results), library, a.numbers, a.claims)
+    found = with_copies(collect_results(a.results), a.scale)  # the scale's copies of a run, where it has one
+    number_rows, claim_rows = build(found, library, a.numbers, a.claims)
     write_outputs(number_rows, claim_rows, a.output, a.scale)
     print(summary_line(number_rows, claim_rows))
     return 0

@@ -189,6 +189,7 @@ def main(argv=None):
     if not a.no_scorecard:
         library = Path(a.shape_library) if a.shape_library else out.parent / "figures" / "shape_library.h5"
         runs = {(Path(r).parent.parent.name, Path(r).parent.name): Path(r) for r in a.results}
+        runs = scorecard.with_copies(runs, a.scale)  # a case whose scene is a given run's is scored from it
         numbers, claims = scorecard.build(runs, library if library.exists() else None)
         lines += [scorecard.markdown_section(numbers, claims, a.scale)]  # its summary line leads the page
         stem = out.with_name(out.stem + "_scorecard")
