@@ -98,7 +98,7 @@ rule cost:
     localrule: True
     params:
         python=PYTHON,
-        triax=config["triax"],
+        triax=TRIAX,
         scale=config["scale"],
         threads=config["threads_per_run"],
         cores=lambda w: workflow.cores,  # at job time: a --report or lint run gives no --cores

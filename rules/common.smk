@@ -1,6 +1,7 @@
 # Helpers of the workflow: the studies, their cases at each scale, and the
 # specimens that loading runs share.
 import functools
+import os
 import sys
 from pathlib import Path
 
@@ -17,12 +18,30 @@ from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses 
 # The result is shared: read it, do not change it.
 compose = functools.lru_cache(maxsize=None)(_compose)
 
+def checkout_path(path):
+    """A tool's path as the rules' params give it: relative to the checkout
+    (the working directory) when the tool lies inside it, else as given. A
+    param that changes reruns its jobs, so the same tool must give the same
+    param whoever names it: `--config triax=$PWD/build/solver/triax` (the
+    tests' TRIAX_BIN), the default `build/solver/triax`, and the same checkout
+    moved or copied elsewhere all plan the same jobs."""
+    given = Path(os.path.abspath(path))  # symlinks kept: .venv/bin/python is one
+    for tool, here in ((given, Path(os.path.abspath("."))), (given.resolve(), Path.cwd().resolve())):
+        try:
+            return str(tool.relative_to(here))
+        except ValueError:
+            pass
+    return str(path)
+
+
 # The interpreter of the rules' scripts: the checkout's venv by a relative
-# path, so that a moved or copied checkout stays up to date (a param that
-# changes reruns its jobs); outside a bootstrapped checkout (a workflow copy
-# in the tests), the one that runs snakemake. No environments per rule: the
-# bootstrap's venv and the Debian packages are the one environment.
-PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else sys.executable
+# path, so that a moved or copied checkout stays up to date; outside a
+# bootstrapped checkout (a workflow copy in the tests), the one that runs
+# snakemake. No environments per rule: the bootstrap's venv and the Debian
+# packages are the one environment.
+PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else checkout_path(sys.executable)
+# The solver, named the same whoever calls (checkout_path).
+TRIAX = checkout_path(config["triax"])
 
 
 
@@ -148,7 +167,7 @@ def run_command(w, input, output, threads):
                 f" && cp {src} {output.result}.tmp && cp {src.with_suffix('.xdmf')} {output.xdmf}.tmp"
                 f" && mv {output.xdmf}.tmp {output.xdmf} && mv {output.result}.tmp {output.result}"
                 f" && {checksum})")
-    return (f"{config['triax']} run {input.scene} --specimen {input.specimen} -o {output.result} --threads {threads}"
+    return (f"{TRIAX} run {input.scene} --specimen {input.specimen} -o {output.result} --threads {threads}"
             f" && {checksum}")
 
 
@@ -296,7 +315,7 @@ def estimated_runtime(rule):
     def runtime(wildcards, threads):
         name = wildcards.specimen if rule == "prepare" else f"{wildcards.study}/{wildcards.case}"
         try:
-            return cost.job_runtime_minutes(wildcards.scale, rule, name, threads, config["triax"])
+            return cost.job_runtime_minutes(wildcards.scale, rule, name, threads, TRIAX)
         except cost.CostError as e:
             if not _RUNTIME_WARNED:
                 _RUNTIME_WARNED.append(True)

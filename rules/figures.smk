@@ -33,7 +33,7 @@ rule shape_library:
     log:
         "results/{scale}/figures/shape_library.log",
     params:
-        triax=config["triax"],
+        triax=TRIAX,
     localrule: True
     shell:
         "{params.triax} shapes -o {output} > {log} 2>&1"
@@ -79,7 +79,7 @@ rule contact_law_curves:
     log:
         "results/{scale}/figures/fig01_contact_law.h5.log",
     params:
-        triax=config["triax"],
+        triax=TRIAX,
     localrule: True
     shell:
         "{params.triax} contact-law -o {output} > {log} 2>&1"

@@ -8,7 +8,7 @@ rule scene:
         "results/{scale}/{study}/{case}/scene.log",
     params:
         python=PYTHON,
-        triax=config["triax"],
+        triax=TRIAX,
     localrule: True
     shell:
         "({params.python} workflow/scripts/make_scene.py {wildcards.study} {wildcards.case} {wildcards.scale} -o {output}"
@@ -41,7 +41,7 @@ rule prepare:
     benchmark:
         "results/{scale}/specimens/{specimen}.benchmark.tsv"
     params:
-        triax=config["triax"],
+        triax=TRIAX,
         python=PYTHON,
     threads: config["threads_per_run"]
     resources:

@@ -1,5 +1,6 @@
 """Shared helpers for tests that run the `triax` executable."""
 
+import dataclasses
 import os
 import shutil
 import subprocess
@@ -35,18 +36,63 @@ def run_scene(tmp_path_factory, name, scene, threads=2):
     return out
 
 
-def snakemake_smoke(*extra):
-    """Run the workflow's smoke target with this checkout's triax."""
-    import sys
+# The README's commands planned after the main job (smoke_checkout): each must
+# find nothing to do. The How-do-I study command, the main target again, and
+# the main target with the solver named by an absolute path (as the tests'
+# TRIAX_BIN names it), which once replanned every job ("Params have changed").
+PLANS_AFTER_SMOKE = {
+    "study": ["--cores", "2", "grain_range"],
+    "smoke": ["--cores", "2", "smoke"],
+    "smoke, absolute solver path": ["--cores", "2", "smoke", "--config", "triax={checkout}/build/solver/triax"],
+}
 
-    snakemake = str(Path(sys.executable).parent / "snakemake")
-    return subprocess.run(
-        [snakemake, "smoke", *extra, "--cores", "2", "--config", f"triax={triax_bin()}"],
-        cwd=REPO,
+
+@dataclasses.dataclass
+class SmokeRun:
+    checkout: Path | None  # the copy the smoke target ran in, after its move
+    results: Path  # its results/smoke
+    plans: dict  # PLANS_AFTER_SMOKE name -> the dry run (subprocess.CompletedProcess)
+    own_results: dict | None = None  # this checkout's results/ before the run (files_and_times)
+
+
+def files_and_times(root):
+    """Every file under `root` with its modification time (none: empty)."""
+    return {str(p): p.stat().st_mtime_ns for p in Path(root).rglob("*") if p.is_file()}
+
+
+def smoke_checkout(tmp):
+    """Run the main job as scripts/smoke.sh does (scripts/snakemake.sh --cores 2
+    smoke, default config) in a copy of this checkout under `tmp` whose venv
+    is this checkout's and whose build/solver/triax is the solver under test
+    (TRIAX_BIN), both by links; then move the copy to another folder and plan
+    the PLANS_AFTER_SMOKE commands there with `-n`. Each test session runs
+    the smoke workflow once, here."""
+    own_results = files_and_times(REPO / "results")
+    made = workflow_copy(tmp / "made" / "checkout")
+    (made / ".venv").symlink_to(REPO / ".venv")
+    (made / "build" / "solver").mkdir(parents=True)
+    (made / "build" / "solver" / "triax").symlink_to(Path(triax_bin()).resolve())
+    r = subprocess.run(
+        [str(made / "scripts" / "snakemake.sh"), "--cores", "2", "smoke"],
+        cwd=made,
         capture_output=True,
         text=True,
         env=triax_env(),
     )
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    (tmp / "moved").mkdir()
+    checkout = made.rename(tmp / "moved" / "checkout")  # a moved checkout must not replan
+    plans = {}
+    for name, args in PLANS_AFTER_SMOKE.items():
+        args = [a.format(checkout=checkout) for a in args]
+        plans[name] = subprocess.run(
+            [str(checkout / "scripts" / "snakemake.sh"), *args, "-n"],
+            cwd=checkout,
+            capture_output=True,
+            text=True,
+            env=triax_env(),
+        )
+    return SmokeRun(checkout, checkout / "results" / "smoke", plans, own_results)
 
 
 # What a copy of the workflow leaves behind: build products, results and

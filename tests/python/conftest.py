@@ -16,18 +16,25 @@ def pytest_configure(config):
 
 
 @pytest.fixture(scope="session")
-def smoke_outputs():
-    """results/smoke of this checkout, made by the workflow's smoke target
-    (the first test that asks runs it; later ones find it up to date)."""
+def smoke_run(tmp_path_factory):
+    """The main job in a copy of this checkout (cli_helpers.smoke_checkout),
+    as a user runs it, then that copy moved to another folder and the README's
+    next commands planned there: the suite never writes in this checkout's
+    results/ (a user's), and the plans say what a newcomer would find."""
     import os
 
-    if os.environ.get("TRIAX_SMOKE_RESULTS"):  # development only: reuse a finished smoke directory
-        return Path(os.environ["TRIAX_SMOKE_RESULTS"])
-    from cli_helpers import snakemake_smoke
+    from cli_helpers import SmokeRun, smoke_checkout
 
-    r = snakemake_smoke()
-    assert r.returncode == 0, r.stderr[-3000:]
-    return Path(__file__).resolve().parents[2] / "results" / "smoke"
+    if os.environ.get("TRIAX_SMOKE_RESULTS"):  # development only: reuse a finished smoke directory
+        return SmokeRun(checkout=None, results=Path(os.environ["TRIAX_SMOKE_RESULTS"]), plans={})
+    return smoke_checkout(tmp_path_factory.mktemp("smoke"))
+
+
+@pytest.fixture(scope="session")
+def smoke_outputs(smoke_run):
+    """results/smoke of the smoke run's checkout copy (smoke_run; the first
+    test that asks runs it, later ones find it made)."""
+    return smoke_run.results
 
 
 @pytest.fixture(scope="session")

@@ -1,24 +1,28 @@
 """The Snakemake workflow: dry runs list the expected jobs, and the smoke
-reproduction runs for real and writes results that keep the HDF5 contract."""
+reproduction runs for real (in a copy of the checkout: conftest.smoke_run)
+and writes results that keep the HDF5 contract; after it, the README's next
+commands find nothing to do."""
 
 import os
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 
-from cli_helpers import REPO, triax_bin
+from cli_helpers import PLANS_AFTER_SMOKE, REPO, files_and_times, triax_bin
 from triaxdem import results
 
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
 
-def snakemake(*args):
+def snakemake(where, *args):
+    """Snakemake in the checkout copy `where` (never this checkout's results/)."""
     env = dict(os.environ)
     return subprocess.run(
         [SNAKEMAKE, *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
-        cwd=REPO,
+        cwd=where,
         capture_output=True,
         text=True,
         env=env,
@@ -37,10 +41,9 @@ def runnable_smoke_cases(bases=("SM", "C6", "MIX")):
     return out
 
 
-def test_dry_run_of_smoke_lists_every_runnable_case():
-    # --forceall: the listing must not depend on results already on disk;
-    # --ignore-incomplete: nor on a workflow running beside it (ctest -j2)
-    r = snakemake("-n", "smoke", "--forceall", "--ignore-incomplete")
+def test_dry_run_of_smoke_lists_every_runnable_case(workflow_dir):
+    # --forceall: the listing must not depend on results already on disk
+    r = snakemake(workflow_dir, "-n", "smoke", "--forceall")
     assert r.returncode == 0, r.stderr
     for study, case in runnable_smoke_cases():
         path = f"results/smoke/{study}/{case}/result.h5"
@@ -62,13 +65,14 @@ def test_study_that_needs_a_missing_feature_says_so(monkeypatch, tmp_path):
 
 
 def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
+    res = smoke_outputs
     for study, case in runnable_smoke_cases():
-        path = REPO / f"results/smoke/{study}/{case}/result.h5"
+        path = res / f"{study}/{case}/result.h5"
         assert results.check_contract(path) == [], path
-    figures = list((REPO / "results/smoke/figures").glob("overview_*.png"))
+    figures = list((res / "figures").glob("overview_*.png"))
     assert figures and all(f.stat().st_size > 1000 for f in figures)
     for name in ("fig01_contact_law", "fig14_grain_shapes"):
-        assert (REPO / f"results/smoke/figures/{name}.pdf").stat().st_size > 1000
+        assert (res / f"figures/{name}.pdf").stat().st_size > 1000
     # Every paper figure whose studies run at this scale was drawn from them.
     runnable_studies = {study for study, _ in runnable_smoke_cases()}
     drawn = 0
@@ -81,13 +85,13 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
         if not set(feeding) & runnable_studies:
             continue  # a figure none of whose studies runs yet (none since the membranes, #19)
         for ext in ("png", "pdf"):
-            assert (REPO / f"results/smoke/figures/{script.stem}.{ext}").stat().st_size > 1000, script.stem
+            assert (res / f"figures/{script.stem}.{ext}").stat().st_size > 1000, script.stem
         drawn += 1
     assert drawn >= 24, drawn
     for ext in ("png", "pdf", "csv"):
-        assert (REPO / f"results/smoke/tables/table2_study_results.{ext}").stat().st_size > 100
+        assert (res / f"tables/table2_study_results.{ext}").stat().st_size > 100
     # The report page lists every run and shows every figure.
-    report = (REPO / "results/smoke/report.md").read_text()
+    report = (res / "report.md").read_text()
     for study, case in runnable_smoke_cases():
         assert f"| {study} | {case} |" in report, (study, case)
     assert report.count("![") >= len(figures) + drawn + 3
@@ -105,11 +109,11 @@ def _composed_scene_groups(scale, runs):
 
 
 def test_identical_scenes_run_once_and_the_others_copy_the_result(smoke_outputs):
-    ran = [(p.parts[-3], p.parts[-2]) for p in sorted((REPO / "results/smoke").glob("*/*/result.h5"))]
+    ran = [(p.parts[-3], p.parts[-2]) for p in sorted(smoke_outputs.glob("*/*/result.h5"))]
     groups = _composed_scene_groups("smoke", ran)
     assert groups, "the smoke scale has no shared base case to check"
     for group in groups:
-        files = [REPO / f"results/smoke/{s}/{c}/result.h5" for s, c in group]
+        files = [smoke_outputs / f"{s}/{c}/result.h5" for s, c in group]
         owner, *copies = files
         for copy in copies:
             assert copy.read_bytes() == owner.read_bytes(), (copy, owner)
@@ -128,9 +132,34 @@ def test_identical_scenes_run_once_and_the_others_copy_the_result(smoke_outputs)
     )
 
 
-def test_a_study_target_remakes_the_report_when_the_scale_has_run(smoke_outputs):
+def test_a_study_target_remakes_the_report_when_the_scale_has_run(smoke_run):
     """With every smoke run on disk, rerunning one study also remakes the
     report page (its scorecard and runs table; the figures it links)."""
-    r = snakemake("-n", "grain_range", "--forcerun", "run")  # the default scale, smoke
+    if smoke_run.checkout is None:
+        pytest.skip("TRIAX_SMOKE_RESULTS: no checkout of the smoke run")
+    r = snakemake(smoke_run.checkout, "-n", "grain_range", "--forcerun", "run")  # the default scale, smoke
     assert r.returncode == 0, r.stderr[-2000:]
     assert "report_page" in r.stdout and "results/smoke/report.md" in r.stdout, r.stdout[-3000:]
+
+
+@pytest.mark.parametrize("plan", PLANS_AFTER_SMOKE)
+def test_after_the_main_job_the_readme_commands_find_nothing_to_do(smoke_run, plan):
+    """The Quick start's main job (scripts/smoke.sh's smoke target), then its
+    checkout moved, then a How-do-I study command, the main target again, and
+    the main target with the solver by its absolute path, each planned with
+    -n: nothing to do (the rules' params name the solver and the venv by paths
+    relative to the checkout, rules/common.smk checkout_path)."""
+    if smoke_run.checkout is None:
+        pytest.skip("TRIAX_SMOKE_RESULTS: no checkout of the smoke run")
+    r = smoke_run.plans[plan]
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-3000:]
+
+
+def test_the_smoke_run_leaves_this_checkouts_results_alone(smoke_run):
+    """The smoke run and its plans happened in a copy (conftest.smoke_run):
+    this checkout's results/ (a user's) holds the files it held before, unchanged."""
+    if smoke_run.checkout is None:
+        pytest.skip("TRIAX_SMOKE_RESULTS: no checkout of the smoke run")
+    assert REPO not in smoke_run.results.parents
+    assert files_and_times(REPO / "results") == smoke_run.own_results
