@@ -28,7 +28,7 @@ rule smoke:
         study_targets("smoke"),
         [figure_targets("smoke", f, explain_missing=False) for f in PAPER_FIGURES],
         table2_product("smoke"),
-        "results/smoke/report.md",
+        report_products("smoke"),
 
 
 # One target per study: its runs, its overview plot and the paper figures it
@@ -51,7 +51,7 @@ for _study in PAPER_STUDIES:
 
 rule report:
     input:
-        f"results/{config['scale']}/report.md",
+        report_products(config["scale"]),
 
 
 # One target per paper figure and table (fig01 ... fig28, table1).

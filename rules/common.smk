@@ -284,16 +284,23 @@ def figures_so_far(scale):
     return sorted(set(figs))
 
 
+def report_products(scale, page="report"):
+    """A report page (report or report_so_far) and the scorecard figure that
+    heads it (rule scorecard_figure)."""
+    return [f"results/{scale}/{page}.md", f"results/{scale}/figures/scorecard{page.removeprefix('report')}.png"]
+
+
 def record_inputs(scale):
     """What the record takes its page from: the report page when every run is
     on disk, else the page of the runs finished so far."""
-    return report_if_complete(scale) or [f"results/{scale}/report_so_far.md"]
+    return report_if_complete(scale) or report_products(scale, "report_so_far")
 
 
 def report_if_complete(scale):
-    """The report page of `scale` when every run it lists exists (else nothing)."""
+    """The report page of `scale` (and its scorecard figure) when every run it
+    lists exists (else nothing)."""
     runs, _ = report_inputs(scale)
-    return [f"results/{scale}/report.md"] if runs and all(Path(r).exists() for r in runs) else []
+    return report_products(scale) if runs and all(Path(r).exists() for r in runs) else []
 
 
 def convergence_targets():

@@ -108,7 +108,8 @@ rule report_page:
         figures=lambda w: report_inputs(w.scale)[1],
         shapes="results/{scale}/figures/shape_library.h5",
     output:
-        "results/{scale}/report.md",
+        page="results/{scale}/report.md",
+        scorecard="results/{scale}/report_scorecard.csv",
     log:
         "results/{scale}/report.log",
     params:
@@ -116,7 +117,28 @@ rule report_page:
     localrule: True
     shell:
         "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
-        " --figures {input.figures} --shape-library {input.shapes} -o {output} 2> {log}"
+        " --figures {input.figures} --shape-library {input.shapes} -o {output.page} 2> {log}"
+
+
+rule scorecard_figure:
+    """The scorecard as a figure (figures/scorecard_figure.py), from the
+    scorecard CSV a report page writes beside it; it heads that page."""
+    input:
+        script="figures/scorecard_figure.py",
+        scorecard=lambda w: f"results/{w.scale}/report{w.name.removeprefix('scorecard')}_scorecard.csv",
+    output:
+        png=report("results/{scale}/figures/{name}.png", caption=CAPTION, category="Scorecard"),
+        pdf="results/{scale}/figures/{name}.pdf",
+    log:
+        "results/{scale}/figures/{name}.log",
+    wildcard_constraints:
+        name="scorecard|scorecard_so_far",
+    params:
+        python=PYTHON,
+        caption=rst_caption("scorecard_figure"),
+    localrule: True
+    shell:
+        "{params.python} {input.script} -o {output.png} {input.scorecard} 2> {log}"
 
 
 rule paper_figure:
@@ -148,7 +170,8 @@ rule report_so_far:
         figures=lambda w: figures_so_far(w.scale),
         shapes="results/{scale}/figures/shape_library.h5",
     output:
-        "results/{scale}/report_so_far.md",
+        page="results/{scale}/report_so_far.md",
+        scorecard="results/{scale}/report_so_far_scorecard.csv",
     log:
         "results/{scale}/report_so_far.log",
     params:
@@ -157,7 +180,7 @@ rule report_so_far:
     localrule: True
     shell:
         "{params.python} workflow/scripts/make_report.py --scale {wildcards.scale} --results {input.runs}"
-        " --figures {input.figures} --shape-library {input.shapes} --planned {params.planned} -o {output} 2> {log}"
+        " --figures {input.figures} --shape-library {input.shapes} --planned {params.planned} -o {output.page} 2> {log}"
 
 
 rule table2_study_results:

@@ -4,6 +4,8 @@ under reproduction/<scale>/, so that a fresh clone shows the numbers with no run
     python -m triaxdem.record add --scale fast      # results/fast -> reproduction/fast
     python -m triaxdem.record show --scale fast     # what the record holds
     python -m triaxdem.record check --scale fast    # size cap, files against the manifest
+    python -m triaxdem.record draw --scale fast     # its figures and page layout, from its own files
+    python -m triaxdem.record readme-status         # the README's Status table, from every record
 
 (the workflow's `record` target runs `add` for its scale). The record holds:
 
@@ -21,7 +23,12 @@ under reproduction/<scale>/, so that a fresh clone shows the numbers with no run
   ``figures/`` and ``tables/`` (the page's PNGs, at most 1600 px wide; no PDF),
   ``scorecard.csv``, ``scorecard_claims.csv``, ``table2_study_results.csv``;
 * ``record.json``: the scorecard's headline, the runs and commits it holds,
-  whether it mixes commits, and when each sitting added what.
+  whether it mixes commits, and when each sitting added what;
+* drawn from these files by ``draw`` (``add`` runs it too):
+  ``figures/scorecard.png`` (figures/scorecard_figure.py, from scorecard.csv;
+  it heads report.md, with a short table per study) and ``figures/readme.png``
+  (figures/readme_figure.py: the README's picture, from the dense and loose
+  C6 runs where the record holds them).
 
 A record grows over sittings: ``add`` keeps the runs it holds and adds or
 replaces from results/<scale>/ what is new. It refuses (exit 2, nothing
@@ -365,6 +372,7 @@ def add(
             w.writeheader()
             w.writerows(rows[k] for k in sorted(rows))
         meta_path.write_text(json.dumps(meta, indent=1) + "\n")
+        draw(staging)
         problems = check(staging, rows_expected=rows)
         if problems:
             raise RecordError("; ".join(problems))
@@ -374,6 +382,91 @@ def add(
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return meta
+
+
+#: The figures a record draws from its own files (draw): the scorecard figure
+#: that heads its page, and the README's picture where the record has its runs.
+SCORECARD_PNG = "figures/scorecard.png"
+README_PNG = "figures/readme.png"
+README_RUNS = ("runs/void_ratio/dense/result.h5", "runs/void_ratio/loose/result.h5")
+
+
+def _draw(script: str, args: list[str], png: Path) -> None:
+    """figures/<script> -o PNG ARGS..., in a temporary folder (its PDF stays
+    there: a record keeps none), the PNG resized into `png`."""
+    import subprocess
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / png.name
+        r = subprocess.run(
+            [sys.executable, str(REPO / "figures" / script), "-o", str(out), *args], capture_output=True, text=True
+        )
+        if r.returncode != 0:
+            raise RecordError(f"figures/{script}: {r.stderr.strip().splitlines()[-1:] or r.returncode}")
+        _resized_png(out, png)
+
+
+def draw(record: Path) -> list[str]:
+    """Remake from the record's own files what is drawn from them: the
+    scorecard figure (figures/scorecard_figure.py, from scorecard.csv), the
+    README's picture (figures/readme_figure.py, from the dense and loose C6
+    runs, when the record holds them), and the page's layout around them
+    (triaxdem.report_page: the figure and a short table per study after the
+    headline; each figure's runs). Touches no run. Returns what it wrote."""
+    from . import report_page
+
+    wrote = []
+    if (record / "scorecard.csv").exists():
+        _draw("scorecard_figure.py", [str(record / "scorecard.csv")], record / SCORECARD_PNG)
+        wrote.append(SCORECARD_PNG)
+    runs = [record / r for r in README_RUNS if (record / r).exists()]
+    if runs:
+        _draw("readme_figure.py", [str(r) for r in runs], record / README_PNG)
+        wrote.append(README_PNG)
+    page = record / "report.md"
+    if page.exists():
+        rows = report_page.read_rows(record / "scorecard.csv") if (record / "scorecard.csv").exists() else None
+        page.write_text(report_page.lay_out(page.read_text(), rows, SCORECARD_PNG))
+        wrote.append("report.md")
+    for png in (record / "figures").glob("scorecard_*.png"):  # a page-so-far's figure, redrawn above
+        png.unlink()
+    return wrote
+
+
+#: The README's Status table lies between these lines; `readme-status`
+#: prints it from the records, and a test checks the README against it.
+STATUS_BEGIN = "<!-- status: made by `python -m triaxdem.record readme-status` from reproduction/*/; not edited -->"
+STATUS_END = "<!-- end of status -->"
+
+
+def readme_status(root: Path | None = None) -> str:
+    """The README's Status table: per scale (config/scales/), its words, what
+    is on record (runs, date, links) and the record's scorecard headline
+    (record.json, as the record's page states it)."""
+    import yaml
+
+    root = REPO if root is None else root
+    lines = [
+        STATUS_BEGIN,
+        "",
+        "| scale | what | on record | scorecard headline (the record's) |",
+        "|---|---|---|---|",
+    ]
+    for name in ("smoke", "fast", "paper", "exact"):
+        words = yaml.safe_load((root / "config" / "scales" / f"{name}.yaml").read_text())["description"]
+        rec = root / "reproduction" / name
+        if (rec / "record.json").exists():
+            meta = json.loads((rec / "record.json").read_text())
+            last = meta["sittings"][-1]["at"][:10] if meta["sittings"] else ""
+            where = f"reproduction/{name}"
+            held = (
+                f"[{meta['runs']} runs]({where}/report.md) ({meta['simulated']} simulated), {last}; "
+                f"[scorecard figure]({where}/{SCORECARD_PNG})"
+            )
+            lines.append(f"| `{name}` | {words} | {held} | {meta.get('scorecard') or '(no page yet)'} |")
+        else:
+            lines.append(f"| `{name}` | {words} | not recorded | – |")
+    return "\n".join([*lines, "", STATUS_END])
 
 
 def size_bytes(record: Path) -> int:
@@ -423,8 +516,8 @@ def show(record: Path) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("command", choices=("add", "show", "check"))
-    p.add_argument("--scale", required=True)
+    p.add_argument("command", choices=("add", "show", "check", "draw", "readme-status"))
+    p.add_argument("--scale", help="required but for readme-status")
     p.add_argument("--results", type=Path, help="default results/<scale>")
     p.add_argument("--record", type=Path, help="default reproduction/<scale>")
     p.add_argument("--replace", action="store_true", help="take new bits for a recorded scene")
@@ -433,6 +526,11 @@ def main(argv=None) -> int:
         "--allow-dirty", action="store_true", help="take runs whose solver was built from uncommitted sources"
     )
     a = p.parse_args(argv)
+    if a.command == "readme-status":
+        print(readme_status())
+        return 0
+    if not a.scale:
+        p.error(f"{a.command} needs --scale")
     results = a.results or REPO / "results" / a.scale
     record = a.record or REPO / "reproduction" / a.scale
     try:
@@ -442,6 +540,10 @@ def main(argv=None) -> int:
             meta = add(a.scale, results, record, a.replace, a.note, a.allow_dirty)
             print(f"{record}: {meta['runs']} runs; {meta['sittings'][-1] if meta['sittings'] else 'unchanged'}")
             print(show(record))
+        elif a.command == "draw":
+            if not (record / "record.json").exists():
+                raise RecordError(f"{record}: no record (record.json missing)")
+            print(f"{record}: drew {', '.join(draw(record)) or 'nothing'}")
         elif a.command == "show":
             if not (record / "record.json").exists():
                 raise RecordError(f"{record}: no record (record.json missing)")

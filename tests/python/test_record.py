@@ -44,7 +44,10 @@ def results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"), ("grain_r
     page += [f"[h5]({s}/{c}/result.h5)" for s, c in cases]
     page += ["![](figures/fig02_void_ratio.png) [pdf](figures/fig02_void_ratio.pdf)"]
     (res / "report.md").write_text("\n".join(page) + "\n")
-    (res / "report_scorecard.csv").write_text("id,within\nx,yes\n")
+    (res / "report_scorecard.csv").write_text(
+        "id,quantity,unit,set,kind,study,case,paper,ours,difference,tolerance,within,reason\n"
+        "c6_dense_phi_max,phi_max,deg,C6,simulation,void_ratio,dense,43.1,44.2,1.1,2.0,True,\n"
+    )
     return res
 
 
@@ -179,3 +182,35 @@ def test_the_readme_quotes_each_committed_records_scorecard(rec):
         assert any(meta["scorecard"] in line for line in quoted), (meta["scorecard"], quoted)
     else:
         assert any(f"{meta['runs']} runs on record" in line for line in rows), (meta["runs"], rows)
+
+
+def _pixels_alike(a, b):
+    """Two PNGs of one drawing: the same size, and at most 1 % of the pixels
+    apart (a font's hinting may differ between machines)."""
+    from PIL import Image, ImageChops
+
+    with Image.open(a) as x, Image.open(b) as y:
+        if x.size != y.size:
+            return False
+        diff = ImageChops.difference(x.convert("RGB"), y.convert("RGB")).convert("L")
+        changed = sum(diff.histogram()[16:])
+        return changed <= 0.01 * x.size[0] * x.size[1]
+
+
+@pytest.mark.parametrize("rec", COMMITTED, ids=[p.name for p in COMMITTED])
+def test_each_committed_records_figures_and_page_are_drawn_from_its_own_files(rec, tmp_path):
+    """`record draw` on a copy of the record remakes its scorecard figure,
+    the README's picture and its page's layout as committed: none is a
+    hand-placed file, and the committed ones are up to date with the record."""
+    copy = tmp_path / rec.name
+    shutil.copytree(rec, copy)
+    wrote = record.draw(copy)
+    assert record.SCORECARD_PNG in wrote and "report.md" in wrote
+    for png in (record.SCORECARD_PNG, record.README_PNG):
+        if png in wrote:
+            assert (rec / png).exists(), f"{rec.name}: {png} not committed (python -m triaxdem.record draw)"
+            assert _pixels_alike(copy / png, rec / png), f"{rec.name}: {png} is not the record's drawing"
+    assert (copy / "report.md").read_text() == (rec / "report.md").read_text(), "python -m triaxdem.record draw"
+    page = (rec / "report.md").read_text()
+    head = page.split("\n### ", 1)[0]  # before the full tables
+    assert f"]({record.SCORECARD_PNG})" in head and "| case | quantity | ours | paper | within |" in head

@@ -10,7 +10,9 @@ overviews). Reads only HDF5 results, the shape library (Table I indexes; by
 default results/<scale>/figures/shape_library.h5 if it exists), the figure
 files, the figure scripts' docstrings and studies/*.yaml. The scorecard's
 tables are also written as CSV beside the page (report_scorecard.csv,
-report_scorecard_claims.csv)."""
+report_scorecard_claims.csv); the scorecard figure drawn from that CSV
+(rule scorecard_figure) and a short table per study open the scorecard, and
+every figure names the runs it is drawn from (triaxdem.report_page)."""
 
 import argparse
 import os
@@ -20,7 +22,7 @@ import yaml
 
 from figure_captions import FIGURE_DIR, caption
 from make_scene import MISSING_FEATURES
-from triaxdem import analysis, profile_time, results, scorecard
+from triaxdem import analysis, profile_time, report_page, results, scorecard
 
 REPO = Path(__file__).resolve().parents[2]
 #: The paper's figures and tables, in its order: (id, name on the page).
@@ -234,8 +236,12 @@ def main(argv=None):
             profile_time.summary(jobs, 2),
         ]
     lines += ["", *figure_section(a.figures, a.scale, out.parent)]
+    # The scorecard figure (rule scorecard_figure, from the CSV above) and a
+    # short table per study open the scorecard; each figure names its runs.
+    rows = None if a.no_scorecard else report_page.read_rows(f"{stem}.csv")
+    text = report_page.lay_out("\n".join(lines) + "\n", rows, f"figures/{report_page.figure_name(out.stem)}.png")
     tmp = out.with_suffix(".md.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
+    tmp.write_text(text)
     tmp.rename(out)
 
 
