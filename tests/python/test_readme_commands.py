@@ -32,6 +32,8 @@ NOT_RUN = {
     "triax check": "a subcommand named (test_cli.py)",
     "triax schema": "a subcommand named (test_docs.py)",
     "reproduction/fast/": "a path (test_record.py checks each committed record)",
+    ".venv/bin/python -m triaxdem.record draw --scale paper": "writes into the record; test_record.py draws a copy"
+    " of each committed record and compares",
 }
 
 
