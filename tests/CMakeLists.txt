@@ -9,7 +9,9 @@ gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" E
 
 # The pytest suite, with the venv the bootstrap script builds, in two entries
 # that ctest -j2 runs side by side: `pytest_workflow` runs the smoke workflow
-# and what reads its outputs (figures, scorecard); `pytest` all the rest
+# (once, in a copy of the checkout: conftest.py smoke_run; the checkout's
+# results/ stay untouched) and what reads its outputs (figures, scorecard,
+# the README's next commands finding nothing to do); `pytest` all the rest
 # (analysis, HDF5 contract, CLI, triaxial and cluster runs, dry runs).
 set(TRIAX_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 set(TRIAX_SMOKE_TESTS python/test_workflow.py python/test_figures_c6.py python/test_figures_sm.py
