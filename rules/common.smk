@@ -1,6 +1,7 @@
 # Helpers of the workflow: the studies, their cases at each scale, and the
 # specimens that loading runs share.
 import functools
+import os
 import sys
 from pathlib import Path
 
@@ -17,12 +18,30 @@ from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses 
 # The result is shared: read it, do not change it.
 compose = functools.lru_cache(maxsize=None)(_compose)
 
+def checkout_path(path):
+    """A tool's path as the rules' params give it: relative to the checkout
+    (the working directory) when the tool lies inside it, else as given. A
+    param that changes reruns its jobs, so the same tool must give the same
+    param whoever names it: `--config triax=$PWD/build/solver/triax` (the
+    tests' TRIAX_BIN), the default `build/solver/triax`, and the same checkout
+    moved or copied elsewhere all plan the same jobs."""
+    given = Path(os.path.abspath(path))  # symlinks kept: .venv/bin/python is one
+    for tool, here in ((given, Path(os.path.abspath("."))), (given.resolve(), Path.cwd().resolve())):
+        try:
+            return str(tool.relative_to(here))
+        except ValueError:
+            pass
+    return str(path)
+
+
 # The interpreter of the rules' scripts: the checkout's venv by a relative
-# path, so that a moved or copied checkout stays up to date (a param that
-# changes reruns its jobs); outside a bootstrapped checkout (a workflow copy
-# in the tests), the one that runs snakemake. No environments per rule: the
-# bootstrap's venv and the Debian packages are the one environment.
-PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else sys.executable
+# path, so that a moved or copied checkout stays up to date; outside a
+# bootstrapped checkout (a workflow copy in the tests), the one that runs
+# snakemake. No environments per rule: the bootstrap's venv and the Debian
+# packages are the one environment.
+PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else checkout_path(sys.executable)
+# The solver, named the same whoever calls (checkout_path).
+TRIAX = checkout_path(config["triax"])
 
 
 
@@ -148,7 +167,7 @@ def run_command(w, input, output, threads):
                 f" && cp {src} {output.result}.tmp && cp {src.with_suffix('.xdmf')} {output.xdmf}.tmp"
                 f" && mv {output.xdmf}.tmp {output.xdmf} && mv {output.result}.tmp {output.result}"
                 f" && {checksum})")
-    return (f"{config['triax']} run {input.scene} --specimen {input.specimen} -o {output.result} --threads {threads}"
+    return (f"{TRIAX} run {input.scene} --specimen {input.specimen} -o {output.result} --threads {threads}"
             f" && {checksum}")
 
 
@@ -265,16 +284,23 @@ def figures_so_far(scale):
     return sorted(set(figs))
 
 
+def report_products(scale, page="report"):
+    """A report page (report or report_so_far) and the scorecard figure that
+    heads it (rule scorecard_figure)."""
+    return [f"results/{scale}/{page}.md", f"results/{scale}/figures/scorecard{page.removeprefix('report')}.png"]
+
+
 def record_inputs(scale):
     """What the record takes its page from: the report page when every run is
     on disk, else the page of the runs finished so far."""
-    return report_if_complete(scale) or [f"results/{scale}/report_so_far.md"]
+    return report_if_complete(scale) or report_products(scale, "report_so_far")
 
 
 def report_if_complete(scale):
-    """The report page of `scale` when every run it lists exists (else nothing)."""
+    """The report page of `scale` (and its scorecard figure) when every run it
+    lists exists (else nothing)."""
     runs, _ = report_inputs(scale)
-    return [f"results/{scale}/report.md"] if runs and all(Path(r).exists() for r in runs) else []
+    return report_products(scale) if runs and all(Path(r).exists() for r in runs) else []
 
 
 def convergence_targets():
@@ -296,7 +322,7 @@ def estimated_runtime(rule):
     def runtime(wildcards, threads):
         name = wildcards.specimen if rule == "prepare" else f"{wildcards.study}/{wildcards.case}"
         try:
-            return cost.job_runtime_minutes(wildcards.scale, rule, name, threads, config["triax"])
+            return cost.job_runtime_minutes(wildcards.scale, rule, name, threads, TRIAX)
         except cost.CostError as e:
             if not _RUNTIME_WARNED:
                 _RUNTIME_WARNED.append(True)
