@@ -342,3 +342,130 @@ def test_make_scene_refuses_duplicate_keys(tmp_path):
     p = write(tmp_path, "material:\n  friction_angle_deg: 10\nmaterial:\n  density_kg_m3: 2000\n", "set.yaml")
     with pytest.raises(strict_yaml.DuplicateKeyError):
         make_scene._read(p)
+
+
+# --- issue 35: outputs that are not regular files ------------------------------------------------
+
+
+def _fifo(p):
+    import os
+
+    os.mkfifo(p)
+
+
+@pytest.mark.parametrize(
+    "side, make, kind",
+    [
+        ("r.h5", _fifo, "a FIFO"),
+        ("r.h5", lambda p: p.symlink_to("/dev/null"), "a symbolic link"),
+        ("r.xdmf", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.tmp", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.checkpoint", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.checkpoint.tmp", _fifo, "a FIFO"),
+        ("r.xdmf.tmp", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.search", _fifo, "a FIFO"),
+        ("r.h5.search-best.tmp", lambda p: p.symlink_to(p.parent / "victim"), "a symbolic link"),
+        ("r.h5.search-trial", lambda p: p.mkdir(), "a directory"),
+    ],
+)
+def test_a_path_of_the_run_that_is_not_a_regular_file_is_refused_before_it(tmp_path, side, make, kind):
+    (tmp_path / "victim").write_text("not the run's")
+    make(tmp_path / side)
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "-q", timeout=120)  # a FIFO opened would block
+    msg = one_error_line(r)
+    assert f"{tmp_path / side}: " in msg and f"exists and is {kind}" in msg, msg
+    assert "regular files only" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == sorted({"victim", side})
+    assert (tmp_path / "victim").read_text() == "not the run's"
+
+
+def _device(p, minor):
+    """A character device node at p (1, minor: 3 null, 7 full), as root only: the
+    test never names a real /dev file, so a solver that wrote to its output
+    would replace the node in the test's folder, not the machine's device."""
+    import os
+    import stat
+
+    try:
+        os.mknod(p, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+    except PermissionError:
+        pytest.skip("making a device node needs root")
+
+
+def _socket(p):
+    import socket
+
+    s = socket.socket(socket.AF_UNIX)
+    s.bind(str(p))
+    s.close()
+
+
+@pytest.mark.parametrize(
+    "make, kind",
+    [
+        (lambda p: _device(p, 3), "a character device"),  # as /dev/null
+        (lambda p: _device(p, 7), "a character device"),  # as /dev/full
+        (_socket, "a socket"),
+    ],
+)
+@pytest.mark.parametrize(
+    "command", [["run", TINY_SCENE, "-q"], ["prepare", TINY_SCENE, "-q"], ["contact-law"], ["shapes"]]
+)
+def test_a_device_or_socket_is_never_an_output(tmp_path, make, kind, command):
+    out = tmp_path / "out.h5"
+    make(out)
+    r = triax(*command, "-o", out, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert f"{out}: the output exists and is {kind}" in r.stderr, r.stderr
+    assert r.stdout == "", r.stdout  # `shapes` prints nothing before the refusal
+    assert [x.name for x in tmp_path.iterdir()] == ["out.h5"]
+    assert not out.is_file()
+
+
+# --- issue 35: a scene of the largest size allowed round-trips -----------------------------------
+
+MIB = 1 << 20
+
+
+def _scene_of_size(text, size):
+    """`text` padded with comment lines to exactly `size` bytes."""
+    line = "#" + "x" * 98 + "\n"
+    body = text + line * ((size - len(text)) // len(line))
+    return body + "#" * (size - len(body) - 1) + "\n"
+
+
+def test_a_scene_of_one_mib_goes_whole_into_results_and_checkpoints(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+
+    text = _scene_of_size(TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n", MIB)
+    scene = write(tmp_path, text)
+    assert scene.stat().st_size == MIB
+    out = tmp_path / "r.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(scene), "-o", str(out), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, err
+    with h5py.File(tmp_path / "r.h5.checkpoint") as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    r = triax("run", scene, "-o", out, "--threads", "1", "-q")
+    assert r.returncode == 0 and "resuming from" in r.stderr, r.stderr
+    with h5py.File(out) as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    spec = tmp_path / "spec.h5"
+    r = triax("prepare", scene, "-o", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(spec) as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    r = triax("run", scene, "-o", tmp_path / "from_spec.h5", "--specimen", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    big = write(tmp_path, _scene_of_size(TINY_SCENE.read_text(), MIB + 1), "big.yaml")
+    assert "too large for a scene file (at most 1 MiB)" in one_error_line(triax("check", big))

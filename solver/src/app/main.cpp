@@ -336,6 +336,7 @@ void print_estimate(const TriaxialScene& scene, const std::string& specimen) {
 // `triax run` and `triax prepare`.
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
+  check_scene_storable(scene);
   check_output_paths(o.output, !o.prepare_only, {{o.scene, "scene file"}, {o.specimen, "specimen"}});
   // --threads, else the scene's threads, else the cores this process may use (app/thread_count.hpp).
   const ThreadChoice threads =
@@ -467,8 +468,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("shapes")) {
-      std::cout << ShapeLibrary::instance().index_table_csv();
       if (!shapes_out.empty()) check_output_paths(shapes_out, false, {});
+      std::cout << ShapeLibrary::instance().index_table_csv();
       if (!shapes_out.empty()) write_shape_library_file(shapes_out, ShapeLibrary::instance());
       return 0;
     }
@@ -488,6 +489,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("check")) {
       const TriaxialScene s = load_scene(check_scene);
+      check_scene_storable(s);
       if (check_estimate) {
         print_estimate(s, check_specimen_file);
         return 0;

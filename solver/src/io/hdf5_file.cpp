@@ -15,9 +15,35 @@ struct Quiet {  // silence the library's own error stack printing
 } quiet;
 }  // namespace
 
+namespace {
+// Object headers of the 1.8 format, which move an attribute too large for the
+// header (64 KiB) into dense storage (a fractal heap): scene_yaml holds the
+// whole scene, up to the 1 MiB a scene file may have. HDF5 1.8 and later
+// (h5py) read these files; files written before read as ever.
+Handle access_v18(bool in_memory) {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file access properties"), H5Pclose);
+  check(H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V18, H5F_LIBVER_V18), "HDF5 1.8 format");
+  if (in_memory) check(H5Pset_fapl_core(fapl.id(), 1 << 20, false), "in-memory file");  // never on disk
+  return fapl;
+}
+}  // namespace
+
 Handle create_file(const std::string& path) {
-  return Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "cannot create " + path),
+  const Handle fapl = access_v18(false);
+  return Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), "cannot create " + path),
                 H5Fclose);
+}
+
+bool string_attribute_round_trips(const std::string& value) {
+  const Handle fapl = access_v18(true);
+  try {
+    Handle f(check(H5Fcreate("triax-attribute-probe", H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), "in-memory file"),
+             H5Fclose);
+    write_attribute(f.id(), "probe", value);
+    return read_string_attribute(f.id(), "probe") == value;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
 }
 Handle open_file(const std::string& path) {
   return Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open " + path), H5Fclose);

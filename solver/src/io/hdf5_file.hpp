@@ -34,8 +34,11 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
-Handle create_file(const std::string& path);  // truncates
-Handle open_file(const std::string& path);    // read-only
+Handle create_file(const std::string& path);  // truncates; the 1.8 format (attributes over 64 KiB)
+// Whether a string attribute of this value can be written to a root group as
+// create_file makes it and read back equal (tried in memory).
+bool string_attribute_round_trips(const std::string& value);
+Handle open_file(const std::string& path);  // read-only
 Handle create_group(hid_t parent, const std::string& name);
 Handle open_group(hid_t parent, const std::string& name);
 bool exists(hid_t parent, const std::string& name);

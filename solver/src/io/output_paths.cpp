@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "../core_types.hpp"
 
@@ -32,6 +31,32 @@ std::vector<OutputFile> output_family(const std::string& output, bool with_xdmf)
 
 namespace {
 
+// What a path that exists is, for a message: "a directory", "a FIFO", ...
+const char* kind_of(fs::file_type t) {
+  switch (t) {
+    case fs::file_type::directory:
+      return "a directory";
+    case fs::file_type::symlink:
+      return "a symbolic link";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::socket:
+      return "a socket";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    default:
+      return "not a regular file";
+  }
+}
+
+// The type of `path` itself (a link is not followed); not_found when absent.
+fs::file_type type_at(const std::string& path) {
+  std::error_code ec;
+  return fs::symlink_status(path, ec).type();
+}
+
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec) return true;
@@ -45,6 +70,13 @@ void check_output_paths(const std::string& output, bool with_xdmf,
   if (output.empty()) throw SceneError("-o: the output path is empty");
   std::error_code ec;
   if (fs::is_directory(output, ec)) throw SceneError(output + ": -o names a directory; give a file name");
+  // A run writes regular files only, and replaces nothing else: a device, a
+  // FIFO or a link at any path of its family would be replaced or written
+  // through (as root, -o /dev/null replaced /dev/null).
+  for (const OutputFile& o : output_family(output, with_xdmf))
+    if (const fs::file_type t = type_at(o.path); t != fs::file_type::not_found && t != fs::file_type::regular)
+      throw SceneError(o.path + ": " + o.what + " exists and is " + kind_of(t) +
+                       "; the run writes and replaces regular files only: choose another -o");
   if (with_xdmf && same_file(fs::path(output).replace_extension(".xdmf").string(), output))
     throw SceneError(output +
                      ": the XDMF file of the snapshots goes beside the result with the suffix replaced by "
@@ -58,12 +90,26 @@ void check_output_paths(const std::string& output, bool with_xdmf,
   if (!fs::is_directory(dir, ec)) throw SceneError(output + ": the directory " + dir.string() + " does not exist");
   // Writable? Create and remove a file there (access(2) misjudges ACLs,
   // read-only mounts and root).
-  const fs::path probe = dir / (".triax-write-test-" + std::to_string(::getpid()));
-  {
-    std::ofstream f(probe);
-    if (!f) throw SceneError(output + ": cannot write in the directory " + dir.string());
-  }
+  // mkstemp makes a new file of its own name: nothing there is opened or replaced.
+  std::string probe = (dir / ".triax-write-test-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) throw SceneError(output + ": cannot write in the directory " + dir.string());
+  ::close(fd);
   fs::remove(probe, ec);
+}
+
+void claim_temporary(const std::string& tmp) {
+  const fs::file_type t = type_at(tmp);
+  if (t == fs::file_type::not_found) return;
+  if (t != fs::file_type::regular)
+    throw SceneError(tmp + ": the temporary file's path is " + std::string(kind_of(t)) + "; nothing was written");
+  std::error_code ec;
+  fs::remove(tmp, ec);  // a regular one is a stale file of an interrupted write
+}
+
+void check_replaceable(const std::string& path) {
+  if (const fs::file_type t = type_at(path); t != fs::file_type::not_found && t != fs::file_type::regular)
+    throw SceneError(path + ": is " + std::string(kind_of(t)) + ", not a file this run may replace");
 }
 
 }  // namespace triax

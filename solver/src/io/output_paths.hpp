@@ -21,8 +21,18 @@ std::vector<OutputFile> output_family(const std::string& output, bool with_xdmf)
 // or any file of its family is one of `inputs` (same path after
 // weakly_canonical, or the same file: std::filesystem::equivalent).
 // inputs: (path, what) e.g. {scene, "scene file"}; empty paths are skipped.
+// Also when any file of the family exists and is not a regular file (a
+// directory, FIFO, socket, device or symbolic link): a run creates and
+// replaces regular files only.
 void check_output_paths(const std::string& output, bool with_xdmf,
                         const std::vector<std::pair<std::string, std::string>>& inputs);
+
+// At write time (something may have appeared since the check): a temporary
+// file's path must be absent or a regular file (a stale one is removed), and
+// a file about to be replaced by a rename absent or a regular file; else
+// SceneError.
+void claim_temporary(const std::string& tmp);
+void check_replaceable(const std::string& path);
 
 }  // namespace triax
 

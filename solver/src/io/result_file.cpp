@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "hdf5_file.hpp"
+#include "output_paths.hpp"
 #include "state_validation.hpp"
 #include "version.hpp"
 
@@ -17,11 +18,13 @@ namespace {
 template <class Write>
 void write_atomically(const std::string& path, Write&& write) {
   const std::string tmp = path + ".tmp";
+  claim_temporary(tmp);
   try {
     {
       h5::Handle f = h5::create_file(tmp);
       write(f.id());
     }
+    check_replaceable(path);
     std::filesystem::rename(tmp, path);
   } catch (...) {
     std::error_code ignored;
@@ -202,6 +205,12 @@ std::string specimen_key(const TriaxialScene& s) {
   for (const KeySpec& k : scene_schema())
     if (k.shapes_specimen) out += k.path + "=" + scene_value_text(s, k.path) + "\n";
   return out;
+}
+
+void check_scene_storable(const TriaxialScene& scene) {
+  if (!h5::string_attribute_round_trips(scene.yaml_text))
+    throw SceneError(scene.file + ": the scene's text (" + std::to_string(scene.yaml_text.size()) +
+                     " bytes) cannot be stored whole in the attribute scene_yaml of the result");
 }
 
 void write_result_file(const std::string& path, const TriaxialDriver& test, const RunInfo& info) {

@@ -40,6 +40,11 @@ struct RunInfo {
 
 void write_result_file(const std::string& path, const TriaxialDriver& test, const RunInfo& info);
 
+// Before a run: the scene's text goes whole into the attribute scene_yaml of
+// its result and state files; SceneError naming the file if it would not
+// read back equal (tried in memory, so no run ends without its result).
+void check_scene_storable(const TriaxialScene& scene);
+
 // State files: `kind` is "checkpoint" or "specimen".
 // wall_time_s: the run's wall time so far (all its processes), so that a
 // resumed run reports the time of the whole run.

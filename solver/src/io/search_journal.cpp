@@ -50,11 +50,13 @@ void SearchJournal::record(double mu, double e0, double steps, const TriaxialDri
   if (best) write_state_file(best_file_, trial, "search-best", history_.elapsed_s(), history_.scene_changes);
   done_[mu] = Trial{e0, steps};
   const std::string tmp = journal_file_ + ".tmp";
+  claim_temporary(tmp);
   {
     std::ofstream out(tmp);
     out.precision(17);
     for (const auto& [m, v] : done_) out << m << " " << v.void_ratio << " " << v.steps << "\n";
   }
+  check_replaceable(journal_file_);
   std::filesystem::rename(tmp, journal_file_);
 }
 

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "output_paths.hpp"
+
 namespace triax {
 
 namespace {
@@ -131,6 +133,7 @@ std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialDriver
   const fs::path xdmf = fs::path(h5).replace_extension(".xdmf");
   const std::string file = h5.filename().string();  // relative: the two travel together
   const fs::path tmp = xdmf.string() + ".tmp";
+  claim_temporary(tmp.string());
   {
     std::ofstream o(tmp);
     o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
@@ -146,6 +149,7 @@ std::string write_snapshot_xdmf(const std::string& h5_path, const TriaxialDriver
     o << "  </Grid>\n </Domain>\n</Xdmf>\n";
     if (!o) throw std::runtime_error("cannot write " + tmp.string());
   }
+  check_replaceable(xdmf.string());
   fs::rename(tmp, xdmf);
   return xdmf.string();
 }
