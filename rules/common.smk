@@ -1,6 +1,7 @@
 # Helpers of the workflow: the studies, their cases at each scale, and the
 # specimens that loading runs share.
 import functools
+import os
 import sys
 from pathlib import Path
 
@@ -9,7 +10,7 @@ import yaml
 # This checkout's triaxdem first (make_scene imports it too).
 sys.path.insert(0, str(Path(workflow.basedir) / "python"))
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
-from make_scene import compose as _compose, scene_text, MISSING_FEATURES  # noqa: E402
+from make_scene import compose as _compose, scene_text, only_keys_that_do_not_apply_dropped, MISSING_FEATURES  # noqa: E402
 from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
 from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses duplicate keys)
 
@@ -81,6 +82,18 @@ def stale_scenes(results_root=Path("results")):
 # input alone while the output that needs it exists.)
 if workflow.is_main_process:
     for _stale, _text in stale_scenes():
+        scale_, study_, case_ = _stale.parts[-4:-1]
+        if only_keys_that_do_not_apply_dropped(_stale.read_text(), study_, case_, scale_):
+            # Composed before the keys its mode does not read were left out (the
+            # solver now refuses them): the same run, so the file is rewritten
+            # with its times kept and its run stays.
+            if not _only_plans():
+                _times = _stale.stat()
+                _tmp = _stale.with_suffix(".yaml.tmp")
+                _tmp.write_text(_text)
+                os.utime(_tmp, ns=(_times.st_atime_ns, _times.st_mtime_ns))
+                _tmp.replace(_stale)
+            continue
         _verb = "would be composed again" if _only_plans() else "composed again"
         print(f"{_stale}: stale (its study or scale changed since it was composed): {_verb}; its run is made again",
               file=sys.stderr)

@@ -34,8 +34,8 @@ void to_loading(TriaxialDriver& d) {
 // each step multiplies the gap by exp(-rate dt).
 TEST(LoadingControl, AtAStrainRateTheHeightFollowsTheExponential) {
   const double rate = 12.0;  // 1/s: about tiny.yaml's 0.2 m/s on its 1.56 cm
-  const TriaxialScene scene = parse_scene(
-      scene_text("control: strain_rate, strain_rate_per_s: 12, speed_m_s: 5, target_strain: 0.03"), "rate.yaml");
+  const TriaxialScene scene =
+      parse_scene(scene_text("control: strain_rate, strain_rate_per_s: 12, target_strain: 0.03"), "rate.yaml");
   TriaxialDriver d(scene);
   to_loading(d);
   const double h0 = d.platen_gap(), t0 = d.simulation().time();

@@ -219,7 +219,7 @@ def test_a_specimen_made_before_a_stage0_key_existed_serves_scenes_at_its_defaul
 
 def test_flat_walls_are_read_with_the_linear_law_only(tmp_path):
     text = TINY_SCENE.read_text().replace("rolling_stiffness_coefficient: 0.7", "rolling_stiffness_coefficient: 0")
-    text = text.replace("rolling_limit_coefficient: 0.4", "rolling_limit_coefficient: 0")
+    text = text.replace("  rolling_limit_coefficient: 0.4\n", "")
     text = text.replace("material:\n", "material:\n  contact_law: hertz_mindlin\n")
     r = triax("check", write(tmp_path, text, "hertz_walls.yaml"))
     assert r.returncode == 0, r.stderr

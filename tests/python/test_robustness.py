@@ -313,7 +313,7 @@ def test_a_failed_search_leaves_no_search_files(tmp_path):
     # A target looser than 89 deg of preparation friction gives: an error after the trials.
     text = (
         TINY_SCENE.read_text()
-        .replace("friction_search: false", "friction_search: true")
+        .replace("  friction_angle_deg: 0\n  friction_search: false", "  friction_search: true")
         .replace("void_ratio: 0.53", "void_ratio: 3.0")
     )
     out = tmp_path / "r.h5"
@@ -469,3 +469,195 @@ def test_a_scene_of_one_mib_goes_whole_into_results_and_checkpoints(tmp_path):
     assert r.returncode == 0, r.stderr
     big = write(tmp_path, _scene_of_size(TINY_SCENE.read_text(), MIB + 1), "big.yaml")
     assert "too large for a scene file (at most 1 MiB)" in one_error_line(triax("check", big))
+
+
+# --- issue 35: a key given where it does not apply -----------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, key, mode",
+    [
+        ("material: {poisson_ratio: 0.3}\n", "material.poisson_ratio", "material.contact_law: linear"),
+        ("membranes: {links: false}\n", "membranes.links", "walls.lateral: rigid"),
+        ("membranes: {stiffness_ratio: 0.02}\n", "membranes.stiffness_ratio", "walls.lateral: rigid"),
+        ("loading: {strain_rate_per_s: 0.2}\n", "loading.strain_rate_per_s", "loading.control: platen_speed"),
+        ("loading: {control: strain_rate, speed_m_s: 0.1}\n", "loading.speed_m_s", "loading.control: strain_rate"),
+        ("preparation: {friction_angle_deg: 5}\n", "preparation.friction_angle_deg",
+         "preparation.friction_search: true"),
+        ("preparation: {friction_search: false, search_max_friction_deg: 30}\n",
+         "preparation.search_max_friction_deg", "preparation.friction_search: false"),
+        ("preparation: {friction_search: false, void_ratio_tolerance: 0.01}\n", "preparation.void_ratio_tolerance",
+         "preparation.friction_search: false"),
+        ("material: {rolling_limit_coefficient: 0.4}\n", "material.rolling_limit_coefficient",
+         "material.rolling_stiffness_coefficient: 0"),
+        ("loading: {unload_by_strain: 0.01}\n", "loading.unload_by_strain", "loading.unload_at_strain: 0"),
+    ],
+)  # fmt: skip
+def test_a_key_given_where_it_does_not_apply_is_refused(tmp_path, text, key, mode):
+    p = write(tmp_path, text)
+    for args in (["check", p], ["run", p, "-o", tmp_path / "r.h5", "-q"]):
+        msg = one_error_line(triax(*args))
+        assert f"key '{key}': applies only with " in msg and f"the scene has {mode}" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+
+
+def test_each_key_says_when_it_applies_in_the_schema():
+    import json
+
+    table = triax("schema").stdout
+    assert "| applies when |" in table.splitlines()[0]
+    assert "| `material.poisson_ratio` |" in table and "`material.contact_law: hertz_mindlin`" in table
+    keys = {k["path"]: k for k in json.loads(triax("schema", "--json").stdout)}
+    assert keys["membranes.links"]["applies_when"] == "walls.lateral: membranes"
+    assert keys["seed"]["applies_when"] == ""
+    for path in ("loading.speed_m_s", "loading.strain_rate_per_s", "preparation.friction_angle_deg",
+                 "preparation.search_max_friction_deg", "preparation.void_ratio_tolerance",
+                 "material.rolling_limit_coefficient", "loading.unload_by_strain"):  # fmt: skip
+        assert keys[path]["applies_when"], path
+
+
+def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
+    """Every scene the workflow composes, at every scale, passes `triax check`
+    (the base sets give preparation.friction_angle_deg: 0 to scales that search)."""
+    import sys
+
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    import make_scene
+    from triaxdem.strict_yaml import load
+
+    n = 0
+    for study in sorted((REPO / "studies").glob("*.yaml")):
+        if study.stem == "base_sets":
+            continue
+        for case in load(study.read_text()).get("cases") or {}:
+            for scale in ("smoke", "fast", "paper", "exact"):
+                p = tmp_path / f"{study.stem}-{case}-{scale}.yaml"
+                p.write_text(make_scene.scene_text(study.stem, case, scale))
+                n += 1
+    assert n > 150
+    for p in sorted(tmp_path.iterdir()):
+        r = triax("check", p)
+        assert r.returncode == 0, r.stderr
+
+
+def test_a_scene_composed_before_the_keys_were_dropped_keeps_its_run():
+    import sys
+
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    import yaml
+
+    import make_scene
+
+    now = make_scene.compose("void_ratio", "loose", "fast")
+    assert "friction_angle_deg" not in now["preparation"]  # 60 deg, which the search never read
+    old = make_scene.scene_text("void_ratio", "loose", "fast").replace(
+        "preparation:\n", "preparation:\n  friction_angle_deg: 60\n", 1
+    )
+    assert yaml.safe_load(old)["preparation"]["friction_angle_deg"] == 60
+    assert make_scene.only_keys_that_do_not_apply_dropped(old, "void_ratio", "loose", "fast")
+    other = old.replace("void_ratio: 0.79", "void_ratio: 0.8")
+    assert not make_scene.only_keys_that_do_not_apply_dropped(other, "void_ratio", "loose", "fast")
+    # At smoke the search is off and the 60 deg are read: kept.
+    assert make_scene.compose("void_ratio", "loose", "smoke")["preparation"]["friction_angle_deg"] == 60
+
+
+# --- issue 35: other acceptances -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("radius", ["nan", "inf", "-inf", "1e300", "0", "2e-3x"])
+def test_contact_law_takes_a_finite_radius_in_range_only(tmp_path, radius):
+    r = triax("contact-law", "-o", tmp_path / "f.h5", "--radius", radius)
+    assert r.returncode == 2 and "--radius" in r.stderr, r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("threads", ["0x1", "1e0", "+1", "1.0", " 1", ""])
+def test_threads_are_decimal_digits(tmp_path, threads):
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "-q", "--threads", threads)
+    assert r.returncode == 2 and "--threads" in r.stderr, r.stderr
+    assert "grains, dt" not in r.stderr and list(tmp_path.iterdir()) == []
+    r = triax("openmp", "--threads", threads)
+    assert r.returncode == 2 and "--threads" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["run", TINY_SCENE, "-o", "OUT", "-q", "--specimen", ""],
+        ["check", TINY_SCENE, "--estimate", "--specimen", ""],
+        ["contact-law", "-o", "OUT", "--scene", ""],
+        ["shapes", "-o", ""],
+    ],
+)
+def test_an_empty_path_is_refused_not_taken_as_absent(tmp_path, args):
+    r = triax(*[tmp_path / "r.h5" if a == "OUT" else a for a in args])
+    assert r.returncode == 2 and "the path is empty" in r.stderr, r.stderr
+    assert r.stdout == "" and list(tmp_path.iterdir()) == []
+
+
+def _zero_quaternion(f):
+    q = f["state/orientation"][:]
+    q[7] = 0
+    _replace(f, "state/orientation", q)
+
+
+def _grain_outside(f):
+    p = f["state/position"][:]
+    p[3, 0] = f["state/walls"][1, 0] + 0.05  # 5 cm beyond the x max wall
+    _replace(f, "state/position", p)
+
+
+def _radii_doubled(f):
+    _replace(f, "state/radius", 2 * f["state/radius"][:])
+
+
+@pytest.mark.parametrize(
+    "alter, words",
+    [
+        (_zero_quaternion, "/state/orientation: row 7 (sphere 7): the quaternion is zero and cannot be normalised"),
+        (_grain_outside, "sphere 3 at ("),
+        (_radii_doubled, "beyond numerics.max_overlap_fraction"),
+    ],
+)
+def test_a_specimen_whose_bodies_cannot_be_is_refused_naming_the_body(tmp_path, specimen, alter, words):
+    bad = tmp_path / "bad.h5"
+    shutil.copy(specimen, bad)
+    with h5py.File(bad, "r+") as f:
+        alter(f)
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "--specimen", bad, "-q")
+    msg = one_error_line(r)  # exit 2: the file, not the time step
+    assert f"{bad}: " in msg and words in msg, msg
+    if alter is _grain_outside:
+        assert "is outside the walls: its centre is 0.05" in msg and "beyond the x max wall" in msg, msg
+    assert "time step" not in msg, msg
+
+
+def test_sighup_checkpoints_as_sigterm_and_the_run_resumes_bit_for_bit(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+    from triaxdem import results
+
+    text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
+    p = write(tmp_path, text)
+    whole = tmp_path / "whole.h5"
+    assert triax("run", p, "-o", whole, "--threads", "1", "-q").returncode == 0
+    out = tmp_path / "resumed.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(p), "-o", str(out), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGHUP)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 129, err  # 128 + SIGHUP, after the checkpoint
+    assert "checkpoint written" in err and (tmp_path / "resumed.h5.checkpoint").exists()
+    r = triax("run", p, "-o", out, "--threads", "1")
+    assert r.returncode == 0 and "resuming from" in r.stderr, r.stderr
+    a, b = results.load_series(whole), results.load_series(out)
+    assert a.keys() == b.keys()
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)

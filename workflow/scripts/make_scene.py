@@ -9,6 +9,7 @@ from pathlib import Path
 
 import yaml
 
+from triaxdem.specimen_key import resolved_value, schema
 from triaxdem.strict_yaml import load as load_yaml  # refuses duplicate keys
 
 REPO = Path(__file__).resolve().parents[2]
@@ -106,7 +107,49 @@ def compose(study_name: str, case: str, scale_name: str) -> dict:
     scene = deep_merge(scene, scale.get("scene") or {})
     strains = scene["output"].get("snapshot_strains", [])
     scene["output"]["snapshot_strains"] = [e for e in strains if e <= load["target_strain"] + 1e-12]
-    return scene
+    return drop_keys_that_do_not_apply(scene)
+
+
+def applies(scene: dict, when: str) -> bool:
+    """Whether a key whose schema `applies_when` is `when` ("" always; "key: word"
+    or "key > 0", the solver's forms) is read in this scene."""
+    if not when:
+        return True
+    if " > " in when:
+        path, _, bound = when.partition(" > ")
+        return resolved_value(scene, path) > float(bound)
+    path, _, word = when.partition(": ")
+    value = resolved_value(scene, path)
+    return value is (word == "true") if isinstance(value, bool) else str(value) == word
+
+
+def drop_keys_that_do_not_apply(scene: dict) -> dict:
+    """The composed scene without the keys its mode does not read (the solver
+    refuses them, solver/README.md: "applies when"): the base sets and studies
+    give keys for every scale, and a scale's mode may not read them (the
+    common preparation.friction_angle_deg: 0 with the search on, void_ratio/loose's
+    60 deg at a scale that searches, shape_mixture/C's search bracket at one that
+    does not). The solver never read them: no run's physics changes."""
+    out = copy.deepcopy(scene)
+    for path, key in schema().items():
+        if applies(scene, key.get("applies_when", "")):
+            continue
+        *sections, name = path.split(".")
+        node = out
+        for part in sections:
+            node = node.get(part) if isinstance(node, dict) else None
+        if isinstance(node, dict):
+            node.pop(name, None)
+    return {k: v for k, v in out.items() if v != {}}  # no section left empty
+
+
+def only_keys_that_do_not_apply_dropped(old_text: str, study: str, case: str, scale: str) -> bool:
+    """Whether a scene file composed before drop_keys_that_do_not_apply differs
+    from today's only by keys its mode never read (the same run, bit for bit)."""
+    import yaml
+
+    old = drop_keys_that_do_not_apply(load_yaml(old_text) or {})
+    return yaml.safe_dump(old, sort_keys=False) == yaml.safe_dump(compose(study, case, scale), sort_keys=False)
 
 
 def scene_text(study: str, case: str, scale: str) -> str:

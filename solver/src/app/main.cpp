@@ -6,7 +6,7 @@
 //   triax shapes          cluster shape indexes (a, c1, c2) as CSV
 //   triax contact-law -o F.h5 [--scene S.yaml]   one contact along fig. 1's paths
 // Exit status: 0 done, 2 bad input (scene, files), 3 the simulation failed
-// (unstable, unreachable target), 130/143 interrupted (a checkpoint is kept).
+// (unstable, unreachable target), 129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM (a checkpoint is kept).
 #include <gsl/gsl_errno.h>
 #include <omp.h>
 #include <unistd.h>
@@ -31,6 +31,7 @@
 #include "io/scene.hpp"
 #include "io/scene_changes.hpp"
 #include "io/search_journal.hpp"
+#include "io/state_validation.hpp"
 #include "io/xdmf.hpp"
 #include "measurements/energy_health.hpp"
 #include "preparation/friction_search.hpp"
@@ -148,6 +149,42 @@ class Progress {
   TestStage last_stage_ = TestStage::done;
 };
 
+// A count given in decimal digits only: CLI11 alone reads 0x1 as 1 and 1e0 as 1.
+const CLI::Validator kDecimal(
+    [](std::string& v) {
+      const bool digits =
+          !v.empty() && v.size() <= 9 && std::all_of(v.begin(), v.end(), [](char c) { return c >= '0' && c <= '9'; });
+      return digits ? std::string() : "'" + v.substr(0, 40) + "' is not a whole number in decimal digits";
+    },
+    "DECIMAL");
+
+// A real number that is finite and in [lo, hi] (CLI::Range lets NaN through).
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& v) {
+        double x = 0;
+        std::size_t used = 0;
+        try {
+          x = std::stod(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || v.empty()) return "'" + v.substr(0, 40) + "' is not a number";
+        if (!std::isfinite(x)) return "'" + v.substr(0, 40) + "' is not finite";
+        if (x < lo || x > hi) {
+          std::ostringstream o;
+          o << "'" << v.substr(0, 40) << "' is outside [" << lo << ", " << hi << "]";
+          return o.str();
+        }
+        return std::string();
+      },
+      "FINITE");
+}
+
+// An option given with an empty value: refused, not taken as absent.
+const CLI::Validator kNonEmpty([](std::string& v) { return v.empty() ? std::string("the path is empty") : ""; },
+                               "PATH");
+
 struct RunOptions {
   std::string scene, output, specimen;
   int threads = -1;  // --threads; -1: not given
@@ -193,6 +230,7 @@ TriaxialDriver start_driver(const RunOptions& o, const TriaxialScene& scene, Pro
   const std::string checkpoint = o.output + ".checkpoint";
   if (!o.resume.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
+    check_state_geometry(checkpoint, st.simulation, scene.max_overlap_fraction);
     const std::string now = check_resumable(checkpoint, st.scene_yaml, scene.yaml_text, o.resume.resume_changed,
                                             static_cast<long long>(st.simulation.step));
     history.scene_changes = join_changes(st.scene_changes, now);
@@ -207,6 +245,7 @@ TriaxialDriver start_driver(const RunOptions& o, const TriaxialScene& scene, Pro
   if (!o.specimen.empty()) {
     LoadedState st = read_state_file(o.specimen);
     check_specimen(o.specimen, st, scene);
+    check_state_geometry(o.specimen, st.simulation, scene.max_overlap_fraction);
     TriaxialDriver driver(scene);
     driver.restore_prepared(st.simulation, st.driver);
     return driver;
@@ -337,6 +376,7 @@ void print_estimate(const TriaxialScene& scene, const std::string& specimen) {
 int run(const RunOptions& o, const std::string& command) {
   const TriaxialScene scene = load_scene(o.scene);
   check_scene_storable(scene);
+  if (!o.specimen.empty()) check_path_length(o.specimen, "--specimen: the path");
   check_output_paths(o.output, !o.prepare_only, {{o.scene, "scene file"}, {o.specimen, "specimen"}});
   // --threads, else the scene's threads, else the cores this process may use (app/thread_count.hpp).
   const ThreadChoice threads =
@@ -346,6 +386,7 @@ int run(const RunOptions& o, const std::string& command) {
   RunHistory history;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);  // a closed terminal or ssh session: checkpoint, as on SIGTERM
   TriaxialDriver driver = start_driver(o, scene, progress, history);
   if (o.prepare_only) driver.stop_after_preparation();
   if (!o.resume.quiet)
@@ -389,6 +430,7 @@ int main(int argc, char** argv) {
                     "OpenMP threads, 0..1024 (wins over the scene's threads key); 0: the cores this process may use "
                     "(OMP_NUM_THREADS if set, else the smallest of the affinity mask, the cgroup CPU quota and "
                     "SLURM_CPUS_PER_TASK)")
+        ->check(kDecimal)
         ->check(CLI::Range(0, 1024));
     cmd->add_flag("--no-resume", o.resume.no_resume, "ignore an existing checkpoint or search journal");
     cmd->add_flag("--resume-changed", o.resume.resume_changed,
@@ -398,7 +440,8 @@ int main(int argc, char** argv) {
   };
   auto* run_cmd = app.add_subcommand("run", "run a scene and write its result file");
   add_run_options(run_cmd, "result file (HDF5)");
-  run_cmd->add_option("--specimen", o.specimen, "start from a prepared specimen (from `triax prepare`)");
+  run_cmd->add_option("--specimen", o.specimen, "start from a prepared specimen (from `triax prepare`)")
+      ->check(kNonEmpty);
   add_run_options(app.add_subcommand("prepare", "generate and prepare a specimen, write its state file"),
                   "specimen state file (HDF5)");
   auto* check_cmd = app.add_subcommand("check", "validate a scene file, write nothing");
@@ -412,12 +455,14 @@ int main(int argc, char** argv) {
   check_cmd
       ->add_option("--specimen", check_specimen_file,
                    "with --estimate: from this prepared specimen (its grains and platen gap)")
+      ->check(kNonEmpty)
       ->needs("--estimate");
   auto* schema_cmd = app.add_subcommand("schema", "print the scene keys as a Markdown table");
   auto* openmp_cmd = app.add_subcommand(
       "openmp", "print the OpenMP runtime's settings (wait policy, threads) and the thread count a run would use");
   int openmp_threads = -1;
   openmp_cmd->add_option("--threads", openmp_threads, "as for run: the count to resolve, 0..1024")
+      ->check(kDecimal)
       ->check(CLI::Range(0, 1024));
   bool schema_json = false;
   schema_cmd->add_flag("--json", schema_json,
@@ -426,14 +471,15 @@ int main(int argc, char** argv) {
   auto* shapes_cmd =
       app.add_subcommand("shapes", "print the computed shape indexes of the cluster library as CSV (shape,a,c1,c2)");
   std::string shapes_out;
-  shapes_cmd->add_option("-o,--output", shapes_out,
-                         "also write each shape's member spheres and indexes to this HDF5 file");
+  shapes_cmd
+      ->add_option("-o,--output", shapes_out, "also write each shape's member spheres and indexes to this HDF5 file")
+      ->check(kNonEmpty);
   auto* law_cmd = app.add_subcommand("contact-law", "drive one contact through the contact law (figure 1), write HDF5");
   std::string law_out, law_scene;
   double law_radius = 0.0025;
   law_cmd->add_option("-o,--output", law_out, "output file (HDF5)")->required();
-  law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)");
-  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m, in [1e-6, 1]")->check(CLI::Range(1e-6, 1.0));
+  law_cmd->add_option("--scene", law_scene, "take the material from this scene (default: set SM)")->check(kNonEmpty);
+  law_cmd->add_option("--radius", law_radius, "radius of both spheres, m, in [1e-6, 1]")->check(finite_in(1e-6, 1.0));
   // Name an unknown subcommand (CLI11 alone says only that one is required).
   std::string known;
   bool is_known = false;

@@ -1,7 +1,9 @@
 #include "output_paths.hpp"
 
+#include <limits.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "../core_types.hpp"
@@ -65,9 +67,20 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void check_path_length(const std::string& path, const std::string& what) {
+  std::size_t longest = 0;
+  for (const auto& part : fs::path(path)) longest = std::max(longest, part.string().size());
+  if (path.size() < PATH_MAX && longest <= NAME_MAX) return;
+  throw SceneError(what + " '" + path.substr(0, 40) + "...' is " + std::to_string(path.size()) +
+                   " characters long, with a name of " + std::to_string(longest) + " (at most " +
+                   std::to_string(PATH_MAX - 1) + " and " + std::to_string(NAME_MAX) + ")");
+}
+
 void check_output_paths(const std::string& output, bool with_xdmf,
                         const std::vector<std::pair<std::string, std::string>>& inputs) {
   if (output.empty()) throw SceneError("-o: the output path is empty");
+  // The longest side path (.search-trial.tmp) must fit too.
+  check_path_length(output + ".search-trial.tmp", "-o: the output path (with .search-trial.tmp)");
   std::error_code ec;
   if (fs::is_directory(output, ec)) throw SceneError(output + ": -o names a directory; give a file name");
   // A run writes regular files only, and replaces nothing else: a device, a

@@ -21,6 +21,11 @@ std::vector<OutputFile> output_family(const std::string& output, bool with_xdmf)
 // or any file of its family is one of `inputs` (same path after
 // weakly_canonical, or the same file: std::filesystem::equivalent).
 // inputs: (path, what) e.g. {scene, "scene file"}; empty paths are skipped.
+// SceneError in one short line when `path` is longer than PATH_MAX - 1 or
+// has a name longer than NAME_MAX (the system would refuse it, and a message
+// would quote it whole). what: e.g. "-o: the output path".
+void check_path_length(const std::string& path, const std::string& what);
+
 // Also when any file of the family exists and is not a regular file (a
 // directory, FIFO, socket, device or symbolic link): a run creates and
 // replaces regular files only.

@@ -16,6 +16,7 @@
 
 #include "../core_types.hpp"
 #include "../measurements/energy_health.hpp"
+#include "output_paths.hpp"
 #include "scene_limits.hpp"
 
 namespace triax {
@@ -35,8 +36,60 @@ KeySpec real(std::string path, std::string unit, std::string def, double lo, dou
 }
 }  // namespace
 
+namespace {
+// A key (or a section, "membranes.") read only in one mode of the scene: a
+// key given where it does not apply is refused (it would be ignored without a
+// word). `mode` is the key that chooses; `holds` tells from the resolved scene.
+struct KeyCondition {
+  const char* keys;
+  const char* mode;
+  const char* when;
+  bool (*holds)(const TriaxialScene&);
+};
+const std::vector<KeyCondition>& key_conditions() {
+  using S = TriaxialScene;
+  static const std::vector<KeyCondition> table = {
+      {"material.poisson_ratio", "material.contact_law", "material.contact_law: hertz_mindlin",
+       [](const S& s) { return s.material.contact_law == ContactLawKind::hertz_mindlin; }},
+      {"material.rolling_limit_coefficient", "material.rolling_stiffness_coefficient",
+       "material.rolling_stiffness_coefficient > 0", [](const S& s) { return s.material.has_rolling_resistance(); }},
+      {"material.twisting_stiffness_coefficient", "material.twisting", "material.twisting: separate",
+       [](const S& s) { return s.material.twisting == Twisting::separate; }},
+      {"material.twisting_limit_coefficient", "material.twisting", "material.twisting: separate",
+       [](const S& s) { return s.material.twisting == Twisting::separate; }},
+      {"walls.contact_stiffness", "material.contact_law", "material.contact_law: linear",
+       [](const S& s) { return s.material.contact_law == ContactLawKind::linear; }},
+      {"membranes.", "walls.lateral", "walls.lateral: membranes",
+       [](const S& s) { return s.lateral_boundary == "membranes"; }},
+      {"loading.speed_m_s", "loading.control", "loading.control: platen_speed",
+       [](const S& s) { return s.loading_control == "platen_speed"; }},
+      {"loading.strain_rate_per_s", "loading.control", "loading.control: strain_rate",
+       [](const S& s) { return s.loading_control == "strain_rate"; }},
+      {"preparation.friction_angle_deg", "preparation.friction_search", "preparation.friction_search: false",
+       [](const S& s) { return !s.preparation_friction_search; }},
+      {"preparation.search_max_friction_deg", "preparation.friction_search", "preparation.friction_search: true",
+       [](const S& s) { return s.preparation_friction_search; }},
+      {"preparation.void_ratio_tolerance", "preparation.friction_search", "preparation.friction_search: true",
+       [](const S& s) { return s.preparation_friction_search; }},
+      {"loading.unload_by_strain", "loading.unload_at_strain", "loading.unload_at_strain > 0",
+       [](const S& s) { return s.unload_at_strain > 0; }},
+  };
+  return table;
+}
+bool condition_covers(const KeyCondition& c, const std::string& path) {
+  const std::string keys = c.keys;
+  return keys.back() == '.' ? path.rfind(keys, 0) == 0 : path == keys;
+}
+std::vector<KeySpec> with_conditions(std::vector<KeySpec> schema) {
+  for (KeySpec& k : schema)
+    for (const KeyCondition& c : key_conditions())
+      if (condition_covers(c, k.path)) k.applies_when = c.when;
+  return schema;
+}
+}  // namespace
+
 const std::vector<KeySpec>& scene_schema() {
-  static const std::vector<KeySpec> schema = {
+  static const std::vector<KeySpec> schema = with_conditions({
       shaping(KeySpec{"seed",
                       KeyType::integer,
                       "1",
@@ -283,7 +336,7 @@ const std::vector<KeySpec>& scene_schema() {
        {}},
       real("output.checkpoint_interval_s", "s", "300", 0, 1e6,
            "wall-clock time between checkpoints (resume after a kill); 0 = none"),
-  };
+  });
   return schema;
 }
 
@@ -308,7 +361,7 @@ const char* key_type_name(KeyType t) {
 
 std::string scene_schema_markdown() {
   std::ostringstream o;
-  o << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  o << "| key | type | unit | default | range | applies when | meaning |\n|---|---|---|---|---|---|---|\n";
   for (const auto& k : scene_schema()) {
     const char* type = k.type == KeyType::real_list ? "list of reals" : key_type_name(k.type);
     std::string range;
@@ -321,7 +374,7 @@ std::string scene_schema_markdown() {
       for (const auto& c : k.choices) range += (range.empty() ? "" : ", ") + c;
     }
     o << "| `" << k.path << "` | " << type << " | " << k.unit << " | `" << k.default_value << "` | " << range << " | "
-      << k.meaning << " |\n";
+      << (k.applies_when.empty() ? "always" : "`" + k.applies_when + "`") << " | " << k.meaning << " |\n";
   }
   return o.str();
 }
@@ -608,6 +661,53 @@ struct DocumentStarts : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// How deep the text nests (indentation levels, "- " entries, open brackets
+// outside quotes and comments), and the line where it is deepest first
+// exceeds `limit` (0 if never). A scene nests 3 deep (section, key, list);
+// yaml-cpp refuses 500 levels as 'bad file', which names nothing.
+constexpr int kMaxNesting = 64;
+int line_nesting_beyond(const std::string& text, int limit) {
+  std::vector<std::size_t> indents;
+  int flow = 0, line = 1;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t indent = 0;
+    while (i + indent < text.size() && text[i + indent] == ' ') ++indent;
+    i += indent;
+    int block = 0;
+    if (flow == 0 && i < text.size() && text[i] != '\n' && text[i] != '#') {
+      while (!indents.empty() && indents.back() >= indent) indents.pop_back();
+      indents.push_back(indent);
+      block = static_cast<int>(indents.size());
+      while (i + 1 < text.size() && text[i] == '-' && text[i + 1] == ' ') {  // "- - x": one level each
+        ++block;
+        i += 2;
+        while (i < text.size() && text[i] == ' ') ++i;
+      }
+    }
+    char quote = 0;
+    for (; i < text.size() && text[i] != '\n'; ++i) {
+      const char c = text[i];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '\'' || c == '"') {
+        quote = c;
+      } else if (c == '#') {
+        while (i < text.size() && text[i] != '\n') ++i;
+        break;
+      } else if (c == '[' || c == '{') {
+        if (block + ++flow > limit) return line;
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+    }
+    if (block + flow > limit) return line;
+    ++i;
+    ++line;
+  }
+  return 0;
+}
+
 // The one YAML document of a scene: an empty file (or one of comments only)
 // and a second document are refused; `{}` is a scene of all defaults.
 // The documents are counted by the event parser first, two at most: yaml-cpp
@@ -616,6 +716,9 @@ struct DocumentStarts : YAML::EventHandler {
 // document that starts where the previous one did is malformed.
 YAML::Node load_document(const std::string& text, const std::string& file) {
   const auto where = [&](const YAML::Mark& m) { return file + ":" + std::to_string(m.line + 1); };
+  if (const int line = line_nesting_beyond(text, kMaxNesting); line > 0)
+    throw SceneError(file + ":" + std::to_string(line) + ": the YAML nests deeper than " + std::to_string(kMaxNesting) +
+                     " levels (a scene nests 3: section, key, list)");
   DocumentStarts docs;
   YAML::Node root;
   try {
@@ -710,6 +813,17 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
       s.wall_contact_stiffness == "flat" ? WallContactStiffness::flat : WallContactStiffness::virtual_sphere;
   if (r.has("walls.contact_stiffness") && s.material.contact_law != ContactLawKind::linear)
     r.fail("walls.contact_stiffness", "is read with material.contact_law: linear only (hertz_mindlin's wall is flat)");
+  // Every other key given where it does not apply (key_conditions()).
+  for (const KeyCondition& c : key_conditions()) {
+    if (c.holds(s)) continue;
+    for (const KeySpec& k : scene_schema())
+      if (condition_covers(c, k.path) && r.has(k.path)) {
+        std::string mode = scene_value_text(s, c.mode);
+        if (key_spec(c.mode).type == KeyType::boolean) mode = mode == "1" ? "true" : "false";
+        r.fail(k.path, std::string("applies only with ") + c.when + "; the scene has " + c.mode + ": " + mode +
+                           " (remove the key)");
+      }
+  }
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
     r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");
@@ -796,13 +910,15 @@ std::string scene_schema_json() {
       << ", \"default\": " << json_string(k.default_value) << ", \"min\": " << json_number(k.min)
       << ", \"max\": " << json_number(k.max) << ", \"min_exclusive\": " << (k.min_exclusive ? "true" : "false")
       << ", \"choices\": [" << choices << "], \"shapes_specimen\": " << (k.shapes_specimen ? "true" : "false")
-      << ", \"meaning\": " << json_string(k.meaning) << "}" << (i + 1 < schema.size() ? "," : "") << "\n";
+      << ", \"applies_when\": " << json_string(k.applies_when) << ", \"meaning\": " << json_string(k.meaning) << "}"
+      << (i + 1 < schema.size() ? "," : "") << "\n";
   }
   o << "]\n";
   return o.str();
 }
 
 TriaxialScene load_scene(const std::string& path) {
+  check_path_length(path, "the scene path");
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(status)) throw SceneError(path + ": is a directory, not a scene file");

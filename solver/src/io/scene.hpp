@@ -22,6 +22,9 @@ struct KeySpec {
   std::vector<std::string> choices;  // for text keys
   bool min_exclusive = false;
   bool shapes_specimen = false;  // shapes stage 0: part of specimen_key() (io/result_file.hpp)
+  // When the key is read at all ("" always): from key_conditions() in
+  // scene.cpp, the table parse_scene refuses a key by when it does not apply.
+  std::string applies_when;
 };
 
 // The one source of the scene keys, their ranges and their defaults (a

@@ -26,4 +26,14 @@ namespace triax {
 //    of the state; series columns of one length; snapshots consistent.
 void validate_state_file(const std::string& path);
 
+struct SimulationState;
+
+// The geometry of a state read from `path`, against the scene that will
+// continue it: no sphere's centre beyond a (not retired) wall, and no
+// overlap of two spheres of different grains, or of a sphere and a wall,
+// beyond max_overlap_fraction of the smaller radius (the rule the first step
+// would stop on, blaming the time step). SceneError naming the file and the
+// body, exit 2: the fault is the file (a grain moved or radii changed by hand).
+void check_state_geometry(const std::string& path, const SimulationState& state, double max_overlap_fraction);
+
 }  // namespace triax
