@@ -661,3 +661,27 @@ def test_sighup_checkpoints_as_sigterm_and_the_run_resumes_bit_for_bit(tmp_path)
     assert a.keys() == b.keys()
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+@pytest.mark.parametrize(
+    "text, line",
+    [
+        ("seed: " + "[" * 100000 + "]" * 100000 + "\n", 1),
+        ("seed: 1\nmaterial: " + "[" * 70 + "]" * 70 + "\n", 2),
+        ("".join(" " * i + f"k{i}:\n" for i in range(80)), 65),
+        ("a:\n" + "".join(" " * i + "-\n" for i in range(1, 80)), 65),
+    ],
+)
+def test_deep_nesting_is_refused_in_one_short_line(tmp_path, text, line):
+    msg = one_error_line(triax("check", write(tmp_path, text)))
+    assert f"scene.yaml:{line}: the YAML nests deeper than 64 levels" in msg and len(msg) < 300, msg
+
+
+def test_an_over_long_output_path_is_refused_in_one_short_line(tmp_path):
+    long_name = tmp_path / ("x" * 5000 + ".h5")
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", long_name, "-q"))
+    assert "characters long" in msg and len(msg) < 300, msg
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", tmp_path / ("y" * 250 + ".h5"), "-q"))  # .search-trial.tmp
+    assert "-o: the output path (with .search-trial.tmp)" in msg and len(msg) < 300, msg
+    msg = one_error_line(triax("check", tmp_path / ("z" * 300 + ".yaml")))
+    assert "the scene path" in msg and len(msg) < 300, msg

@@ -140,7 +140,7 @@ def drop_keys_that_do_not_apply(scene: dict) -> dict:
             node = node.get(part) if isinstance(node, dict) else None
         if isinstance(node, dict):
             node.pop(name, None)
-    return {k: v for k, v in out.items() if v != {}}  # no section left empty
+    return out  # a section left empty stays ({}), as callers index it
 
 
 def only_keys_that_do_not_apply_dropped(old_text: str, study: str, case: str, scale: str) -> bool:
