@@ -264,3 +264,22 @@ def test_the_record_of_a_scale_run_in_part_takes_the_page_of_the_runs_so_far(flo
         rec / "report.md"
     ).read_text()
     assert list((rec / "tables").glob("table1_*.png"))
+
+
+def test_a_scene_composed_with_a_key_its_mode_does_not_read_keeps_its_run(flow, tmp_path):
+    """A scene file written before make_scene left out the keys a scene's mode
+    does not read (the solver now refuses them): the same run, so it is
+    rewritten without them, its times kept, and its run stays."""
+    wf = tmp_path / "old_scene"
+    shutil.copytree(flow, wf, symlinks=True)
+    scene, result = wf / CASE / "scene.yaml", wf / CASE / "result.h5"
+    now, result_time = scene.read_text(), result.stat().st_mtime_ns
+    assert "friction_search: false" in now and "search_max_friction_deg" not in now
+    old = now.replace("  friction_search: false\n", "  friction_search: false\n  search_max_friction_deg: 10\n")
+    keep_mtime_and(scene, lambda p: p.write_text(old))
+    times = scene.stat().st_mtime_ns
+    r = snakemake(wf, f"{CASE}/result.h5")
+    assert r.returncode == 0 and "stale" not in r.stderr, r.stderr[-2000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, r.stderr[-2000:]
+    assert scene.read_text() == now and scene.stat().st_mtime_ns == times
+    assert result.stat().st_mtime_ns == result_time
