@@ -685,3 +685,17 @@ def test_an_over_long_output_path_is_refused_in_one_short_line(tmp_path):
     assert "-o: the output path (with .search-trial.tmp)" in msg and len(msg) < 300, msg
     msg = one_error_line(triax("check", tmp_path / ("z" * 300 + ".yaml")))
     assert "the scene path" in msg and len(msg) < 300, msg
+
+
+def test_an_inertial_number_above_the_quasi_static_bound_is_warned_before_the_run_and_named(tmp_path):
+    # Masses x 1e8: I = 19 at the start; it failed as "the time step is too large", no word on I.
+    heavy = "  target_strain: 0.03\n  density_scaling: 1.0e8\n"
+    text = TINY_SCENE.read_text().replace("  target_strain: 0.03\n", heavy)
+    r = triax("run", write(tmp_path, text), "-o", tmp_path / "r.h5", "-q", "--threads", "1")
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    assert lines[0].startswith("triax: warning: inertial number 19 is above 1e-02, the quasi-static bound"), r.stderr
+    if r.returncode != 0:
+        assert r.returncode == 3 and "the loading is not quasi-static: inertial number" in lines[-1], r.stderr
+        assert "time step is too large" not in r.stderr, r.stderr
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "slow.h5", "-q", "--threads", "1")
+    assert r.returncode == 0 and "warning" not in r.stderr, r.stderr

@@ -393,6 +393,11 @@ int run(const RunOptions& o, const std::string& command) {
     std::fprintf(stderr, "triax: %zu grains, dt = %.3g s, %d threads (%s), inertial number %.2g\n",
                  driver.simulation().grain_count(), driver.simulation().time_step(), omp_get_max_threads(),
                  threads.source.c_str(), driver.inertial_number());
+  if (driver.inertial_number() > kQuasiStaticInertialNumber)
+    std::fprintf(stderr,
+                 "triax: warning: inertial number %.2g is above %.0e, the quasi-static bound: the loading will be "
+                 "dynamic (lower loading.speed_m_s, loading.strain_rate_per_s or loading.density_scaling)\n",
+                 driver.inertial_number(), kQuasiStaticInertialNumber);
   if (const int status = advance_to_end(driver, o, progress, history); status != 0) return status;
   progress.update(driver, true);
   progress.finish();

@@ -20,10 +20,18 @@ void check_energy_health(const EnergySnapshot& e, const EnergyLedger& l, const E
   const double scale = std::max(std::abs(l.boundary_work), state + l.plastic() + l.damping);
   if (!(scale > 0)) return;  // nothing has happened yet (the grid at rest)
   auto fail = [&](const char* what, double value) {
+    char fast[400];
+    std::snprintf(fast, sizeof fast,
+                  "the loading is not quasi-static: inertial number %.2g is above %g (lower loading.speed_m_s, "
+                  "loading.strain_rate_per_s or loading.density_scaling)",
+                  at.inertial_number, kQuasiStaticInertialNumber);
     char b[1024];
-    std::snprintf(b, sizeof b, "unstable at step %lld (row %zu of /series): %s (%.3g of the energy scale %.3g J); %s",
-                  static_cast<long long>(at.step), at.row, what, value, scale,
-                  overlap_cause(at.contact_modulus_Pa, at.confining_pressure_Pa, at.max_overlap_fraction).c_str());
+    std::snprintf(
+        b, sizeof b, "unstable at step %lld (row %zu of /series): %s (%.3g of the energy scale %.3g J); %s",
+        static_cast<long long>(at.step), at.row, what, value, scale,
+        at.inertial_number > kQuasiStaticInertialNumber
+            ? fast
+            : overlap_cause(at.contact_modulus_Pa, at.confining_pressure_Pa, at.max_overlap_fraction).c_str());
     throw SimulationError(b);
   };
   if (e.kinetic_trans < -kNegativeKineticTolerance * scale)

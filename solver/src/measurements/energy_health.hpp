@@ -30,7 +30,14 @@ struct EnergyRow {
   bool ledger_closes = true;  // numerics.energy: dissipation tracked, so the ledger must close
   // To tell a physical cause from a numerical one (overlap_cause).
   double contact_modulus_Pa = 0, confining_pressure_Pa = 0, max_overlap_fraction = 0.5;
+  double inertial_number = 0;  // of the loading (0 before it): above the bound, the cause is the loading's speed
 };
+
+// Above it a loading is a flow, not a quasi-static test (GDR MiDi 2004:
+// dense flows from about 1e-3; the scales run at most 3.6e-3, the
+// convergence study goes up to 0.5 on purpose): warned before the run, and
+// named as the cause when such a loading fails its energy check.
+inline constexpr double kQuasiStaticInertialNumber = 1e-2;
 
 // Throws SimulationError naming the row, the step and the cause (with the
 // keys to change: overlap_cause) when a kinetic energy is negative beyond

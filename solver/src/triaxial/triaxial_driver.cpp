@@ -413,7 +413,8 @@ void TriaxialDriver::record_row() {
   // A blow-up shows in the energies before it shows in the overlaps.
   check_energy_health(in.e, in.l,
                       {series_.rows(), sim_.step_count(), scene_.track_energy, scene_.material.contact_modulus_Pa,
-                       scene_.confining_pressure_Pa, scene_.max_overlap_fraction});
+                       scene_.confining_pressure_Pa, scene_.max_overlap_fraction,
+                       stage_ == TestStage::loading ? inertial_number() : 0.0});
   SeriesRecorder::Row row = series_.row();
   for (const SeriesColumn& c : series_columns()) row(c.value(in));
 }
