@@ -699,3 +699,25 @@ def test_an_inertial_number_above_the_quasi_static_bound_is_warned_before_the_ru
         assert "time step is too large" not in r.stderr, r.stderr
     r = triax("run", TINY_SCENE, "-o", tmp_path / "slow.h5", "-q", "--threads", "1")
     assert r.returncode == 0 and "warning" not in r.stderr, r.stderr
+
+
+def test_a_checkpoint_with_a_grain_outside_its_walls_is_refused_naming_it(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+
+    p = write(tmp_path, TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n")
+    out = tmp_path / "r.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(p), "-o", str(out), "--threads", "1", "-q"], stderr=subprocess.PIPE, env=triax_env()
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    proc.communicate(timeout=120)
+    assert proc.returncode == 143
+    checkpoint = tmp_path / "r.h5.checkpoint"
+    with h5py.File(checkpoint, "r+") as f:
+        _grain_outside(f)
+    msg = one_error_line(triax("run", p, "-o", out, "-q"))
+    assert f"{checkpoint}: sphere 3 at (" in msg and "is outside the walls" in msg, msg

@@ -230,7 +230,7 @@ TriaxialDriver start_driver(const RunOptions& o, const TriaxialScene& scene, Pro
   const std::string checkpoint = o.output + ".checkpoint";
   if (!o.resume.no_resume && std::filesystem::exists(checkpoint)) {
     LoadedState st = read_state_file(checkpoint);
-    check_state_geometry(checkpoint, st.simulation, scene.max_overlap_fraction);
+    check_state_geometry(checkpoint, st.simulation, scene.max_overlap_fraction, false);
     const std::string now = check_resumable(checkpoint, st.scene_yaml, scene.yaml_text, o.resume.resume_changed,
                                             static_cast<long long>(st.simulation.step));
     history.scene_changes = join_changes(st.scene_changes, now);

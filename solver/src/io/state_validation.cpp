@@ -347,7 +347,8 @@ std::string where(const Vec3& p) {
 }
 }  // namespace
 
-void check_state_geometry(const std::string& path, const SimulationState& st, double max_overlap_fraction) {
+void check_state_geometry(const std::string& path, const SimulationState& st, double max_overlap_fraction,
+                          bool with_overlaps) {
   const std::size_t n = st.radius.size();
   const auto grain = [&](std::size_t i) {
     return st.owner.empty() || st.owner[i] < 0
@@ -365,12 +366,12 @@ void check_state_geometry(const std::string& path, const SimulationState& st, do
         throw SceneError(path + ": " + grain(i) + " at " + where(st.position[i]) +
                          " is outside the walls: its centre is " + std::to_string(-inside) + " m beyond the " +
                          kWallName[w] + " wall");
-      if (st.radius[i] - inside > max_overlap_fraction * st.radius[i])
+      if (with_overlaps && st.radius[i] - inside > max_overlap_fraction * st.radius[i])
         throw SceneError(path + ": " + grain(i) + " at " + where(st.position[i]) + " overlaps the " + kWallName[w] +
                          " wall by " + std::to_string(st.radius[i] - inside) +
                          " m, beyond numerics.max_overlap_fraction of its radius");
     }
-  if (n < 2) return;
+  if (n < 2 || !with_overlaps) return;
   // Pairs on a cell grid of the largest diameter: each sphere against the
   // spheres of its own and the 26 cells around.
   const double cell = 2 * *std::max_element(st.radius.begin(), st.radius.end());

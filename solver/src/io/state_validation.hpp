@@ -34,6 +34,10 @@ struct SimulationState;
 // beyond max_overlap_fraction of the smaller radius (the rule the first step
 // would stop on, blaming the time step). SceneError naming the file and the
 // body, exit 2: the fault is the file (a grain moved or radii changed by hand).
-void check_state_geometry(const std::string& path, const SimulationState& state, double max_overlap_fraction);
+// with_overlaps false (a checkpoint): the centres only, as a checkpoint may be
+// written between two steps of the overlap guard (every 200 steps) and hold
+// an overlap the run would have survived.
+void check_state_geometry(const std::string& path, const SimulationState& state, double max_overlap_fraction,
+                          bool with_overlaps = true);
 
 }  // namespace triax
