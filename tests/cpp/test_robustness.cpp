@@ -1,6 +1,7 @@
 // Robustness of the inputs (issue 17): the scene parser refuses what it used
 // to accept or crash on, and the energy check catches an unstable run.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -193,5 +194,35 @@ TEST(OutputPaths, RefusesOutputsThatAreInputsOrUnwritable) {
   EXPECT_NE(error((dir / "missing" / "r.h5").string(), {}).find("does not exist"), std::string::npos);
   EXPECT_EQ(error((dir / "r.h5").string(), {{scene, "scene file"}, {"", "specimen"}}), "");
   EXPECT_EQ(fs::directory_iterator(dir) != fs::directory_iterator(), true);
+  fs::remove_all(dir);
+}
+
+// At write time (something may appear at a path after the check before the
+// run): a temporary file's path that is not a regular file is refused, a
+// stale regular one removed; a file to be replaced must be absent or regular.
+TEST(OutputPaths, AtWriteTimeOnlyRegularFilesAreCreatedOrReplaced) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "triax_write_time_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto refused = [](auto&& f) {
+    try {
+      f();
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string fifo = (dir / "r.h5.tmp").string(), stale = (dir / "s.h5.tmp").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  { std::ofstream(stale) << "half a file"; }
+  EXPECT_NE(refused([&] { claim_temporary(fifo); }).find("is a FIFO"), std::string::npos);
+  EXPECT_EQ(refused([&] { claim_temporary(stale); }), "");
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_EQ(refused([&] { claim_temporary((dir / "none.tmp").string()); }), "");
+  fs::create_directory(dir / "d.h5");
+  EXPECT_NE(refused([&] { check_replaceable((dir / "d.h5").string()); }).find("is a directory"), std::string::npos);
+  EXPECT_NE(refused([&] { check_replaceable(fifo); }).find("is a FIFO"), std::string::npos);
+  EXPECT_EQ(refused([&] { check_replaceable((dir / "absent.h5").string()); }), "");
   fs::remove_all(dir);
 }
