@@ -313,7 +313,7 @@ def test_a_failed_search_leaves_no_search_files(tmp_path):
     # A target looser than 89 deg of preparation friction gives: an error after the trials.
     text = (
         TINY_SCENE.read_text()
-        .replace("friction_search: false", "friction_search: true")
+        .replace("  friction_angle_deg: 0\n  friction_search: false", "  friction_search: true")
         .replace("void_ratio: 0.53", "void_ratio: 3.0")
     )
     out = tmp_path / "r.h5"
@@ -342,3 +342,382 @@ def test_make_scene_refuses_duplicate_keys(tmp_path):
     p = write(tmp_path, "material:\n  friction_angle_deg: 10\nmaterial:\n  density_kg_m3: 2000\n", "set.yaml")
     with pytest.raises(strict_yaml.DuplicateKeyError):
         make_scene._read(p)
+
+
+# --- issue 35: outputs that are not regular files ------------------------------------------------
+
+
+def _fifo(p):
+    import os
+
+    os.mkfifo(p)
+
+
+@pytest.mark.parametrize(
+    "side, make, kind",
+    [
+        ("r.h5", _fifo, "a FIFO"),
+        ("r.h5", lambda p: p.symlink_to("/dev/null"), "a symbolic link"),
+        ("r.xdmf", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.tmp", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.checkpoint", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.checkpoint.tmp", _fifo, "a FIFO"),
+        ("r.xdmf.tmp", lambda p: p.mkdir(), "a directory"),
+        ("r.h5.search", _fifo, "a FIFO"),
+        ("r.h5.search-best.tmp", lambda p: p.symlink_to(p.parent / "victim"), "a symbolic link"),
+        ("r.h5.search-trial", lambda p: p.mkdir(), "a directory"),
+    ],
+)
+def test_a_path_of_the_run_that_is_not_a_regular_file_is_refused_before_it(tmp_path, side, make, kind):
+    (tmp_path / "victim").write_text("not the run's")
+    make(tmp_path / side)
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "-q", timeout=120)  # a FIFO opened would block
+    msg = one_error_line(r)
+    assert f"{tmp_path / side}: " in msg and f"exists and is {kind}" in msg, msg
+    assert "regular files only" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == sorted({"victim", side})
+    assert (tmp_path / "victim").read_text() == "not the run's"
+
+
+def _device(p, minor):
+    """A character device node at p (1, minor: 3 null, 7 full), as root only: the
+    test never names a real /dev file, so a solver that wrote to its output
+    would replace the node in the test's folder, not the machine's device."""
+    import os
+    import stat
+
+    try:
+        os.mknod(p, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+    except PermissionError:
+        pytest.skip("making a device node needs root")
+
+
+def _socket(p):
+    import socket
+
+    s = socket.socket(socket.AF_UNIX)
+    s.bind(str(p))
+    s.close()
+
+
+@pytest.mark.parametrize(
+    "make, kind",
+    [
+        (lambda p: _device(p, 3), "a character device"),  # as /dev/null
+        (lambda p: _device(p, 7), "a character device"),  # as /dev/full
+        (_socket, "a socket"),
+    ],
+)
+@pytest.mark.parametrize(
+    "command", [["run", TINY_SCENE, "-q"], ["prepare", TINY_SCENE, "-q"], ["contact-law"], ["shapes"]]
+)
+def test_a_device_or_socket_is_never_an_output(tmp_path, make, kind, command):
+    out = tmp_path / "out.h5"
+    make(out)
+    r = triax(*command, "-o", out, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert f"{out}: the output exists and is {kind}" in r.stderr, r.stderr
+    assert r.stdout == "", r.stdout  # `shapes` prints nothing before the refusal
+    assert [x.name for x in tmp_path.iterdir()] == ["out.h5"]
+    assert not out.is_file()
+
+
+# --- issue 35: a scene of the largest size allowed round-trips -----------------------------------
+
+MIB = 1 << 20
+
+
+def _scene_of_size(text, size):
+    """`text` padded with comment lines to exactly `size` bytes."""
+    line = "#" + "x" * 98 + "\n"
+    body = text + line * ((size - len(text)) // len(line))
+    return body + "#" * (size - len(body) - 1) + "\n"
+
+
+def test_a_scene_of_one_mib_goes_whole_into_results_and_checkpoints(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+
+    text = _scene_of_size(TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n", MIB)
+    scene = write(tmp_path, text)
+    assert scene.stat().st_size == MIB
+    out = tmp_path / "r.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(scene), "-o", str(out), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143, err
+    with h5py.File(tmp_path / "r.h5.checkpoint") as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    r = triax("run", scene, "-o", out, "--threads", "1", "-q")
+    assert r.returncode == 0 and "resuming from" in r.stderr, r.stderr
+    with h5py.File(out) as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    spec = tmp_path / "spec.h5"
+    r = triax("prepare", scene, "-o", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(spec) as f:
+        assert f.attrs["scene_yaml"].decode() == text
+    r = triax("run", scene, "-o", tmp_path / "from_spec.h5", "--specimen", spec, "-q")
+    assert r.returncode == 0, r.stderr
+    big = write(tmp_path, _scene_of_size(TINY_SCENE.read_text(), MIB + 1), "big.yaml")
+    assert "too large for a scene file (at most 1 MiB)" in one_error_line(triax("check", big))
+
+
+# --- issue 35: a key given where it does not apply -----------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, key, mode",
+    [
+        ("material: {poisson_ratio: 0.3}\n", "material.poisson_ratio", "material.contact_law: linear"),
+        ("membranes: {links: false}\n", "membranes.links", "walls.lateral: rigid"),
+        ("membranes: {stiffness_ratio: 0.02}\n", "membranes.stiffness_ratio", "walls.lateral: rigid"),
+        ("loading: {strain_rate_per_s: 0.2}\n", "loading.strain_rate_per_s", "loading.control: platen_speed"),
+        ("loading: {control: strain_rate, speed_m_s: 0.1}\n", "loading.speed_m_s", "loading.control: strain_rate"),
+        ("preparation: {friction_angle_deg: 5}\n", "preparation.friction_angle_deg",
+         "preparation.friction_search: true"),
+        ("preparation: {friction_search: false, search_max_friction_deg: 30}\n",
+         "preparation.search_max_friction_deg", "preparation.friction_search: false"),
+        ("preparation: {friction_search: false, void_ratio_tolerance: 0.01}\n", "preparation.void_ratio_tolerance",
+         "preparation.friction_search: false"),
+        ("material: {rolling_limit_coefficient: 0.4}\n", "material.rolling_limit_coefficient",
+         "material.rolling_stiffness_coefficient: 0"),
+        ("loading: {unload_by_strain: 0.01}\n", "loading.unload_by_strain", "loading.unload_at_strain: 0"),
+    ],
+)  # fmt: skip
+def test_a_key_given_where_it_does_not_apply_is_refused(tmp_path, text, key, mode):
+    p = write(tmp_path, text)
+    for args in (["check", p], ["run", p, "-o", tmp_path / "r.h5", "-q"]):
+        msg = one_error_line(triax(*args))
+        assert f"key '{key}': applies only with " in msg and f"the scene has {mode}" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+
+
+def test_each_key_says_when_it_applies_in_the_schema():
+    import json
+
+    table = triax("schema").stdout
+    assert "| applies when |" in table.splitlines()[0]
+    assert "| `material.poisson_ratio` |" in table and "`material.contact_law: hertz_mindlin`" in table
+    keys = {k["path"]: k for k in json.loads(triax("schema", "--json").stdout)}
+    assert keys["membranes.links"]["applies_when"] == "walls.lateral: membranes"
+    assert keys["seed"]["applies_when"] == ""
+    for path in ("loading.speed_m_s", "loading.strain_rate_per_s", "preparation.friction_angle_deg",
+                 "preparation.search_max_friction_deg", "preparation.void_ratio_tolerance",
+                 "material.rolling_limit_coefficient", "loading.unload_by_strain"):  # fmt: skip
+        assert keys[path]["applies_when"], path
+
+
+def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
+    """Every scene the workflow composes, at every scale, passes `triax check`
+    (the base sets give preparation.friction_angle_deg: 0 to scales that search)."""
+    import sys
+
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    import make_scene
+    from triaxdem.strict_yaml import load
+
+    n = 0
+    for study in sorted((REPO / "studies").glob("*.yaml")):
+        if study.stem == "base_sets":
+            continue
+        for case in load(study.read_text()).get("cases") or {}:
+            for scale in ("smoke", "fast", "paper", "exact"):
+                p = tmp_path / f"{study.stem}-{case}-{scale}.yaml"
+                p.write_text(make_scene.scene_text(study.stem, case, scale))
+                n += 1
+    assert n > 150
+    for p in sorted(tmp_path.iterdir()):
+        r = triax("check", p)
+        assert r.returncode == 0, r.stderr
+
+
+def test_a_scene_composed_before_the_keys_were_dropped_keeps_its_run():
+    import sys
+
+    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+    import yaml
+
+    import make_scene
+
+    now = make_scene.compose("void_ratio", "loose", "fast")
+    assert "friction_angle_deg" not in now["preparation"]  # 60 deg, which the search never read
+    old = make_scene.scene_text("void_ratio", "loose", "fast").replace(
+        "preparation:\n", "preparation:\n  friction_angle_deg: 60\n", 1
+    )
+    assert yaml.safe_load(old)["preparation"]["friction_angle_deg"] == 60
+    assert make_scene.only_keys_that_do_not_apply_dropped(old, "void_ratio", "loose", "fast")
+    other = old.replace("void_ratio: 0.79", "void_ratio: 0.8")
+    assert not make_scene.only_keys_that_do_not_apply_dropped(other, "void_ratio", "loose", "fast")
+    # At smoke the search is off and the 60 deg are read: kept.
+    assert make_scene.compose("void_ratio", "loose", "smoke")["preparation"]["friction_angle_deg"] == 60
+
+
+# --- issue 35: other acceptances -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("radius", ["nan", "inf", "-inf", "1e300", "0", "2e-3x"])
+def test_contact_law_takes_a_finite_radius_in_range_only(tmp_path, radius):
+    r = triax("contact-law", "-o", tmp_path / "f.h5", "--radius", radius)
+    assert r.returncode == 2 and "--radius" in r.stderr, r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("threads", ["0x1", "1e0", "+1", "1.0", " 1", ""])
+def test_threads_are_decimal_digits(tmp_path, threads):
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "-q", "--threads", threads)
+    assert r.returncode == 2 and "--threads" in r.stderr, r.stderr
+    assert "grains, dt" not in r.stderr and list(tmp_path.iterdir()) == []
+    r = triax("openmp", "--threads", threads)
+    assert r.returncode == 2 and "--threads" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["run", TINY_SCENE, "-o", "OUT", "-q", "--specimen", ""],
+        ["check", TINY_SCENE, "--estimate", "--specimen", ""],
+        ["contact-law", "-o", "OUT", "--scene", ""],
+        ["shapes", "-o", ""],
+    ],
+)
+def test_an_empty_path_is_refused_not_taken_as_absent(tmp_path, args):
+    r = triax(*[tmp_path / "r.h5" if a == "OUT" else a for a in args])
+    assert r.returncode == 2 and "the path is empty" in r.stderr, r.stderr
+    assert r.stdout == "" and list(tmp_path.iterdir()) == []
+
+
+def _zero_quaternion(f):
+    q = f["state/orientation"][:]
+    q[7] = 0
+    _replace(f, "state/orientation", q)
+
+
+def _grain_outside(f):
+    p = f["state/position"][:]
+    p[3, 0] = f["state/walls"][1, 0] + 0.05  # 5 cm beyond the x max wall
+    _replace(f, "state/position", p)
+
+
+def _radii_doubled(f):
+    _replace(f, "state/radius", 2 * f["state/radius"][:])
+
+
+@pytest.mark.parametrize(
+    "alter, words",
+    [
+        (_zero_quaternion, "/state/orientation: row 7 (sphere 7): the quaternion is zero and cannot be normalised"),
+        (_grain_outside, "sphere 3 at ("),
+        (_radii_doubled, "beyond numerics.max_overlap_fraction"),
+    ],
+)
+def test_a_specimen_whose_bodies_cannot_be_is_refused_naming_the_body(tmp_path, specimen, alter, words):
+    bad = tmp_path / "bad.h5"
+    shutil.copy(specimen, bad)
+    with h5py.File(bad, "r+") as f:
+        alter(f)
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "--specimen", bad, "-q")
+    msg = one_error_line(r)  # exit 2: the file, not the time step
+    assert f"{bad}: " in msg and words in msg, msg
+    if alter is _grain_outside:
+        assert "is outside the walls: its centre is 0.05" in msg and "beyond the x max wall" in msg, msg
+    assert "time step" not in msg, msg
+
+
+def test_sighup_checkpoints_as_sigterm_and_the_run_resumes_bit_for_bit(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+    from triaxdem import results
+
+    text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
+    p = write(tmp_path, text)
+    whole = tmp_path / "whole.h5"
+    assert triax("run", p, "-o", whole, "--threads", "1", "-q").returncode == 0
+    out = tmp_path / "resumed.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(p), "-o", str(out), "--threads", "1", "-q"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=triax_env(),
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGHUP)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 129, err  # 128 + SIGHUP, after the checkpoint
+    assert "checkpoint written" in err and (tmp_path / "resumed.h5.checkpoint").exists()
+    r = triax("run", p, "-o", out, "--threads", "1")
+    assert r.returncode == 0 and "resuming from" in r.stderr, r.stderr
+    a, b = results.load_series(whole), results.load_series(out)
+    assert a.keys() == b.keys()
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+@pytest.mark.parametrize(
+    "text, line",
+    [
+        ("seed: " + "[" * 100000 + "]" * 100000 + "\n", 1),
+        ("seed: 1\nmaterial: " + "[" * 70 + "]" * 70 + "\n", 2),
+        ("".join(" " * i + f"k{i}:\n" for i in range(80)), 65),
+        ("a:\n" + "".join(" " * i + "-\n" for i in range(1, 80)), 65),
+    ],
+)
+def test_deep_nesting_is_refused_in_one_short_line(tmp_path, text, line):
+    msg = one_error_line(triax("check", write(tmp_path, text)))
+    assert f"scene.yaml:{line}: the YAML nests deeper than 64 levels" in msg and len(msg) < 300, msg
+
+
+def test_an_over_long_output_path_is_refused_in_one_short_line(tmp_path):
+    long_name = tmp_path / ("x" * 5000 + ".h5")
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", long_name, "-q"))
+    assert "characters long" in msg and len(msg) < 300, msg
+    msg = one_error_line(triax("run", TINY_SCENE, "-o", tmp_path / ("y" * 250 + ".h5"), "-q"))  # .search-trial.tmp
+    assert "-o: the output path (with .search-trial.tmp)" in msg and len(msg) < 300, msg
+    msg = one_error_line(triax("check", tmp_path / ("z" * 300 + ".yaml")))
+    assert "the scene path" in msg and len(msg) < 300, msg
+
+
+def test_an_inertial_number_above_the_quasi_static_bound_is_warned_before_the_run_and_named(tmp_path):
+    # Masses x 1e8: I = 19 at the start; it failed as "the time step is too large", no word on I.
+    heavy = "  target_strain: 0.03\n  density_scaling: 1.0e8\n"
+    text = TINY_SCENE.read_text().replace("  target_strain: 0.03\n", heavy)
+    r = triax("run", write(tmp_path, text), "-o", tmp_path / "r.h5", "-q", "--threads", "1")
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    assert lines[0].startswith("triax: warning: inertial number 19 is above 1e-02, the quasi-static bound"), r.stderr
+    if r.returncode != 0:
+        assert r.returncode == 3 and "the loading is not quasi-static: inertial number" in lines[-1], r.stderr
+        assert "time step is too large" not in r.stderr, r.stderr
+    r = triax("run", TINY_SCENE, "-o", tmp_path / "slow.h5", "-q", "--threads", "1")
+    assert r.returncode == 0 and "warning" not in r.stderr, r.stderr
+
+
+def test_a_checkpoint_with_a_grain_outside_its_walls_is_refused_naming_it(tmp_path):
+    import signal
+    import subprocess
+
+    from cli_helpers import triax_bin, triax_env
+
+    p = write(tmp_path, TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n")
+    out = tmp_path / "r.h5"
+    proc = subprocess.Popen(
+        [triax_bin(), "run", str(p), "-o", str(out), "--threads", "1", "-q"], stderr=subprocess.PIPE, env=triax_env()
+    )
+    time.sleep(0.8)
+    proc.send_signal(signal.SIGTERM)
+    proc.communicate(timeout=120)
+    assert proc.returncode == 143
+    checkpoint = tmp_path / "r.h5.checkpoint"
+    with h5py.File(checkpoint, "r+") as f:
+        _grain_outside(f)
+    msg = one_error_line(triax("run", p, "-o", out, "-q"))
+    assert f"{checkpoint}: sphere 3 at (" in msg and "is outside the walls" in msg, msg
