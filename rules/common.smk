@@ -28,9 +28,11 @@ def checkout_path(path):
     given = Path(os.path.abspath(path))  # symlinks kept: .venv/bin/python is one
     for tool, here in ((given, Path(os.path.abspath("."))), (given.resolve(), Path.cwd().resolve())):
         try:
-            return str(tool.relative_to(here))
+            rel = tool.relative_to(here)
         except ValueError:
-            pass
+            continue
+        # a tool at the top of the checkout keeps a ./ (a bare name is looked up on PATH)
+        return str(rel) if len(rel.parts) > 1 else f"./{rel}"
     return str(path)
 
 

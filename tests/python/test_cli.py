@@ -270,7 +270,7 @@ def test_a_resumed_run_may_change_only_keys_that_do_not_touch_its_state(tmp_path
     longer = write(tmp_path, base, "longer.yaml")
     other = write(tmp_path, base.replace("friction_angle_deg: 18", "friction_angle_deg: 20"), "other.yaml")
     out = tmp_path / "run.h5"
-    run_and_kill(first, out, threads=1)
+    run_and_kill(first, out, threads=1, after_s=0.3)  # the 2 % run ends after about 0.6 s on a quiet machine
     checkpoint = tmp_path / "run.h5.checkpoint"
     assert checkpoint.exists() and not out.exists()
 

@@ -118,10 +118,10 @@ def test_fig02_curves_are_the_loading_stage_and_the_missing_loose_case_is_marked
     np.testing.assert_allclose(line.get_xdata(), 100 * s["eps1"])
     np.testing.assert_allclose(line.get_ydata(), s["sigma1"] / 1e6)
     np.testing.assert_allclose(by_gid(fig, "epsv:dense").get_ydata(), 100 * s["epsv"])
-    # the paper's peak: phi_max = 43.1 deg at eps1 = 4.5 %, as sigma_1 at sigma_3 = 200 kPa
+    # the paper's peak: phi_max = 43.1 deg at the stated eps1 = 3 %, as sigma_1 at sigma_3 = 200 kPa
     peak = by_gid(fig, "ref_peak:dense")
     sin = np.sin(np.radians(43.1))
-    np.testing.assert_allclose(np.asarray(peak.get_xdata(), float), [4.5])
+    np.testing.assert_allclose(np.asarray(peak.get_xdata(), float), [3.0])
     np.testing.assert_allclose(np.asarray(peak.get_ydata(), float), [0.2 * (1 + sin) / (1 - sin)], rtol=1e-9)
     np.testing.assert_allclose(by_gid(fig, "ref_phi_cr:dense").get_ydata(), [0.6, 0.6], rtol=1e-9)
     assert any(t.startswith("(a) $e_0$ = 0.79") and "not run at this scale" in t for t in legend_texts(fig))

@@ -599,7 +599,8 @@ def test_table2_on_the_smoke_results(smoke_outputs, tmp_path):
     dense = smoke_outputs / "void_ratio" / "dense" / "result.h5"
     s = results.load_loading(dense)
     phi = analysis.mobilised_friction_angle(s["sigma1"], 0.5 * (s["sigma2"] + s["sigma3"]))
-    phi_max, at = analysis.peak_friction(s["eps1"], phi)
+    eps1, _ = analysis.logarithmic_strains(s["eps1"], s["epsv"])  # the scorecard's strain (YADE's)
+    phi_max, at = analysis.peak_friction(eps1, phi)
     row = rows[("void_ratio", "dense")]
     assert float(row["phi_max_deg"]) == pytest.approx(phi_max, rel=1e-9)
     assert float(row["eps1_at_peak_pct"]) == pytest.approx(100 * at, rel=1e-9)
