@@ -434,26 +434,35 @@ def _scene_of_size(text, size):
     return body + "#" * (size - len(body) - 1) + "\n"
 
 
-def test_a_scene_of_one_mib_goes_whole_into_results_and_checkpoints(tmp_path):
-    import signal
+def _run_and_signal(scene, out, sig, after_s=0.3):
+    """`triax run` on one thread, sent `sig` after `after_s` (the tiny scene's
+    whole run takes about 0.9 s on a quiet machine, so a later signal races
+    its end); (exit status, stderr)."""
     import subprocess
 
     from cli_helpers import triax_bin, triax_env
 
-    text = _scene_of_size(TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n", MIB)
-    scene = write(tmp_path, text)
-    assert scene.stat().st_size == MIB
-    out = tmp_path / "r.h5"
     proc = subprocess.Popen(
         [triax_bin(), "run", str(scene), "-o", str(out), "--threads", "1", "-q"],
         stderr=subprocess.PIPE,
         text=True,
         env=triax_env(),
     )
-    time.sleep(0.8)
-    proc.send_signal(signal.SIGTERM)
+    time.sleep(after_s)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 143, err
+    return proc.returncode, err
+
+
+def test_a_scene_of_one_mib_goes_whole_into_results_and_checkpoints(tmp_path):
+    import signal
+
+    text = _scene_of_size(TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.2\n", MIB)
+    scene = write(tmp_path, text)
+    assert scene.stat().st_size == MIB
+    out = tmp_path / "r.h5"
+    returncode, err = _run_and_signal(scene, out, signal.SIGTERM)
+    assert returncode == 143, err
     with h5py.File(tmp_path / "r.h5.checkpoint") as f:
         assert f.attrs["scene_yaml"].decode() == text
     r = triax("run", scene, "-o", out, "--threads", "1", "-q")
@@ -634,9 +643,7 @@ def test_a_specimen_whose_bodies_cannot_be_is_refused_naming_the_body(tmp_path, 
 
 def test_sighup_checkpoints_as_sigterm_and_the_run_resumes_bit_for_bit(tmp_path):
     import signal
-    import subprocess
 
-    from cli_helpers import triax_bin, triax_env
     from triaxdem import results
 
     text = TINY_SCENE.read_text() + "  checkpoint_interval_s: 0.5\n"
@@ -644,16 +651,8 @@ def test_sighup_checkpoints_as_sigterm_and_the_run_resumes_bit_for_bit(tmp_path)
     whole = tmp_path / "whole.h5"
     assert triax("run", p, "-o", whole, "--threads", "1", "-q").returncode == 0
     out = tmp_path / "resumed.h5"
-    proc = subprocess.Popen(
-        [triax_bin(), "run", str(p), "-o", str(out), "--threads", "1", "-q"],
-        stderr=subprocess.PIPE,
-        text=True,
-        env=triax_env(),
-    )
-    time.sleep(0.8)
-    proc.send_signal(signal.SIGHUP)
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 129, err  # 128 + SIGHUP, after the checkpoint
+    returncode, err = _run_and_signal(p, out, signal.SIGHUP)
+    assert returncode == 129, err  # 128 + SIGHUP, after the checkpoint
     assert "checkpoint written" in err and (tmp_path / "resumed.h5.checkpoint").exists()
     r = triax("run", p, "-o", out, "--threads", "1")
     assert r.returncode == 0 and "resuming from" in r.stderr, r.stderr
