@@ -528,10 +528,7 @@ def test_each_key_says_when_it_applies_in_the_schema():
 def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
     """Every scene the workflow composes, at every scale, passes `triax check`
     (the base sets give preparation.friction_angle_deg: 0 to scales that search)."""
-    import sys
-
-    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
-    import make_scene
+    import make_scene  # workflow/scripts is on the tests' path (pyproject's pytest pythonpath)
     from triaxdem.strict_yaml import load
 
     n = 0
@@ -550,9 +547,6 @@ def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
 
 
 def test_a_scene_composed_before_the_keys_were_dropped_keeps_its_run():
-    import sys
-
-    sys.path.insert(0, str(REPO / "workflow" / "scripts"))
     import yaml
 
     import make_scene
