@@ -69,6 +69,14 @@ def _links(runs) -> str:
     return ", ".join(f"[{s}/{c}]({link})" for link, s, c in runs)
 
 
+def _short_table(header, rows, cells, miss) -> list[str]:
+    """A Markdown table: `cells(row)` then the verdict (yes, or `miss`)."""
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for r in rows:
+        out.append("| " + " | ".join((*cells(r), "yes" if r["within"] == "True" else miss)) + " |")
+    return out + [""]
+
+
 def glance(rows: list[dict], figure: str, runs) -> list[str]:
     """The block that opens the scorecard: its figure, the runs it is drawn
     from, and a short table per study of the pass marks measured."""
@@ -93,25 +101,27 @@ def glance(rows: list[dict], figure: str, runs) -> list[str]:
             head += f" ({len(group) - len(measured)} not measurable at this scale)"
         out += [head, ""]
         if measured:
-            out += ["| case | quantity | ours | paper | within |", "|---|---|---|---|---|"]
-            for r in measured:
-                ok = "yes" if r["within"] == "True" else "**no**"
-                out.append(
-                    f"| {r['case']} | {r['quantity']} | {_number(r['ours'], r['unit'])} | "
-                    f"{_number(r['paper'], r['unit'])} | {ok} |"
-                )
-            out.append("")
+            out += _short_table(
+                ("case", "quantity", "ours", "paper", "within"),
+                measured,
+                lambda r: (r["case"], r["quantity"], _number(r["ours"], r["unit"]), _number(r["paper"], r["unit"])),
+                miss="**no**",
+            )
     others = [r for r in rows if role(r) in ("comparison", "contradicted") and r["ours"]]
     if others:
         out += ["#### Not pass marks: comparison targets and rows the paper contradicts", ""]
-        out += ["| study/case | quantity | role | ours | paper | within |", "|---|---|---|---|---|---|"]
-        for r in others:
-            ok = "yes" if r["within"] == "True" else "no"
-            out.append(
-                f"| {r['study']}/{r['case']} | {r['quantity']} | {role(r)} | {_number(r['ours'], r['unit'])} | "
-                f"{_number(r['paper'], r['unit'])} | {ok} |"
-            )
-        out.append("")
+        out += _short_table(
+            ("study/case", "quantity", "role", "ours", "paper", "within"),
+            others,
+            lambda r: (
+                f"{r['study']}/{r['case']}",
+                r["quantity"],
+                role(r),
+                _number(r["ours"], r["unit"]),
+                _number(r["paper"], r["unit"]),
+            ),
+            miss="no",
+        )
     geometry = [r for r in rows if role(r) == "geometry" and r["ours"]]
     if geometry:
         n_in = sum(r["within"] == "True" for r in geometry)

@@ -366,6 +366,7 @@ class Run:
         self.inc = inc
         self.x = self.eps1[inc]  # strictly increasing strain of the virgin path
         self._maps = {}
+        self._stored = None
         self._scene = None
 
     # ---------------------------------------------------------------- helpers
@@ -465,17 +466,24 @@ class Run:
         except (KeyError, TypeError, ValueError):
             raise NotMeasurable(quantity, f"{self.path}: scene_yaml has no specimen.d_max_m") from None
 
+    @property
+    def stored(self) -> dict:
+        """{k: map} of the maps a record's file keeps in place of its snapshots, read once."""
+        if self._stored is None:
+            self._stored = {m["k"]: m for m in stored_maps(self.path)}
+        return self._stored
+
     def map_snapshots(self):
         """``(k, eps1)`` of the snapshots of a result file, or of the maps a
         record keeps in their place (``/maps/midsection``, see :func:`midsection_maps`)."""
         snaps = results.list_snapshots(self.path)
-        return snaps if snaps else [(m["k"], m["eps1"]) for m in stored_maps(self.path)]
+        return snaps if snaps else [(k, m["eps1"]) for k, m in self.stored.items()]
 
     def void_ratio_map(self, quantity, k):
         """The mid-section map at snapshot k in this run's reading: wall cells
         left out (NaN) when scored, every cell for the alternative."""
         if k not in self._maps:
-            full = midsection_map(self.path, k, self.d50(quantity), quantity)
+            full = self.stored.get(k) or midsection_map(self.path, k, self.d50(quantity), quantity)
             e_map = full["e_map"]
             if self.reading == READING_SCORED:
                 e_map = analysis.without_wall_cells(
