@@ -1,22 +1,18 @@
-# Helpers of the workflow: the studies, their cases at each scale, and the
-# specimens that loading runs share.
-import functools
+# Helpers of the workflow: the job plan (triaxdem.plan: the studies, their
+# cases at each scale, the specimens that loading runs share, the runs that are
+# one simulation) turned into the rules' targets and inputs.
 import os
 import sys
 from pathlib import Path
 
-import yaml
-
-# This checkout's triaxdem first (make_scene imports it too).
+# This checkout's triaxdem first (a copy of the checkout plans its own studies).
 sys.path.insert(0, str(Path(workflow.basedir) / "python"))
-sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))
-from make_scene import compose as _compose, scene_text, only_keys_that_do_not_apply_dropped, MISSING_FEATURES  # noqa: E402
-from triaxdem.specimen_key import specimen_id as scene_specimen_id  # noqa: E402
-from triaxdem.strict_yaml import load_file as load_yaml  # noqa: E402  (refuses duplicate keys)
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow" / "scripts"))  # figure_captions (rules/figures.smk)
+from triaxdem import plan as job_plan  # noqa: E402
 
-# Every target function asks for scenes; compose each (study, case, scale) once.
-# The result is shared: read it, do not change it.
-compose = functools.lru_cache(maxsize=None)(_compose)
+# The one plan: every target function asks for scenes, composed once each and
+# shared (read them, do not change them); python -m triaxdem.cost plans with it too.
+PLAN = job_plan.of(Path(workflow.basedir))
 
 def checkout_path(path):
     """A tool's path as the rules' params give it: relative to the checkout
@@ -46,118 +42,19 @@ PYTHON = ".venv/bin/python" if Path(".venv/bin/python").exists() else checkout_p
 TRIAX = checkout_path(config["triax"])
 
 
-
-def _only_plans():
-    """True for the snakemake invocations that change nothing (dry run,
-    summaries, graphs, lint, listings): parsed from the command line, since
-    the workflow object does not know yet while this file is read."""
-    from snakemake.cli import get_argument_parser
-
-    try:
-        args, _ = get_argument_parser().parse_known_args(sys.argv[1:])
-    except SystemExit:
-        return True
-    flags = ("dryrun", "summary", "detailed_summary", "lint", "dag", "rulegraph", "filegraph", "d3dag",
-             "list_rules", "list_target_rules", "list_changes", "list_untracked", "print_compilation")
-    return any(getattr(args, f, False) for f in flags)
-
-
-# A damaged specimen or result (its SHA-256 side file disagrees, or HDF5
-# cannot read it) is moved aside before the plan is made: a result is then
-# made again, a specimen when a job next needs it, instead of a job that reads
-# it failing (and Snakemake deleting that job's good result). Invocations that
-# change nothing only list them. Only the main process: a SLURM job parses
-# this file too.
-if workflow.is_main_process:
-    from triaxdem.integrity import repair
-
-    repair(Path("results"), move=not _only_plans())
-SCALES = ["smoke", "fast", "paper", "exact"]
-STUDIES = sorted(p.stem for p in Path("studies").glob("*.yaml") if p.stem != "base_sets")
-STUDY = {s: load_yaml(f"studies/{s}.yaml") for s in STUDIES}
+SCALES = list(job_plan.SCALES)
+STUDIES = PLAN.studies
+STUDY = PLAN.study
 # The paper's studies (`all`, `smoke`, the figures); the others (the numerics
 # study `convergence`) have targets of their own.
-PAPER_STUDIES = [s for s in STUDIES if STUDY[s].get("paper", True)]
-SCALE = {s: load_yaml(f"config/scales/{s}.yaml") for s in SCALES}
-# Grain models the solver has (specimen.grains); studies needing others are listed but cannot run.
-from triaxdem.cost import RUNNABLE_GRAINS  # noqa: E402  (python -m triaxdem.cost plans with the same)
-
-
-def stale_scenes(results_root=Path("results")):
-    """(path, text now) of each scene file on disk that differs from what its
-    study, case and scale compose to now (a study or scale file changed
-    since): the scene rule has no input files to say so, so Snakemake would
-    keep them and their runs."""
-    for path in sorted(results_root.glob("*/*/*/scene.yaml")):
-        scale, study, case = path.parts[-4:-1]
-        if scale in SCALE and study in STUDY and case in STUDY[study]["cases"]:
-            text = scene_text(study, case, scale)
-            if path.read_text() != text:
-                yield path, text
-
-
-# A stale scene file is written anew before the plan is made (atomically),
-# so that its run, older than it now, is made again; invocations that change
-# nothing only list it. (Removing it would not do: Snakemake leaves a missing
-# input alone while the output that needs it exists.)
-if workflow.is_main_process:
-    for _stale, _text in stale_scenes():
-        scale_, study_, case_ = _stale.parts[-4:-1]
-        if only_keys_that_do_not_apply_dropped(_stale.read_text(), study_, case_, scale_):
-            # Composed before the keys its mode does not read were left out (the
-            # solver now refuses them): the same run, so the file is rewritten
-            # with its times kept and its run stays.
-            if not _only_plans():
-                _times = _stale.stat()
-                _tmp = _stale.with_suffix(".yaml.tmp")
-                _tmp.write_text(_text)
-                os.utime(_tmp, ns=(_times.st_atime_ns, _times.st_mtime_ns))
-                _tmp.replace(_stale)
-            continue
-        _verb = "would be composed again" if _only_plans() else "composed again"
-        print(f"{_stale}: stale (its study or scale changed since it was composed): {_verb}; its run is made again",
-              file=sys.stderr)
-        if not _only_plans():
-            _tmp = _stale.with_suffix(".yaml.tmp")
-            _tmp.write_text(_text)
-            _tmp.replace(_stale)
-
-
-def cases(study, scale):
-    if SCALE[scale]["cases"] == "smoke":
-        return list(STUDY[study]["smoke"])
-    return list(STUDY[study]["cases"])
-
-
-def runnable(study, scale, case):
-    scene = compose(study, case, scale)
-    return STUDY[study].get("requires") not in MISSING_FEATURES and scene["specimen"]["grains"] in RUNNABLE_GRAINS
-
-
-def specimen_id(study, case, scale):
-    """Runs whose preparation is the same share one specimen (triaxdem.specimen_key)."""
-    return scene_specimen_id(compose(study, case, scale))
-
-
-SPECIMEN_OWNER = {}  # (scale, specimen id) -> (study, case) whose scene prepares it
-for _scale in SCALES:
-    for _study in STUDIES:
-        for _case in STUDY[_study]["cases"]:
-            SPECIMEN_OWNER.setdefault((_scale, specimen_id(_study, _case, _scale)), (_study, _case))
-
-
-# Runs whose composed scenes are identical (the base case that several
-# studies share, e.g. void_ratio/dense, damping/a0p08, loading_speed/v10mm_s)
-# are one simulation: the first in study order runs, the others copy its
-# result (rule `run`). The solver is deterministic, so the copy is the result
-# the duplicate would have computed, bit for bit.
-RUN_OWNER = {}  # (scale, study, case) -> (study, case) that runs the scene
-for _scale in SCALES:
-    _first = {}
-    for _study in STUDIES:
-        for _case in STUDY[_study]["cases"]:
-            _key = yaml.safe_dump(compose(_study, _case, _scale), sort_keys=True)
-            RUN_OWNER[(_scale, _study, _case)] = _first.setdefault(_key, (_study, _case))
+PAPER_STUDIES = PLAN.paper_studies
+SCALE = PLAN.scale
+compose = PLAN.compose
+cases = PLAN.cases  # (study, scale) -> the cases that scale runs
+runnable = PLAN.runnable  # (study, scale, case) -> whether the solver can run it
+specimen_id = PLAN.specimen_id  # (study, case, scale) -> the specimen it loads
+SPECIMEN_OWNER = PLAN.specimen_owner  # (scale, specimen id) -> (study, case) whose scene prepares it
+RUN_OWNER = PLAN.run_owner  # (scale, study, case) -> (study, case) that runs the scene (rule `run` copies)
 
 
 def run_owner(study, case, scale):

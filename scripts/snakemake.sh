@@ -5,8 +5,12 @@
 # stops; `scripts/snakemake.sh ... --rerun-incomplete` resumes them.
 # Why a wrapper: SIGTERM to snakemake alone does not reach its jobs (it waits
 # for them to finish); only a signal to the whole process group does.
+# First it puts results/ right for the plan (python -m triaxdem.refresh:
+# damaged files moved aside, stale scenes composed again; only listed for a
+# dry run): the workflow changes no file while it is parsed.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.." || exit 2
+.venv/bin/python -m triaxdem.refresh --root "$PWD" -- "$@" || exit $?
 set -m # job control: snakemake and its jobs get a process group of their own
 .venv/bin/snakemake "$@" &
 pid=$!

@@ -25,7 +25,7 @@ benchmark file, its steps from its result and specimen files). Between two
 measured sizes the rate is interpolated in log-log, beyond them the nearest is
 kept; a thread count without data takes the largest measured one below it.
 
-Jobs as the workflow makes them (rules/common.smk): one `prepare` job per
+Jobs as the workflow makes them (triaxdem.plan, which rules/common.smk reads): one `prepare` job per
 distinct specimen, one `run` job per distinct scene (copies of an identical
 scene cost nothing). The wall time on N cores is Snakemake's schedule bounded
 from below: the job times over N / threads_per_run parallel slots, at least
@@ -45,39 +45,24 @@ import statistics
 import subprocess
 import sys
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 
+from . import plan as job_plan
 from . import strict_yaml
+from .plan import RUNNABLE_GRAINS, SCALES, Job  # noqa: F401  (RUNNABLE_GRAINS: a public name of cost before triaxdem.plan)
 from .specimen_key import specimen_id
 
 REPO = Path(__file__).resolve().parents[2]
 COST_MODEL = REPO / "config" / "cost_model.yaml"
-SCALES = ("smoke", "fast", "paper", "exact")
 KINDS = ("spheres", "clusters")
 FIT_SOURCE = "fit:"  # rates from `fit` name their results folder after this
 
 
 class CostError(Exception):
     """Bad input or a missing piece: one line for the user."""
-
-
-@functools.cache
-def _make_scene():
-    """workflow/scripts/make_scene.py, loaded by its path: the scenes the workflow composes."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("make_scene", REPO / "workflow" / "scripts" / "make_scene.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-# Grain models the solver has (specimen.grains); studies needing others are
-# listed by the workflow but cannot run (rules/common.smk imports it from here).
-RUNNABLE_GRAINS = {"spheres", "C6", "mixture_A", "mixture_B", "mixture_C"}
 
 
 def grain_kind(scene: dict) -> str:
@@ -87,54 +72,23 @@ def grain_kind(scene: dict) -> str:
 # ---- the jobs of a profile -------------------------------------------------
 
 
-@dataclass
-class Job:
-    rule: str  # "prepare" or "run"
-    name: str  # specimen id, or study/case
-    scene: dict
-    specimen: str  # the specimen id it makes or needs
-    study: str = ""
-    copies: list[str] = field(default_factory=list)  # study/case of identical scenes (run once, copied)
-    steps: float = 0.0
-    spheres: int = 0
-    seconds: float = 0.0  # wall time of the job on threads_per_run threads
-
-
 def studies_of(target: str) -> list[str]:
     """The studies a target runs: `all` (the paper's studies) or one study."""
-    names = sorted(p.stem for p in (REPO / "studies").glob("*.yaml") if p.stem != "base_sets")
+    jp = job_plan.of()
     if target == "all":
-        return [s for s in names if strict_yaml.load_file(REPO / "studies" / f"{s}.yaml").get("paper", True)]
-    if target not in names:
-        raise CostError(f"unknown target '{target}' (all, or a study: {', '.join(names)})")
+        return list(jp.paper_studies)
+    if target not in jp.studies:
+        raise CostError(f"unknown target '{target}' (all, or a study: {', '.join(jp.studies)})")
     return [target]
 
 
 def plan(scale: str, target: str = "all") -> tuple[list[Job], list[Job]]:
-    """The prepare and run jobs of `target` at `scale`, as rules/common.smk
-    makes them: specimens shared by id, identical scenes run once (the first
-    in study order), non-runnable cases left out."""
+    """The prepare and run jobs of `target` at `scale`, as the workflow makes
+    them (triaxdem.plan): specimens shared by id, identical scenes run once
+    (the first in study order), non-runnable cases left out."""
     if scale not in SCALES:
         raise CostError(f"unknown scale '{scale}' (one of {', '.join(SCALES)})")
-    ms = _make_scene()
-    scale_cfg = strict_yaml.load_file(REPO / "config" / "scales" / f"{scale}.yaml")
-    runs: dict[str, Job] = {}
-    specimens: dict[str, Job] = {}
-    for study in studies_of(target):
-        spec = strict_yaml.load_file(REPO / "studies" / f"{study}.yaml")
-        cases = list(spec["smoke"] if scale_cfg["cases"] == "smoke" else spec["cases"])
-        for case in cases:
-            scene = ms.compose(study, case, scale)
-            if spec.get("requires") in ms.MISSING_FEATURES or scene["specimen"]["grains"] not in RUNNABLE_GRAINS:
-                continue
-            key = yaml.safe_dump(scene, sort_keys=True)
-            if key in runs:
-                runs[key].copies.append(f"{study}/{case}")
-                continue
-            sid = specimen_id(scene)
-            runs[key] = Job("run", f"{study}/{case}", scene, sid, study)
-            specimens.setdefault(sid, Job("prepare", sid, scene, sid, study))
-    return list(specimens.values()), list(runs.values())
+    return job_plan.of().jobs(scale, studies_of(target))
 
 
 # ---- the solver's estimate -------------------------------------------------

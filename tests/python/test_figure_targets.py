@@ -7,7 +7,7 @@ import subprocess
 import yaml
 
 from cli_helpers import REPO
-from make_scene import MISSING_FEATURES
+from triaxdem.scene import MISSING_FEATURES
 
 SNAKEMAKE = REPO / ".venv" / "bin" / "snakemake"
 FIGURES = [f"fig{n:02d}" for n in range(1, 29)] + ["table1"]

@@ -7,7 +7,7 @@ no more scenes than before (CI time)."""
 import yaml
 
 from cli_helpers import REPO
-from make_scene import MISSING_FEATURES, compose
+from triaxdem.scene import MISSING_FEATURES, compose
 
 # Distinct scenes the smoke set simulates: 13 since 2026-12-18, 14 with the
 # membranes case (2026-12-20; its rigid case is a copy); adding a copy keeps it.

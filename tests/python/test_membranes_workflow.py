@@ -9,7 +9,7 @@ import math
 import pytest
 
 from cli_helpers import REPO, triax
-from make_scene import MISSING_FEATURES, compose
+from triaxdem.scene import MISSING_FEATURES, compose
 from triaxdem.specimen_key import specimen_id
 
 SCALES = ["smoke", "fast", "paper", "exact"]

@@ -156,7 +156,7 @@ def test_only_specimens_a_scene_uses_count_and_a_run_waits_for_its_specimen(tmp_
 def test_the_specimen_id_is_the_workflows(tmp_path):
     # The workflow names specimen files by this id (rules/common.smk uses the same function);
     # a scene written by the workflow and read back gives the id of the composed scene.
-    from make_scene import compose
+    from triaxdem.scene import compose
 
     scene = compose("void_ratio", "dense", "smoke")
     path = tmp_path / "scene.yaml"

@@ -3,7 +3,6 @@ refused, outputs that would destroy an input or cannot be written, state files
 altered by hand, runs that go unstable without an overlap, and the workflow's
 YAML reader."""
 
-import importlib.util
 import re
 import shutil
 import time
@@ -336,9 +335,8 @@ def test_strict_yaml_refuses_duplicate_keys(tmp_path):
 
 
 def test_make_scene_refuses_duplicate_keys(tmp_path):
-    spec = importlib.util.spec_from_file_location("make_scene", REPO / "workflow" / "scripts" / "make_scene.py")
-    make_scene = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(make_scene)
+    from triaxdem import scene as make_scene
+
     p = write(tmp_path, "material:\n  friction_angle_deg: 10\nmaterial:\n  density_kg_m3: 2000\n", "set.yaml")
     with pytest.raises(strict_yaml.DuplicateKeyError):
         make_scene._read(p)
@@ -528,7 +526,7 @@ def test_each_key_says_when_it_applies_in_the_schema():
 def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
     """Every scene the workflow composes, at every scale, passes `triax check`
     (the base sets give preparation.friction_angle_deg: 0 to scales that search)."""
-    import make_scene  # workflow/scripts is on the tests' path (pyproject's pytest pythonpath)
+    from triaxdem import scene as make_scene
     from triaxdem.strict_yaml import load
 
     n = 0
@@ -549,7 +547,7 @@ def test_the_workflow_composes_no_key_its_scene_does_not_read(tmp_path):
 def test_a_scene_composed_before_the_keys_were_dropped_keeps_its_run():
     import yaml
 
-    import make_scene
+    from triaxdem import scene as make_scene
 
     now = make_scene.compose("void_ratio", "loose", "fast")
     assert "friction_angle_deg" not in now["preparation"]  # 60 deg, which the search never read

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from cli_helpers import REPO
-from make_scene import compose, density_scaling_for, inertial_number
+from triaxdem.scene import compose, density_scaling_for, inertial_number
 
 FAST = yaml.safe_load((REPO / "config/scales/fast.yaml").read_text())
 PAPER = yaml.safe_load((REPO / "config/scales/paper.yaml").read_text())
@@ -90,7 +90,7 @@ def test_a_scale_may_stop_one_case_earlier():
 
 
 def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
-    import make_scene
+    from triaxdem import scene as make_scene
 
     real_read = make_scene._read
 

@@ -53,7 +53,7 @@ def test_dry_run_of_smoke_lists_every_runnable_case(workflow_dir):
 def test_study_that_needs_a_missing_feature_says_so(monkeypatch, tmp_path):
     # No study needs a missing feature now (membranes arrived with issue #19):
     # the refusal is checked on the membranes study with its feature marked missing.
-    import make_scene
+    from triaxdem import scene as make_scene
 
     monkeypatch.setitem(make_scene.MISSING_FEATURES, "membranes", "flexible membranes")
     try:
@@ -100,7 +100,7 @@ def test_smoke_reproduction_runs_and_keeps_the_contract(smoke_outputs):
 
 def _composed_scene_groups(scale, runs):
     """Groups of (study, case) whose composed scenes are identical, as the workflow finds them."""
-    from make_scene import compose
+    from triaxdem.scene import compose
 
     groups = {}
     for study, case in runs:

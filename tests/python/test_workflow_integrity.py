@@ -1,8 +1,9 @@
 """The workflow stops cleanly and repairs damage: SIGTERM to scripts/snakemake.sh
 checkpoints the running jobs and a rerun resumes them to the bits of an
 uninterrupted run; a damaged specimen or result (even with its modification
-time kept) is moved aside before the plan is made, good results are kept, and
-no side file outlives its result."""
+time kept) is moved aside before the plan is made (scripts/snakemake.sh runs
+python -m triaxdem.refresh first), good results are kept, and no side file
+outlives its result."""
 
 import json
 import os
@@ -159,10 +160,12 @@ def flow(tmp_path_factory):
 
 
 def snakemake(wf, *args):
-    """Snakemake by the copy's own venv path, as a user of that checkout runs it
-    (a moved checkout's venv is made again there: venvs do not move)."""
+    """Snakemake by the copy's own wrapper, as a user of that checkout runs it:
+    scripts/snakemake.sh puts results/ right first (python -m triaxdem.refresh,
+    by the copy's own venv path: a moved checkout's venv is made again there,
+    venvs do not move)."""
     return subprocess.run(
-        [str(wf / ".venv/bin/python"), "-m", "snakemake", *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
+        [str(wf / "scripts/snakemake.sh"), *args, "--cores", "2", "--config", f"triax={triax_bin()}"],
         cwd=wf,
         capture_output=True,
         text=True,

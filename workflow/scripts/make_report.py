@@ -21,8 +21,8 @@ from pathlib import Path
 import yaml
 
 from figure_captions import FIGURE_DIR, caption
-from make_scene import MISSING_FEATURES
 from triaxdem import analysis, profile_time, report_page, results, scorecard
+from triaxdem.scene import MISSING_FEATURES
 
 REPO = Path(__file__).resolve().parents[2]
 #: The paper's figures and tables, in its order: (id, name on the page).
