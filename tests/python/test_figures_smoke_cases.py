@@ -6,8 +6,8 @@ no more scenes than before (CI time)."""
 
 import yaml
 
-from cli_helpers import REPO
-from triaxdem.scene import MISSING_FEATURES, compose
+from triaxdem import plan as job_plan
+from triaxdem.scene import MISSING_FEATURES
 
 # Distinct scenes the smoke set simulates: 13 since 2026-12-18, 14 with the
 # membranes case (2026-12-20; its rigid case is a copy); adding a copy keeps it.
@@ -15,18 +15,13 @@ SMOKE_SIMULATIONS = 14
 
 
 def studies():
-    out = {}
-    for p in sorted((REPO / "studies").glob("*.yaml")):
-        if p.stem == "base_sets":
-            continue
-        s = yaml.safe_load(p.read_text())
-        if s.get("paper", True) and s.get("requires") not in MISSING_FEATURES:
-            out[p.stem] = s
-    return out
+    """The paper's studies of the job plan (triaxdem.plan) that the solver can run, by name."""
+    plan = job_plan.of()
+    return {s: plan.study[s] for s in plan.paper_studies if plan.study[s].get("requires") not in MISSING_FEATURES}
 
 
 def key(study, case):
-    return yaml.safe_dump(compose(study, case, "smoke"), sort_keys=True)
+    return yaml.safe_dump(job_plan.of().compose(study, case, "smoke"), sort_keys=True)
 
 
 def test_costless_cases_are_in_smoke():
@@ -42,3 +37,5 @@ def test_smoke_simulates_no_more_scenes():
     s = studies()
     simulated = {key(st, c) for st, d in s.items() for c in d["smoke"]}
     assert len(simulated) == SMOKE_SIMULATIONS
+    _, runs = job_plan.of().jobs("smoke", list(s))  # the jobs the workflow and the cost model plan
+    assert len(runs) == SMOKE_SIMULATIONS
