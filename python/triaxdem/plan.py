@@ -47,6 +47,10 @@ class Job:
     seconds: float = 0.0  # wall time of the job on threads_per_run threads
 
 
+class UnknownScale(KeyError):
+    """A scale that config/scales/ does not have."""
+
+
 class Plan:
     """The plan of the checkout at `root` (its studies/ and config/scales/).
     Scenes are composed once each and shared: read them, do not change them."""
@@ -110,6 +114,8 @@ class Plan:
         """The prepare and run jobs of `studies` at `scale`: the runnable cases,
         one run per distinct scene (the first in study order; the others are
         its copies), one preparation per distinct specimen."""
+        if scale not in self.scale:
+            raise UnknownScale(scale)
         runs: dict[str, Job] = {}
         specimens: dict[str, Job] = {}
         for study in studies:

@@ -167,7 +167,8 @@ def test_a_record_keeps_the_midsection_maps_and_is_rescored_from_its_own_files(t
     quantities need); `rescore` rewrites the scorecard from the record alone,
     and a case whose scene is a recorded run's (the workflow's copies) is
     scored from that run."""
-    from triaxdem import cost, scorecard
+    from triaxdem import plan as job_plan
+    from triaxdem import scorecard
 
     res, rec = results_dir(tmp_path, tiny_result, cases=(("void_ratio", "dense"),)), tmp_path / "rec"
     record.add("test", res, rec)
@@ -179,8 +180,8 @@ def test_a_record_keeps_the_midsection_maps_and_is_rescored_from_its_own_files(t
             scorecard.midsection_map(kept, k, d50)["e_map"], scorecard.midsection_map(tiny_result, k, d50)["e_map"]
         )
     # the workflow runs void_ratio/dense once and copies it to void_ratio/loose (as a plan would say)
-    job = cost.Job("run", "void_ratio/dense", {}, "x", "void_ratio", copies=["void_ratio/loose"])
-    monkeypatch.setattr(cost, "plan", lambda scale, target="all": ([], [job]))
+    job = job_plan.Job("run", "void_ratio/dense", {}, "x", "void_ratio", copies=["void_ratio/loose"])
+    monkeypatch.setattr(job_plan.Plan, "jobs", lambda self, scale, studies: ([], [job]))
     mapping = record.record_results("test", rec)
     assert mapping[("void_ratio", "loose")] == mapping[("void_ratio", "dense")] == kept
     head = record.write_rescored("test", rec)

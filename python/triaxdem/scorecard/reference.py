@@ -232,10 +232,11 @@ def with_copies(found: dict, scale: str | None) -> dict:
         return out
     from .. import plan as job_plan
 
-    if scale not in job_plan.SCALES:
-        return out
     plan = job_plan.of()
-    _, runs = plan.jobs(scale, plan.paper_studies)
+    try:
+        _, runs = plan.jobs(scale, plan.paper_studies)
+    except job_plan.UnknownScale:
+        return out
     for job in runs:
         group = [tuple(job.name.split("/", 1))] + [tuple(c.split("/", 1)) for c in job.copies]
         have = next((out[k] for k in group if k in out), None)
