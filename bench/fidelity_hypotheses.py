@@ -10,12 +10,19 @@ Everything lands in --workdir and is reused when there: a killed campaign
 goes on where it stopped (each `triax run` resumes from its checkpoint).
 
     .venv/bin/python bench/fidelity_hypotheses.py --workdir /tmp/hyp \\
-        [--cases c6_dense,c6_loose,sm] [--only damping_off] [--seeds 1,2,3] [--triax build/solver/triax]
+        [--cases c6_dense,c6_loose,sm] [--only damping_off] [--seeds 1,2,3] [--triax build/solver/triax] \\
+        [--no-baseline-run]
 
 It prints, and writes to WORKDIR/hypotheses.csv and hypotheses.md, for each
 case and hypothesis psi, phi_max, phi_cr, E and the coordination number at
 the start of loading, with the change from the case's baseline at the same
-seed; with several seeds also the mean change and its standard deviation.
+seed; with several seeds also the mean change and its standard deviation;
+E also over the windows 0-0.05 %, 0-0.1 % and 0-0.2 % (where the rows are
+that dense) and on the unload-reload loop (where the run has one). The
+scalars are those of triaxdem.summary (engineering strains, as in the first
+two passes); the scorecard's logarithmic strains differ from them by under
+eps1/2 relative in E and nu, and lower a dense specimen's psi by about
+2 deg (dense C6 at `fast`: 59.7 engineering, 57.9 logarithmic).
 """
 
 import argparse
@@ -107,6 +114,55 @@ HYPOTHESES = {
         None,
         True,
     ),
+    # issue [fidelity], third pass: the loose specimen's softness
+    "cycle": (
+        "the unload-reload cycle of the `unload_reload` study (to 0.7 %, unloaded at 0.4 % by 0.2 %, rows every "
+        "0.005 %) on the case's specimen: E on loading and on reloading",
+        {
+            "loading": {"target_strain": 0.007, "unload_at_strain": 0.004, "unload_by_strain": 0.002},
+            "output": {"interval_strain": 0.00005, "snapshot_strains": [0]},
+        },
+        None,
+        False,
+    ),
+    "mass_x1": (
+        "the loading at the grains' real masses (loading.density_scaling 1; the case's: up to 3,990) to 0.5 %, rows "
+        "every 0.001 %: E over 0-0.05 % and 0-0.1 % (the inertial number falls by sqrt(f))",
+        {"loading": {"density_scaling": 1.0, "target_strain": 0.005}, "output": {"interval_strain": 0.00001}},
+        None,
+        False,
+    ),
+    "mass_x10": (
+        "as mass_x1, masses x 10",
+        {"loading": {"density_scaling": 10.0, "target_strain": 0.005}, "output": {"interval_strain": 0.00001}},
+        None,
+        False,
+    ),
+    "mass_x100": (
+        "as mass_x1, masses x 100",
+        {"loading": {"density_scaling": 100.0, "target_strain": 0.005}, "output": {"interval_strain": 0.00001}},
+        None,
+        False,
+    ),
+    "mass_case": (
+        "the case's masses, to 0.5 % with rows every 0.001 % (the reference of the mass_x* rows: the same windows)",
+        {"loading": {"target_strain": 0.005}, "output": {"interval_strain": 0.00001}},
+        None,
+        False,
+    ),
+    # the dense specimen's dilatancy: how the preparation packs it
+    "prep_low_damping": (
+        "the preparation (isotropic compression) with local damping 0.02 instead of 0.08 (preparation.local_damping)",
+        {"preparation": {"local_damping": 0.02}},
+        None,
+        True,
+    ),
+    "prep_real_masses_low_damping": (
+        "the preparation at real masses and local damping 0.02",
+        {"preparation": {"density_scaling": 1.0, "local_damping": 0.02}},
+        None,
+        True,
+    ),
 }
 
 # The grid sites of the paper's 10 cm specimens (its grain counts: about
@@ -141,7 +197,7 @@ KEY_FUNCTIONS = {"grid_count": grid_count_keys, "strain_rate": strain_rate_keys}
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
 #: E fitted over shorter windows of the initial loading (eps1 from 0 to each):
 #: the loose specimens' curve bends early, so E depends on the window.
-E_WINDOWS = {"E_0p1pct_MPa": 0.001, "E_0p2pct_MPa": 0.002}
+E_WINDOWS = {"E_0p05pct_MPa": 0.0005, "E_0p1pct_MPa": 0.001, "E_0p2pct_MPa": 0.002}
 
 
 def windowed_moduli(path) -> dict:
@@ -154,6 +210,10 @@ def windowed_moduli(path) -> dict:
     for name, hi in E_WINDOWS.items():
         enough = (e1 <= hi).sum() >= 3
         out[name] = analysis.youngs_modulus_loading(e1, s["sigma1"][load], s3, (0, hi)) / 1e6 if enough else None
+    try:  # E on the unload-reload loop, where the run has one (the `cycle` hypothesis)
+        out["E_ur_MPa"] = analysis.youngs_modulus_unload_reload(e1, s["sigma1"][load], s3) / 1e6
+    except ValueError:
+        out["E_ur_MPa"] = None
     return out
 
 
@@ -267,6 +327,12 @@ def main(argv=None):
     p.add_argument("--triax", default=str(REPO / "build" / "solver" / "triax"))
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--seeds", default="1", help="comma-separated seeds: each hypothesis against its seed's baseline")
+    p.add_argument(
+        "--no-baseline-run",
+        action="store_true",
+        help="prepare the baseline's specimen but do not load it (hypotheses that carry their own reference, "
+        "e.g. mass_case for the mass_x* rows; no changes from the baseline are reported)",
+    )
     a = p.parse_args(argv)
     try:
         seeds = [int(s) for s in a.seeds.split(",") if s]
@@ -274,7 +340,8 @@ def main(argv=None):
         p.error(f"--seeds: not a list of integers: {a.seeds!r}")
     a.workdir.mkdir(parents=True, exist_ok=True)
     cases = [c for c in a.cases.split(",") if c]
-    wanted = ["baseline"] + [h for h in (a.only.split(",") if a.only else HYPOTHESES) if h and h != "baseline"]
+    wanted = [] if a.no_baseline_run else ["baseline"]
+    wanted += [h for h in (a.only.split(",") if a.only else HYPOTHESES) if h and h != "baseline"]
     for c in cases:
         if c not in CASES:
             p.error(f"--cases: unknown case {c!r} (known: {', '.join(CASES)})")
@@ -296,12 +363,13 @@ def main(argv=None):
                     print(f"  not run: {why}", flush=True)
                     rows.append({"case": case, "hypothesis": h, "seed": seed, "not_run": str(why)})
                     continue
-                base = base or v
+                if h == "baseline":
+                    base = v
                 row = {"case": case, "hypothesis": h, "seed": seed, **{k: v[k] for k in COLUMNS}}
                 for k in COLUMNS:
-                    row["d_" + k] = None if v[k] is None or base[k] is None else v[k] - base[k]
+                    row["d_" + k] = None if base is None or v[k] is None or base[k] is None else v[k] - base[k]
                 row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
-                row.update({k: v[k] for k in E_WINDOWS})
+                row.update({k: v[k] for k in (*E_WINDOWS, "E_ur_MPa")})
                 rows.append(row)
     rows += seed_means(rows)
     fields = []
@@ -313,19 +381,19 @@ def main(argv=None):
         w.writerows(rows)
     lines = [
         "| case | hypothesis | seed | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) "
-        "| coordination (Δ) | E 0–0.1 % | E 0–0.2 % |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| coordination (Δ) | E 0–0.05 % | E 0–0.1 % | E 0–0.2 % | E reload |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "not_run" in r:
-            lines.append(f"| {r['case']} | {r['hypothesis']} | {r['seed']} | not run: {r['not_run']} |||||||")
+            lines.append(f"| {r['case']} | {r['hypothesis']} | {r['seed']} | not run: {r['not_run']} |||||||||")
             continue
         digits = {k: 1 if k == "E_MPa" else 2 for k in COLUMNS}
         cells = []
         for k in COLUMNS:
             sd = f" ± {fmt(r['sd_' + k], digits[k])}" if r.get("sd_" + k) is not None else ""
             cells.append(f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])}{sd})")
-        cells += [fmt(r.get(k), 1) for k in E_WINDOWS]
+        cells += [fmt(r.get(k), 1) for k in (*E_WINDOWS, "E_ur_MPa")]
         head = f"| {r['case']} | {r['hypothesis']} | {r['seed']} | {r['grains']} | {r['e0_interior']:.3f} | "
         lines.append(head + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"

@@ -309,9 +309,7 @@ def compare(a):
             cells.append("–" if v is None else (f"{v:.3f}" if q == "poisson_ratio" else f"{v:.2f}"))
         lines.append("| " + " | ".join(cells) + " |")
         table.append({"code": code, **{k: v for k, v in m.items() if not k.endswith("_why")}})
-    text = "\n".join(lines)
-    print(text)
-    print(f"(YADE reached eps1 = {100 * reach:.2f} %)")
+    lines.append(f"\n(YADE reached ε1 = {100 * reach:.2f} %, triax {100 * both['triax']['eps1_reached']:.2f} %)")
     # the curves, side by side every 0.5 % of strain (logarithmic strains)
     curves = []
     for code in both:
@@ -321,13 +319,19 @@ def compare(a):
         s3 = 0.5 * (s["sigma2"] + s["sigma3"])
         phi = np.degrees(np.arcsin((s["sigma1"] - s3) / (s["sigma1"] + s3)))
         curves.append((code, e1, ev, phi))
-    grid = np.arange(0.0, min(c[1][-1] for c in curves) + 1e-12, 0.005)
-    print("\n| ε1 (ln) % | " + " | ".join(f"εv {c[0]} % | φ {c[0]} °" for c in curves) + " |")
+    reach_ln = min(c[1][-1] for c in curves)
+    grid = np.concatenate([np.arange(0.0, 0.02, 0.0025), np.arange(0.02, 0.06, 0.005), np.arange(0.06, 0.40, 0.02)])
+    grid = grid[grid <= reach_ln + 1e-12]
+    lines.append("\n| ε1 (ln) % | " + " | ".join(f"εv {c[0]} % | φ {c[0]} °" for c in curves) + " |")
+    lines.append("|" + "---|" * (1 + 2 * len(curves)))
     for x in grid:
         cells = []
         for _, e1, ev, phi in curves:
             cells += [f"{100 * np.interp(x, e1, ev):.3f}", f"{np.interp(x, e1, phi):.2f}"]
-        print(f"| {100 * x:.1f} | " + " | ".join(cells) + " |")
+        lines.append(f"| {100 * x:.2f} | " + " | ".join(cells) + " |")
+    text = "\n".join(lines) + "\n"
+    (w / "arbiter.md").write_text(text)
+    print(text)
     if a.csv:
         a.csv.parent.mkdir(parents=True, exist_ok=True)
         fields = []

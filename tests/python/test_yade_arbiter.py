@@ -91,3 +91,26 @@ def test_export_refuses_a_file_whose_members_are_not_the_shape(specimen, tmp_pat
         f["state"]["position"][3, 0] += 1e-4
     with pytest.raises(ValueError, match=r"bad.h5: cluster 0 .*(rigid shape|library's shape)"):
         ya.read_clusters(bad, 2600.0)
+
+
+def test_yade_rows_are_measured_as_a_result_file_of_the_solver(tmp_path):
+    """YADE's CSV (engineering strains, compression-positive stresses) read
+    back through the scorecard: a linear elastic start of known E and nu."""
+    ya = _arbiter()
+    E, nu, sigma_c = 60e6, 0.25, 2e5
+    eps1 = np.arange(0, 0.0101, 1e-4)
+    epsv = -(1 - 2 * nu) * eps1  # contraction of an elastic solid
+    rows = ["step,time,eps1,epsv,sigma1,sigma2,sigma3,n_contacts,coordination,wall_s"]
+    for k, (e, v) in enumerate(zip(eps1.tolist(), epsv.tolist())):
+        z = "100,8.5" if k % 10 == 0 else ","
+        rows.append(f"{k},{k * 1e-3},{e!r},{v!r},{sigma_c + E * e!r},{sigma_c},{sigma_c},{z},0")
+    (tmp_path / "y.csv").write_text("\n".join(rows) + "\n")
+    ya.yade_result(tmp_path / "y.csv", tmp_path / "y.h5")
+    m = ya.measure_all(tmp_path / "y.h5")
+    # the scorecard's logarithmic strains differ from the engineering ones by
+    # under eps1/2 relative in this window
+    assert m["youngs_modulus"] == pytest.approx(E / 1e6, rel=5e-3)
+    assert m["poisson_ratio"] == pytest.approx(nu, rel=1e-2)
+    assert m["eps1_reached"] == pytest.approx(0.01)
+    assert m["coordination_start"] == 8.5
+    assert m["phi_cr"] is None and "25" in m["phi_cr_why"]  # the run stops at 1 %
