@@ -5,7 +5,7 @@ phi_max, phi_cr, E from both by the scorecard's own functions.
 
     .venv/bin/python bench/yade_arbiter.py setup   --workdir W [--triax T] [--case void_ratio/dense] [--scale fast]
     nice -n 10 .venv/bin/python bench/yade_arbiter.py yade --workdir W   (long: YADE, one thread, progress on stdout)
-    .venv/bin/python bench/yade_arbiter.py compare --workdir W [--csv bench/results/yade_arbiter.csv]
+    .venv/bin/python bench/yade_arbiter.py compare --workdir W [--csv C.csv] [--also LABEL=R.h5]
 
 setup: the case's scene as the workflow composes it (workflow/scripts/make_scene.py),
 its specimen (`triax prepare`, kept in W), the triax loading of that specimen
@@ -297,6 +297,9 @@ def compare(a):
     scene_yaml = (w / "scene.yaml").read_text()
     yade_result(w / "yade.csv", w / "yade.h5", scene_yaml)
     both = {"triax": measure_all(w / "triax.h5"), "yade": measure_all(w / "yade.h5")}
+    for extra in a.also:  # LABEL=RESULT.h5: more rows for the table (not the curves)
+        label, _, path = extra.partition("=")
+        both[label] = measure_all(path)
     # triax over the strain YADE reached, for the quantities a stopped run has
     reach = both["yade"]["eps1_reached"]
     head = "| code | ε1 reached % | Z at start | " + " | ".join(t for _, t in QUANTITIES) + " |"
@@ -312,7 +315,7 @@ def compare(a):
     lines.append(f"\n(YADE reached ε1 = {100 * reach:.2f} %, triax {100 * both['triax']['eps1_reached']:.2f} %)")
     # the curves, side by side every 0.5 % of strain (logarithmic strains)
     curves = []
-    for code in both:
+    for code in ("triax", "yade"):
         s = results.load_loading(w / f"{code}.h5")
         e1 = -np.log1p(-s["eps1"])
         ev = np.log1p(s["epsv"])
@@ -351,6 +354,7 @@ def main(argv=None):
     p.add_argument("--case", default="void_ratio/dense")
     p.add_argument("--scale", default="fast")
     p.add_argument("--csv", type=Path, help="compare: the table also as CSV")
+    p.add_argument("--also", action="append", default=[], help="compare: LABEL=RESULT.h5, another row of the table")
     a = p.parse_args(argv)
     {"setup": setup, "yade": yade, "compare": compare}[a.what](a)
 
