@@ -125,6 +125,21 @@ HYPOTHESES = {
         None,
         False,
     ),
+    "cycle_x100": (
+        "the cycle at masses x 100 (the case's: up to 3,990): the platens' reversal without the heavy grains' "
+        "overshoot",
+        {
+            "loading": {
+                "target_strain": 0.007,
+                "unload_at_strain": 0.004,
+                "unload_by_strain": 0.002,
+                "density_scaling": 100.0,
+            },
+            "output": {"interval_strain": 0.00005, "snapshot_strains": [0]},
+        },
+        None,
+        False,
+    ),
     "mass_x1": (
         "the loading at the grains' real masses (loading.density_scaling 1; the case's: up to 3,990) to 0.5 %, rows "
         "every 0.001 %: E over 0-0.05 % and 0-0.1 % (the inertial number falls by sqrt(f))",
