@@ -18,6 +18,7 @@
 #include <map>
 
 #include "io/result_file.hpp"
+#include "io/state_file.hpp"
 
 using namespace triax;
 

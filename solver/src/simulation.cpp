@@ -72,8 +72,7 @@ double Simulation::critical_step() const {
 
 void Simulation::initialise() {
   if (spheres.size() == 0) throw SimulationError("the scene has no bodies");
-  if (material.contact_law == ContactLawKind::hertz_mindlin && material.has_rolling_resistance())
-    throw SimulationError("the Hertz-Mindlin law here carries no contact moment: set material.rolling_* to 0");
+  if (const MaterialProblem p = material_problem(material)) throw SimulationError(p.key + ": " + p.what);
   if (material.twisting != Twisting::with_rolling && !material.has_rolling_resistance())
     throw SimulationError("material.twisting off or separate splits the contact moment: it needs rolling resistance");
   if (material.twisting == Twisting::separate &&
@@ -166,8 +165,10 @@ void Simulation::set_wall_friction(int w, double degrees) { walls.set_friction(w
 
 void Simulation::place_membranes(MembraneSettings s) {
   if (!initialised_) initialise();
-  if (material.contact_law != ContactLawKind::linear)
-    throw SceneError("membranes need material.contact_law: linear (their contacts are its normal part)");
+  if (!contact_law_info(material.contact_law).membranes)
+    throw SceneError("membranes need material.contact_law: " +
+                     contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
+                     " (their contacts are its normal part)");
   s.grain_contact_modulus_Pa = material.contact_modulus_Pa;
   membranes().place(s);
   rebuild_neighbors();

@@ -7,6 +7,7 @@
 
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
+#include "io/state_file.hpp"
 #include "scenes.hpp"
 #include "triaxial/triaxial_driver.hpp"
 

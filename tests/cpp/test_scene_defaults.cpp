@@ -10,6 +10,7 @@
 
 #include "io/result_file.hpp"
 #include "io/scene.hpp"
+#include "io/state_file.hpp"
 
 using namespace triax;
 

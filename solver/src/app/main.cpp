@@ -31,6 +31,7 @@
 #include "io/scene.hpp"
 #include "io/scene_changes.hpp"
 #include "io/search_journal.hpp"
+#include "io/state_file.hpp"
 #include "io/state_validation.hpp"
 #include "io/xdmf.hpp"
 #include "measurements/energy_health.hpp"

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "../laws/linear_contact_law.hpp"
+#include "../laws/contact_types.hpp"
 
 namespace triax {
 

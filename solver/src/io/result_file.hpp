@@ -1,8 +1,9 @@
 // The files the solver writes (contract in solver/README.md):
 //  - results: root attributes, /series, /snapshots/<k>
-//  - states: everything to continue a run (checkpoints, prepared specimens)
-// Every file is written to "<path>.tmp" and renamed, so a reader never sees
-// half a file.
+//  - the contact-law curves (figure 1) and the shape library (figure 14)
+// State files, to continue a run, are state_file.hpp's. Every file is written
+// to "<path>.tmp" and renamed (file_groups.hpp), so a reader never sees half
+// a file.
 #pragma once
 
 #include <algorithm>
@@ -45,29 +46,6 @@ void write_result_file(const std::string& path, const TriaxialDriver& test, cons
 // read back equal (tried in memory, so no run ends without its result).
 void check_scene_storable(const TriaxialScene& scene);
 
-// State files: `kind` is "checkpoint" or "specimen".
-// wall_time_s: the run's wall time so far (all its processes), so that a
-// resumed run reports the time of the whole run.
-// scene_changes: the keys changed when the run resumed (kept from file to
-// file; not written when empty).
-void write_state_file(const std::string& path, const TriaxialDriver& test, const std::string& kind,
-                      double wall_time_s = 0, const std::string& scene_changes = "");
-
-struct LoadedState {
-  std::string kind, scene_yaml, specimen_key;
-  double wall_time_s = 0;     // of the run up to this state (0 in files from before it was kept)
-  std::string scene_changes;  // "" if the scene was never changed on resume
-  SimulationState simulation;
-  DriverState driver;
-  SeriesRecorder series;
-  std::vector<Snapshot> snapshots;
-};
-LoadedState read_state_file(const std::string& path);
-// Only the wall time kept in a state file (0 if it has none).
-double read_state_wall_time(const std::string& path);
-// Only its scene changes ("" if it has none).
-std::string read_state_scene_changes(const std::string& path);
-
 // Figure 1's curves from the single-contact driver: /normal, /tangential,
 // /rolling with unit-tagged datasets; stiffnesses and caps as attributes.
 void write_contact_law_file(const std::string& path, const ContactLawCurves& curves, const GrainMaterial& material);
@@ -76,10 +54,5 @@ void write_contact_law_file(const std::string& path, const ContactLawCurves& cur
 // (principal frame, unit grain diameter), radii and the computed indexes as
 // attributes; /mixtures/<name> with its shapes.
 void write_shape_library_file(const std::string& path, const ShapeLibrary& library);
-
-// The scene keys a prepared specimen depends on (every key of the schema
-// that shapes_specimen), as "key=value" lines in schema order; two scenes may
-// share a specimen when these agree.
-std::string specimen_key(const TriaxialScene& scene);
 
 }  // namespace triax

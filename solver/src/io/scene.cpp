@@ -43,22 +43,24 @@ namespace {
 struct KeyCondition {
   const char* keys;
   const char* mode;
-  const char* when;
+  std::string when;
   bool (*holds)(const TriaxialScene&);
 };
 const std::vector<KeyCondition>& key_conditions() {
   using S = TriaxialScene;
   static const std::vector<KeyCondition> table = {
-      {"material.poisson_ratio", "material.contact_law", "material.contact_law: hertz_mindlin",
-       [](const S& s) { return s.material.contact_law == ContactLawKind::hertz_mindlin; }},
+      {"material.poisson_ratio", "material.contact_law",
+       "material.contact_law: " + contact_law_names([](const ContactLawInfo& l) { return l.reads_poisson_ratio; }),
+       [](const S& s) { return contact_law_info(s.material.contact_law).reads_poisson_ratio; }},
       {"material.rolling_limit_coefficient", "material.rolling_stiffness_coefficient",
        "material.rolling_stiffness_coefficient > 0", [](const S& s) { return s.material.has_rolling_resistance(); }},
       {"material.twisting_stiffness_coefficient", "material.twisting", "material.twisting: separate",
        [](const S& s) { return s.material.twisting == Twisting::separate; }},
       {"material.twisting_limit_coefficient", "material.twisting", "material.twisting: separate",
        [](const S& s) { return s.material.twisting == Twisting::separate; }},
-      {"walls.contact_stiffness", "material.contact_law", "material.contact_law: linear",
-       [](const S& s) { return s.material.contact_law == ContactLawKind::linear; }},
+      {"walls.contact_stiffness", "material.contact_law",
+       "material.contact_law: " + contact_law_names([](const ContactLawInfo& l) { return l.wall_stiffness_choice; }),
+       [](const S& s) { return contact_law_info(s.material.contact_law).wall_stiffness_choice; }},
       {"membranes.", "walls.lateral", "walls.lateral: membranes",
        [](const S& s) { return s.lateral_boundary == "membranes"; }},
       {"loading.speed_m_s", "loading.control", "loading.control: platen_speed",
@@ -129,15 +131,10 @@ const std::vector<KeySpec>& scene_schema() {
       shaping(real("material.twisting_limit_coefficient", "1", "0", 0, 10,
                    "twisting: separate only: |Mt| <= coefficient (Ra+Rb)/2 |Fn| (YADE's etaTwist); must be > 0")),
       shaping(real("material.density_kg_m3", "kg/m^3", "2600", 1, 1e6, "rho, grain density", true)),
-      shaping({"material.contact_law",
-               KeyType::text,
-               "",
-               "linear",
-               0,
-               0,
+      shaping({"material.contact_law", KeyType::text, "", "linear", 0, 0,
                "contact law: linear (the paper's, eqs. 3-5) or hertz_mindlin (no contact moment; contact_modulus_Pa "
                "is then Young's modulus E of the grains' solid)",
-               {"linear", "hertz_mindlin"}}),
+               contact_law_names_list()}),
       shaping(real("material.poisson_ratio", "1", "0.25", 0, 0.5,
                    "Poisson's ratio of the grains' solid (hertz_mindlin only)", false)),
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
@@ -779,10 +776,14 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   }
 
   // Relations between keys.
-  s.material.contact_law = s.contact_law == "hertz_mindlin" ? ContactLawKind::hertz_mindlin : ContactLawKind::linear;
-  if (s.material.contact_law == ContactLawKind::hertz_mindlin && s.material.has_rolling_resistance())
-    r.fail("material.contact_law",
-           "hertz_mindlin carries no contact moment: material.rolling_stiffness_coefficient must be 0");
+  // The schema's choices are kContactLaws' names, so every choice has a kind;
+  // a name without one is refused, never run as another law.
+  if (const auto kind = contact_law_kind(s.contact_law))
+    s.material.contact_law = *kind;
+  else
+    r.fail("material.contact_law", "'" + clipped(s.contact_law) + "' is not a contact law of this build (" +
+                                       contact_law_names([](const ContactLawInfo&) { return true; }) + ")");
+  if (const MaterialProblem p = material_problem(s.material)) r.fail(p.key, p.what);
   s.material.twisting = s.twisting == "off"        ? Twisting::off
                         : s.twisting == "separate" ? Twisting::separate
                                                    : Twisting::with_rolling;
@@ -811,8 +812,11 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   }
   s.material.wall_contact_stiffness =
       s.wall_contact_stiffness == "flat" ? WallContactStiffness::flat : WallContactStiffness::virtual_sphere;
-  if (r.has("walls.contact_stiffness") && s.material.contact_law != ContactLawKind::linear)
-    r.fail("walls.contact_stiffness", "is read with material.contact_law: linear only (hertz_mindlin's wall is flat)");
+  if (r.has("walls.contact_stiffness") && !contact_law_info(s.material.contact_law).wall_stiffness_choice)
+    r.fail("walls.contact_stiffness",
+           "is read with material.contact_law: " +
+               contact_law_names([](const ContactLawInfo& l) { return l.wall_stiffness_choice; }) + " only (" +
+               contact_law_info(s.material.contact_law).name + "'s wall is flat)");
   // Every other key given where it does not apply (key_conditions()).
   for (const KeyCondition& c : key_conditions()) {
     if (c.holds(s)) continue;
@@ -827,8 +831,9 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
     r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");
-  if (s.lateral_boundary == "membranes" && s.material.contact_law != ContactLawKind::linear)
-    r.fail("walls.lateral", "membranes need material.contact_law: linear");
+  if (s.lateral_boundary == "membranes" && !contact_law_info(s.material.contact_law).membranes)
+    r.fail("walls.lateral", "membranes need material.contact_law: " +
+                                contact_law_names([](const ContactLawInfo& l) { return l.membranes; }));
   const double spacing = s.grid_spacing_m > 0 ? s.grid_spacing_m : s.d_min_m + s.d_max_m;
   if (spacing < s.d_max_m) r.fail("specimen.grid_spacing_m", "must be at least specimen.d_max_m");
   if (s.side_m < 2 * s.d_max_m) r.fail("specimen.side_m", "must hold at least two of the largest grains");
@@ -932,6 +937,13 @@ TriaxialScene load_scene(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scene(ss.str(), path);
+}
+
+std::string specimen_key(const TriaxialScene& s) {
+  std::string out;
+  for (const KeySpec& k : scene_schema())
+    if (k.shapes_specimen) out += k.path + "=" + scene_value_text(s, k.path) + "\n";
+  return out;
 }
 
 }  // namespace triax

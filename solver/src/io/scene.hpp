@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "../laws/linear_contact_law.hpp"
+#include "../laws/contact_types.hpp"
 
 namespace triax {
 
@@ -118,5 +118,10 @@ std::string scene_value_text(const TriaxialScene& scene, const std::string& path
 // The member of `scene` that key `path` sets (for the test that every key
 // has a member of its own).
 const void* scene_member_address(const TriaxialScene& scene, const std::string& path);
+
+// The scene keys a prepared specimen depends on (every key of the schema
+// that shapes_specimen), as "key=value" lines in schema order; two scenes may
+// share a specimen when these agree.
+std::string specimen_key(const TriaxialScene& scene);
 
 }  // namespace triax

@@ -8,6 +8,7 @@
 #include "../preparation/friction_search.hpp"
 #include "output_paths.hpp"
 #include "scene_changes.hpp"
+#include "state_file.hpp"
 
 namespace triax {
 

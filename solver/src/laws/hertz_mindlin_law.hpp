@@ -18,7 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "linear_contact_law.hpp"
+#include "contact_kernel.hpp"
+#include "contact_types.hpp"
 
 namespace triax {
 
