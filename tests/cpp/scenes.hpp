@@ -6,7 +6,7 @@
 #include <string>
 
 #include "preparation/grid_generator.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace triax::testing {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "scenes.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace triax {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <variant>
 
-#include "io/scene.hpp"
 #include "laws/contact_law.hpp"
+#include "scene/scene.hpp"
 
 using namespace triax;
 

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "io/result_file.hpp"
-#include "io/scene.hpp"
 #include "io/state_file.hpp"
+#include "scene/scene.hpp"
 #include "scenes.hpp"
 #include "triaxial/triaxial_driver.hpp"
 

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <string>
 
-#include "core_types.hpp"
-#include "io/output_paths.hpp"
-#include "io/scene.hpp"
-#include "io/scene_limits.hpp"
+#include "core/core_types.hpp"
 #include "measurements/energy_health.hpp"
 #include "measurements/series_recorder.hpp"
+#include "scene/output_paths.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_limits.hpp"
 
 using namespace triax;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "io/scene.hpp"
+#include "scene/scene.hpp"
 #include "scenes.hpp"
 #include "triaxial/triaxial_driver.hpp"
 

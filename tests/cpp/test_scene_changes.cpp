@@ -1,8 +1,8 @@
 // Which scene keys differ between two texts, and which may change on resume.
 #include <gtest/gtest.h>
 
-#include "core_types.hpp"
-#include "io/scene_changes.hpp"
+#include "core/core_types.hpp"
+#include "scene/scene_changes.hpp"
 
 using namespace triax;
 

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "io/result_file.hpp"
-#include "io/scene.hpp"
 #include "io/state_file.hpp"
+#include "scene/scene.hpp"
 
 using namespace triax;
 
@@ -113,7 +113,7 @@ TEST(DriverStateFile, SavesEveryFieldByNameAndNamesAMissingOne) {
     read_state_file(file);
     ADD_FAILURE() << "a state file without settle_anchor_time was read";
   } catch (const SceneError& e) {
-    // The state file is validated before it is read (io/state_validation.cpp).
+    // The state file is checked as it is read (io/state_file.cpp).
     EXPECT_EQ(std::string(e.what()).rfind(file + ": /driver: driver state has no attribute 'settle_anchor_time'", 0),
               0u)
         << e.what();

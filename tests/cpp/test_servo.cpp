@@ -11,8 +11,8 @@
 #include <string>
 
 #include "io/result_file.hpp"
-#include "io/scene.hpp"
 #include "io/state_file.hpp"
+#include "scene/scene.hpp"
 #include "scenes.hpp"
 #include "triaxial/triaxial_driver.hpp"
 

@@ -10,8 +10,8 @@
 #include <variant>
 
 #include "integration/time_step.hpp"
-#include "io/scene.hpp"
 #include "laws/contact_law.hpp"
+#include "scene/scene.hpp"
 #include "scenes.hpp"
 
 using namespace triax;

@@ -26,16 +26,16 @@
 
 #include "app/openmp_policy.hpp"
 #include "app/thread_count.hpp"
-#include "io/output_paths.hpp"
 #include "io/result_file.hpp"
-#include "io/scene.hpp"
-#include "io/scene_changes.hpp"
-#include "io/search_journal.hpp"
 #include "io/state_file.hpp"
 #include "io/state_validation.hpp"
 #include "io/xdmf.hpp"
 #include "measurements/energy_health.hpp"
-#include "preparation/friction_search.hpp"
+#include "scene/output_paths.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_changes.hpp"
+#include "search/friction_search.hpp"
+#include "search/search_journal.hpp"
 #include "version.hpp"
 
 using namespace triax;

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 

@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 #include "boundary.hpp"
 #include "wall_box.hpp"
 

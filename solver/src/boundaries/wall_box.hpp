@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../contacts/contact_store.hpp"
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 #include "boundary.hpp"
 
 namespace triax {

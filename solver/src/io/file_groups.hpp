@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
+#include "../scene/output_paths.hpp"
 #include "../triaxial/triaxial_driver.hpp"
 #include "hdf5_file.hpp"
-#include "output_paths.hpp"
 
 namespace triax {
 

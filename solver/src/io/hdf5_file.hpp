@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax::h5 {
 

@@ -6,9 +6,9 @@
 #include <type_traits>
 #include <utility>
 
+#include "../scene/output_paths.hpp"
 #include "file_groups.hpp"
 #include "hdf5_file.hpp"
-#include "output_paths.hpp"
 #include "version.hpp"
 
 namespace triax {

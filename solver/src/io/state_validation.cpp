@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "../boundaries/wall_box.hpp"
-#include "../core_types.hpp"
-#include "../simulation.hpp"
+#include "../core/core_types.hpp"
+#include "../simulation/simulation.hpp"
 
 namespace triax {
 

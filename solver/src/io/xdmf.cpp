@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "output_paths.hpp"
+#include "../scene/output_paths.hpp"
 
 namespace triax {
 

@@ -5,7 +5,7 @@
 //
 // To add a law: a header here with a type that satisfies ContactLaw, an
 // alternative in AnyContactLaw and a case in make_contact_law, a scene choice
-// for material.contact_law (io/scene.cpp), a closed-form test in tests/cpp.
+// for material.contact_law (laws/contact_types.hpp: kContactLaws), a closed-form test in tests/cpp.
 #pragma once
 
 #include <concepts>

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 
@@ -36,7 +36,7 @@ enum class Twisting { with_rolling, off, separate };
 enum class WallContactStiffness { virtual_sphere, flat };
 
 // Material of the grains (one material per scene). The initialisers are the
-// scene schema's defaults (io/scene.cpp, the one source; a test checks that
+// scene schema's defaults (scene/scene.cpp, the one source; a test checks that
 // they agree), so a default material is the default scene's.
 struct GrainMaterial {
   double contact_modulus_Pa = 3.0e8;         // Ec

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 

@@ -16,10 +16,10 @@
 #include <utility>
 #include <vector>
 
-#include "../io/scene.hpp"
 #include "../measurements/series_recorder.hpp"
 #include "../preparation/grid_generator.hpp"
-#include "../simulation.hpp"
+#include "../scene/scene.hpp"
+#include "../simulation/simulation.hpp"
 
 namespace triax {
 

@@ -14,7 +14,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 #include "../measurements/energy_health.hpp"
 #include "output_paths.hpp"
 #include "scene_limits.hpp"

@@ -4,7 +4,7 @@
 
 #include <map>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "../preparation/friction_search.hpp"
-#include "output_paths.hpp"
-#include "scene_changes.hpp"
-#include "state_file.hpp"
+#include "../io/state_file.hpp"
+#include "../scene/output_paths.hpp"
+#include "../scene/scene_changes.hpp"
+#include "friction_search.hpp"
 
 namespace triax {
 

@@ -20,21 +20,21 @@
 #include <chrono>
 #include <cstdint>
 
-#include "bodies/cluster_shape.hpp"
-#include "bodies/cluster_store.hpp"
-#include "bodies/sphere_store.hpp"
-#include "boundaries/membranes.hpp"
-#include "boundaries/wall_box.hpp"
-#include "contacts/contact_store.hpp"
-#include "contacts/neighbor_list.hpp"
-#include "laws/contact_law.hpp"
-#include "measurements/energy_ledger.hpp"
+#include "../bodies/cluster_shape.hpp"
+#include "../bodies/cluster_store.hpp"
+#include "../bodies/sphere_store.hpp"
+#include "../boundaries/membranes.hpp"
+#include "../boundaries/wall_box.hpp"
+#include "../contacts/contact_store.hpp"
+#include "../contacts/neighbor_list.hpp"
+#include "../laws/contact_law.hpp"
+#include "../measurements/energy_ledger.hpp"
 
 namespace triax {
 
 struct SimulationSettings {
   double time_step_s = 0;                 // 0: safety_factor x the critical estimate
-  double time_step_safety_factor = 0.3;   // of a bare Simulation (the tests); scenes default to 0.8 (io/scene.cpp)
+  double time_step_safety_factor = 0.3;   // of a bare Simulation (the tests); scenes default to 0.8 (scene/scene.cpp)
   double coordination_bound = 12;         // z in the critical-step estimate
   double damping = 0;                     // alpha, local non-viscous damping
   double skin_m = 0;                      // Verlet skin, m; 0: skin_fraction x the smallest sphere radius

@@ -21,7 +21,7 @@ struct KeySpec {
   std::string meaning;
   std::vector<std::string> choices;  // for text keys
   bool min_exclusive = false;
-  bool shapes_specimen = false;  // shapes stage 0: part of specimen_key() (io/result_file.hpp)
+  bool shapes_specimen = false;  // shapes stage 0: part of specimen_key() (below)
   // When the key is read at all ("" always): from key_conditions() in
   // scene.cpp, the table parse_scene refuses a key by when it does not apply.
   std::string applies_when;

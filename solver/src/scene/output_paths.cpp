@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "../core_types.hpp"
+#include "../core/core_types.hpp"
 
 namespace triax {
 

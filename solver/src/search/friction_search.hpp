@@ -9,7 +9,7 @@
 
 #include <functional>
 
-#include "../io/scene.hpp"
+#include "../scene/scene.hpp"
 #include "../triaxial/triaxial_driver.hpp"
 
 namespace triax {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "integration/local_damping.hpp"
-#include "integration/time_step.hpp"
-#include "measurements/deterministic_sum.hpp"
+#include "../integration/local_damping.hpp"
+#include "../integration/time_step.hpp"
+#include "../measurements/deterministic_sum.hpp"
 
 namespace triax {
 

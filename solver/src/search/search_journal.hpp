@@ -17,7 +17,7 @@
 #include <optional>
 #include <string>
 
-#include "result_file.hpp"
+#include "../io/result_file.hpp"
 
 namespace triax {
 

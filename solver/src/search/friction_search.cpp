@@ -9,7 +9,7 @@
 #include <optional>
 #include <sstream>
 
-#include "../io/search_journal.hpp"
+#include "search_journal.hpp"
 
 namespace triax {
 
