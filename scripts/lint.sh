@@ -5,9 +5,13 @@
 #   ruff          every tracked Python file must pass `ruff check` and `ruff format --check`
 #                 (the venv's ruff, pinned in requirements.txt; configured in pyproject.toml;
 #                 Snakefile and rules/*.smk are Snakemake, which ruff cannot parse)
+#   layers        no file of solver/src includes one from a folder above its own, in
+#                 this order, lowest first (scripts/check_layers.py; ARCHITECTURE.md):
 # Fix with: scripts/lint.sh --fix
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+solver_layers=(core laws bodies contacts integration measurements boundaries simulation preparation scene triaxial io
+  search app)
 fix=0
 [[ "${1:-}" == "--fix" ]] && fix=1
 mapfile -t cxx < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h')
@@ -29,3 +33,5 @@ else
   "$ruff" format --check "${py[@]}"
 fi
 echo "lint: ruff: ${#py[@]} Python files checked and formatted"
+python3 scripts/check_layers.py solver/src "${solver_layers[@]}"
+echo "lint: layers: no include runs up the ${#solver_layers[@]} layers of solver/src"

@@ -464,6 +464,37 @@ void write_group(hid_t g, const S& s, const std::vector<Field<S>>& fields,
   }
 }
 
+// A field's own check (Check) on its values, row-major; `one`: what a row is.
+void check_values(const Checker& c, const std::string& where, Check check, const std::vector<double>& v,
+                  const char* one) {
+  switch (check) {
+    case Check::none:
+      break;
+    case Check::length:
+      for (double r : v)
+        if (!(r > 0) || r > kMaxLength)
+          c.fail(where,
+                 std::string("a ") + (std::string(one) == "sphere" ? "radius" : "diameter") + " is not in (0, 1000] m");
+      break;
+    case Check::coordinate:
+      // Within +-kMaxLength (a scene is at most 10 m across; beyond, box
+      // extents overflow the neighbour grid's arithmetic).
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (std::abs(v[i]) > kMaxLength) c.fail(where, "coordinate beyond 1000 m at element " + std::to_string(i));
+      break;
+    case Check::quaternion:
+      // Each row a quaternion that can be normalised (a zero one would be
+      // copied on as a rotation of nothing).
+      for (std::size_t i = 0; 4 * i + 3 < v.size(); ++i) {
+        const double norm = std::hypot(std::hypot(v[4 * i], v[4 * i + 1]), std::hypot(v[4 * i + 2], v[4 * i + 3]));
+        if (!(norm > 1e-6))
+          c.fail(where, "row " + std::to_string(i) + " (" + one + " " + std::to_string(i) +
+                            "): the quaternion is zero and cannot be normalised");
+      }
+      break;
+  }
+}
+
 // Reads and checks every field and attribute of the tables: shape (rows of
 // its kind, columns, integers), finite values, its own check.
 template <class S>
@@ -498,31 +529,7 @@ void read_group(const Checker& c, hid_t g, const std::string& G, S& s, const std
       for (std::size_t i = 0; i < v.size(); ++i)
         if (!std::isfinite(v[i])) c.fail(where, "non-finite value at element " + std::to_string(i));
     }
-    switch (f.check) {
-      case Check::none:
-        break;
-      case Check::length:
-        for (double r : v)
-          if (!(r > 0) || r > kMaxLength)
-            c.fail(where, std::string("a ") + (f.rows == kSphere ? "radius" : "diameter") + " is not in (0, 1000] m");
-        break;
-      case Check::coordinate:
-        // Within +-kMaxLength (a scene is at most 10 m across; beyond, box
-        // extents overflow the neighbour grid's arithmetic).
-        for (std::size_t i = 0; i < v.size(); ++i)
-          if (std::abs(v[i]) > kMaxLength) c.fail(where, "coordinate beyond 1000 m at element " + std::to_string(i));
-        break;
-      case Check::quaternion:
-        // Each row a quaternion that can be normalised (a zero one would be
-        // copied on as a rotation of nothing).
-        for (std::size_t i = 0; 4 * i + 3 < v.size(); ++i) {
-          const double norm = std::hypot(std::hypot(v[4 * i], v[4 * i + 1]), std::hypot(v[4 * i + 2], v[4 * i + 3]));
-          if (!(norm > 1e-6))
-            c.fail(where, "row " + std::to_string(i) + " (" + kinds[f.rows].one + " " + std::to_string(i) +
-                              "): the quaternion is zero and cannot be normalised");
-        }
-        break;
-    }
+    check_values(c, where, f.check, v, kinds[f.rows].one);
     f.put(s, v);
   }
   for (const Attribute<S>& a : attributes) {
