@@ -6,7 +6,7 @@
 # first binary, continued by the second, against the first's own run.
 #   scripts/compare_solvers.sh OLD/triax NEW/triax [RESULTS_A RESULTS_B]
 # With two results folders (e.g. two copies' results/smoke after
-# scripts/smoke.sh with each binary), their result.h5 pairs are compared too.
+# scripts/smoke.sh with each binary), their .h5 pairs are compared too.
 # Exit 0 when every pair is equal.
 set -uo pipefail
 old=$(realpath "$1") new=$(realpath "$2")
@@ -20,7 +20,9 @@ same() {  # same A B WHAT
   local out rc rest
   out=$(h5diff "$1" "$2" 2>&1)
   rc=$?
-  rest=$(grep -Ev "^attribute: <($exclude) of |^[0-9]+ differences? found|^$" <<<"$out" || true)
+  # empty datasets are "not comparable" to h5diff; an object in one file only is a difference
+  rest=$(grep -Ev "^attribute: <($exclude) of |^[0-9]+ differences? found|^$|^-+$|^Some objects are not comparable$|^Not comparable: .* is an empty dataset$|^Use -c for a list of objects.$" <<<"$out" || true)
+  rest+=$(h5diff -v "$1" "$2" 2>&1 | awk '$1 == "x" && substr($2, 1, 1) == "/" { print "only in one file: " $2 }')
   if ((rc == 0)) || { ((rc == 1)) && [[ -z "$rest" ]]; }; then
     echo "same: $3"
   else
@@ -46,7 +48,12 @@ sed 's/^output:/output:\n  checkpoint_interval_s: 0.1/' "$tiny" >"$work/ck.yaml"
 "$old" run "$work/ck.yaml" -o "$work/whole.h5" --threads 1 -q
 "$old" run "$work/ck.yaml" -o "$work/resumed.h5" --threads 1 -q &
 pid=$!
-sleep 0.3
+# SIGTERM once it has written a periodic checkpoint (it writes one more and stops)
+for _ in $(seq 600); do
+  [[ -f "$work/resumed.h5.checkpoint" ]] && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.05
+done
 kill -TERM "$pid" 2>/dev/null
 wait "$pid"
 if [[ -f "$work/resumed.h5.checkpoint" ]]; then
@@ -59,6 +66,6 @@ if (($# == 4)); then
   while IFS= read -r a; do
     rel=${a#"$3"/}
     if [[ -f "$4/$rel" ]]; then same "$a" "$4/$rel" "$rel"; else echo "MISSING in $4: $rel"; bad=1; fi
-  done < <(find "$3" -name result.h5 | sort)
+  done < <(find "$3" -name '*.h5' | sort)
 fi
 exit $bad
