@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "../laws/linear_contact_law.hpp"
+#include "../laws/contact_types.hpp"
 
 namespace triax {
 
@@ -21,7 +21,7 @@ struct KeySpec {
   std::string meaning;
   std::vector<std::string> choices;  // for text keys
   bool min_exclusive = false;
-  bool shapes_specimen = false;  // shapes stage 0: part of specimen_key() (io/result_file.hpp)
+  bool shapes_specimen = false;  // shapes stage 0: part of specimen_key() (below)
   // When the key is read at all ("" always): from key_conditions() in
   // scene.cpp, the table parse_scene refuses a key by when it does not apply.
   std::string applies_when;
@@ -118,5 +118,10 @@ std::string scene_value_text(const TriaxialScene& scene, const std::string& path
 // The member of `scene` that key `path` sets (for the test that every key
 // has a member of its own).
 const void* scene_member_address(const TriaxialScene& scene, const std::string& path);
+
+// The scene keys a prepared specimen depends on (every key of the schema
+// that shapes_specimen), as "key=value" lines in schema order; two scenes may
+// share a specimen when these agree.
+std::string specimen_key(const TriaxialScene& scene);
 
 }  // namespace triax
