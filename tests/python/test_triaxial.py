@@ -134,8 +134,10 @@ def test_loose_target_is_reached_and_an_unreachable_one_is_refused(tmp_path):
     far = tmp_path / "far.yaml"
     far.write_text(SCENE.read_text().replace("void_ratio: 0.60", "void_ratio: 0.30"))
     r = triax("prepare", far, "-o", tmp_path / "far.h5", "--threads", "2", "-q")
-    assert r.returncode == 3
-    assert "densest reachable" in r.stderr and not (tmp_path / "far.h5").exists()
+    # Proven out of reach by the search: a scene error on the key, nothing left.
+    assert r.returncode == 2, r.stderr
+    assert "key 'specimen.void_ratio'" in r.stderr and "densest reachable" in r.stderr
+    assert not list(tmp_path.glob("far.h5*"))
 
 
 def _kill_after_the_first_trial(out):

@@ -256,13 +256,23 @@ TriaxialDriver start_driver(const RunOptions& o, const TriaxialScene& scene, Pro
     driver.start();
     return driver;
   }
-  TriaxialDriver driver = search_preparation_friction(
-      scene,
-      [&](const TriaxialDriver& trial) {
-        progress.update(trial);
-        if (g_signal != 0) throw Interrupted{};
-      },
-      &journal);
+  // A target the search proves out of reach (SceneError) leaves nothing:
+  // rerunning the same scene cannot reach it either.
+  TriaxialDriver driver = [&] {
+    try {
+      return search_preparation_friction(
+          scene,
+          [&](const TriaxialDriver& trial) {
+            progress.update(trial);
+            if (g_signal != 0) throw Interrupted{};
+          },
+          &journal);
+    } catch (const SceneError&) {
+      progress.finish();
+      remove_search_files(o.output);
+      throw;
+    }
+  }();
   if (!o.resume.quiet) {
     progress.finish();
     double trial_steps = 0;  // -1 entries: trials of an older journal

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "../contacts/merge_history.hpp"
 
@@ -166,17 +167,22 @@ void WallBox::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
         // the force error through the wall's current contact stiffness, on
         // top of the feed-forward (ServoSettings).
         const double error_N = normal_push(wi) - w.target_stress_Pa * area(wi);
-        double outward =
-            w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt : -servo.max_speed_m_s;
+        double cap = servo.max_speed_m_s, outward_cap = cap;
+        if (servo.layer_areal_mass_kg_m2 > 0) {
+          cap =
+              std::max(cap, std::abs(w.previous_velocity_m_s) + w.target_stress_Pa * dt / servo.layer_areal_mass_kg_m2);
+          outward_cap = std::numeric_limits<double>::infinity();
+        }
+        double outward = w.contact_stiffness_N_m > 0 ? servo.gain * error_N / w.contact_stiffness_N_m / dt : -cap;
         if (servo.feed_forward_time_s > 0) {
           if (w.contact_stiffness_N_m > 0) outward += w.servo_feed_forward_m_s;
-          outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+          outward = std::clamp(outward, -cap, outward_cap);
           // The mean of the speed it moves at (clamped: no wind-up), over
           // at least 4 steps (ServoSettings).
           const double weight = std::min(kServoFeedForwardMaxWeight, dt / servo.feed_forward_time_s);
           w.servo_feed_forward_m_s += weight * (outward - w.servo_feed_forward_m_s);
         } else {
-          outward = std::clamp(outward, -servo.max_speed_m_s, servo.max_speed_m_s);
+          outward = std::clamp(outward, -cap, outward_cap);
           w.servo_feed_forward_m_s = 0;
         }
         w.velocity_m_s = wall_is_min(wi) ? -outward : outward;

@@ -77,11 +77,21 @@ struct WallContacts {
 // e' = (1 - gain) e - w, w' = w + (dt/T) gain e, whose roots are real
 // (no ringing) for gain = 1 up to dt/T = 1/4 and inside the unit circle for
 // any 0 < gain <= 1, dt/T < 1 (solver/README.md, "Servo").
+//
+// The cap follows the specimen when layer_areal_mass_kg_m2 > 0: a wall may
+// go faster than max_speed_m_s by what the stress error would give the layer
+// of grains against it (that mass per unit area) in one step,
+//   cap = max(max_speed, |v_previous| + |F - sigma A| dt / (m_layer A)),
+// so a wall whose grains give way follows them as fast as they fall away
+// (a small specimen collapsing sideways moved at 4x the platen speed, above
+// a fixed cap of 2x: the lateral stress strayed 55 %), and is back at
+// max_speed once the error is gone.
 constexpr double kServoFeedForwardMaxWeight = 0.25;
 struct ServoSettings {
   double gain = 0.05;          // fraction of the stiffness-estimated correction applied per step
-  double max_speed_m_s = 0.5;  // |wall velocity| cap
+  double max_speed_m_s = 0.5;  // |wall velocity| cap (the floor of the cap with a layer mass)
   double feed_forward_time_s = 0;
+  double layer_areal_mass_kg_m2 = 0;  // mass per unit wall area the stress error accelerates; 0: fixed cap
 };
 
 class WallBox final : public Boundary {

@@ -833,6 +833,14 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   if (spacing < s.d_max_m) r.fail("specimen.grid_spacing_m", "must be at least specimen.d_max_m");
   if (s.side_m < 2 * s.d_max_m) r.fail("specimen.side_m", "must hold at least two of the largest grains");
   if (const std::string too_big = size_problem(s); !too_big.empty()) r.fail("specimen.side_m", too_big);
+  if (const double e_grid = grid_void_ratio(s); s.void_ratio >= e_grid) {
+    std::ostringstream m;
+    m << s.void_ratio << " is out of reach: the grains are generated on a grid at e = " << e_grid
+      << " (specimen.grid_spacing_m over the grains of specimen.d_min_m to d_max_m), the loosest the preparation can "
+         "reach "
+         "(its walls only close in)";
+    r.fail("specimen.void_ratio", m.str());
+  }
   if (expected_overlap_fraction(s.material.contact_modulus_Pa, s.confining_pressure_Pa) > s.max_overlap_fraction)
     r.fail("material.contact_modulus_Pa",
            overlap_cause(s.material.contact_modulus_Pa, s.confining_pressure_Pa, s.max_overlap_fraction));

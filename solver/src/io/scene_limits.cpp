@@ -8,10 +8,16 @@
 
 namespace triax {
 
-SizeEstimate estimate_size(const TriaxialScene& s) {
-  // Diameters uniform in [d_min, d_max]: E[d^3] = (d_max^4 - d_min^4) / (4 (d_max - d_min)).
+namespace {
+// Diameters uniform in [d_min, d_max]: E[d^3] = (d_max^4 - d_min^4) / (4 (d_max - d_min)).
+double mean_cubed_diameter(const TriaxialScene& s) {
   const double a = s.d_min_m, b = s.d_max_m;
-  const double mean_d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+}
+}  // namespace
+
+SizeEstimate estimate_size(const TriaxialScene& s) {
+  const double mean_d3 = mean_cubed_diameter(s);
   // Volume of a grain of unit diameter: a sphere, or the mean union volume of
   // the cluster shapes dealt in equal parts (their enclosing diameter is d).
   double unit_volume = kPi / 6.0, members = 1;
@@ -29,6 +35,13 @@ SizeEstimate estimate_size(const TriaxialScene& s) {
   e.spheres = e.grains * members;
   e.bytes = e.spheres * kBytesPerSphere;
   return e;
+}
+
+double grid_void_ratio(const TriaxialScene& s) {
+  const double spacing = s.grid_spacing_m > 0 ? s.grid_spacing_m : s.d_min_m + s.d_max_m;
+  const SizeEstimate e = estimate_size(s);  // grains = solid volume / mean grain volume
+  const double mean_grain_volume = s.side_m * s.side_m * s.side_m / (1 + s.void_ratio) / e.grains;
+  return spacing * spacing * spacing / mean_grain_volume - 1;
 }
 
 std::string size_problem(const TriaxialScene& s) {

@@ -25,6 +25,12 @@ struct SizeEstimate {
 };
 SizeEstimate estimate_size(const TriaxialScene& scene);
 
+// The box void ratio of the grains as generated, one per cell of the cubic
+// grid (spacing^3 over the mean grain volume, less 1): the loosest state the
+// preparation can start from (the walls only close in on it), so a target
+// at or above it is out of reach before anything runs.
+double grid_void_ratio(const TriaxialScene& scene);
+
 // "" when the scene is within the cap; else what is wrong and which keys set
 // the count (for SceneError on key specimen.side_m).
 std::string size_problem(const TriaxialScene& scene);

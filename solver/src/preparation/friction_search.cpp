@@ -77,14 +77,16 @@ class Search {
     return e - target;
   }
 
+  // The target is proven out of reach: a scene error on the key that set it.
   [[noreturn]] void report(const std::string& what) const {
     std::ostringstream m;
-    m << "preparation cannot reach " << scene_.void_ratio_measure << " e0 = " << scene_.void_ratio << ": " << what
+    m << scene_.file << ": key 'specimen.void_ratio': " << scene_.void_ratio << " (" << scene_.void_ratio_measure
+      << " e0, preparation.void_ratio_tolerance " << scene_.void_ratio_tolerance << ") is out of reach: " << what
       << " (trials mu_prep/e0:";
     for (std::size_t i = 0; i < log_.friction_deg.size(); ++i)
       m << " " << log_.friction_deg[i] << "/" << log_.void_ratio[i];
     m << ")";
-    throw SimulationError(m.str());
+    throw SceneError(m.str());
   }
 
   double best_error() const { return best_error_; }

@@ -1,0 +1,122 @@
+"""Issue 35, the three parts done last: targets out of reach named as such,
+the lateral servo on a small specimen, and a monodisperse preparation at the
+default time step."""
+
+import h5py
+import numpy as np
+
+from cli_helpers import triax
+from triaxdem import results, summary
+
+# The fast scale's specimen_size/cube_5cm (129 spheres of 2.5-7.5 mm in a
+# 2.5 cm cube, loading at the masses of inertial number 3.6e-3), frictionless
+# walls; the template takes the void ratio, grading and the loading's end.
+SMALL = """\
+seed: 1
+specimen: {{side_m: {side}, d_min_m: {d_min}, d_max_m: {d_max}, void_ratio: {e}{spacing}}}
+preparation: {{density_scaling: 10{prep}}}
+loading: {{speed_m_s: 0.005, target_strain: {target}, density_scaling: 997.0}}
+numerics: {{local_damping: 0.08}}
+walls: {{top_bottom_friction_deg: 0, lateral_friction_deg: 0}}
+output: {{interval_strain: 0.001, snapshot_strains: []}}
+material: {{contact_modulus_Pa: 3.0e8, stiffness_ratio: 0.3, friction_angle_deg: 18,
+  rolling_stiffness_coefficient: 0.7, rolling_limit_coefficient: 0.4, density_kg_m3: 2600}}
+"""
+
+
+def scene(tmp_path, name="scene.yaml", side=0.025, d_min=0.0025, d_max=0.0075, e=0.53, spacing="", prep="", target=0.3):
+    p = tmp_path / name
+    p.write_text(SMALL.format(side=side, d_min=d_min, d_max=d_max, e=e, spacing=spacing, prep=prep, target=target))
+    return p
+
+
+def one_error_line(r, code=2):
+    assert r.returncode == code, (r.returncode, r.stderr)
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    assert len(lines) == 1 and lines[0].startswith("triax: error: "), r.stderr
+    return lines[0]
+
+
+# --- 1. targets out of reach --------------------------------------------------------------------
+
+
+def test_a_target_looser_than_the_generated_grid_is_refused_before_the_run(tmp_path):
+    # One 5 mm sphere per 5 mm cell: the grid itself is at e = 6/pi - 1 = 0.91,
+    # and the walls only close in on it.
+    p = scene(
+        tmp_path,
+        side=0.02,
+        d_min=0.005,
+        d_max=0.005,
+        e=1.2,
+        spacing=", grid_spacing_m: 0.005",
+        prep=", friction_search: false",
+    )
+    for args in (("check", p), ("run", p, "-o", tmp_path / "out.h5", "-q")):
+        msg = one_error_line(triax(*args))
+        assert "key 'specimen.void_ratio': 1.2 is out of reach" in msg, msg
+        e_grid = float(msg.split("grid at e = ")[1].split()[0])
+        assert abs(e_grid - (6 / np.pi - 1)) < 1e-3, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+    # Below the grid's packing the same scene is accepted.
+    ok = scene(
+        tmp_path,
+        name="ok.yaml",
+        side=0.02,
+        d_min=0.005,
+        d_max=0.005,
+        e=0.8,
+        spacing=", grid_spacing_m: 0.005",
+        prep=", friction_search: false",
+    )
+    assert triax("check", ok).returncode == 0
+
+
+def test_a_target_denser_than_frictionless_preparation_is_refused_by_the_search(tmp_path):
+    # 0.30 is denser than any frictionless packing of spheres: the search's
+    # first trial proves it, and the run leaves nothing behind.
+    p = scene(tmp_path, side=0.015, d_min=0.00125, d_max=0.00375, e=0.30, prep=", wall_speed_m_s: 1.0")
+    out = tmp_path / "out.h5"
+    msg = one_error_line(triax("run", p, "-o", out, "-q"))
+    assert "key 'specimen.void_ratio': 0.3 (interior e0" in msg and "is out of reach" in msg, msg
+    bound = float(msg.split("already gives e0 = ")[1].split(",")[0])
+    assert 0.4 < bound < 0.8 and "the densest reachable" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
+
+
+# --- 2. the lateral servo on a small specimen -----------------------------------------------------
+
+
+def test_the_lateral_servo_holds_sigma_c_on_a_129_grain_specimen(tmp_path):
+    # Near eps1 = 0.26 this specimen gives way sideways: one pair of walls has
+    # to close at 4x the platen speed. With the cap fixed at 2x the platen
+    # speed sigma_2 fell to 45 % of sigma_c (solver of 2026-12-23); a cap that
+    # follows the grains' layer keeps it within 2 % (single rows; 1.0 % here).
+    p = scene(tmp_path)
+    out = tmp_path / "out.h5"
+    r = triax("run", p, "-o", out, "-q", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    s = results.load_series(out)
+    load = s["stage"] == 2
+    assert s["eps1"][load].max() > 0.29
+    stray = summary.lateral_stray(s, 2e5)
+    assert stray < 0.02, stray
+
+
+# --- 3. preparation at the default step -------------------------------------------------------------
+
+
+def test_a_monodisperse_grading_prepares_at_the_default_time_step(tmp_path):
+    # d_min = d_max = 2.5 mm in a 12.5 mm cube (156 spheres on a grid): at
+    # 0.8 of the critical step throughout, the compaction's collisions broke
+    # the energy ledger at step 3285 (closure -6.8e-3 of the energy scale).
+    p = scene(tmp_path, side=0.0125, d_min=0.0025, d_max=0.0025, prep=", friction_search: false, friction_angle_deg: 0")
+    out = tmp_path / "out.h5"
+    r = triax("prepare", p, "-o", out, "-q", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(out) as f:
+        e = f["driver"].attrs["prepared_void_ratio"]
+        e_interior = f["driver"].attrs["prepared_void_ratio_interior"]
+    # A frictionless packing of equal spheres: random close packing (e 0.56)
+    # up to about 0.7 in the interior of so small a box; the walls loosen the box.
+    assert 0.5 < e_interior < 0.7 and e_interior < e < 1.0, (e_interior, e)
