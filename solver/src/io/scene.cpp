@@ -256,7 +256,8 @@ const std::vector<KeySpec>& scene_schema() {
       real("loading.local_damping", "1", "numerics.local_damping", 0, 0.99,
            "alpha during the loading (stage 2) only: runs that differ only in it share one prepared specimen"),
       real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100,
-           "largest lateral wall speed of the servo during loading; 0 = 2 x loading.speed_m_s"),
+           "lateral walls' speed cap during loading, the floor of a cap that grows inward as sigma_c accelerates the "
+           "grains against a wall (outward none); 0 = 2 x loading.speed_m_s"),
       // 1.0 with the feed-forward below (the proportional servo alone at 1.0 let the fast
       // loose C6 specimen blow up at 16 %, so it was 0.5 until the feed-forward came)
       real("loading.servo_gain", "1", "1.0", 0, 1,
