@@ -5,7 +5,10 @@ rigid walls. Each legend entry gives the run's phi_max and psi beside the
 paper's; in (B) dashed and dotted lines in the case's colour mark the paper's
 phi_max and phi_cr. The paper's experimental curve c is not drawn (the paper
 gives no table of it). The membrane run starts at the seated membrane
-(solver/README.md): its eps_v excludes the seating."""
+(solver/README.md): its eps_v excludes the seating. Its phi is drawn with
+sigma_3 the lateral stress acting on the grains: the cell pressure plus the
+latex rings' hoop stress (the membrane correction; /series
+membrane_hoop_stress), as the scorecard reads it."""
 
 import sm_panels
 import style

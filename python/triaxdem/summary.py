@@ -76,6 +76,34 @@ def scalars(path) -> dict:
     return out
 
 
+def membrane_correction(path):
+    """With membranes (a /series column membrane_hoop_stress): the membrane
+    correction. The solver's sigma2 and sigma3 are then the cell pressure
+    plus the rings' hoop stress, the lateral stress acting on the grains (the
+    figures and the scorecard use it); here phi_max and phi_cr also with
+    sigma3 the cell pressure alone (uncorrected, as a lab would read its cell
+    gauge), and the hoop stress at the peak and at the end, Pa. None
+    without membranes."""
+    s = results.load_series(path)
+    if "membrane_hoop_stress" not in s:
+        return None
+    load = s["stage"] == 2
+    e1, hoop = s["eps1"][load], s["membrane_hoop_stress"][load]
+    s3 = 0.5 * (s["sigma2"][load] + s["sigma3"][load])
+    out = {}
+    for name, lateral in (("corrected", s3), ("uncorrected", s3 - hoop)):
+        phi = analysis.mobilised_friction_angle(s["sigma1"][load], lateral)
+        phi_max, at = analysis.peak_friction(e1, phi)
+        out[f"phi_max_{name}_deg"] = float(phi_max)
+        cr = analysis.residual_friction(e1, phi) if e1.max() >= 0.30 - 1e-9 else None
+        out[f"phi_cr_{name}_deg"] = None if cr is None else float(cr)
+        if name == "corrected":
+            out["hoop_at_peak_Pa"] = float(hoop[np.argmin(np.abs(e1 - at))])
+    out["hoop_end_Pa"] = float(hoop[-1])
+    out["cell_pressure_Pa"] = confining_pressure(results.load_attrs(path))
+    return out
+
+
 def summary(path) -> str:
     a = results.load_attrs(path)
     v = scalars(path)
@@ -95,6 +123,15 @@ def summary(path) -> str:
         lines.append(f"psi {v['psi_deg']:.2f} deg")
     lines.append(f"E {v['E_MPa']:.1f} MPa, nu {v['nu']:.3f}")
     lines.append(f"coordination {v['coordination_start']:.2f} -> {v['coordination_end']:.2f}")
+    m = membrane_correction(path)
+    if m is not None:
+        cr = lambda k: "-" if m[k] is None else f"{m[k]:.2f}"  # noqa: E731
+        lines.append(
+            f"membranes: sigma3 = cell pressure + hoop stress ({m['hoop_at_peak_Pa'] / 1e3:.2f} kPa at the peak, "
+            f"{m['hoop_end_Pa'] / 1e3:.2f} at the end); phi_max {m['phi_max_corrected_deg']:.2f} deg, phi_cr "
+            f"{cr('phi_cr_corrected_deg')} with it (above), {m['phi_max_uncorrected_deg']:.2f} and "
+            f"{cr('phi_cr_uncorrected_deg')} with sigma3 the cell pressure alone (uncorrected)"
+        )
     lines.append(f"energy closure max {v['energy_closure']:.2e}")
     if v["lateral_stray"] is not None:
         stray, start = 100 * v["lateral_stray"], 100 * START_UP_STRAIN

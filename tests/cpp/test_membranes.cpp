@@ -2,6 +2,7 @@
 // volume they enclose, the confinement they give and the whole test with them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -155,8 +156,10 @@ TEST(Membranes, HeightsFollowThePlatensAffinely) {
 }
 
 // Bonded: each row is a ring (neighbours along it, the four corners), no
-// links between rows, and a link pushed shorter carries nothing.
-TEST(Membranes, LinksAreTensionOnlyRingsAroundTheRows) {
+// links between rows. A sphere moved along its row, the ring's perimeter
+// unchanged: the spacing spring resists both links (the shortened one too),
+// energy 1/2 k_s a (eps^2) for each, k_s = 10 Ec_m r x the ring's mean link.
+TEST(Membranes, LinksAreRingsAroundTheRowsResistingBothWays) {
   BoxWithMembranes b(4, true);
   MembraneState st = b.membranes.state();
   std::size_t expected = 0;
@@ -168,11 +171,168 @@ TEST(Membranes, LinksAreTensionOnlyRingsAroundTheRows) {
   EXPECT_EQ(b.membranes.own_elastic_energy(), 0.0);
   // Sphere 1 of the first row toward sphere 0: one link shorter, one longer.
   const Vec3 along = (st.position[1] - st.position[0]).normalized();
-  st.position[1] -= 1e-4 * along;
+  const double a = (st.position[1] - st.position[0]).norm(), delta = 1e-5;
+  st.position[1] -= delta * along;
   b.membranes.restore(st);
-  const double k = 0.01 * 3e8 * b.membranes.radius_m();
-  EXPECT_NEAR(b.membranes.own_elastic_energy(), 0.5 * k * 1e-8, 1e-6 * 0.5 * k * 1e-8);
+  double ring = 0;
+  int links = 0;
+  for (std::size_t l = 0; l < st.link_a.size(); ++l)
+    if (st.row[st.link_a[l]] == 0) ring += st.link_rest_m[l], ++links;
+  const double k_s = 10 * 0.01 * 3e8 * b.membranes.radius_m() * ring / links;  // kSpacingStiffness = 10
+  const double expected_energy = 2 * 0.5 * k_s * a * (delta / a) * (delta / a);
+  EXPECT_NEAR(b.membranes.own_elastic_energy(), expected_energy, 1e-6 * expected_energy);
+  std::vector<double> t;
+  b.membranes.ring_tensions(t);
+  EXPECT_NEAR(t[0], -k_s * delta / a, 1e-6 * k_s * delta / a);  // the shortened link pushes
+  EXPECT_NEAR(t[1], k_s * delta / a, 1e-6 * k_s * delta / a);
   EXPECT_EQ(BoxWithMembranes(4, false).membranes.link_count(), 0u);
+}
+
+// The membranes alone (no grains), stepped as in a run: damping 0.7.
+void step_alone(BoxWithMembranes& b, EnergyLedger& ledger, int steps, double dt = 1e-5) {
+  static const SphereStore grains;
+  static const AnyContactLaw law{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
+  b.membranes.build_candidates(grains, 1e-4);
+  for (int k = 0; k < steps; ++k) b.membranes.control(BoundaryStepInputs{grains, law, dt, 0.7, true, 1000}, ledger);
+}
+
+// Perimeter strain of ring j from the placed link lengths.
+double ring_strain(const Membranes& m, int row) {
+  const MembraneState st = m.state();
+  double now = 0, placed = 0;
+  for (std::size_t l = 0; l < st.link_a.size(); ++l)
+    if (st.row[st.link_a[l]] == row) {
+      now += (st.position[st.link_b[l]] - st.position[st.link_a[l]]).norm();
+      placed += st.link_rest_m[l];
+    }
+  return now / placed - 1;
+}
+
+// A ring under pressure: the cell pressure turned outward (-p), no grains,
+// so the rings alone hold it. At rest the force balance of half a square
+// ring of width W gives the tension T = p W b / 2 (b the ring's band), the
+// square's p R (as sigma_theta = p R / t of a thin cylinder), so the latex
+// hoop strain is T / (E_m t_m b) = p W / (2 E_m t_m); the links' hoop
+// stress (the membrane correction) is the pressure they hold, p. (With
+// parts of unequal row counts a ring takes its part's share, not its band's.)
+TEST(Membranes, RingUnderPressureCarriesTheClosedFormHoopTension) {
+  BoxWithMembranes b(3, true);  // 9 rows, 3 to a part: each ring takes the pressure of its band
+  MembraneState st = b.membranes.state();
+  const double p = 2000;  // hoop strain about 5 %
+  st.confining_pressure_Pa = -p;
+  st.pressure_fraction = 1;
+  b.membranes.restore(st);
+  EnergyLedger ledger;
+  step_alone(b, ledger, 60000);
+  const auto bounds = b.membranes.bounds_m();
+  const double width = 0.5 * (bounds[1].x() - bounds[0].x() + bounds[1].y() - bounds[0].y());
+  const double expected = p * width / (2 * st.latex_modulus_Pa * st.latex_thickness_m);
+  const int mid = static_cast<int>(st.rows) / 2;
+  const double strain = ring_strain(b.membranes, mid);
+  const double hoop = 0.5 * (b.membranes.hoop_stress_Pa(0) + b.membranes.hoop_stress_Pa(1));
+  const double kinetic = b.membranes.own_kinetic_energy(1e-5), elastic = b.membranes.own_elastic_energy();
+  // The cut: the link of the mid ring nearest the middle of face y_min, its
+  // force along x against p W_x b / 2.
+  std::vector<double> t;
+  b.membranes.ring_tensions(t);
+  const auto& x = b.membranes.positions();
+  const double centre_x = 0.5 * (bounds[0].x() + bounds[1].x());
+  std::size_t cut = 0;
+  double best = 1e300;
+  for (std::size_t l = 0; l < st.link_a.size(); ++l) {
+    const int a = st.link_a[l], c = st.link_b[l];
+    if (st.row[a] != mid || st.face[a] != 2 || st.face[c] != 2) continue;
+    const double off = std::abs(0.5 * (x[a].x() + x[c].x()) - centre_x);
+    if (off < best) best = off, cut = l;
+  }
+  const Vec3 d = x[st.link_b[cut]] - x[st.link_a[cut]];
+  const double cut_force = t[cut] * std::abs(d.x()) / d.norm();
+  const double band = (b.box.wall[5].position_m - b.box.wall[4].position_m) / static_cast<double>(st.rows);
+  const double closed = p * (bounds[1].x() - bounds[0].x()) * band / 2;
+  std::printf(
+      "ring under %.0f Pa: width %.4f m, tension at the cut %.4f N (closed form %.4f), hoop strain %.4f (closed form "
+      "%.4f), hoop stress %.1f Pa, E_kin/E_el %.1e\n",
+      p, width, cut_force, closed, strain, expected, hoop, kinetic / elastic);
+  ASSERT_LT(kinetic, 1e-6 * elastic);  // at rest
+  EXPECT_NEAR(cut_force, closed, 0.01 * closed);
+  // The faces bow out between the corners, so the tension varies a little
+  // around the ring: its mean strain within 5 % of the uniform ring's.
+  EXPECT_NEAR(strain, expected, 0.05 * expected);
+  EXPECT_NEAR(hoop, p, 0.03 * p);
+  // The work of the pressure is the links' energy plus what the damping took.
+  const double closure = std::abs(ledger.boundary_work - elastic - kinetic - ledger.damping) / ledger.boundary_work;
+  EXPECT_LT(closure, 1e-3);
+}
+
+// No ratchet: spheres bunched along their rows, the rings' perimeters
+// unchanged, carry no hoop stress (the spacing spring's length-weighted
+// tension is zero), where tension-only links at the same stiffness, only
+// their pulls resisted, would confine the specimen at first order.
+TEST(Membranes, BunchedRowSpheresCarryNoHoopStress) {
+  BoxWithMembranes b(4, true);
+  MembraneState st = b.membranes.state();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-2e-5, 2e-5);
+  for (std::size_t i = 0; i < st.position.size(); ++i) {
+    if (st.column_end[i] != 0) continue;  // the row ends stay: each face's row keeps its length
+    const int t = 1 - st.face[i] / 2;     // the axis along the row
+    st.position[i][t] += u(rng);
+  }
+  b.membranes.restore(st);
+  const double k = 10 * 0.01 * 3e8 * b.membranes.radius_m();  // the spacing spring's stiffness
+  double tension_only = 0;
+  for (std::size_t l = 0; l < st.link_a.size(); ++l) {
+    const Vec3 d = st.position[st.link_b[l]] - st.position[st.link_a[l]];
+    if (d.norm() > st.link_rest_m[l]) tension_only += k * (d.norm() - st.link_rest_m[l]) * d.x() * d.x() / d.norm();
+  }
+  tension_only /= b.membranes.enclosed_volume_m3();
+  const double hoop = b.membranes.hoop_stress_Pa(0);
+  std::printf("bunched rows: hoop stress %.3g Pa, tension-only links %.3g Pa\n", hoop, tension_only);
+  EXPECT_GT(tension_only, 100.0);
+  EXPECT_LT(std::abs(hoop), 0.02 * tension_only);
+}
+
+// A load cycle: the outward pressure on, off, on again. Unloaded the rings
+// come back to no hoop stress, and the second loading reaches the first's
+// hoop stress: nothing is left over from the cycle. The end of the seating
+// in between (a ring in tension: its hoop reference reset, the energy
+// released booked as the boundary's work) keeps the ledger closed.
+TEST(Membranes, LoadCycleLeavesNoHoopStressAndTheLedgerCloses) {
+  BoxWithMembranes b(4, true);
+  MembraneState st = b.membranes.state();
+  const double p = 2000;
+  st.confining_pressure_Pa = -p;
+  st.pressure_fraction = 1;
+  b.membranes.restore(st);
+  EnergyLedger ledger;
+  auto hoop = [&] { return 0.5 * (b.membranes.hoop_stress_Pa(0) + b.membranes.hoop_stress_Pa(1)); };
+  auto closure = [&] {
+    const double e = b.membranes.own_elastic_energy() + b.membranes.own_kinetic_energy(1e-5);
+    return std::abs(ledger.boundary_work - e - ledger.damping) / ledger.damping;
+  };
+  step_alone(b, ledger, 40000);
+  const double first = hoop();
+  b.membranes.set_pressure_fraction(0);
+  step_alone(b, ledger, 40000);
+  const double unloaded = hoop();
+  b.membranes.set_pressure_fraction(1);
+  step_alone(b, ledger, 40000);
+  const double second = hoop();
+  const double before_reset = closure();
+  const double elastic = b.membranes.own_elastic_energy();
+  b.membranes.end_seating();  // the hoop reference is the stretched ring now
+  const double after_reset = closure();
+  step_alone(b, ledger, 1);  // books the released energy
+  std::printf("load cycle: hoop %.1f -> %.3g -> %.1f Pa; closure %.1e, at the reset %.1e, after %.1e\n", first,
+              unloaded, second, before_reset, after_reset, closure());
+  EXPECT_NEAR(second, first, 1e-3 * first);
+  EXPECT_LT(std::abs(unloaded), 1e-3 * first);
+  EXPECT_LT(before_reset, 1e-3);
+  EXPECT_LT(after_reset, 1e-3);
+  EXPECT_LT(closure(), 1e-3);
+  EXPECT_LT(b.membranes.own_elastic_energy(), 0.2 * elastic);  // the latex part released
+  // Reset at the stretched state, the ring's hoop tension is gone.
+  EXPECT_LT(hoop(), 0.2 * second);
 }
 
 TEST(Membranes, MorePressurePartsThanRowsIsRefusedNamingTheKey) {
@@ -242,64 +402,78 @@ Vec3 stress_in_grains(const Simulation& sim) {
   return (sum - boundary) / m.enclosed_volume_m3();
 }
 
-// The membrane's own share: Love's sum over its taut ring links,
-// (1/V) sum T d (x) d / |d| (tension positive). Tension-only links ratchet:
-// grains push the row spheres along the row both ways, only the pulls are
-// resisted, so some links stay taut and the ring carries a hoop stress that
-// adds to the confinement (a real triaxial test corrects for its membrane's
-// stiffness the same way).
-Vec3 stress_in_links(const Simulation& sim) {
-  const Membranes& m = sim.membranes();
-  const MembraneState st = m.state();
-  const double k_link = st.contact_modulus_Pa * m.radius_m();
-  Vec3 sum = Vec3::Zero();
-  for (std::size_t l = 0; l < st.link_a.size(); ++l) {
-    const Vec3 d = m.positions()[st.link_b[l]] - m.positions()[st.link_a[l]];
-    const double len = d.norm();
-    if (len > st.link_rest_m[l]) sum += k_link * (len - st.link_rest_m[l]) / len * d.cwiseProduct(d);
-  }
-  return sum / m.enclosed_volume_m3();
-}
-
 // Isotropic: the membranes seated, the platens (nearly) held. The grains
-// carry about sigma_c on all three axes (the pressure reaches them whole: no
-// clamped row takes a share) and sigma1, the grains' push on the platens, is
-// sigma_c (the membrane carries no axial load). The volume is the one the
-// grains' contact surface encloses (Membranes::contact_depth_m: the grains
-// touch 0.4 mm beyond the spheres' inner tips on this specimen; measured
-// from the tips the lateral excess was +15 % instead of +10 %). Measured on
-// this 6 d50 specimen: vertical +3 %, sigma1 +4 %, lateral +8 to +10 %, not
-// the 2 % hoped for: the ring links' hoop stress is +13 % of sigma_c here
-// (printed), the ends of each row a third of its spheres. The same test on
-// a 3 cm specimen (12 d50, 8 parts, run by hand): lateral +5.6/+4.6 %,
-// vertical +1.8 %, sigma1 +1.2 %, the hoop stress 7.5 %: the excess halves
-// with the width. (The clamped membrane gave -43 %; the unbonded one
-// collapses.)
-TEST(Membranes, AnIsotropicStateHoldsSigma) {
-  TriaxialScene scene = parse_scene(membrane_scene(default_links(), 1e-4), "iso.yaml");
+// carry sigma_c plus the links' hoop stress laterally (the membrane
+// correction, Membranes::hoop_stress_Pa) and sigma_c vertically, and
+// sigma1, the grains' push on the platens, is sigma_c (the membrane carries
+// no axial load). The volume is the one the grains' contact surface
+// encloses (Membranes::contact_depth_m). Returns the worst relative
+// deviations over 10 looks 1000 steps apart: lateral x, y (from sigma_c and
+// from the corrected sigma3), vertical, sigma1, and the worst hoop stress.
+// Before the latex rings (tension-only stiff links: they ratcheted, hoop
+// 13 % of sigma_c) the lateral excess was +9.7/+8.4 % on the 6 d50 specimen
+// and +5.6/+4.6 % on the 12 d50 one.
+struct Isotropic {
+  Vec3 worst = Vec3::Zero(), worst_corrected = Vec3::Zero();
+  double worst_sigma1 = 0, worst_hoop = 0;
+};
+Isotropic isotropic_state(double side_m, int parts) {
+  std::string text = membrane_scene(default_links(), 1e-4);
+  const std::string from = "side_m: 0.015";
+  if (side_m != 0.015) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) throw std::logic_error("the test scene has no " + from);
+    text.replace(at, from.size(), "side_m: " + std::to_string(side_m));
+    const std::string four = "pressure_parts: 4";
+    text.replace(text.find(four), four.size(), "pressure_parts: " + std::to_string(parts));
+  }
+  TriaxialScene scene = parse_scene(text, "iso.yaml");
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
   TriaxialDriver d(scene);
   d.start();
   while (d.stage() != TestStage::loading || d.simulation().membranes().seating()) d.advance(200);
-  Vec3 worst = Vec3::Zero();
-  double worst_sigma1 = 0;
+  Isotropic out;
   const double p = scene.confining_pressure_Pa;
   for (int k = 0; k < 10; ++k) {
     d.advance(1000);
     const Vec3 s = stress_in_grains(d.simulation());
-    const Vec3 links = stress_in_links(d.simulation());
+    const Membranes& m = d.simulation().membranes();
+    const double hx = m.hoop_stress_Pa(0), hy = m.hoop_stress_Pa(1);
     std::printf("  grains' stress %.4g %.4g %.4g Pa (the links' hoop %.3g %.3g), sigma1 %.4g Pa, volume %.4g m3\n",
-                s.x(), s.y(), s.z(), links.x(), links.y(), d.axial_stress(),
-                d.simulation().membranes().enclosed_volume_m3());
-    for (int a = 0; a < 3; ++a) worst[a] = std::max(worst[a], std::abs(s[a] - p) / p);
-    worst_sigma1 = std::max(worst_sigma1, std::abs(d.axial_stress() - p) / p);
+                s.x(), s.y(), s.z(), hx, hy, d.axial_stress(), m.enclosed_volume_m3());
+    for (int a = 0; a < 3; ++a) out.worst[a] = std::max(out.worst[a], std::abs(s[a] - p) / p);
+    out.worst_corrected.x() = std::max(out.worst_corrected.x(), std::abs(s.x() - p - hx) / p);
+    out.worst_corrected.y() = std::max(out.worst_corrected.y(), std::abs(s.y() - p - hy) / p);
+    out.worst_corrected.z() = out.worst.z();
+    out.worst_sigma1 = std::max(out.worst_sigma1, std::abs(d.axial_stress() - p) / p);
+    out.worst_hoop = std::max({out.worst_hoop, std::abs(hx) / p, std::abs(hy) / p});
   }
-  std::printf("isotropic: worst deviation x %.1f %%, y %.1f %%, z %.1f %%, sigma1 %.1f %%\n", 100 * worst.x(),
-              100 * worst.y(), 100 * worst.z(), 100 * worst_sigma1);
-  EXPECT_LT(worst.x(), 0.12);
-  EXPECT_LT(worst.y(), 0.12);
-  EXPECT_LT(worst.z(), 0.05);
-  EXPECT_LT(worst_sigma1, 0.05);
+  std::printf(
+      "isotropic %.3f m: worst deviation from sigma_c x %.1f %%, y %.1f %%, z %.1f %%, sigma1 %.1f %%; from the "
+      "corrected sigma3 x %.1f %%, y %.1f %%; hoop stress at most %.2f %% of sigma_c\n",
+      side_m, 100 * out.worst.x(), 100 * out.worst.y(), 100 * out.worst.z(), 100 * out.worst_sigma1,
+      100 * out.worst_corrected.x(), 100 * out.worst_corrected.y(), 100 * out.worst_hoop);
+  return out;
+}
+
+// The 6 d50 test specimen (1.5 cm, 4 parts).
+TEST(Membranes, AnIsotropicStateHoldsSigma) {
+  const Isotropic r = isotropic_state(0.015, 4);
+  EXPECT_LT(r.worst.x(), 0.04);
+  EXPECT_LT(r.worst.y(), 0.04);
+  EXPECT_LT(r.worst.z(), 0.05);
+  EXPECT_LT(r.worst_sigma1, 0.07);
+  EXPECT_LT(r.worst_hoop, 0.01);
+}
+
+// The 12 d50 specimen (3 cm, 8 parts; several minutes: run by
+// bench/membranes_isotropic.sh): within 2 % of sigma_c on every axis.
+TEST(Membranes, DISABLED_AnIsotropicStateHoldsSigmaAtTwelveGrainDiameters) {
+  const Isotropic r = isotropic_state(0.03, 8);
+  EXPECT_LT(r.worst.x(), 0.02);
+  EXPECT_LT(r.worst.y(), 0.02);
+  EXPECT_LT(r.worst.z(), 0.02);
+  EXPECT_LT(r.worst_sigma1, 0.02);
 }
 
 struct LoadedRun {

@@ -22,7 +22,7 @@ import yaml
 
 from figure_captions import FIGURE_DIR, caption
 from make_scene import MISSING_FEATURES
-from triaxdem import analysis, profile_time, report_page, results, scorecard
+from triaxdem import analysis, profile_time, report_page, results, scorecard, summary
 
 REPO = Path(__file__).resolve().parents[2]
 #: The paper's figures and tables, in its order: (id, name on the page).
@@ -59,6 +59,38 @@ def run_row(path: Path, out_dir: Path, owner=None) -> str:
         f"{prep} + {int(a['steps']) - prep} | "
         f"{a['wall_time_s']:.0f} | {cpu} | [h5]({rel}) |"
     )
+
+
+def membrane_section(paths) -> list[str]:
+    """The membrane correction of the runs with membranes (triaxdem.summary
+    .membrane_correction): phi with sigma3 the stress on the grains (cell
+    pressure + the rings' hoop stress: what the figures and the scorecard
+    use) beside phi with sigma3 the cell pressure alone."""
+    rows = [(p, m) for p in paths if (m := summary.membrane_correction(p)) is not None]
+    if not rows:
+        return []
+
+    def deg(x):
+        return "-" if x is None else f"{x:.1f}"
+
+    out = [
+        "",
+        "Membrane correction: with membranes sigma3 is the cell pressure plus the rings' hoop stress (series column"
+        " `membrane_hoop_stress`), the lateral stress acting on the grains, as a laboratory corrects for its"
+        " membrane; the figures and the scorecard use it. Beside it, φ with sigma3 the cell pressure alone:",
+        "",
+        "| study | case | hoop stress at the peak / end [kPa] | φmax corrected / uncorrected [°]"
+        " | φcr corrected / uncorrected [°] |",
+        "|---|---|---|---|---|",
+    ]
+    for p, m in rows:
+        out.append(
+            f"| {p.parent.parent.name} | {p.parent.name}"
+            f" | {m['hoop_at_peak_Pa'] / 1e3:.2f} / {m['hoop_end_Pa'] / 1e3:.2f}"
+            f" | {m['phi_max_corrected_deg']:.1f} / {m['phi_max_uncorrected_deg']:.1f}"
+            f" | {deg(m['phi_cr_corrected_deg'])} / {deg(m['phi_cr_uncorrected_deg'])} |"
+        )
+    return out
 
 
 def copied_from(path: Path):
@@ -214,6 +246,7 @@ def main(argv=None):
     if copies:
         lines += ["", "Copies of an identical scene's result (run once; their CPU time is the copy's):", ""]
         lines += [f"- {r.parent.parent.name}/{r.parent.name} = {o}" for r, o in copies]
+    lines += membrane_section(every)
     changed = [(r, c) for r in every if (c := results.load_attrs(r).get("scene_changes"))]
     if changed:
         lines += [

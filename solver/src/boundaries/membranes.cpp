@@ -21,6 +21,9 @@ constexpr int kFaces = 4;
 // rest on the test specimen (E_kin/E_el 0.2-0.3 after 60 p-wave crossings;
 // 0.01 with 0.7).
 constexpr double kMembraneDamping = 0.7;
+// The rings' spacing spring, in units of the former links' stiffness
+// (Ec_membrane r per link): it keeps a ring's links at its mean strain.
+constexpr double kSpacingStiffness = 10;
 inline int normal_axis(int f) { return f / 2; }
 inline int row_axis(int f) { return 1 - f / 2; }
 inline double inward(int f) { return f % 2 == 0 ? 1.0 : -1.0; }
@@ -42,6 +45,9 @@ void Membranes::place(const MembraneSettings& s) {
   contact_modulus_ = s.stiffness_ratio * s.grain_contact_modulus_Pa;
   pressure_ = s.confining_pressure_Pa;
   parts_ = s.pressure_parts;
+  latex_modulus_ = s.latex_modulus_Pa;
+  latex_thickness_ = s.latex_thickness_m;
+  released_energy_ = 0;
   const double z0 = platen_position(0), z1 = platen_position(1);
   const double height = z1 - z0;
   // Rows from a radius above the bottom platen to a radius below the top,
@@ -121,6 +127,11 @@ void Membranes::place(const MembraneSettings& s) {
   seating_ = true;
   pressure_fraction_ = 0;
   index_parts();
+  // Each ring stands for the membrane's height over the rows; its hoop
+  // strain is measured from its placed perimeter until the seating ends.
+  ring_band_ = height / rows_;
+  index_rings();
+  hoop_reference_ = ring_rest_sum_;
   for (int c : part_count_)
     if (c == 0)
       throw SceneError("membranes.pressure_parts: a part has no sphere; lower it, or the membranes' spacing_ratio");
@@ -151,6 +162,11 @@ MembraneState Membranes::state() const {
   st.link_a = link_a_;
   st.link_b = link_b_;
   st.link_rest_m = link_rest_;
+  st.latex_modulus_Pa = latex_modulus_;
+  st.latex_thickness_m = latex_thickness_;
+  st.ring_band_m = ring_band_;
+  st.released_energy_J = released_energy_;
+  st.hoop_reference_m = hoop_reference_;
   return st;
 }
 
@@ -183,6 +199,15 @@ void Membranes::restore(const MembraneState& st) {
     for (std::size_t i = 0; i < position_.size(); ++i) height_fraction_[i] = (position_[i].z() - z0) / (z1 - z0);
   }
   index_parts();
+  index_rings();
+  latex_modulus_ = st.latex_modulus_Pa;
+  latex_thickness_ = st.latex_thickness_m;
+  released_energy_ = st.released_energy_J;
+  // A state without the hoop law's fields (written before it): the band from
+  // the platen gap now, the reference from the placed perimeters.
+  ring_band_ = st.ring_band_m > 0 ? st.ring_band_m : (platen_position(1) - platen_position(0)) / rows_;
+  hoop_reference_ =
+      st.hoop_reference_m.size() == static_cast<std::size_t>(rows_) ? st.hoop_reference_m : ring_rest_sum_;
   grain_.clear();
   sphere_.clear();
   active_.clear();
@@ -199,6 +224,52 @@ void Membranes::index_parts() {
   for (std::size_t i = 0; i < position_.size(); ++i) {
     ++part_count_[face_[i] * parts_ + part_[i]];
     part_spheres_[face_[i] * parts_ + part_[i]].push_back(static_cast<std::int32_t>(i));
+  }
+}
+
+void Membranes::index_rings() {
+  link_ring_.resize(link_a_.size());
+  ring_rest_sum_.assign(rows_, 0.0);
+  ring_links_.assign(rows_, 0);
+  for (std::size_t l = 0; l < link_a_.size(); ++l) {
+    const int j = row_[link_a_[l]];
+    link_ring_[l] = j;
+    ring_rest_sum_[j] += link_rest_[l];
+    ++ring_links_[j];
+  }
+  // The shear springs between rows (bonded only): each sphere and the spheres
+  // of the next row of its face within half a column of it along the row, at
+  // placement (even rows: columns + 1 spheres at c / columns of the width;
+  // odd rows: columns + 2, the ends and (c - 1/2) / columns between).
+  shear_a_.clear();
+  shear_b_.clear();
+  if (link_a_.empty()) return;
+  std::vector<std::array<std::int32_t, 2>> range;  // [begin, end) of each (face, row), in storage order
+  for (std::size_t i = 0; i < position_.size(); ++i) {
+    if (i == 0 || row_[i] != row_[i - 1] || face_[i] != face_[i - 1])
+      range.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(i)});
+    range.back()[1] = static_cast<std::int32_t>(i) + 1;
+  }
+  const auto along = [](int k, int n, bool even) {
+    const int columns = even ? n - 1 : n - 2;
+    if (even) return static_cast<double>(k) / columns;
+    if (k == 0) return 0.0;
+    if (k == n - 1) return 1.0;
+    return (k - 0.5) / columns;
+  };
+  for (std::size_t r = 0; r + 1 < range.size(); ++r) {
+    const auto [a0, a1] = range[r];
+    const auto [b0, b1] = range[r + 1];
+    if (face_[a0] != face_[b0]) continue;
+    const int na = a1 - a0, nb = b1 - b0;
+    const bool even_a = row_[a0] % 2 == 0;
+    const int columns = even_a ? na - 1 : nb - 1;
+    for (int i = 0; i < na; ++i)
+      for (int k = 0; k < nb; ++k)
+        if (std::abs(along(i, na, even_a) - along(k, nb, !even_a)) <= 0.5 / columns + 1e-9) {
+          shear_a_.push_back(a0 + i);
+          shear_b_.push_back(b0 + k);
+        }
   }
 }
 
@@ -322,7 +393,7 @@ double Membranes::mid_height_area_m2() const {
 }
 
 double Membranes::mean_normal_stress_Pa(int axis) const {
-  if (axis != 2) return pressure_;
+  if (axis != 2) return pressure_ + hoop_stress_Pa(axis);
   const double push = box_->normal_push(4) + box_->normal_push(5);
   return 0.5 * push / mid_height_area_m2();
 }
@@ -475,14 +546,13 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   // Grains on membrane spheres, in candidate order (fixed: by grain, then sphere).
   for (std::size_t q = 0; q < grain_.size(); ++q)
     if (active_[q]) contact_force_[sphere_[q]] -= load_[q].force_on_sphere;
-  // Links: linear springs at their placed length, tension only (a membrane
-  // wrinkles), stiffness Ec_membrane x r (two equal spheres).
+  // Links: the ring law (ring_tensions: latex hoop tension plus the
+  // spacing spring), along each link.
   const double k_link = contact_modulus_ * radius_;
+  ring_tensions(tension_);
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
     const Vec3 d = position_[link_b_[l]] - position_[link_a_[l]];
-    const double len = d.norm();
-    if (len <= link_rest_[l]) continue;
-    const Vec3 f = k_link * (len - link_rest_[l]) / len * d;  // on a, toward b
+    const Vec3 f = tension_[l] / d.norm() * d;  // on a, toward b when in tension
     contact_force_[link_a_[l]] += f;
     contact_force_[link_b_[l]] -= f;
   }
@@ -493,6 +563,18 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
     const int a = link_a_[l], b = link_b_[l];
     if (face_[a] != face_[b]) continue;
+    const int ax = normal_axis(face_[a]);
+    const double f = k_link * (position_[b][ax] - position_[a][ax]);
+    contact_force_[a][ax] += f;
+    contact_force_[b][ax] -= f;
+  }
+  // Between rows the same spring on the offset along the face normal of
+  // neighbours in adjacent rows (the grid's slanted edges): a continuous
+  // membrane does not open a slit between two rings; along the face normal
+  // only, so it carries no hoop or axial load. (Without it, with the soft
+  // latex rings, a ring was pushed out alone and a grain left between rows.)
+  for (std::size_t q = 0; q < shear_a_.size(); ++q) {
+    const int a = shear_a_[q], b = shear_b_[q];
     const int ax = normal_axis(face_[a]);
     const double f = k_link * (position_[b][ax] - position_[a][ax]);
     contact_force_[a][ax] += f;
@@ -541,6 +623,10 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
     force_[i] = fd;
   }
   ledger.boundary_work += deterministic_sum(n, [&](std::size_t i) { return work_[i]; });
+  // The hoop energy the end of the seating released (end_seating), counted
+  // in own_elastic_energy() until now: taken out as the boundary's work.
+  ledger.boundary_work -= released_energy_;
+  released_energy_ = 0;
   if (in.track_energy) ledger.damping += deterministic_sum(n, [&](std::size_t i) { return damping_work_[i]; });
 }
 
@@ -563,17 +649,108 @@ void Membranes::contact_elastic_energies(const SphereStore& spheres, const AnyCo
   }
 }
 
+// The ring law. Per ring j with placed link lengths a_l (sum A_j), lengths
+// l_l now (sum L_j): the latex hoop part, tension only,
+//   T_hoop = E_m t_m b max(0, L_j / P_j - 1),  energy 1/2 E_m t_m b P_j max(0, L_j / P_j - 1)^2,
+// P_j the hoop reference perimeter; the spacing part, linear both ways,
+//   T_l = k_s (eps_l - mean_j), eps_l = l_l / a_l - 1, mean_j = L_j / A_j - 1,
+//   energy 1/2 k_s sum_l a_l (eps_l - mean_j)^2,
+// k_s = Ec_membrane r x the ring's mean placed link length (the stiffness of
+// the former tension-only links). sum_l a_l (eps_l - mean_j) = 0: the spacing
+// part adds nothing to the ring's length-weighted tension, and both parts
+// are functions of the positions now, so a load cycle returns the forces it
+// started from (no ratchet).
+void Membranes::ring_tensions(std::vector<double>& out) const {
+  const std::size_t nl = link_a_.size();
+  out.resize(nl);
+  ring_length_.assign(rows_, 0.0);
+  for (std::size_t l = 0; l < nl; ++l) {
+    out[l] = (position_[link_b_[l]] - position_[link_a_[l]]).norm();
+    ring_length_[link_ring_[l]] += out[l];
+  }
+  const double k_link = contact_modulus_ * radius_, hoop = latex_hoop_stiffness_N();
+  for (std::size_t l = 0; l < nl; ++l) {
+    const int j = link_ring_[l];
+    const double k_s = kSpacingStiffness * k_link * ring_rest_sum_[j] / ring_links_[j];
+    const double mean = ring_length_[j] / ring_rest_sum_[j] - 1;
+    out[l] = hoop * std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1) + k_s * (out[l] / link_rest_[l] - 1 - mean);
+  }
+}
+
+void Membranes::end_seating() {
+  seating_ = false;
+  if (link_a_.empty()) return;
+  std::vector<double> t;
+  ring_tensions(t);  // fills ring_length_
+  const double hoop = latex_hoop_stiffness_N();
+  for (int j = 0; j < rows_; ++j) {
+    const double e = std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1);
+    released_energy_ += 0.5 * hoop * hoop_reference_[j] * e * e;
+    hoop_reference_[j] = ring_length_[j];
+  }
+}
+
+double Membranes::hoop_stress_Pa(int axis) const {
+  if (link_a_.empty()) return 0;
+  std::vector<double> t;
+  ring_tensions(t);
+  const double k_link = contact_modulus_ * radius_;
+  double sum = 0;  // Love's sum: (force on a) * branch along axis, in link order
+  for (std::size_t l = 0; l < link_a_.size(); ++l) {
+    const int a = link_a_[l], b = link_b_[l];
+    const Vec3 d = position_[b] - position_[a];
+    sum += t[l] * d[axis] * d[axis] / d.norm();
+    if (face_[a] == face_[b] && normal_axis(face_[a]) == axis) sum += k_link * d[axis] * d[axis];  // the kink spring
+  }
+  for (std::size_t q = 0; q < shear_a_.size(); ++q) {  // the shear springs between rows
+    const int a = shear_a_[q], b = shear_b_[q];
+    if (normal_axis(face_[a]) != axis) continue;
+    const double d = position_[b][axis] - position_[a][axis];
+    sum += k_link * d * d;
+  }
+  // Love's sum is the ring's virial: for a ring at rest it is the net
+  // outward force on each of the two faces across `axis` times the distance
+  // of their sphere centres. Over that distance and the faces' area (volume
+  // over the enclosed width) it is the confinement the links add at the
+  // grains' contact surface: 2T/(b L), not the Love average over V, which is
+  // (1 + about 2r/L) higher (the ring lies outside the surface it confines).
+  double centre[2] = {0, 0};
+  int count[2] = {0, 0};
+  for (std::size_t i = 0; i < position_.size(); ++i)
+    if (normal_axis(face_[i]) == axis) centre[face_[i] % 2] += position_[i][axis], ++count[face_[i] % 2];
+  const double lever = centre[1] / count[1] - centre[0] / count[0];
+  const auto b = bounds_m();
+  return sum / lever * (b[1][axis] - b[0][axis]) / enclosed_volume_m3();
+}
+
 double Membranes::own_elastic_energy() const {
   const double k = contact_modulus_ * radius_;
-  double e = 0;
+  double e = released_energy_;
+  if (!link_a_.empty()) {
+    std::vector<double> t;
+    ring_tensions(t);  // fills ring_length_
+    const double hoop = latex_hoop_stiffness_N();
+    for (int j = 0; j < rows_; ++j) {
+      const double strain = std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1);
+      e += 0.5 * hoop * hoop_reference_[j] * strain * strain;
+    }
+  }
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
-    const double stretch = (position_[link_b_[l]] - position_[link_a_[l]]).norm() - link_rest_[l];
-    if (stretch > 0) e += 0.5 * k * stretch * stretch;  // tension only
+    const int j = link_ring_[l];
+    const double k_s = kSpacingStiffness * k * ring_rest_sum_[j] / ring_links_[j];
+    const double dev = (position_[link_b_[l]] - position_[link_a_[l]]).norm() / link_rest_[l] - 1 -
+                       (ring_length_[j] / ring_rest_sum_[j] - 1);
+    e += 0.5 * k_s * link_rest_[l] * dev * dev;
     const int a = link_a_[l], b = link_b_[l];
     if (face_[a] == face_[b]) {  // the kink spring
       const double offset = position_[b][normal_axis(face_[a])] - position_[a][normal_axis(face_[a])];
       e += 0.5 * k * offset * offset;
     }
+  }
+  for (std::size_t q = 0; q < shear_a_.size(); ++q) {  // the shear springs between rows
+    const int ax = normal_axis(face_[shear_a_[q]]);
+    const double offset = position_[shear_b_[q]][ax] - position_[shear_a_[q]][ax];
+    e += 0.5 * k * offset * offset;
   }
   return e;
 }

@@ -24,8 +24,15 @@
 //     the corner line of the box (its row ends); spheres of different faces
 //     never touch each other. With links (the bonded variant) each row is a
 //     closed ring: neighbours along the row and, across each corner, the end
-//     spheres of the two faces' rows. No links between rows. Links are
-//     tension only (a membrane wrinkles rather than carrying compression).
+//     spheres of the two faces' rows. No links between rows. The ring law
+//     (ring_tensions) has two parts: the ring's perimeter strain carries a
+//     latex membrane's hoop stiffness (E_m t_m per unit height, tension only:
+//     a membrane wrinkles), measured from the seated ring (end_seating resets
+//     the reference perimeter); the links' deviation from the ring's mean
+//     strain, which a continuous membrane loaded only normally does not have
+//     (grains pushing spheres along the row), is held by a stiff linear
+//     spring both ways, whose length-weighted sum is zero: it keeps the
+//     spacing without adding to the hoop force, and nothing ratchets.
 //   - the part vector areas do not close exactly: the mean horizontal
 //     pressure force per sphere is subtracted from every sphere, so the
 //     pressure's resultant is zero and the specimen cannot drift sideways.
@@ -54,7 +61,13 @@ struct MembraneSettings {
   double density_kg_m3 = 0;  // of the membrane spheres (the grains', with the loading's mass scaling)
   double confining_pressure_Pa = 0;
   int pressure_parts = 8;  // bands along the height
-  bool links = false;      // tension links around each row ring (bonded variant)
+  bool links = false;      // ring links around each row (bonded variant)
+  // The latex membrane whose hoop stiffness the rings carry: E_m 1.4 MPa, the
+  // value ASTM D4767 and D7181 give for latex in their membrane correction,
+  // and t_m 0.3 mm, a usual latex membrane for a 100 mm sand specimen (the
+  // paper's Karlsruhe tests do not state theirs). Not scene keys.
+  double latex_modulus_Pa = 1.4e6;
+  double latex_thickness_m = 0.3e-3;
 };
 
 // Everything a state file needs to continue a run bit for bit.
@@ -70,6 +83,12 @@ struct MembraneState {
   std::vector<std::int32_t> face, part, row, column_end;  // column_end: -1 first, +1 last, 0 inside
   std::vector<std::int32_t> link_a, link_b;
   std::vector<double> link_rest_m;
+  // The rings' latex hoop law: E_m, t_m, the membrane height one ring stands
+  // for (platen gap at placement / rows), each ring's reference perimeter
+  // (reset at the end of the seating) and the hoop energy that reset
+  // released, not yet booked in the ledger (the next control() does).
+  double latex_modulus_Pa = 1.4e6, latex_thickness_m = 0.3e-3, ring_band_m = 0, released_energy_J = 0;
+  std::vector<double> hoop_reference_m;
 };
 
 class Membranes final : public Boundary {
@@ -120,7 +139,22 @@ class Membranes final : public Boundary {
   // acts on) lies this far outside the inner surface. Zero before any
   // contact; updated every step from that step's contacts.
   double contact_depth_m() const { return contact_depth_; }
-  void end_seating() { seating_ = false; }
+  // Ends the seating: each ring's hoop reference perimeter becomes its
+  // length now (a laboratory measures its membrane's strain from the
+  // consolidated specimen); the hoop energy released is booked as boundary
+  // work by the next control().
+  void end_seating();
+  // Tension of each link (N, tension positive): the ring's latex hoop
+  // tension plus the spacing spring's (see the header comment).
+  void ring_tensions(std::vector<double>& out) const;
+  // The stress the links add to the grains' lateral stress along axis (0 x,
+  // 1 y), Pa: Love's sum over the links of force x branch (ring tension,
+  // kink and shear springs; tension adds confinement) over the distance of
+  // the two faces' sphere centres and their area: the membrane correction
+  // of triaxial testing. For a square ring of side L, row band b and uniform
+  // tension T it is 2T/(b L) (the lab's 2 E_m t_m eps / D for a cylinder).
+  double hoop_stress_Pa(int axis) const;
+  double latex_hoop_stiffness_N() const { return latex_modulus_ * latex_thickness_ * ring_band_; }
   // The share of sigma_c applied (the seating's hand-over from the walls: 0
   // at placement, then 1).
   void set_pressure_fraction(double f) { pressure_fraction_ = f; }
@@ -154,7 +188,8 @@ class Membranes final : public Boundary {
   // faces' mean inner surfaces in that row, summed by the trapezoid rule and
   // held constant from the first and last rows to the platens.
   double enclosed_volume_m3() const override;
-  // Lateral: the applied pressure; axial: the grains' push on the platens
+  // Lateral: the applied pressure plus the links' hoop stress
+  // (hoop_stress_Pa: the lateral stress acting on the grains); axial: the grains' push on the platens
   // (the membrane spheres never touch them) over the current mid-height
   // section.
   double mean_normal_stress_Pa(int axis) const override;
@@ -170,6 +205,7 @@ class Membranes final : public Boundary {
   };
   std::vector<Slice> slices() const;
   void index_parts();  // part_count_, part_spheres_ from face_ and part_
+  void index_rings();  // link_ring_, ring_rest_sum_, ring_links_ from the links; shear_a_, shear_b_ from the grid
   double platen_next_position(int top, double dt) const;
 
   mutable const WallBox* box_ = nullptr;
@@ -186,6 +222,16 @@ class Membranes final : public Boundary {
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;
+  double latex_modulus_ = 1.4e6, latex_thickness_ = 0.3e-3, ring_band_ = 0, released_energy_ = 0;
+  std::vector<double> hoop_reference_;  // per ring (row), m
+  // Derived from the links: each link's ring, each ring's placed perimeter
+  // and link count.
+  std::vector<std::int32_t> link_ring_, ring_links_;
+  // Neighbours in adjacent rows of one face (the triangular grid's slanted
+  // edges), for the shear spring between rows (derived from the layout).
+  std::vector<std::int32_t> shear_a_, shear_b_;
+  std::vector<double> ring_rest_sum_;
+  mutable std::vector<double> ring_length_, ring_deviation_, tension_;
   // Per part (face * parts_ + part): the count of its spheres, which share
   // its force, and their indices (for its geometry).
   std::vector<std::int32_t> part_count_;

@@ -57,6 +57,12 @@ void write_membrane_state(hid_t parent, const MembraneState& m) {
   h5::write_matrix(g.id(), "link_b", ints(m.link_b), 1);
   h5::write_series(g.id(), "link_rest", m.link_rest_m, "m");
   h5::write_series(g.id(), "height_fraction", m.height_fraction, "1");
+  // The rings' latex hoop law (Membranes::ring_tensions).
+  h5::write_attribute(g.id(), "latex_modulus_Pa", m.latex_modulus_Pa);
+  h5::write_attribute(g.id(), "latex_thickness_m", m.latex_thickness_m);
+  h5::write_attribute(g.id(), "ring_band_m", m.ring_band_m);
+  h5::write_attribute(g.id(), "released_energy_J", m.released_energy_J);
+  h5::write_series(g.id(), "hoop_reference", m.hoop_reference_m, "m");
 }
 
 MembraneState read_membrane_state(hid_t parent) {
@@ -91,11 +97,20 @@ MembraneState read_membrane_state(hid_t parent) {
   if (H5Aexists(g.id(), "contact_depth_m") > 0)
     m.contact_depth_m = h5::read_double_attribute(g.id(), "contact_depth_m");
   if (h5::exists(g.id(), "height_fraction")) m.height_fraction = h5::read_doubles(g.id(), "height_fraction");
+  // Written before the latex hoop law: its defaults (Membranes::restore).
+  if (H5Aexists(g.id(), "latex_modulus_Pa") > 0) {
+    m.latex_modulus_Pa = h5::read_double_attribute(g.id(), "latex_modulus_Pa");
+    m.latex_thickness_m = h5::read_double_attribute(g.id(), "latex_thickness_m");
+    m.ring_band_m = h5::read_double_attribute(g.id(), "ring_band_m");
+    m.released_energy_J = h5::read_double_attribute(g.id(), "released_energy_J");
+  }
+  if (h5::exists(g.id(), "hoop_reference")) m.hoop_reference_m = h5::read_doubles(g.id(), "hoop_reference");
   const std::size_t n = m.position.size();
   if (m.velocity.size() != n || m.force.size() != n || m.face.size() != n || m.part.size() != n || m.row.size() != n ||
       m.column_end.size() != n || m.link_a.size() != m.link_b.size() || m.link_rest_m.size() != m.link_a.size() ||
-      (!m.height_fraction.empty() && m.height_fraction.size() != n) || m.pressure_parts < 1 || m.rows < 2 ||
-      !(m.mass_kg > 0))
+      (!m.height_fraction.empty() && m.height_fraction.size() != n) ||
+      (!m.hoop_reference_m.empty() && m.hoop_reference_m.size() != static_cast<std::size_t>(m.rows)) ||
+      m.pressure_parts < 1 || m.rows < 2 || !(m.mass_kg > 0))
     throw SceneError("/state/membranes: the arrays do not match (damaged state file)");
   for (std::size_t i = 0; i < n; ++i)
     if (m.face[i] < 0 || m.face[i] > 3 || m.part[i] < 0 || m.part[i] >= m.pressure_parts || m.row[i] < 0 ||

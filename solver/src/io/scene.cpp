@@ -320,8 +320,10 @@ const std::vector<KeySpec>& scene_schema() {
        "true",
        0,
        0,
-       "bonded membrane: each row a closed ring of tension-only links (neighbours along it, and across each corner) "
-       "that also resist a kink normal to the face; no links between rows; false: free spheres",
+       "bonded membrane: each row a closed ring of links (neighbours along it, and across each corner) with a latex "
+       "membrane's hoop stiffness (E_m 1.4 MPa, t_m 0.3 mm; tension only) and a stiff spring on each link's deviation "
+       "from the ring's mean strain; neighbours along a row and in adjacent rows resist an offset normal to the face; "
+       "no axial load; false: free spheres",
        {}},
       real("output.interval_strain", "1", "0.001", 0, 0.1, "eps1 between rows of /series during loading", true),
       real("output.preparation_interval_s", "s", "0.002", 0, 10,

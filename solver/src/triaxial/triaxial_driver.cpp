@@ -59,7 +59,8 @@ TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
   s.skin_m = 0;
   s.skin_fraction = scene_.skin_fraction;
   set_preparation_servo();
-  for (const SeriesColumn& c : series_columns()) series_.declare(c.name, c.unit, c.description, c.integer);
+  for (const SeriesColumn& c : series_columns())
+    if (has_column(c)) series_.declare(c.name, c.unit, c.description, c.integer);
 }
 
 TriaxialDriver::TriaxialDriver(const TriaxialScene& scene, TriaxialDriver&& trial, SearchLog search)
@@ -401,6 +402,15 @@ const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns(
       {"box_x", "m", [](const R& r) { return r.d.box_length(0); }, "box length along x (between the x walls)"},
       {"box_y", "m", [](const R& r) { return r.d.box_length(1); }, "box length along y (between the y walls)"},
       {"box_z", "m", [](const R& r) { return r.d.box_length(2); }, "box length along z (the platen gap)"},
+      {"membrane_hoop_stress", "Pa",
+       [](const R& r) {
+         const Membranes& m = r.sim.membranes();
+         return m.placed() ? 0.5 * (m.hoop_stress_Pa(0) + m.hoop_stress_Pa(1)) : 0.0;
+       },
+       "membranes only: the lateral stress the membrane's ring links add on the grains, mean of x and y (Love's "
+       "average of the link forces over the enclosed volume; 2T/(b L) for a square ring): the membrane correction, "
+       "sigma3 = cell pressure + it",
+       false, true},
       {"interparticle_friction_angle", "deg", [](const R& r) { return r.sim.material.friction_angle_deg; },
        "inter-particle (contact) friction angle in force at this row: the preparation's, then the test's; not the "
        "mobilised angle of the specimen"},
@@ -416,7 +426,8 @@ void TriaxialDriver::record_row() {
                        scene_.confining_pressure_Pa, scene_.max_overlap_fraction,
                        stage_ == TestStage::loading ? inertial_number() : 0.0});
   SeriesRecorder::Row row = series_.row();
-  for (const SeriesColumn& c : series_columns()) row(c.value(in));
+  for (const SeriesColumn& c : series_columns())
+    if (has_column(c)) row(c.value(in));
 }
 
 // ---- the box and its walls ---------------------------------------------

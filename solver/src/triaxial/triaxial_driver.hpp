@@ -224,7 +224,10 @@ class TriaxialDriver {
     double (*value)(const RowInputs&);
     const char* description;  // what the column is, with its sign convention
     bool integer = false;     // a count or an index: written as int64
+    // Declared with walls.lateral: membranes only (rigid-wall files keep their columns).
+    bool membranes_only = false;
   };
+  bool has_column(const SeriesColumn& c) const { return !c.membranes_only || scene_.lateral_boundary == "membranes"; }
   static const std::vector<SeriesColumn>& series_columns();
   void record_row();
 
