@@ -67,6 +67,10 @@ SERIES_UNITS = {
     "W_boundary": "J",
 }
 
+#: Series written with membranes only (walls.lateral: membranes): the rings'
+#: hoop stress, the membrane correction that sigma2 and sigma3 then include.
+MEMBRANE_SERIES_UNITS = {"membrane_hoop_stress": "Pa"}
+
 #: Series that are counts or indexes, written as int64 (the others float64).
 INTEGER_SERIES = {"step", "stage", "n_contacts", "n_wall_contacts"}
 

@@ -335,6 +335,19 @@ TEST(Membranes, LoadCycleLeavesNoHoopStressAndTheLedgerCloses) {
   EXPECT_LT(hoop(), 0.2 * second);
 }
 
+// The hoop stress column: declared with membranes, absent with rigid walls
+// (their files keep the columns and bits they had), in Pa.
+TEST(Membranes, HoopStressColumnOnlyWithMembranes) {
+  auto has = [](const std::string& text) {
+    const TriaxialDriver d(parse_scene(text, "c.yaml"));
+    for (const auto& c : d.series().columns())
+      if (c.name == std::string("membrane_hoop_stress")) return c.unit == std::string("Pa");
+    return false;
+  };
+  EXPECT_TRUE(has(testing::tiny_scene_head() + "walls: {lateral: membranes}\nmembranes: {pressure_parts: 4}\n"));
+  EXPECT_FALSE(has(testing::tiny_scene_head()));
+}
+
 TEST(Membranes, MorePressurePartsThanRowsIsRefusedNamingTheKey) {
   try {
     BoxWithMembranes b(40);

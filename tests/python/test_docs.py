@@ -13,10 +13,10 @@ def test_solver_readme_holds_the_schema_table_triax_prints():
 
 
 def test_every_series_dataset_is_documented(tmp_path):
-    from triaxdem.results import SERIES_UNITS
+    from triaxdem.results import MEMBRANE_SERIES_UNITS, SERIES_UNITS
 
     readme = (REPO / "solver" / "README.md").read_text()
-    for name in SERIES_UNITS:
+    for name in {**SERIES_UNITS, **MEMBRANE_SERIES_UNITS}:
         assert f"`{name}`" in readme, name
 
 

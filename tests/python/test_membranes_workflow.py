@@ -50,3 +50,34 @@ def test_too_many_parts_is_refused_naming_the_key(tmp_path):
     r = triax("run", p, "-o", tmp_path / "x.h5", "--threads", "1", "-q")
     assert r.returncode != 0
     assert "membranes.pressure_parts" in r.stderr and "rows" in r.stderr, r.stderr[-500:]
+
+
+def test_membrane_correction_gives_phi_with_and_without_the_hoop_stress(tmp_path):
+    """summary.membrane_correction: with membranes sigma3 is the cell pressure
+    plus the rings' hoop stress; phi with sigma3 the cell pressure alone is
+    given beside it. sigma1 600 kPa, cell 200 kPa, hoop 10 kPa: corrected
+    asin(390/810), uncorrected asin(400/800) = 30 deg; without the column, None."""
+    import h5py
+    import numpy as np
+
+    from triaxdem import summary
+
+    n = 400
+    eps1 = np.linspace(0, 0.3, n)
+    series = {"stage": np.full(n, 2.0), "eps1": eps1, "sigma1": np.full(n, 6e5)}
+    series["sigma2"] = series["sigma3"] = np.full(n, 2.1e5)
+    path = tmp_path / "m.h5"
+    with h5py.File(path, "w") as f:
+        f.attrs["scene_yaml"] = "test: {confining_pressure_Pa: 2.0e5}\n"
+        g = f.create_group("series")
+        for name, values in series.items():
+            g[name] = values
+        g["membrane_hoop_stress"] = np.full(n, 1e4)
+    m = summary.membrane_correction(path)
+    assert m["phi_max_uncorrected_deg"] == pytest.approx(30.0)
+    assert m["phi_cr_uncorrected_deg"] == pytest.approx(30.0)
+    assert m["phi_max_corrected_deg"] == pytest.approx(math.degrees(math.asin(390 / 810)))
+    assert m["hoop_end_Pa"] == pytest.approx(1e4) and m["cell_pressure_Pa"] == 2e5
+    with h5py.File(path, "a") as f:
+        del f["series/membrane_hoop_stress"]
+    assert summary.membrane_correction(path) is None
