@@ -400,8 +400,8 @@ const std::vector<Attribute<SimulationState>>& state_attributes() {
 }
 
 // /state/membranes (walls.lateral: membranes, once placed).
-enum MembraneRows { kMembraneSphere, kLink };
-const std::vector<RowKind> kMembraneRows = {{"membrane sphere", -1}, {"link", -1}};
+enum MembraneRows { kMembraneSphere, kLink, kRing };
+const std::vector<RowKind> kMembraneRows = {{"membrane sphere", -1}, {"link", -1}, {"ring", -1}};
 
 const std::vector<Field<MembraneState>>& membrane_fields() {
   using M = MembraneState;
@@ -418,6 +418,8 @@ const std::vector<Field<MembraneState>>& membrane_fields() {
       values("link_rest", "m", kLink, &M::link_rest_m),
       // older files (clamped membranes) have none: from the heights (Membranes::restore)
       values("height_fraction", "1", kMembraneSphere, &M::height_fraction, Check::none, "the membranes' seating"),
+      // written before the latex hoop law: its defaults (Membranes::restore)
+      values("hoop_reference", "m", kRing, &M::hoop_reference_m, Check::none, "the latex hoop law"),
   };
   return table;
 }
@@ -435,6 +437,10 @@ const std::vector<Attribute<MembraneState>>& membrane_attributes() {
       scalar("seating", &M::seating, 0, false, "the membranes' seating"),
       scalar("pressure_fraction", &M::pressure_fraction, -HUGE_VAL, false, "the membranes' seating"),
       scalar("contact_depth_m", &M::contact_depth_m, -HUGE_VAL, false, "the membranes' seating"),
+      scalar("latex_modulus_Pa", &M::latex_modulus_Pa, 0, true, "the latex hoop law"),
+      scalar("latex_thickness_m", &M::latex_thickness_m, 0, true, "the latex hoop law"),
+      scalar("ring_band_m", &M::ring_band_m, 0, false, "the latex hoop law"),
+      scalar("released_energy_J", &M::released_energy_J, -HUGE_VAL, false, "the latex hoop law"),
   };
   return table;
 }
@@ -620,6 +626,9 @@ void check_membranes(const Checker& c, const MembraneState& m) {
     if (m.link_a[l] < 0 || m.link_b[l] < 0 || static_cast<std::size_t>(m.link_a[l]) >= m.position.size() ||
         static_cast<std::size_t>(m.link_b[l]) >= m.position.size())
       c.fail(G, "link " + std::to_string(l) + " names a sphere out of range");
+  if (!m.hoop_reference_m.empty() && m.hoop_reference_m.size() != static_cast<std::size_t>(m.rows))
+    c.fail(G, "hoop_reference has " + std::to_string(m.hoop_reference_m.size()) + " rings, not the " +
+                  std::to_string(m.rows) + " rows");
 }
 
 // ---- the other groups ------------------------------------------------------
