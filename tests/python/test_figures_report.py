@@ -41,6 +41,19 @@ def test_every_run_is_listed_and_copies_are_marked(page):
     assert f"{len(runs)} runs: {len(runs) - n_copies} simulated, {n_copies} copies" in text
 
 
+def test_the_membrane_runs_have_their_correction_row(page):
+    """With membranes, sigma3 on the grains is the cell pressure plus the rings'
+    hoop stress: each membrane run has one row of the correction table, and
+    no rigid-wall run has one."""
+    text, runs, _, _ = page
+    assert "Membrane correction:" in text
+    for r in runs:
+        run = f"{r.parent.parent.name}/{r.parent.name}"
+        rows = [line for line in text.splitlines() if line.startswith(f"| {run} |")]
+        expected = 1 if run == "membranes/membranes" else 0
+        assert len(rows) == expected, (run, rows)
+
+
 def test_every_paper_figure_is_listed_with_a_caption(page):
     text, _, _, figures = page
     sections = re.split(r"^### ", text.split("## Figures", 1)[1], flags=re.M)[1:]

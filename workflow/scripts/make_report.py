@@ -79,13 +79,15 @@ def membrane_section(paths) -> list[str]:
         " `membrane_hoop_stress`), the lateral stress acting on the grains, as a laboratory corrects for its"
         " membrane; the figures and the scorecard use it. Beside it, φ with sigma3 the cell pressure alone:",
         "",
-        "| study | case | hoop stress at the peak / end [kPa] | φmax corrected / uncorrected [°]"
+        # one "run" column (study/case): the runs table's rows are the only
+        # ones that start "| study | case |"
+        "| run | hoop stress at the peak / end [kPa] | φmax corrected / uncorrected [°]"
         " | φcr corrected / uncorrected [°] |",
-        "|---|---|---|---|---|",
+        "|---|---|---|---|",
     ]
     for p, m in rows:
         out.append(
-            f"| {p.parent.parent.name} | {p.parent.name}"
+            f"| {p.parent.parent.name}/{p.parent.name}"
             f" | {m['hoop_at_peak_Pa'] / 1e3:.2f} / {m['hoop_end_Pa'] / 1e3:.2f}"
             f" | {m['phi_max_corrected_deg']:.1f} / {m['phi_max_uncorrected_deg']:.1f}"
             f" | {deg(m['phi_cr_corrected_deg'])} / {deg(m['phi_cr_uncorrected_deg'])} |"

@@ -14,9 +14,6 @@ constexpr int kWallsZ[2] = {wall_index(WallId::z_min), wall_index(WallId::z_max)
 constexpr std::int64_t kSettleCheckInterval = 200;  // steps between settle checks
 constexpr double kSettleMinCrossings = 3;           // wave crossings a settled state lasts after a friction change
 constexpr int kFluctuationSteps = 50;               // fig. 8: displacement over n = 50 steps
-// Stage 0 runs at this fraction of numerics.time_step_safety_factor until
-// the walls first carry sigma_c (compaction_step()).
-constexpr double kCompactionStepFraction = 0.25;
 // The membranes' seating ends at rest or after this many p-wave crossings
 // (a bound: a membrane that keeps creeping into the surface must not hold
 // the test forever), and lasts at least kSeatingMinCrossings.
@@ -105,8 +102,6 @@ void TriaxialDriver::enter_compression() {
   servo_all_walls(scene_.confining_pressure_Pa);
   sim_.initialise();
   sim_.scale_density(scene_.preparation_density_scaling);
-  if (scene_.time_step_s <= 0)
-    sim_.set_time_step_safety_factor(kCompactionStepFraction * scene_.time_step_safety_factor);
   begin_stage(TestStage::compression);
   next_output_ = 0;
   record_row();
@@ -248,7 +243,6 @@ void TriaxialDriver::preparation_step() {
 // Stages 0 and 1 end when settled, checked every kSettleCheckInterval steps.
 bool TriaxialDriver::preparation_settled() {
   if (sim_.step_count() % kSettleCheckInterval != 0) return false;
-  if (stage_ == TestStage::compression) compaction_step();
   // A settled state must also have lasted a few wave crossings after a
   // friction change (p-wave speed from the contact modulus).
   const double crossing = wave_crossing_s();
@@ -265,29 +259,6 @@ bool TriaxialDriver::preparation_settled() {
     throw SimulationError(m.str());
   }
   return false;
-}
-
-// The compaction, from the grid until every wall first carries sigma_c
-// (within preparation.settle_stress_tolerance), runs at
-// kCompactionStepFraction of the step, then at the scene's. The walls close
-// on the grid and strike its grains; the leapfrog's energy error of those
-// collisions, against the little work done so far, broke the energy ledger
-// at the default step (0.8 of the critical estimate): a monodisperse grading
-// (d 2.5 mm, 12.5 mm cube, fast scale) stopped at step 3285 (closure
-// -6.8e-3 of the energy scale, limit 5e-3), fast mean_grain_size/d50_10mm
-// at step 1018 (6.4e-3), both while the energy scale was below a tenth of
-// the settled one. The wall speed is no cure: d50_10mm at walls of 0.14,
-// 0.1 and 0.07 m/s failed, prepared and failed (docs/CHANGELOG.md).
-// Stateless: the phase is read from the step itself (a restored state
-// carries its dt), so a checkpoint resumes it as it was.
-void TriaxialDriver::compaction_step() {
-  if (scene_.time_step_s > 0) return;
-  const double settled_step = scene_.time_step_safety_factor * sim_.critical_step();
-  if (sim_.time_step() >= settled_step * (1 - 1e-9)) return;
-  const double target = scene_.confining_pressure_Pa;
-  for (int w = 0; w < kWallCount; ++w)
-    if (wall_stress(w) < (1 - scene_.settle_stress_tolerance) * target) return;
-  sim_.set_time_step_safety_factor(scene_.time_step_safety_factor);
 }
 
 // The prepared specimen: its void ratios; `triax prepare` and search trials

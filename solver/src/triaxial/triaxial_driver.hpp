@@ -209,7 +209,6 @@ class TriaxialDriver {
   void loading_step();
   void seating_step();  // the membranes' seating (loading stage, before the reference state)
   bool preparation_settled();
-  void compaction_step();  // stage 0: back to the scene's step once the walls carry sigma_c
   bool loading_done();
   TestStage leave_compression();
   TestStage leave_friction_switch() { return TestStage::loading; }
