@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core_types.hpp"
-#include "io/scene.hpp"
+#include "core/core_types.hpp"
+#include "scene/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

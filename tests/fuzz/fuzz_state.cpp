@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "core_types.hpp"
+#include "core/core_types.hpp"
 #include "io/hdf5_file.hpp"
-#include "io/result_file.hpp"
-#include "io/scene.hpp"
+#include "io/state_file.hpp"
+#include "scene/scene.hpp"
 #include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
