@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <type_traits>
 
@@ -340,7 +341,9 @@ const std::vector<Field<SimulationState>>& state_fields() {
        [](S& s, const std::vector<double>& v) {
          put_touching(s.wall_contacts, v, 2, [&](std::size_t q, const double* i) {
            s.wall_contacts.sphere[q] = static_cast<BodyId>(i[0]);
-           s.wall_contacts.wall[q] = static_cast<std::int8_t>(i[1]);
+           // outside 0..5 kept as -1, which check_contacts refuses (an int8
+           // cannot hold every 32-bit value)
+           s.wall_contacts.wall[q] = i[1] >= 0 && i[1] < kWallCount ? static_cast<std::int8_t>(i[1]) : std::int8_t{-1};
          });
        }},
       contact_vector(
@@ -529,6 +532,12 @@ void read_group(const Checker& c, hid_t g, const std::string& G, S& s, const std
     std::vector<double> v;
     if (f.integer) {
       const auto ints = h5::read_ints(g, f.name);
+      // Every integer member is 32 bits or narrower: a value beyond that
+      // range would make the conversion undefined (found by fuzz_state).
+      for (std::size_t i = 0; i < ints.size(); ++i)
+        if (ints[i] < std::numeric_limits<std::int32_t>::min() || ints[i] > std::numeric_limits<std::int32_t>::max())
+          c.fail(where, "value " + std::to_string(ints[i]) + " at element " + std::to_string(i) +
+                            " is beyond a 32-bit integer");
       v.assign(ints.begin(), ints.end());
     } else {
       v = h5::read_doubles(g, f.name);
