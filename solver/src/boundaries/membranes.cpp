@@ -677,15 +677,19 @@ void Membranes::ring_tensions(std::vector<double>& out) const {
   }
 }
 
+// The latex hoop energy of ring j at its length of the last ring_tensions().
+double Membranes::ring_hoop_energy_J(int j) const {
+  const double strain = std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1);
+  return 0.5 * latex_hoop_stiffness_N() * hoop_reference_[j] * strain * strain;
+}
+
 void Membranes::end_seating() {
   seating_ = false;
   if (link_a_.empty()) return;
   std::vector<double> t;
   ring_tensions(t);  // fills ring_length_
-  const double hoop = latex_hoop_stiffness_N();
   for (int j = 0; j < rows_; ++j) {
-    const double e = std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1);
-    released_energy_ += 0.5 * hoop * hoop_reference_[j] * e * e;
+    released_energy_ += ring_hoop_energy_J(j);
     hoop_reference_[j] = ring_length_[j];
   }
 }
@@ -729,11 +733,7 @@ double Membranes::own_elastic_energy() const {
   if (!link_a_.empty()) {
     std::vector<double> t;
     ring_tensions(t);  // fills ring_length_
-    const double hoop = latex_hoop_stiffness_N();
-    for (int j = 0; j < rows_; ++j) {
-      const double strain = std::max(0.0, ring_length_[j] / hoop_reference_[j] - 1);
-      e += 0.5 * hoop * hoop_reference_[j] * strain * strain;
-    }
+    for (int j = 0; j < rows_; ++j) e += ring_hoop_energy_J(j);
   }
   for (std::size_t l = 0; l < link_a_.size(); ++l) {
     const int j = link_ring_[l];

@@ -155,6 +155,7 @@ class Membranes final : public Boundary {
   // tension T it is 2T/(b L) (the lab's 2 E_m t_m eps / D for a cylinder).
   double hoop_stress_Pa(int axis) const;
   double latex_hoop_stiffness_N() const { return latex_modulus_ * latex_thickness_ * ring_band_; }
+  double ring_hoop_energy_J(int j) const;
   // The share of sigma_c applied (the seating's hand-over from the walls: 0
   // at placement, then 1).
   void set_pressure_fraction(double f) { pressure_fraction_ = f; }
