@@ -2,13 +2,21 @@
 #pragma once
 
 #include <gsl/gsl_rng.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <string>
 
 #include "preparation/grid_generator.hpp"
 #include "simulation/simulation.hpp"
 
 namespace triax::testing {
+
+// A path of this test process's own in the temporary directory: two test
+// runs at once (ctest -j, or a second checkout's) never share a file.
+inline std::filesystem::path scratch_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("triax_test_" + std::to_string(getpid()) + "_" + name);
+}
 
 inline void walls_far_away(Simulation& sim) {
   for (int w = 0; w < kWallCount; ++w) {

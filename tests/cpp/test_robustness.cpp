@@ -13,6 +13,7 @@
 #include "scene/output_paths.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_limits.hpp"
+#include "scenes.hpp"
 
 using namespace triax;
 
@@ -104,7 +105,7 @@ TEST(SceneParser, RefusesAContactTooSoftForThePressure) {
 }
 
 TEST(SceneParser, LoadSceneRefusesADirectory) {
-  const auto dir = std::filesystem::temp_directory_path() / "triax_scene_dir_test";
+  const auto dir = triax::testing::scratch_path("scene_dir");
   std::filesystem::create_directories(dir);
   try {
     load_scene(dir.string());
@@ -173,7 +174,7 @@ TEST(EnergyHealth, QuasiStaticWarningFromTheLoadingRows) {
 
 TEST(OutputPaths, RefusesOutputsThatAreInputsOrUnwritable) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "triax_output_paths_test";
+  const fs::path dir = triax::testing::scratch_path("output_paths");
   fs::create_directories(dir);
   const std::string scene = (dir / "s.yaml").string();
   { std::ofstream(scene) << "{}\n"; }
@@ -202,7 +203,7 @@ TEST(OutputPaths, RefusesOutputsThatAreInputsOrUnwritable) {
 // stale regular one removed; a file to be replaced must be absent or regular.
 TEST(OutputPaths, AtWriteTimeOnlyRegularFilesAreCreatedOrReplaced) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "triax_write_time_test";
+  const fs::path dir = triax::testing::scratch_path("write_time");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto refused = [](auto&& f) {

@@ -11,6 +11,7 @@
 #include "io/result_file.hpp"
 #include "io/state_file.hpp"
 #include "scene/scene.hpp"
+#include "scenes.hpp"
 
 using namespace triax;
 
@@ -91,7 +92,7 @@ TEST(DriverStateFile, SavesEveryFieldByNameAndNamesAMissingOne) {
   TriaxialDriver driver(scene);
   driver.start();
   driver.advance(10);
-  const std::string file = (std::filesystem::temp_directory_path() / "triax_driver_state_test.h5").string();
+  const std::string file = triax::testing::scratch_path("driver_state.h5").string();
   write_state_file(file, driver, "checkpoint");
   const LoadedState st = read_state_file(file);
   DriverState expected = driver.driver_state(), got = st.driver;

@@ -143,7 +143,7 @@ TEST(Servo, TheFeedForwardIsKeptInStateFiles) {
   for (int w = 0; w < 4; ++w)
     moving = std::max(moving, std::abs(first.simulation().walls.wall[w].servo_feed_forward_m_s));
   EXPECT_GT(moving, 0);
-  const std::string file = (std::filesystem::temp_directory_path() / "triax_servo_state_test.h5").string();
+  const std::string file = triax::testing::scratch_path("servo_state.h5").string();
   write_state_file(file, first, "checkpoint");
   const LoadedState st = read_state_file(file);
   for (int w = 0; w < kWallCount; ++w)
