@@ -7,6 +7,18 @@ target_compile_definitions(triax_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(triax_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# The fuzz targets (tests/fuzz) built without libFuzzer and replayed over
+# their committed corpus: every build compiles them (the fuzzers themselves
+# need clang, TRIAX_FUZZ) and every test run feeds them the kept inputs.
+if(NOT TRIAX_FUZZ)
+  foreach(target scene state)
+    add_executable(fuzz_${target}_replay fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+    target_link_libraries(fuzz_${target}_replay PRIVATE triax_core)
+    add_test(NAME fuzz_${target}_replay COMMAND fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+    set_tests_properties(fuzz_${target}_replay PROPERTIES LABELS "unit;fuzz")
+  endforeach()
+endif()
+
 # The pytest suite, with the venv the bootstrap script builds, in two entries
 # that ctest -j2 runs side by side: `pytest_workflow` runs the smoke workflow
 # (once, in a copy of the checkout: conftest.py smoke_run; the checkout's
