@@ -122,7 +122,7 @@ def energies(path):
     tangential (Es), rolling (Er) and whole (Ee) elastic energy and the
     damping dissipation Dn. The kinetic energies Ek_trans and Ek_rot are the
     state itself (not differences)."""
-    s = results.load_loading(path)
+    s = style.loading_rows(path)
     out = {
         "eps1": 100 * s["eps1"],
         "epsv": 100 * s["epsv"],

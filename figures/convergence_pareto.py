@@ -51,7 +51,7 @@ def case_row(path):
     attrs = results.load_attrs(path)
     scene = yaml.safe_load(attrs["scene_yaml"]) or {}
     load = scene.get("loading", {})
-    s = results.load_loading(path)
+    s = style.loading_rows(path)
     sigma3 = 0.5 * (s["sigma2"] + s["sigma3"])
     phi = analysis.mobilised_friction_angle(s["sigma1"], sigma3)
     row = {

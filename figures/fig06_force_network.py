@@ -81,7 +81,7 @@ def make_figure(paths):
     fig, ax = plt.subplots(2, 2, figsize=(6.4, 6.6))
     for r, (case, row_letter) in enumerate(ROWS):
         path = dict(P.select(paths, STUDY, [case]))[case]
-        series = results.load_loading(path) if path else None
+        series = style.loading_rows(path) if path else None
         for c, (target, col_letter, count_quantity) in enumerate(COLUMNS):
             axis = ax[r, c]
             axis.grid(False)
@@ -102,7 +102,7 @@ def make_figure(paths):
                 f"({row_letter}-{col_letter}) {P.E0_LABEL[case]}, {P.snapshot_title(target, eps)}", fontsize=7
             )
             net, cls = draw_network(axis, results.load_snapshot(path, k), f"{case}:{k}")
-            n_run = float(np.interp(eps, series["eps1"], series["n_contacts"]))
+            n_run = float(np.interp(eps, series["eps1_engineering"], series["n_contacts"]))  # snapshots: engineering
             grains = int(results.load_attrs(path)["grain_count"])
             ref = P.reference(STUDY, case, count_quantity)
             lines = [

@@ -8,7 +8,7 @@ their tolerance."""
 
 import c6_panels as P
 import style
-from style import LABEL, plt, results
+from style import LABEL, plt
 
 STUDY = "void_ratio"
 ORDER = [("dense", "a"), ("loose", "b")]
@@ -18,7 +18,7 @@ def make_figure(paths):
     fig, ax = plt.subplots(figsize=(3.6, 2.8))
     missing = []
     for case, letter, label, colour, path in P.void_ratio_runs(paths, STUDY, ORDER, missing):
-        s = results.load_loading(path)
+        s = style.loading_rows(path)
         ax.plot(100 * s["eps1"], s["coordination"], color=colour, lw=1.0, label=label, gid=f"coordination:{case}")
         start, end = P.reference(STUDY, case, "coordination_start"), P.reference(STUDY, case, "coordination_end")
         if start:

@@ -205,7 +205,7 @@ def series_overlay(ax, found, cases, key, ylabel):
     """One loading-stage series of /series (e.g. 'coordination') per case against eps1 [%]."""
     plotted, missing = [], []
     for colour, case, letter, text, path in _found(found, cases, missing):
-        s = results.load_loading(path)
+        s = style.loading_rows(path)
         ax.plot(100 * s["eps1"], s[key], color=colour, lw=0.9, label=f"{letter}: {text}", gid=case)
         plotted.append((letter, case, path))
     ax.set_xlabel(LABEL["eps1"])
@@ -305,7 +305,7 @@ def energies(path, without_moments=False):
     E_el_roll and rolling plastic dissipation D_plastic_roll) are left out of
     E and Dp (the paper's fig. 24); Dn cannot be split and stays whole.
     """
-    s = results.load_loading(path)
+    s = style.loading_rows(path)
 
     def d(key):
         return s[key] - s[key][0]
@@ -340,7 +340,7 @@ def energy_panel(ax, path, without_moments=False):
 
 def kinetic_panel(ax, path):
     """Curves a (rotational) and b (translational kinetic energy) of one run."""
-    s = results.load_loading(path)
+    s = style.loading_rows(path)
     rot, trans = style.ENERGY_COLOUR["Ek_rot"], style.ENERGY_COLOUR["Ek_trans"]
     ax.plot(100 * s["eps1"], s["E_kin_rot"], color=rot, lw=0.8, label="a: rotational", gid="E_kin_rot")
     ax.plot(100 * s["eps1"], s["E_kin_trans"], color=trans, lw=0.8, label="b: translational", gid="E_kin_trans")

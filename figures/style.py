@@ -96,10 +96,19 @@ def by_case(paths, study=None):
     return out
 
 
+def loading_rows(path):
+    """The loading rows of a result with the strains the paper's figures and the
+    scorecard use: YADE's logarithmic eps1 = ln(h0/h) and epsv = ln(V/V0)
+    (data-reference/quantities.yaml, "Conventions"); the solver's engineering
+    strains stay under eps1_engineering / epsv_engineering."""
+    return analysis.with_logarithmic_strains(results.load_loading(path))
+
+
 def loading_curves(path):
-    """The loading branch in the paper's units: eps1 and epsv in %, sigma1 in MPa,
-    phi in degrees, and the raw loading rows under 'rows'."""
-    s = results.load_loading(path)
+    """The loading branch in the paper's units: eps1 and epsv in % (YADE's
+    logarithmic strains, loading_rows), sigma1 in MPa, phi in degrees, and the
+    loading rows under 'rows'."""
+    s = loading_rows(path)
     sigma3 = 0.5 * (s["sigma2"] + s["sigma3"])
     return {
         "eps1": 100 * s["eps1"],

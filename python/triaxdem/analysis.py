@@ -140,6 +140,17 @@ def logarithmic_strains(eps1, epsv):
     return -np.log1p(-e1), np.log1p(ev)
 
 
+def with_logarithmic_strains(rows):
+    """A copy of loading rows with ``eps1``/``epsv`` as YADE's logarithmic
+    strains (:func:`logarithmic_strains`, the scorecard's measure), the
+    solver's engineering ones kept as ``eps1_engineering``/``epsv_engineering``
+    (snapshots are taken and named at those)."""
+    out = dict(rows)
+    out["eps1_engineering"], out["epsv_engineering"] = rows["eps1"], rows["epsv"]
+    out["eps1"], out["epsv"] = logarithmic_strains(rows["eps1"], rows["epsv"])
+    return out
+
+
 # --------------------------------------------------------------------------- dilatancy
 
 

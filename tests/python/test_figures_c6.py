@@ -58,7 +58,9 @@ def smoke_inputs(smoke, name):
 
 
 def loading(path):
-    return results.load_loading(path)
+    """The loading rows as the figures draw them: YADE's logarithmic strains
+    (figures/style.py loading_rows, the scorecard's measure)."""
+    return analysis.with_logarithmic_strains(results.load_loading(path))
 
 
 def by_gid(fig, gid):

@@ -36,6 +36,12 @@ SCRIPTS = {
 MEMBRANE_SCRIPTS = ["fig26_membranes", "fig27_membrane_coordination", "fig28_membrane_specimen"]
 
 
+def loading_rows(path):
+    """The loading rows as the figures draw them: YADE's logarithmic strains
+    (figures/style.py loading_rows, the scorecard's measure)."""
+    return analysis.with_logarithmic_strains(results.load_loading(path))
+
+
 @pytest.fixture(autouse=True)
 def close_figures():
     yield
@@ -180,7 +186,7 @@ def test_loading_curves_are_the_hdf5_series(smoke_outputs):
         fig = script(name).make_figure(paths)
         for path in paths:
             case = path.split("/")[-2]
-            s = results.load_loading(path)
+            s = loading_rows(path)
             expected = {"sigma1": s["sigma1"] / 1e6, "epsv": 100 * s["epsv"]}
             for ax, q in zip(fig.axes, panels):
                 if q is None:
@@ -204,7 +210,7 @@ def test_mixture_energies_add_up_to_the_total(smoke_outputs):
     path = smoke_paths(smoke_outputs, ["shape_mixture"])[0]
     fig = script("fig16_mixture_energies").make_figure([path])
     lines = lines_by_gid(fig)
-    s = results.load_loading(path)
+    s = loading_rows(path)
     total = analysis.energy_total(s)
     np.testing.assert_allclose(lines["E"].get_ydata(), total - total[0])
     np.testing.assert_allclose(lines["Dp"].get_ydata(), s["D_plastic"] - s["D_plastic"][0])
@@ -214,7 +220,7 @@ def test_mixture_energies_add_up_to_the_total(smoke_outputs):
 def test_kinetic_energies_are_the_series(smoke_outputs):
     path = smoke_paths(smoke_outputs, ["shape_mixture"])[0]
     lines = lines_by_gid(script("fig17_mixture_kinetic").make_figure([path]))
-    s = results.load_loading(path)
+    s = loading_rows(path)
     np.testing.assert_allclose(lines["E_kin_rot"].get_ydata(), s["E_kin_rot"])
     np.testing.assert_allclose(lines["E_kin_trans"].get_ydata(), s["E_kin_trans"])
 
@@ -241,7 +247,7 @@ def test_coordination_curves_are_the_series(smoke_outputs):
     for name, paths in (("fig20_grain_range_coordination", smoke_paths(smoke_outputs, ["grain_range"])),):
         lines = lines_by_gid(script(name).make_figure(paths))
         for path in paths:
-            s = results.load_loading(path)
+            s = loading_rows(path)
             np.testing.assert_allclose(lines[path.split("/")[-2]].get_ydata(), s["coordination"])
 
 
@@ -276,7 +282,7 @@ def test_sm_energies_leave_out_the_rolling_parts(smoke_outputs):
     axes = dict(zip("ABCD", fig.axes))
     assert not axes["C"].get_lines()
     for letter in "ABD":
-        s = results.load_loading(src[letter][2])
+        s = loading_rows(src[letter][2])
         lines = {ln.get_gid(): ln for ln in axes[letter].get_lines()}
         d = {k: s[k] - s[k][0] for k in s}
         full = analysis.energy_total(s)
@@ -290,7 +296,7 @@ def test_sm_energies_leave_out_the_rolling_parts(smoke_outputs):
 def test_wall_roughness_shows_phi_and_the_paper_values(smoke_outputs):
     path = str(smoke_outputs / "wall_roughness" / "rough" / "result.h5")
     lines = lines_by_gid(script("fig25_wall_roughness").make_figure([path]))
-    s = results.load_loading(path)
+    s = loading_rows(path)
     phi = analysis.mobilised_friction_angle(s["sigma1"], 0.5 * (s["sigma2"] + s["sigma3"]))
     np.testing.assert_allclose(lines["rough"].get_ydata(), phi)
     assert lines["paper_phi_max_rough"].get_ydata()[0] == 54
@@ -302,7 +308,7 @@ def test_membrane_figures_plot_both_cases(membrane_runs):
     paths = [str(p) for p in membrane_runs.values()]
     fig = script("fig26_membranes").make_figure(paths)
     for case, path in membrane_runs.items():
-        s = results.load_loading(path)
+        s = loading_rows(path)
         line = next(ln for ln in fig.axes[0].get_lines() if ln.get_gid() == case)
         np.testing.assert_allclose(line.get_ydata(), s["sigma1"] / 1e6)
     phi_lines = {ln.get_gid() for ln in fig.axes[1].get_lines()}
