@@ -31,17 +31,9 @@ case_target_strain:
 # interior e0 is 0.5375 at the time step's default of 2026-12-20 (the search's
 # tolerance ends at 0.535; at the earlier step it reached 0.53).
 case_scene:
-  grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}, numerics: {time_step_safety_factor: 0.2}}
+  grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}}
   realisations/seed4: {preparation: {friction_search: false, friction_angle_deg: 0}}
-  # At the default step (0.8 of the critical estimate) these preparations
-  # stopped on the energy ledger (closure 6.4e-3 and 5.7e-3 of the energy
-  # scale, above its 5e-3): the 10 mm grains in a 5 cm box, the softest Ec,
-  # the narrow grading (1.6e-2 at 0.8, 9.9e-3 at 0.5, 5.9e-3 at 0.3, though it
-  # prepared at 0.3 on 2026-12-18: it runs at 0.2).
-  mean_grain_size/d50_10mm:
-    numerics: {time_step_safety_factor: 0.5}
-    preparation: {friction_search: false, friction_angle_deg: 0}  # frictionless interior e0 0.542
-  contact_modulus/Ec_0p03GPa: {numerics: {time_step_safety_factor: 0.5}}
+  mean_grain_size/d50_10mm: {preparation: {friction_search: false, friction_angle_deg: 0}}  # frictionless interior e0 0.531
 scene:
   preparation: {density_scaling: 10}
   output: {interval_strain: 0.001}

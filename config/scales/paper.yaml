@@ -16,15 +16,10 @@ inertial_number_max: 3.6e-3
 density_scaling_max: 4000
 scene:
   preparation: {density_scaling: 10}
-# What a case needs at this size. The 10 mm grains in the 10 cm box (997
-# spheres, the `fast` scale's SM cube at twice its size): at the default step
-# (0.8 of the critical estimate) the preparation stopped on the energy ledger
-# at step 1019 (closure 5.4e-3 of the energy scale, above its 5e-3); at 0.5 it
-# prepares (interior e0 0.5326, 78,600 steps; 2026-12-22).
-#
-# The C6 specimens prepare at a fixed preparation friction, not by the search:
-# at 80,040 spheres one search trial costs 25-60 min on one core (four to six
-# trials, 2-4 h, more than a sitting), and the search's answers are known. The
+# What a case needs at this size. The C6 specimens prepare at a fixed
+# preparation friction, not by the search: at 80,040 spheres one search trial
+# costs 25-60 min on one core (four to six trials, 2-4 h, more than a
+# sitting), and the search's answers are known. The
 # dense one at 2.83 deg, the angle the `fast` scale's search found for these
 # grains (interior e0 0.5331; a paper-size search of 2026-12-14 found 3.00 deg
 # -> 0.535); the loose one at 29.08 deg (`fast`: 0.7941; near 29 deg e0 jumps
@@ -37,20 +32,12 @@ scene:
 # (0.5320) and 0.03 GPa 7.54 deg (0.5297); SM with d50 = 2.5 mm (63,995
 # spheres) 0.457 deg, the angle of the SM packing at 7,982 spheres (0.5305 at
 # `fast` and at `paper`).
-# The narrow grading (9,401 spheres) stopped the same way at 0.8 (step 691,
-# closure 1.8e-2; 2026-12-22): it prepares at 0.2 of the step, as at `fast`
-# (where 0.5 gave 9.9e-3 and 0.3 5.9e-3); not yet run at this size. Both
-# stops are in the first rows of the compaction (a row every 0.002 s, so at
-# 10 cm a row comes after half the steps of the 5 cm cube's), where the
-# grains meet at the wall's speed.
 # The unload-reload cycle loads with masses x 100, not the x 3990 the
 # inertial number gives: at x 3990 the platen's reversal at 0.4 % dropped q
 # from 313 to 116 kPa within 0.015 % strain and q rose again while still
 # unloading (E_ur -103 MPa, an artefact); at x 100, 12,929 loading steps, the
 # loop is clean: E_ur 81 MPa (2026-12-22).
 case_scene:
-  mean_grain_size/d50_10mm: {numerics: {time_step_safety_factor: 0.5}}
-  grain_range/narrow: {numerics: {time_step_safety_factor: 0.2}}
   void_ratio/dense: &c6_dense {preparation: {friction_search: false, friction_angle_deg: 2.83}}
   contact_modulus/Ec_0p3GPa: *c6_dense
   damping/a0p01: *c6_dense

@@ -1,12 +1,13 @@
 """Issue 35, the three parts done last: targets out of reach named as such,
-the lateral servo on a small specimen, and the monodisperse preparation that
-still needs a smaller step (its stop named by the key to change)."""
+the lateral servo on a small specimen, preparation at the default step, and
+the monodisperse preparation that still needs a smaller step (its stop named
+by the key to change)."""
 
 import h5py
 import numpy as np
 
-from cli_helpers import triax
-from triaxdem import results, summary
+from cli_helpers import TINY_SCENE, triax
+from triaxdem import analysis, results, summary
 
 # The fast scale's specimen_size/cube_5cm (129 spheres of 2.5-7.5 mm in a
 # 2.5 cm cube, loading at the masses of inertial number 3.6e-3), frictionless
@@ -103,16 +104,69 @@ def test_the_lateral_servo_holds_sigma_c_on_a_129_grain_specimen(tmp_path):
     assert stray < 0.02, stray
 
 
-# --- 3. preparation: the monodisperse grading --------------------------------------------------------
+# --- 3. preparation at the default step --------------------------------------------------------
+
+
+def _ledger(path):
+    s = results.load_series(path)
+    return s, np.abs(analysis.energy_closure(s)).max()
+
+
+def test_the_10mm_grains_in_a_5cm_box_prepare_at_the_default_step(tmp_path):
+    # The fast scale's mean_grain_size/d50_10mm (129 spheres of 5-15 mm),
+    # frictionless: until 2026-12-24 it stopped on the energy ledger at step
+    # 1018 (closure 6.4e-3 of the energy scale) as the walls met the grains
+    # at 0.5 m/s, and ran at half the step. The ledger booked each step's
+    # wall work and damping with the forces at t over the step centred on t,
+    # half a step past the energies at t: a closure of about the elastic
+    # energy over the steps a contact takes to load. Now the ledger stops at
+    # t (Simulation::ledger()).
+    p = scene(tmp_path, side=0.05, d_min=0.005, d_max=0.015, prep=", friction_search: false, friction_angle_deg: 0")
+    out = tmp_path / "out.h5"
+    r = triax("prepare", p, "-o", out, "-q", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    s, closure = _ledger(out)
+    # |W - E| / W over the rows: second order in the step now.
+    assert closure < 2e-3, closure
+    with h5py.File(out) as f:
+        e_interior = f["driver"].attrs["prepared_void_ratio_interior"]
+    # The fast scale's specimen_size/cube_5cm, this specimen at half the
+    # size, prepares to the same interior e0 (0.5315): the scene is the same
+    # in units of the grain size.
+    assert abs(e_interior - 0.5315) < 0.01, e_interior
+
+
+def test_a_loose_target_under_the_grid_is_refused_as_unreachable(tmp_path):
+    # e0 = 3 is below the generated grid's e (about 11) but looser than any
+    # preparation friction reaches. The search's trial at 89 deg stopped on
+    # the energy ledger (closure 2.3e-2, exit 3, "time step too large") until
+    # 2026-12-24: a frictional contact that opens loses its tangential and
+    # moment springs' energy, which the ledger did not book. It is booked as
+    # slip now (the caps fall to zero with the normal force), and the search
+    # refuses the target.
+    text = (
+        TINY_SCENE.read_text()
+        .replace("  friction_angle_deg: 0\n  friction_search: false", "  friction_search: true")
+        .replace("void_ratio: 0.53", "void_ratio: 3.0")
+    )
+    assert "void_ratio: 3.0" in text and "friction_search: true" in text
+    p = tmp_path / "scene.yaml"
+    p.write_text(text)
+    msg = one_error_line(triax("run", p, "-o", tmp_path / "out.h5", "-q", "--threads", "1"))
+    assert "key 'specimen.void_ratio': 3 (interior e0" in msg and "is out of reach" in msg, msg
+    assert "the loosest reachable" in msg, msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
 
 
 def test_a_monodisperse_grading_names_the_step_at_the_default_and_prepares_at_half(tmp_path):
     # d_min = d_max = 2.5 mm in a 12.5 mm cube (156 spheres on a grid): at
-    # 0.8 of the critical step the compaction's collisions break the energy
-    # ledger (step 3285, closure -6.8e-3 of the energy scale; a quarter step
-    # in the compaction cured it but made every preparation about 3x longer,
-    # so it was taken back: docs/CHANGELOG.md). The stop names the key to
-    # change, and at half the step the grading prepares.
+    # 0.8 of the critical step the ledger still does not close (step 3285,
+    # closure -5.9e-3 of the energy scale; -6.8e-3 before the ledger's
+    # half-step fix of 2026-12-24). Not bookkeeping: the grains of a grid
+    # layer meet a wall at one phase of the step, so the leapfrog's energy
+    # error as a contact opens or closes within a step (1/2 Kn U(t) U(t+dt)),
+    # random for a graded specimen, adds up coherently. The stop names the
+    # key to change, and at half the step the grading prepares.
     prep = ", friction_search: false, friction_angle_deg: 0"
     p = scene(tmp_path, side=0.0125, d_min=0.0025, d_max=0.0025, prep=prep)
     r = triax("prepare", p, "-o", tmp_path / "default.h5", "-q", "--threads", "1")

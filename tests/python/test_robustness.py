@@ -308,19 +308,6 @@ def test_quasi_static_warning(tmp_path):
         assert "quasi_static_warning" not in f.attrs
 
 
-def test_a_failed_search_leaves_no_search_files(tmp_path):
-    # A target looser than 89 deg of preparation friction gives: an error after the trials.
-    text = (
-        TINY_SCENE.read_text()
-        .replace("  friction_angle_deg: 0\n  friction_search: false", "  friction_search: true")
-        .replace("void_ratio: 0.53", "void_ratio: 3.0")
-    )
-    out = tmp_path / "r.h5"
-    r = triax("run", write(tmp_path, text), "-o", out, "-q", "--threads", "1")
-    assert r.returncode == 3, r.stderr
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
-
-
 # --- the workflow's YAML -----------------------------------------------------------------------
 
 

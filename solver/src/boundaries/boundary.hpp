@@ -63,6 +63,9 @@ class Boundary {
   virtual void control(const BoundaryStepInputs& in, EnergyLedger& ledger) = 0;
   // Stage 6: move by its velocities.
   virtual void advance(double dt) = 0;
+  // Of the work booked by the last control(), the part after the time t of
+  // its forces (half a step: Simulation::ledger()).
+  virtual double work_after_t_J(double /*dt*/) const { return 0; }
 
   // Bookkeeping.
   virtual std::size_t contact_count() const = 0;  // touching now

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "../contacts/merge_history.hpp"
+#include "../measurements/deterministic_sum.hpp"
 
 namespace triax {
 
@@ -68,6 +69,7 @@ template <class Law, bool Energy, bool Friction>
   WallContacts& wc = contacts_;
   const std::size_t nw = wc.size();
   const double dt = in.dt;
+  if constexpr (Energy && Friction) opening_.assign(nw, 0.0);
 #pragma omp parallel for schedule(static) if (nw >= in.parallel_minimum)
   for (std::size_t q = 0; q < nw; ++q) {
     const BodyId i = wc.sphere[q];
@@ -80,6 +82,9 @@ template <class Law, bool Energy, bool Friction>
     ContactHistory& h = wc.history[q];
     if (overlap <= 0) {
       if (wc.active[q]) {  // reset once, when the contact opens
+        // What its tangential spring held is dissipated by slip as the cap
+        // mu Fn falls to zero (the pairs' rule: Simulation).
+        if constexpr (Energy && Friction) opening_[q] = law.wall_elastic_energy(h, r).shear;
         wc.active[q] = 0;
         h.normal_force = 0;
       }
@@ -120,6 +125,8 @@ template <class Law, bool Energy, bool Friction>
     out.torque_on_sphere = contact_torques(k, res).on_a;
     out.dissipation_slide = Energy ? res.plastic_slide : 0.0;
   }
+  if constexpr (Energy && Friction)
+    opening_slide_J_ = deterministic_sum(nw, [&](std::size_t q) { return opening_[q]; });
 }
 
 void WallBox::evaluate_contacts(const BoundaryStepInputs& in) {
@@ -152,6 +159,8 @@ void WallBox::measure_forces(const Law& law, const SphereStore& spheres) {
 
 void WallBox::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   std::visit([&](const auto& law) { measure_forces(law, in.spheres); }, in.law);
+  ledger.plastic_slide += opening_slide_J_;
+  opening_slide_J_ = 0;
   const double dt = in.dt;
   for (int wi = 0; wi < kWallCount; ++wi) {
     Wall& w = wall[wi];
@@ -201,6 +210,14 @@ void WallBox::advance(double dt) {
     w.position_m += dt * w.velocity_m_s;
     w.previous_velocity_m_s = w.velocity_m_s;
   }
+}
+
+// The force at t over the half step after t (advance() has made the
+// velocity of that step the previous one).
+double WallBox::work_after_t_J(double dt) const {
+  double work = 0;
+  for (int wi = 0; wi < kWallCount; ++wi) work += -wall[wi].force_N[wall_axis(wi)] * wall[wi].previous_velocity_m_s;
+  return 0.5 * dt * work;
 }
 
 std::size_t WallBox::contact_count() const {

@@ -130,6 +130,7 @@ class WallBox final : public Boundary {
   }
   void control(const BoundaryStepInputs& in, EnergyLedger& ledger) override;
   void advance(double dt) override;
+  double work_after_t_J(double dt) const override;
   std::size_t contact_count() const override;
   void contact_elastic_energies(const SphereStore& spheres, const AnyContactLaw& law,
                                 std::vector<ContactElasticEnergy>& out) const override;
@@ -148,6 +149,10 @@ class WallBox final : public Boundary {
   void measure_forces(const Law& law, const SphereStore& spheres);
 
   WallContacts contacts_;
+  // The tangential springs' energy of the contacts that opened in this
+  // step's evaluation (per contact, summed), booked by control().
+  std::vector<double> opening_;
+  double opening_slide_J_ = 0;
   std::vector<std::int32_t> sphere_offset_;  // contacts of sphere i: [offset[i], offset[i + 1])
   std::array<double, kWallCount> position_at_build_{};
   std::size_t builds_ = 0;

@@ -90,11 +90,13 @@ void Simulation::initialise() {
       volume_weight_[i] = clusters.volume[c] / members;
   }
   cluster_damping_work_.assign(clusters.size(), 0.0);
+  cluster_damping_after_t_.assign(clusters.size(), 0.0);
   neighbors_.set_skin(settings.skin_m > 0 ? settings.skin_m : settings.skin_fraction * spheres.min_radius());
   neighbors_.set_parallel_minimum(settings.parallel_minimum);
   set_friction_angle(material.friction_angle_deg);
   for (int w = 0; w < kWallCount; ++w) walls.set_friction(w, walls.wall[w].friction_angle_deg);
   body_damping_work_.assign(spheres.size(), 0.0);
+  body_damping_after_t_.assign(spheres.size(), 0.0);
   rebuild_neighbors();
   initialised_ = true;
   // Energy the scene starts with: kinetic plus the elastic energy of any
@@ -264,6 +266,7 @@ template <class Law, bool Energy>
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (np + kBlock - 1) / kBlock;
   const std::size_t parallel_minimum = settings.parallel_minimum;
+  if constexpr (Energy) block_opening_.assign(2 * blocks, 0.0);
 #pragma omp parallel for schedule(static) if (np >= parallel_minimum)
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t begin = block * kBlock, end = std::min(np, begin + kBlock);
@@ -282,12 +285,25 @@ template <class Law, bool Energy>
     }
     // A contact that opens is reset once: a pair that is not touching
     // already holds zeros.
+    double opening_slide = 0, opening_roll = 0;
     for (std::size_t k = 0; k < n_opened; ++k) {
       const std::size_t p = static_cast<std::size_t>(opened[k]);
+      if constexpr (Energy) {
+        // Its tangential and moment springs: their caps (mu Fn, eta R Fn)
+        // fall to zero with the normal force as the contact opens, so what
+        // they held is dissipated by slip (and leaves E_el here).
+        const auto e = law.pair_elastic_energy(history[p], rad[pair_a[p]], rad[pair_b[p]]);
+        opening_slide += e.shear;
+        opening_roll += e.rolling + e.twisting;
+      }
       active[p] = 0;
       history[p].normal_force = 0;
       load[slot[2 * p]] = BodyLoad{};
       load[slot[2 * p + 1]] = BodyLoad{};
+    }
+    if constexpr (Energy) {
+      block_opening_[2 * block] = opening_slide;
+      block_opening_[2 * block + 1] = opening_roll;
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = static_cast<std::size_t>(list[k]);
@@ -326,6 +342,10 @@ template <class Law, bool Energy>
         on_a.plastic_roll = on_b.plastic_roll = 0.5 * r.plastic_roll;
       }
     }
+  }
+  if constexpr (Energy) {
+    ledger_.plastic_slide += deterministic_sum(blocks, [&](std::size_t k) { return block_opening_[2 * k]; });
+    ledger_.plastic_roll += deterministic_sum(blocks, [&](std::size_t k) { return block_opening_[2 * k + 1]; });
   }
 }
 
@@ -401,7 +421,10 @@ template <bool Energy, bool Orientation>
     }
     const Vec3 v_new = v[i] + dt * im * fd;
     const Vec3 w_new = w[i] + dt * ii * td;
-    if constexpr (Energy) body_damping_work_[i] = -0.5 * dt * ((fd - f).dot(v[i] + v_new) + (td - t).dot(w[i] + w_new));
+    if constexpr (Energy) {
+      body_damping_work_[i] = -0.5 * dt * ((fd - f).dot(v[i] + v_new) + (td - t).dot(w[i] + w_new));
+      body_damping_after_t_[i] = -0.5 * dt * ((fd - f).dot(v_new) + (td - t).dot(w_new));
+    }
     v[i] = v_new;
     w[i] = w_new;
     x[i] += dt * v_new;
@@ -418,7 +441,10 @@ template <bool Energy, bool Orientation>
     spheres.force[i] = fd;
     spheres.torque[i] = td;
   }
-  if constexpr (Energy) ledger_.damping += deterministic_sum(n, [&](std::size_t i) { return body_damping_work_[i]; });
+  if constexpr (Energy) {
+    ledger_.damping += deterministic_sum(n, [&](std::size_t i) { return body_damping_work_[i]; });
+    damping_after_t_J_ = deterministic_sum(n, [&](std::size_t i) { return body_damping_after_t_[i]; });
+  }
 }
 
 template <bool Energy>
@@ -481,6 +507,7 @@ void Simulation::integrate_clusters() {
       const Vec3 w_old = ClusterStore::angular_velocity(R, inv_i, L);
       const Vec3 w_new = ClusterStore::angular_velocity(R, inv_i, L_new);
       cluster_damping_work_[k] = -0.5 * dt * ((fd - f).dot(v + v_new) + (td - t).dot(w_old + w_new));
+      cluster_damping_after_t_[k] = -0.5 * dt * ((fd - f).dot(v_new) + (td - t).dot(w_new));
     }
     const Quat q_half =
         (rotation(0.5 * dt * ClusterStore::angular_velocity(R, inv_i, L + 0.5 * dt * td)) * q).normalized();
@@ -495,8 +522,10 @@ void Simulation::integrate_clusters() {
     c.torque[k] = td;
     place_members(k, q_new.toRotationMatrix(), R_half, w_half);
   }
-  if constexpr (Energy)
+  if constexpr (Energy) {
     ledger_.damping += deterministic_sum(nc, [&](std::size_t k) { return cluster_damping_work_[k]; });
+    damping_after_t_J_ += deterministic_sum(nc, [&](std::size_t k) { return cluster_damping_after_t_[k]; });
+  }
 }
 
 // Members at the cluster's new pose; their velocities are the rigid-body
@@ -675,6 +704,13 @@ std::array<double, 2> Simulation::cluster_kinetic_energy_of(std::size_t k) const
   const Vec3 v_before = v - dt_ * c.inverse_mass[k] * c.force[k];
   const Vec3 L_before = L - dt_ * c.torque[k];
   return {0.5 * c.mass[k] * v.dot(v_before), 0.5 * L_before.dot(w)};
+}
+
+EnergyLedger Simulation::ledger() const {
+  EnergyLedger l = ledger_;
+  for (const Boundary* b : boundaries()) l.boundary_work -= b->work_after_t_J(dt_);
+  l.damping -= damping_after_t_J_;
+  return l;
 }
 
 double Simulation::kinetic_energy() const {

@@ -123,7 +123,16 @@ class Simulation {
   void set_friction_angle(double degrees);
   void set_wall_friction(int w, double degrees);
 
-  const EnergyLedger& ledger() const { return ledger_; }
+  // The ledger at the time t of the last force evaluation, the time of
+  // energy_state(): each step books its boundary work and damping with the
+  // forces at t and the mean of the velocities before and after t, so the
+  // running sums reach half a step past t; that half step is taken off here
+  // (what is left is the trapezoid rule, (F(t - dt) + F(t)) / 2 over each
+  // step's displacement, exact for a linear spring). Booked as it was, the
+  // half step showed as a closure error of about the elastic energy over the
+  // number of steps a contact takes to load, which is large while walls and
+  // grains meet fast (#35). The state file keeps the running sums.
+  EnergyLedger ledger() const;
   EnergySnapshot energy_state() const;                              // elastic + kinetic, now
   double kinetic_energy() const;                                    // at the time of the last force evaluation
   std::array<double, 2> kinetic_energy_of(std::size_t body) const;  // translation, rotation
@@ -219,6 +228,11 @@ class Simulation {
   EnergyLedger ledger_;
   std::vector<double> body_damping_work_, body_plastic_slide_, body_plastic_roll_;  // per-step buffers
   std::vector<double> cluster_damping_work_;
+  // The last step's damping work after t (see ledger()), per body and summed.
+  std::vector<double> body_damping_after_t_, cluster_damping_after_t_;
+  double damping_after_t_J_ = 0;
+  // Per block of pairs: the springs' energy of the contacts that opened (slide, roll).
+  std::vector<double> block_opening_;
   std::vector<double> volume_weight_;
   std::array<double, kStageCount> stage_seconds_{};
 };
