@@ -32,12 +32,16 @@ scene:
 # (0.5320) and 0.03 GPa 7.54 deg (0.5297); SM with d50 = 2.5 mm (63,995
 # spheres) 0.457 deg, the angle of the SM packing at 7,982 spheres (0.5305 at
 # `fast` and at `paper`).
+# The narrow grading (9,401 spheres), as at `fast`: frictionless preparation
+# leaves its interior at e0 0.547, the densest it gets (2026-12-24, default
+# step; the search refuses 0.53 as out of reach): it is prepared frictionless.
 # The unload-reload cycle loads with masses x 100, not the x 3990 the
 # inertial number gives: at x 3990 the platen's reversal at 0.4 % dropped q
 # from 313 to 116 kPa within 0.015 % strain and q rose again while still
 # unloading (E_ur -103 MPa, an artefact); at x 100, 12,929 loading steps, the
 # loop is clean: E_ur 81 MPa (2026-12-22).
 case_scene:
+  grain_range/narrow: {preparation: {friction_search: false, friction_angle_deg: 0}}
   void_ratio/dense: &c6_dense {preparation: {friction_search: false, friction_angle_deg: 2.83}}
   contact_modulus/Ec_0p3GPa: *c6_dense
   damping/a0p01: *c6_dense

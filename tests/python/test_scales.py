@@ -106,6 +106,19 @@ def test_a_case_target_strain_naming_no_study_case_is_refused(monkeypatch):
 
 
 def test_a_scale_may_set_keys_of_one_case():
-    narrow = compose("grain_range", "narrow", "fast")["preparation"]
-    assert narrow["friction_search"] is False and narrow["friction_angle_deg"] == 0
+    for scale in ("fast", "paper"):  # the narrow grading's frictionless interior e0 is above 0.53 at both sizes
+        narrow = compose("grain_range", "narrow", scale)
+        assert narrow["preparation"]["friction_search"] is False and narrow["preparation"]["friction_angle_deg"] == 0
+        # prepared at the default step: no case of a scale overrides it (#35)
+        assert "time_step_safety_factor" not in narrow.get("numerics", {}), scale
     assert compose("grain_range", "narrow", "exact")["preparation"].get("friction_search", True) is True
+
+
+def test_no_case_of_a_scale_overrides_the_time_step():
+    # Since the ledger stops at the time of its energies (#35), every case
+    # prepares and loads at the default step: a case's own step would hide a
+    # fault a user's new case meets first.
+    for path in sorted((REPO / "config" / "scales").glob("*.yaml")):
+        for case, keys in (yaml.safe_load(path.read_text()).get("case_scene") or {}).items():
+            for group in ("numerics", "loading"):
+                assert "time_step_safety_factor" not in (keys or {}).get(group, {}), (path.name, case)
