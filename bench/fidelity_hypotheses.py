@@ -27,14 +27,16 @@ eps1/2 relative in E and nu, and lower a dense specimen's psi by about
 
 import argparse
 import csv
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import h5py
 import numpy as np
 import yaml
 
-from triaxdem import analysis, results
+from triaxdem import analysis, results, scorecard
 from triaxdem.summary import scalars
 
 REPO = Path(__file__).resolve().parents[1]
@@ -178,7 +180,81 @@ HYPOTHESES = {
         None,
         True,
     ),
+    # issue [fidelity], fourth pass: SM's dilatancy under YADE's rolling cap
+    "roll_cap_min": (
+        "YADE's rolling cap eta min(Ra, Rb) |Fn| (CohFrictPhys) for the paper's eta (Ra+Rb)/2 |Fn| "
+        "(material.rolling_limit_radius min; a stage-0 key: the specimen is prepared again, and is the baseline's "
+        "to the bit where the preparation turns no grain)",
+        {"material": {"rolling_limit_radius": "min"}},
+        ["sm"],
+        True,
+    ),
+    "moment_total": (
+        "YADE's default moment law (Law2_ScGeom6D_CohFrictPhys_CohesionMoment, useIncrementalForm false): "
+        "M = -Kr theta since the contact formed, capped where applied and never kept capped (reversible; "
+        "material.moment_form total), the paper's cap",
+        {"material": {"moment_form": "total"}},
+        ["sm"],
+        True,
+    ),
+    "yade_moment": (
+        "YADE's CohFrict moment as it comes: the total form and the cap eta min(Ra, Rb) |Fn| together",
+        {"material": {"moment_form": "total", "rolling_limit_radius": "min"}},
+        ["sm"],
+        True,
+    ),
 }
+
+#: Hypotheses whose stage-0 keys act only on contact moments at their caps
+#: (the cap's radius; the moment's form, which below the caps is the
+#: incremental one bit for bit): where the baseline's preparation left every
+#: pair moment below 1e-9 of the smallest cap either radius gives (a
+#: frictionless preparation turns no grain: its moments are round-off; on
+#: SM's seed 1 the specimen prepared with the min cap has every dataset of
+#: the baseline's), the baseline's own specimen is loaded,
+#: its specimen key rewritten to these values (the solver refuses a specimen
+#: whose stage-0 keys differ). The same specimen loaded twice: a paired run.
+UNTURNED_REUSE = {
+    "roll_cap_min": {"material.rolling_limit_radius": "min"},
+    "moment_total": {"material.moment_form": "total"},
+    "yade_moment": {"material.rolling_limit_radius": "min", "material.moment_form": "total"},
+}
+MOMENT_ROUND_OFF = 1e-9
+
+
+def reuse_unturned(base_spec, spec, scene, rewrite):
+    """Copy base_spec to spec with its specimen key rewritten; False (and
+    nothing written) where a pair moment is not round-off against the cap
+    eta min(Ra, Rb) |Fn|."""
+    eta = float(scene["material"]["rolling_limit_coefficient"])
+    with h5py.File(base_spec, "r") as f:
+        st = f["state"]
+        moment = np.linalg.norm(st["pair_moment"][()], axis=1)
+        fn = st["pair_normal_force"][()]
+        r = st["radius"][()]
+        ab = st["pair_bodies"][()].astype(int)
+        key = f.attrs["specimen_key"]
+    key = key.decode() if isinstance(key, bytes) else str(key)
+    cap = eta * np.minimum(r[ab[:, 0]], r[ab[:, 1]]) * fn
+    touching = fn > 0
+    if touching.any() and (moment[touching] > MOMENT_ROUND_OFF * cap[touching]).any():
+        return False
+    lines = key.splitlines()
+    for path, value in rewrite.items():
+        hits = [i for i, x in enumerate(lines) if x.startswith(path + "=")]
+        if len(hits) != 1:
+            raise NotRun(f"{base_spec.name}: specimen key has no line {path}=")
+        lines[hits[0]] = f"{path}={value}"
+    tmp = spec.with_suffix(".tmp.h5")
+    shutil.copyfile(base_spec, tmp)
+    with h5py.File(tmp, "r+") as f:
+        # a fixed-length string, as the solver writes and reads it
+        f.attrs.create("specimen_key", np.bytes_(("\n".join(lines) + "\n").encode()))
+    tmp.replace(spec)
+    worst = float((moment[touching] / cap[touching]).max()) if touching.any() else 0.0
+    print(f"  {spec.name}: the baseline's specimen (largest pair moment {worst:.2g} of its min cap), key rewritten")
+    return True
+
 
 # The grid sites of the paper's 10 cm specimens (its grain counts: about
 # 11,000 clusters and 6,600 spheres; PAPER-SPEC section 2, issue [fidelity]).
@@ -210,6 +286,28 @@ def strain_rate_keys(scene, work, case):
 KEY_FUNCTIONS = {"grid_count": grid_count_keys, "strain_rate": strain_rate_keys}
 
 COLUMNS = ("psi_deg", "phi_max_deg", "phi_cr_deg", "E_MPa", "coordination_start")
+#: The same four in the scorecard's reading (triaxdem.scorecard.measure:
+#: logarithmic strains, the secant psi; data-reference/quantities.yaml).
+SCORECARD = {
+    "sc_psi_deg": "psi_max",
+    "sc_phi_max_deg": "phi_max",
+    "sc_phi_cr_deg": "phi_cr",
+    "sc_E_MPa": "youngs_modulus",
+}
+PAIRED = COLUMNS + tuple(SCORECARD)
+
+
+def scorecard_values(path) -> dict:
+    """SCORECARD of a result (None where the run cannot give it, e.g. phi_cr before 30 %)."""
+    out = {}
+    for name, quantity in SCORECARD.items():
+        try:
+            out[name] = scorecard.measure(quantity, path)
+        except scorecard.NotMeasurable:
+            out[name] = None
+    return out
+
+
 #: E fitted over shorter windows of the initial loading (eps1 from 0 to each):
 #: the loose specimens' curve bends early, so E depends on the window.
 E_WINDOWS = {"E_0p05pct_MPa": 0.0005, "E_0p1pct_MPa": 0.001, "E_0p2pct_MPa": 0.002}
@@ -288,6 +386,9 @@ def one(case, hypothesis, a, work, seed=1):
     scene_file.write_text(yaml.safe_dump(scene, sort_keys=False))
     own_specimen = HYPOTHESES[hypothesis][3]
     spec = work / f"{name if own_specimen else stem(case, 'baseline', seed)}.spec.h5"
+    base_spec = work / f"{stem(case, 'baseline', seed)}.spec.h5"
+    if not spec.exists() and hypothesis in UNTURNED_REUSE and base_spec.exists():
+        reuse_unturned(base_spec, spec, scene, UNTURNED_REUSE[hypothesis])
     if not spec.exists():
         source = scene_file if own_specimen else work / f"{stem(case, 'baseline', seed)}.yaml"
         if not source.exists():
@@ -301,7 +402,7 @@ def one(case, hypothesis, a, work, seed=1):
             [a.triax, "run", scene_file, "--specimen", spec, "-o", out, "--threads", str(a.threads), "-q"],
             work / f"{name}.log",
         )
-    return {**scalars(out), **windowed_moduli(out)}
+    return {**scalars(out), **windowed_moduli(out), **scorecard_values(out)}
 
 
 def seed_means(rows):
@@ -318,7 +419,7 @@ def seed_means(rows):
         if len(rs) < 2:
             continue
         m = {"case": case, "hypothesis": h, "seed": f"mean of {len(rs)}"}
-        for k in COLUMNS:
+        for k in PAIRED:
             d = [r["d_" + k] for r in rs if r["d_" + k] is not None]
             m["d_" + k] = float(np.mean(d)) if d else None
             m["sd_" + k] = float(np.std(d, ddof=1)) if len(d) > 1 else None
@@ -331,6 +432,12 @@ def seed_means(rows):
 
 def fmt(v, d=2):
     return "–" if v is None else f"{v:.{d}f}"
+
+
+def paired_cell(r, k, digits):
+    """'value (change ± sd over seeds)' of column k of a row."""
+    sd = f" ± {fmt(r['sd_' + k], digits)}" if r.get("sd_" + k) is not None else ""
+    return f"{fmt(r.get(k), digits)} ({fmt(r.get('d_' + k), digits)}{sd})"
 
 
 def main(argv=None):
@@ -380,8 +487,8 @@ def main(argv=None):
                     continue
                 if h == "baseline":
                     base = v
-                row = {"case": case, "hypothesis": h, "seed": seed, **{k: v[k] for k in COLUMNS}}
-                for k in COLUMNS:
+                row = {"case": case, "hypothesis": h, "seed": seed, **{k: v[k] for k in PAIRED}}
+                for k in PAIRED:
                     row["d_" + k] = None if base is None or v[k] is None or base[k] is None else v[k] - base[k]
                 row.update(e0_interior=v["e0_interior"], lateral_stray=v["lateral_stray"], grains=v["grains"])
                 row.update({k: v[k] for k in (*E_WINDOWS, "E_ur_MPa")})
@@ -396,19 +503,18 @@ def main(argv=None):
         w.writerows(rows)
     lines = [
         "| case | hypothesis | seed | grains | e0 (interior) | ψ (Δ) | φmax (Δ) | φcr (Δ) | E MPa (Δ) "
-        "| coordination (Δ) | E 0–0.05 % | E 0–0.1 % | E 0–0.2 % | E reload |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| coordination (Δ) | E 0–0.05 % | E 0–0.1 % | E 0–0.2 % | E reload "
+        "| scorecard ψ (Δ) | scorecard φmax (Δ) | scorecard φcr (Δ) | scorecard E MPa (Δ) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if "not_run" in r:
             lines.append(f"| {r['case']} | {r['hypothesis']} | {r['seed']} | not run: {r['not_run']} |||||||||")
             continue
-        digits = {k: 1 if k == "E_MPa" else 2 for k in COLUMNS}
-        cells = []
-        for k in COLUMNS:
-            sd = f" ± {fmt(r['sd_' + k], digits[k])}" if r.get("sd_" + k) is not None else ""
-            cells.append(f"{fmt(r[k], digits[k])} ({fmt(r['d_' + k], digits[k])}{sd})")
+        digits = {k: 1 if k.endswith("E_MPa") else 2 for k in PAIRED}
+        cells = [paired_cell(r, k, digits[k]) for k in COLUMNS]
         cells += [fmt(r.get(k), 1) for k in (*E_WINDOWS, "E_ur_MPa")]
+        cells += [paired_cell(r, k, digits[k]) for k in SCORECARD]
         head = f"| {r['case']} | {r['hypothesis']} | {r['seed']} | {r['grains']} | {r['e0_interior']:.3f} | "
         lines.append(head + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"

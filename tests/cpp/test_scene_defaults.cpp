@@ -128,6 +128,8 @@ TEST(SceneDefaults, ADefaultMaterialIsTheDefaultScenesMaterial) {
   EXPECT_EQ(plain.friction_angle_deg, scene.friction_angle_deg);
   EXPECT_EQ(plain.rolling_stiffness_coefficient, scene.rolling_stiffness_coefficient);
   EXPECT_EQ(plain.rolling_limit_coefficient, scene.rolling_limit_coefficient);
+  EXPECT_EQ(plain.rolling_limit_radius, scene.rolling_limit_radius);
+  EXPECT_EQ(plain.moment_form, scene.moment_form);
   EXPECT_EQ(plain.twisting, scene.twisting);
   EXPECT_EQ(plain.twisting_stiffness_coefficient, scene.twisting_stiffness_coefficient);
   EXPECT_EQ(plain.twisting_limit_coefficient, scene.twisting_limit_coefficient);

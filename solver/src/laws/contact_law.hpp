@@ -45,13 +45,17 @@ concept ContactLaw = requires(const L& law, const ContactKinematics& k, const Co
 
 // The linear law without a moment, with one (twist in it: the default), with
 // a bending-only moment and with bending and a separate twist spring.
-using AnyContactLaw =
-    std::variant<LinearContactLaw<false>, LinearContactLaw<true>, LinearContactLaw<true, Twisting::off>,
-                 LinearContactLaw<true, Twisting::separate>, HertzMindlinLaw>;
+// Each of the three also in the total (reversible) moment form.
+using AnyContactLaw = std::variant<LinearContactLaw<false>, LinearContactLaw<true>,
+                                   LinearContactLaw<true, Twisting::off>, LinearContactLaw<true, Twisting::separate>,
+                                   HertzMindlinLaw, LinearContactLaw<true, Twisting::with_rolling, MomentForm::total>,
+                                   LinearContactLaw<true, Twisting::off, MomentForm::total>,
+                                   LinearContactLaw<true, Twisting::separate, MomentForm::total>>;
 
 static_assert(ContactLaw<LinearContactLaw<false>> && ContactLaw<LinearContactLaw<true>> &&
               ContactLaw<LinearContactLaw<true, Twisting::off>> &&
-              ContactLaw<LinearContactLaw<true, Twisting::separate>> && ContactLaw<HertzMindlinLaw>);
+              ContactLaw<LinearContactLaw<true, Twisting::separate>> && ContactLaw<HertzMindlinLaw> &&
+              ContactLaw<LinearContactLaw<true, Twisting::separate, MomentForm::total>>);
 
 // The law of a scene's material (max_overlap_fraction: the overlap guard,
 // which bounds the stiffness of a nonlinear law).
@@ -63,6 +67,17 @@ inline AnyContactLaw make_contact_law(const GrainMaterial& m, double max_overlap
       break;
   }
   if (!m.has_rolling_resistance()) return LinearContactLaw<false>(m, max_overlap_fraction);
+  if (m.moment_form == MomentForm::total) {
+    switch (m.twisting) {
+      case Twisting::off:
+        return LinearContactLaw<true, Twisting::off, MomentForm::total>(m, max_overlap_fraction);
+      case Twisting::separate:
+        return LinearContactLaw<true, Twisting::separate, MomentForm::total>(m, max_overlap_fraction);
+      case Twisting::with_rolling:
+        break;
+    }
+    return LinearContactLaw<true, Twisting::with_rolling, MomentForm::total>(m, max_overlap_fraction);
+  }
   switch (m.twisting) {
     case Twisting::off:
       return LinearContactLaw<true, Twisting::off>(m, max_overlap_fraction);

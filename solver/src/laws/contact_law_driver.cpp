@@ -25,7 +25,7 @@ ContactLawCurves drive(const Law& law, const GrainMaterial& m, double radius, in
   ContactLawCurves c;
   c.radius_m = radius;
   c.tan_friction = std::tan(degrees_to_radians(m.friction_angle_deg));
-  c.rolling_lever_m = m.rolling_limit_coefficient * radius;  // eta (Ra + Rb) / 2
+  c.rolling_lever_m = m.rolling_limit_coefficient * radius;  // equal radii: mean and min alike
   const double dt = 1.0;                                     // the law is rate-independent: velocities are increments
   const double u_max = 0.02 * radius;
   c.normal_overlap_for_shear_m = 0.5 * u_max;
@@ -90,8 +90,9 @@ ContactLawCurves drive(const Law& law, const GrainMaterial& m, double radius, in
           const double w = 0.5 * d / dt;
           k.angular_velocity_b = Vec3(0, 0, w);
           k.angular_velocity_a = Vec3(0, 0, -w);
-          law.template evaluate<false, true>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h);
-          return -h.moment.z();
+          // the applied moment (with MomentForm::total h holds the springs' uncapped one)
+          return -law.template evaluate<false, true>(k, c.stiffness, c.tan_friction, c.rolling_lever_m, dt, is_new, h)
+                      .moment_on_b.z();
         },
         c.rolling_rotation_rad, c.rolling_moment_Nm);
   return c;

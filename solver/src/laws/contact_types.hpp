@@ -6,6 +6,7 @@
 // of them needs another law's header.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -35,6 +36,72 @@ enum class Twisting { with_rolling, off, separate };
 //                  Ks, Kr, Kt in proportion (twice the virtual sphere's)
 enum class WallContactStiffness { virtual_sphere, flat };
 
+// Which radius sets the lever of the contact moment's caps
+// (material.rolling_limit_radius; the twist cap of Twisting::separate too):
+//  mean  (Ra + Rb)/2: the paper's eq. 7, |M| <= eta (Ra+Rb)/2 |Fn| (the default)
+//  min   min(Ra, Rb): YADE's CohFrictPhys, maxRollPl = min(etaRoll Ra, etaRoll Rb)
+//        (Ip2_CohFrictMat_CohFrictMat_CohFrictPhys), for one material
+// They agree for equal radii; for a radius ratio k the min cap is 2/(1+k) of
+// the mean one (half at SM's widest pair, k = 3).
+enum class RollingLimitRadius { mean, min };
+struct RollingLimitRadiusInfo {
+  RollingLimitRadius kind;
+  const char* name;  // material.rolling_limit_radius
+};
+inline constexpr std::array<RollingLimitRadiusInfo, 2> kRollingLimitRadii = {{
+    {RollingLimitRadius::mean, "mean"},
+    {RollingLimitRadius::min, "min"},
+}};
+inline std::optional<RollingLimitRadius> rolling_limit_radius_kind(std::string_view name) {
+  for (const RollingLimitRadiusInfo& r : kRollingLimitRadii)
+    if (name == r.name) return r.kind;
+  return std::nullopt;
+}
+inline std::vector<std::string> rolling_limit_radius_names_list() {
+  std::vector<std::string> out;
+  for (const RollingLimitRadiusInfo& r : kRollingLimitRadii) out.emplace_back(r.name);
+  return out;
+}
+// The lever of a moment cap of coefficient eta between radii ra and rb (m):
+// the cap is lever |Fn|. `mean` is written as the contact loop always wrote
+// it, eta 0.5 (ra + rb), so that its bits stay the same.
+[[gnu::always_inline]] inline double moment_cap_lever(double eta, RollingLimitRadius radius, double ra, double rb) {
+  return radius == RollingLimitRadius::min ? eta * std::min(ra, rb) : eta * 0.5 * (ra + rb);
+}
+
+// How the contact moment remembers (material.moment_form):
+//  incremental  M <- M - Kr dtheta, capped, and the capped value kept: what is
+//               lost at the cap is lost (the paper's eq. 5 and 7; YADE's
+//               useIncrementalForm = true; the default)
+//  total        M = -Kr theta, theta the relative rotation since the contact
+//               formed, capped each step but never kept capped: a rotation
+//               that comes back brings the moment back along the same curve
+//               (reversible; YADE's Law2_ScGeom6D_CohFrictPhys_CohesionMoment
+//               default, useIncrementalForm = false, which warns that it does
+//               not reproduce irreversibility). Here theta is summed from the
+//               increments and turned with the contact frame, as the
+//               incremental moment is (YADE takes it from the orientations:
+//               the same to first order in the rotation).
+enum class MomentForm { incremental, total };
+struct MomentFormInfo {
+  MomentForm kind;
+  const char* name;  // material.moment_form
+};
+inline constexpr std::array<MomentFormInfo, 2> kMomentForms = {{
+    {MomentForm::incremental, "incremental"},
+    {MomentForm::total, "total"},
+}};
+inline std::optional<MomentForm> moment_form_kind(std::string_view name) {
+  for (const MomentFormInfo& f : kMomentForms)
+    if (name == f.name) return f.kind;
+  return std::nullopt;
+}
+inline std::vector<std::string> moment_form_names_list() {
+  std::vector<std::string> out;
+  for (const MomentFormInfo& f : kMomentForms) out.emplace_back(f.name);
+  return out;
+}
+
 // Material of the grains (one material per scene). The initialisers are the
 // scene schema's defaults (scene/scene.cpp, the one source; a test checks that
 // they agree), so a default material is the default scene's.
@@ -43,7 +110,9 @@ struct GrainMaterial {
   double stiffness_ratio = 0.3;              // nu_c = Ks / Kn
   double friction_angle_deg = 30.0;          // mu (inter-particle)
   double rolling_stiffness_coefficient = 0;  // beta: Kr = beta Ks Ra Rb
-  double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn|
+  double rolling_limit_coefficient = 0;      // eta: |M| <= eta (Ra+Rb)/2 |Fn| (rolling_limit_radius)
+  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
+  MomentForm moment_form = MomentForm::incremental;
   Twisting twisting = Twisting::with_rolling;
   double twisting_stiffness_coefficient = 0;  // separate: Kt = coefficient Ks Ra Rb
   double twisting_limit_coefficient = 0;      // separate: |Mt| <= coefficient (Ra+Rb)/2 |Fn|
@@ -68,9 +137,9 @@ struct ContactStiffness {
 // Persistent state of one contact (kept while the contact lasts).
 struct ContactHistory {
   Vec3 shear_force = Vec3::Zero();  // Fs on body b, tangent to the normal, N
-  Vec3 moment = Vec3::Zero();       // contact moment on body b, N m
-  Vec3 normal = Vec3::Zero();       // unit normal a -> b at the previous step
-  double normal_force = 0.0;        // |Fn|, N (0 when not touching)
+  Vec3 moment = Vec3::Zero();  // contact moment on body b, N m (MomentForm::total: the springs' -Kr theta, uncapped)
+  Vec3 normal = Vec3::Zero();  // unit normal a -> b at the previous step
+  double normal_force = 0.0;   // |Fn|, N (0 when not touching)
 };
 
 // Inputs of one evaluation, in the global frame. The contact point (the

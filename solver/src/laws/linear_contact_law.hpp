@@ -54,12 +54,15 @@ inline ContactElasticEnergy contact_elastic_energy(const ContactHistory& h, cons
 // contact_law.hpp). Moment: the scene has rolling resistance, chosen once;
 // Twist: what that moment does with the twist (a choice with a moment only).
 // The stiffnesses do not depend on the overlap.
-template <bool Moment, Twisting Twist = Twisting::with_rolling>
+// Form: how the moment remembers (material.moment_form; a moment only).
+template <bool Moment, Twisting Twist = Twisting::with_rolling, MomentForm Form = MomentForm::incremental>
 struct LinearContactLaw {
   static_assert(Moment || Twist == Twisting::with_rolling, "the twisting modes split a contact moment");
+  static_assert(Moment || Form == MomentForm::incremental, "the moment forms need a contact moment");
   static constexpr const char* kName = "linear";
   static constexpr bool kHasMoment = Moment;
   static constexpr Twisting kTwisting = Twist;
+  static constexpr MomentForm kMomentForm = Form;
   // The pair stiffnesses depend on the radii only: the step computes them
   // once per candidate pair, when the lists are built.
   static constexpr bool kStiffnessOfRadiiOnly = true;
@@ -77,11 +80,22 @@ struct LinearContactLaw {
                                                 double tan_friction, double rolling_limit, double dt, bool is_new,
                                                 ContactHistory& h, double twisting_limit = 0.0) const {
     constexpr Twisting kTwist = WithMoment ? Twist : Twisting::with_rolling;
-    return evaluate_contact<WithMoment, Energy, kTwist>(k, s, tan_friction, rolling_limit, dt, is_new, h,
-                                                        twisting_limit);
+    constexpr MomentForm kForm = WithMoment ? Form : MomentForm::incremental;
+    return evaluate_contact<WithMoment, Energy, kTwist, kForm>(k, s, tan_friction, rolling_limit, dt, is_new, h,
+                                                               twisting_limit);
   }
   ContactElasticEnergy pair_elastic_energy(const ContactHistory& h, double ra, double rb) const {
-    return contact_elastic_energy<Twist>(h, triax::pair_stiffness(material, ra, rb));
+    if constexpr (Form == MomentForm::total) {
+      // The springs hold -Kr theta; what they store is the capped moment's 1/2 |M|^2 / Kr.
+      ContactHistory applied = h;
+      const RollingLimitRadius radius = material.rolling_limit_radius;
+      applied.moment = applied_moment<Twist>(
+          h.moment, h.normal, moment_cap_lever(material.rolling_limit_coefficient, radius, ra, rb) * h.normal_force,
+          moment_cap_lever(material.twisting_limit_coefficient, radius, ra, rb) * h.normal_force);
+      return contact_elastic_energy<Twist>(applied, triax::pair_stiffness(material, ra, rb));
+    } else {
+      return contact_elastic_energy<Twist>(h, triax::pair_stiffness(material, ra, rb));
+    }
   }
   ContactElasticEnergy wall_elastic_energy(const ContactHistory& h, double r) const {
     return contact_elastic_energy(h, triax::wall_stiffness(material, r));

@@ -54,6 +54,10 @@ const std::vector<KeyCondition>& key_conditions() {
        [](const S& s) { return contact_law_info(s.material.contact_law).reads_poisson_ratio; }},
       {"material.rolling_limit_coefficient", "material.rolling_stiffness_coefficient",
        "material.rolling_stiffness_coefficient > 0", [](const S& s) { return s.material.has_rolling_resistance(); }},
+      {"material.rolling_limit_radius", "material.rolling_stiffness_coefficient",
+       "material.rolling_stiffness_coefficient > 0", [](const S& s) { return s.material.has_rolling_resistance(); }},
+      {"material.moment_form", "material.rolling_stiffness_coefficient", "material.rolling_stiffness_coefficient > 0",
+       [](const S& s) { return s.material.has_rolling_resistance(); }},
       {"material.twisting_stiffness_coefficient", "material.twisting", "material.twisting: separate",
        [](const S& s) { return s.material.twisting == Twisting::separate; }},
       {"material.twisting_limit_coefficient", "material.twisting", "material.twisting: separate",
@@ -114,7 +118,18 @@ const std::vector<KeySpec>& scene_schema() {
       real("material.friction_angle_deg", "deg", "30", 0, 89, "mu, inter-particle friction angle during the test"),
       shaping(real("material.rolling_stiffness_coefficient", "1", "0", 0, 100,
                    "beta: Kr = beta Ks Ra Rb; 0 switches contact moments off")),
-      shaping(real("material.rolling_limit_coefficient", "1", "0", 0, 10, "eta: |M| <= eta (Ra+Rb)/2 |Fn|")),
+      shaping(real("material.rolling_limit_coefficient", "1", "0", 0, 10,
+                   "eta: |M| <= eta (Ra+Rb)/2 |Fn| (the lever's radius: rolling_limit_radius)")),
+      shaping({"material.rolling_limit_radius", KeyType::text, "", "mean", 0, 0,
+               "the radius in the moment caps (rolling, and the twist cap of twisting: separate): mean (Ra+Rb)/2, the "
+               "paper's eq. 7, or min min(Ra, Rb), YADE's CohFrictPhys (maxRollPl = etaRoll min(Ra, Rb))",
+               rolling_limit_radius_names_list()}),
+      shaping({"material.moment_form", KeyType::text, "", "incremental", 0, 0,
+               "how the contact moment remembers: incremental (M <- M - Kr dtheta, capped and kept capped: the "
+               "paper's eqs. 5 and 7, YADE's useIncrementalForm) or total (M = -Kr theta since the contact formed, "
+               "capped where applied only: reversible, YADE's CohFrict default; D_plastic_roll is then the work "
+               "beyond the caps, which comes back when the rotation does)",
+               moment_form_names_list()}),
       shaping({"material.twisting",
                KeyType::text,
                "",
@@ -542,6 +557,8 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"material.friction_angle_deg", &M::friction_angle_deg},
       {"material.rolling_stiffness_coefficient", &M::rolling_stiffness_coefficient},
       {"material.rolling_limit_coefficient", &M::rolling_limit_coefficient},
+      {"material.rolling_limit_radius", &S::rolling_limit_radius},
+      {"material.moment_form", &S::moment_form},
       {"material.twisting", &S::twisting},
       {"material.twisting_stiffness_coefficient", &M::twisting_stiffness_coefficient},
       {"material.twisting_limit_coefficient", &M::twisting_limit_coefficient},
@@ -787,6 +804,14 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     r.fail("material.contact_law", "'" + clipped(s.contact_law) + "' is not a contact law of this build (" +
                                        contact_law_names([](const ContactLawInfo&) { return true; }) + ")");
   if (const MaterialProblem p = material_problem(s.material)) r.fail(p.key, p.what);
+  if (const auto radius = rolling_limit_radius_kind(s.rolling_limit_radius))
+    s.material.rolling_limit_radius = *radius;
+  else
+    r.fail("material.rolling_limit_radius", "'" + clipped(s.rolling_limit_radius) + "' is not mean or min");
+  if (const auto form = moment_form_kind(s.moment_form))
+    s.material.moment_form = *form;
+  else
+    r.fail("material.moment_form", "'" + clipped(s.moment_form) + "' is not incremental or total");
   s.material.twisting = s.twisting == "off"        ? Twisting::off
                         : s.twisting == "separate" ? Twisting::separate
                                                    : Twisting::with_rolling;

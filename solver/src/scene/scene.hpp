@@ -59,8 +59,10 @@ struct TriaxialScene {
   bool track_sphere_orientation{};  // output.sphere_orientations
   // specimen
   std::string grains{};
-  std::string contact_law{};  // material.contact_law, resolved into material.contact_law
-  std::string twisting{};     // material.twisting, resolved into material.twisting
+  std::string contact_law{};           // material.contact_law, resolved into material.contact_law
+  std::string twisting{};              // material.twisting, resolved into material.twisting
+  std::string rolling_limit_radius{};  // material.rolling_limit_radius, resolved into material's
+  std::string moment_form{};           // material.moment_form, resolved into material's
   double side_m{};
   double d_min_m{}, d_max_m{};
   double grid_spacing_m{};  // 0: d_min + d_max

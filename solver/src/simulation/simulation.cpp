@@ -75,6 +75,8 @@ void Simulation::initialise() {
   if (const MaterialProblem p = material_problem(material)) throw SimulationError(p.key + ": " + p.what);
   if (material.twisting != Twisting::with_rolling && !material.has_rolling_resistance())
     throw SimulationError("material.twisting off or separate splits the contact moment: it needs rolling resistance");
+  if (material.moment_form != MomentForm::incremental && !material.has_rolling_resistance())
+    throw SimulationError("material.moment_form total is a form of the contact moment: it needs rolling resistance");
   if (material.twisting == Twisting::separate &&
       !(material.twisting_stiffness_coefficient > 0 && material.twisting_limit_coefficient > 0))
     throw SimulationError("material.twisting separate needs twisting stiffness and limit coefficients > 0");
@@ -252,6 +254,7 @@ template <class Law, bool Energy>
   std::uint8_t* active = pairs_.active.data();
   const double dt = dt_, tan_mu = tan_friction_, eta = material.rolling_limit_coefficient;
   const double eta_twist = material.twisting_limit_coefficient;  // read by Twisting::separate only
+  const RollingLimitRadius cap_radius = material.rolling_limit_radius;
   const std::int32_t* slot = neighbors_.pair_entry_slot.data();
   BodyLoad* load = pair_load_.data();
   const ContactStiffness* stiffness = pair_stiffness_.data();
@@ -313,7 +316,8 @@ template <class Law, bool Energy>
       else
         s = law.pair_stiffness(rad[a], rad[b], kin.overlap);
       const ContactResult r =
-          law.template evaluate<Energy>(kin, s, tan_mu, eta * 0.5 * reach, dt, is_new, h, eta_twist * 0.5 * reach);
+          law.template evaluate<Energy>(kin, s, tan_mu, moment_cap_lever(eta, cap_radius, rad[a], rad[b]), dt, is_new,
+                                        h, moment_cap_lever(eta_twist, cap_radius, rad[a], rad[b]));
       const ContactTorques t = contact_torques(kin, r);
       BodyLoad& on_a = load[slot[2 * p]];
       BodyLoad& on_b = load[slot[2 * p + 1]];
