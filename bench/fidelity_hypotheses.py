@@ -242,9 +242,12 @@ def reuse_unturned(base_spec, spec, scene, rewrite):
     lines = key.splitlines()
     for path, value in rewrite.items():
         hits = [i for i, x in enumerate(lines) if x.startswith(path + "=")]
-        if len(hits) != 1:
-            raise NotRun(f"{base_spec.name}: specimen key has no line {path}=")
-        lines[hits[0]] = f"{path}={value}"
+        if len(hits) > 1:
+            raise NotRun(f"{base_spec.name}: specimen key has {len(hits)} lines {path}=")
+        if hits:
+            lines[hits[0]] = f"{path}={value}"
+        else:  # made before the key existed, at its default (the solver reads the key's lines in any order)
+            lines.append(f"{path}={value}")
     tmp = spec.with_suffix(".tmp.h5")
     shutil.copyfile(base_spec, tmp)
     with h5py.File(tmp, "r+") as f:
