@@ -6,6 +6,7 @@ YAML reader."""
 import re
 import shutil
 import time
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -419,10 +420,12 @@ def _scene_of_size(text, size):
     return body + "#" * (size - len(body) - 1) + "\n"
 
 
-def _run_and_signal(scene, out, sig, after_s=0.3):
-    """`triax run` on one thread, sent `sig` after `after_s` (the tiny scene's
-    whole run takes about 0.9 s on a quiet machine, so a later signal races
-    its end); (exit status, stderr)."""
+def _run_and_signal(scene, out, sig):
+    """`triax run` on one thread, sent `sig` once its first periodic checkpoint
+    (the scene's checkpoint_interval_s) is on disk: the run is then past its
+    set-up, signal handlers included, whatever the machine's load (a fixed
+    delay raced the parse of a 1 MiB scene on a loaded machine); (exit status,
+    stderr)."""
     import subprocess
 
     from cli_helpers import triax_bin, triax_env
@@ -433,7 +436,11 @@ def _run_and_signal(scene, out, sig, after_s=0.3):
         text=True,
         env=triax_env(),
     )
-    time.sleep(after_s)
+    checkpoint = Path(str(out) + ".checkpoint")
+    deadline = time.monotonic() + 120
+    while not checkpoint.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert proc.poll() is None, "the run ended before its first checkpoint: the test scene is too short"
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
     return proc.returncode, err
