@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <random>
 
 #include "io/result_file.hpp"
@@ -427,6 +429,34 @@ Vec3 stress_in_grains(const Simulation& sim) {
 // Before the latex rings (tension-only stiff links: they ratcheted, hoop
 // 13 % of sigma_c) the lateral excess was +9.7/+8.4 % on the 6 d50 specimen
 // and +5.6/+4.6 % on the 12 d50 one.
+// Starts `d` on its scene's prepared specimen. With TRIAX_SPECIMEN_DIR set
+// (bench/membranes_isotropic.sh sets it), from the state file `name` there,
+// written by the first run that needs it (`triax prepare`'s kind, its
+// specimen key checked), so that reruns and other builds skip the
+// preparation (most of the 12 d50 test's time); else prepared here. The
+// seating and what follows run the same code either way (`triax run
+// --specimen`).
+void start_from_specimen(TriaxialDriver& d, const TriaxialScene& scene, const std::string& name) {
+  const char* dir = std::getenv("TRIAX_SPECIMEN_DIR");
+  if (!dir || !*dir) {
+    d.start();
+    return;
+  }
+  const std::string path = std::string(dir) + "/" + name;
+  if (!std::ifstream(path).good()) {
+    TriaxialDriver p(scene);
+    p.stop_after_preparation();
+    p.start();
+    while (p.advance(1000)) {
+    }
+    write_state_file(path, p, "specimen", 0, "");
+  }
+  const LoadedState st = read_state_file(path);
+  if (st.kind != "specimen" || st.specimen_key != specimen_key(scene))
+    throw std::runtime_error(path + ": not a specimen of this scene (remove it to prepare it anew)");
+  d.restore_prepared(st.simulation, st.driver);
+}
+
 struct Isotropic {
   Vec3 worst = Vec3::Zero(), worst_corrected = Vec3::Zero();
   double worst_sigma1 = 0, worst_hoop = 0;
@@ -444,7 +474,7 @@ Isotropic isotropic_state(double side_m, int parts) {
   TriaxialScene scene = parse_scene(text, "iso.yaml");
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
   TriaxialDriver d(scene);
-  d.start();
+  start_from_specimen(d, scene, "isotropic_" + std::to_string(side_m) + ".h5");
   while (d.stage() != TestStage::loading || d.simulation().membranes().seating()) d.advance(200);
   Isotropic out;
   const double p = scene.confining_pressure_Pa;
@@ -471,23 +501,30 @@ Isotropic isotropic_state(double side_m, int parts) {
 }
 
 // The 6 d50 test specimen (1.5 cm, 4 parts). Measured (2026-12-24, the
-// spacing spring at 10 Ec_m r): worst of the 10 looks lateral x 2.5 %, y
-// 6.2 % (the first look; the later ones within 2 %), vertical -7.6 %,
-// sigma1 -8.4 % (the platens held after a seating that ended before the
-// membrane stopped sinking in: the volume still falls 1 % over the looks),
-// hoop stress at most 2.9 % of sigma_c. With the spacing spring at 1 Ec_m r:
-// 1.2, 3.5, 3.3 and 2.3 %, but a grain got out at 13 % in the 15 % test.
+// seating ended when the membrane is balanced and the platens are at
+// sigma_c): worst of the 10 looks lateral x 2.0 %, y 4.1 % (the links' hoop
+// stress, +-2.5 % of sigma_c, is most of it: 2.3 and 2.8 % from the
+// corrected sigma3), vertical 1.0 %, sigma1 1.0 %, hoop stress at most
+// 2.5 % of sigma_c. With the seating ended on E_kin alone (3 crossings
+// after the hand-over, the grains still at 1.2 sigma_c laterally, relaxing
+// against the held platens afterwards): 2.5, 6.2, 7.6 and 8.4 %. With the
+// spacing spring at 1 Ec_m r (and the old end): 1.2, 3.5, 3.3 and 2.3 %, but
+// a grain got out at 13 % in the 15 % test.
 TEST(Membranes, AnIsotropicStateHoldsSigma) {
   const Isotropic r = isotropic_state(0.015, 4);
-  EXPECT_LT(r.worst.x(), 0.07);
-  EXPECT_LT(r.worst.y(), 0.07);
-  EXPECT_LT(r.worst.z(), 0.09);
-  EXPECT_LT(r.worst_sigma1, 0.10);
+  EXPECT_LT(r.worst.x(), 0.06);
+  EXPECT_LT(r.worst.y(), 0.06);
+  EXPECT_LT(r.worst.z(), 0.03);
+  EXPECT_LT(r.worst_sigma1, 0.03);
   EXPECT_LT(r.worst_hoop, 0.04);
 }
 
-// The 12 d50 specimen (3 cm, 8 parts; several minutes: run by
-// bench/membranes_isotropic.sh): within 2 % of sigma_c on every axis.
+// The 12 d50 specimen (3 cm, 1,722 grains, 8 parts; its preparation is
+// 60,400 steps, minutes on one core: run by bench/membranes_isotropic.sh,
+// which keeps the specimen for reruns): within 2 % of sigma_c on every axis.
+// Measured (2026-12-24): lateral x 1.6 %, y 0.9 %, vertical 1.8 %, sigma1
+// 1.4 %, hoop at most 1.2 % of sigma_c (the seating ended on E_kin alone:
+// 1.5, 0.6, 1.1, 1.1 and 1.1 %).
 TEST(Membranes, DISABLED_AnIsotropicStateHoldsSigmaAtTwelveGrainDiameters) {
   const Isotropic r = isotropic_state(0.03, 8);
   EXPECT_LT(r.worst.x(), 0.02);

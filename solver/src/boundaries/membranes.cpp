@@ -589,6 +589,19 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
     contact_depth_ = total > 0 ? weighted / total : 0.0;
   }
   pressure_forces(pressure_force_);
+  {
+    // The force balance along each face's normal (unbalanced_force_ratio),
+    // in sphere order.
+    double net[kFaces] = {0, 0, 0, 0}, applied[kFaces] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const int f = face_[i], ax = normal_axis(f);
+      net[f] += contact_force_[i][ax] + pressure_force_[i][ax];
+      applied[f] += pressure_force_[i][ax];
+    }
+    unbalanced_ratio_ = 0;
+    for (int f = 0; f < kFaces; ++f)
+      unbalanced_ratio_ = std::max(unbalanced_ratio_, applied[f] != 0 ? std::abs(net[f] / applied[f]) : 0.0);
+  }
   // Horizontal: local damping as the grains', kick and drift. Vertical: the
   // affine rule, z_i = z_bottom + s_i (z_top - z_bottom) at the end of the
   // step (the platens' positions there, as WallBox::advance computes them),

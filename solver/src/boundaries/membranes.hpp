@@ -156,6 +156,14 @@ class Membranes final : public Boundary {
   double hoop_stress_Pa(int axis) const;
   double latex_hoop_stiffness_N() const { return latex_modulus_ * latex_thickness_ * ring_band_; }
   double ring_hoop_energy_J(int j) const;
+  // The membrane's force balance at the last control(): per face, the net
+  // force of the grains, the links and the pressure along the face normal
+  // over the pressure's, the largest of the four faces (0 at rest). A
+  // heavily damped membrane creeps with little kinetic energy while the
+  // grains still push it out (or it pushes them in): the seating's rest
+  // test reads this, not E_kin alone. Not in the state files: every step
+  // recomputes it before the driver reads it.
+  double unbalanced_force_ratio() const { return unbalanced_ratio_; }
   // The share of sigma_c applied (the seating's hand-over from the walls: 0
   // at placement, then 1).
   void set_pressure_fraction(double f) { pressure_fraction_ = f; }
@@ -219,7 +227,8 @@ class Membranes final : public Boundary {
   std::vector<double> height_fraction_;  // s_i, fixed at placement
   bool seating_ = false;
   double pressure_fraction_ = 1;
-  double contact_depth_ = 0;  // m, contact_depth_m()
+  double contact_depth_ = 0;     // m, contact_depth_m()
+  double unbalanced_ratio_ = 0;  // unbalanced_force_ratio()
   // Links (bonded variant): sphere pairs and rest lengths.
   std::vector<std::int32_t> link_a_, link_b_;
   std::vector<double> link_rest_;

@@ -273,8 +273,8 @@ TestStage TriaxialDriver::leave_compression() {
 // lateral walls hand sigma_c over to the membranes linearly (targets
 // sigma_c (1 - f), membranes f sigma_c), so the skeleton is never left
 // unconfined while the soft membrane indents; then the walls retire and the
-// membrane settles into the surface voids until at rest (E_kin below
-// settle_kinetic_ratio E_el) or for at most kSeatingMaxCrossings.
+// membrane settles into the surface voids until at rest (below) or for at
+// most kSeatingMaxCrossings.
 void TriaxialDriver::seating_step() {
   const double elapsed = (sim_.step_count() - settle_since_step_) * sim_.time_step();
   const double crossings = elapsed / wave_crossing_s();
@@ -293,8 +293,17 @@ void TriaxialDriver::seating_step() {
   }
   if ((sim_.step_count() - settle_since_step_) % kSettleCheckInterval != 0) return;
   const EnergySnapshot e = sim_.energy_state();
-  const bool at_rest =
-      crossings > kHandoverCrossings + kSeatingMinCrossings && e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
+  // At rest: the membrane balanced on every face, the platens at sigma_c
+  // (both within settle_stress_tolerance) and E_kin below
+  // settle_kinetic_ratio E_el. E_kin alone is no test: the membrane, damped
+  // as rubber, creeps with little kinetic energy while the grains still
+  // push it out. Ended on it (3 crossings after the hand-over on the 6 d50
+  // test specimen), the grains carried 1.2 sigma_c laterally; they then
+  // relaxed against the held platens and sigma1 settled at 0.92 sigma_c.
+  const double p = scene_.confining_pressure_Pa, tolerance = scene_.settle_stress_tolerance;
+  const bool at_rest = crossings > kHandoverCrossings + kSeatingMinCrossings &&
+                       m.unbalanced_force_ratio() < tolerance && std::abs(axial_stress() - p) < tolerance * p &&
+                       e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
   if (at_rest || crossings > kSeatingMaxCrossings) {
     m.end_seating();
     for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
