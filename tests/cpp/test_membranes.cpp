@@ -15,6 +15,13 @@
 namespace triax {
 namespace {
 
+// The membranes of a scene once placed (the test fails where there are none).
+const Membranes& membranes_of(const Simulation& sim) {
+  const Membranes* m = sim.find_boundary<Membranes>();
+  if (!m) throw std::logic_error("no membranes placed");
+  return *m;
+}
+
 // A 20 mm box with membranes of 1.1 x 2.5 mm spheres at 2.5 mm spacing.
 struct BoxWithMembranes {
   WallBox box;
@@ -402,7 +409,7 @@ Vec3 stress_in_grains(const Simulation& sim) {
     boundary += wc.load[q].force_on_sphere.cwiseProduct(Vec3(sp.radius[wc.sphere[q]] * n));
   }
   // Membrane contacts, recomputed by their law (Membranes::evaluate_contacts).
-  const Membranes& m = sim.membranes();
+  const Membranes& m = membranes_of(sim);
   const MembraneState st = m.state();
   for (std::size_t g = 0; g < sp.size(); ++g)
     for (const Vec3& xm : m.positions()) {
@@ -445,13 +452,13 @@ Isotropic isotropic_state(double side_m, int parts) {
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
   TriaxialDriver d(scene);
   d.start();
-  while (d.stage() != TestStage::loading || d.simulation().membranes().seating()) d.advance(200);
+  while (d.stage() != TestStage::loading || membranes_of(d.simulation()).seating()) d.advance(200);
   Isotropic out;
   const double p = scene.confining_pressure_Pa;
   for (int k = 0; k < 10; ++k) {
     d.advance(1000);
     const Vec3 s = stress_in_grains(d.simulation());
-    const Membranes& m = d.simulation().membranes();
+    const Membranes& m = membranes_of(d.simulation());
     const double hx = m.hoop_stress_Pa(0), hy = m.hoop_stress_Pa(1);
     std::printf("  grains' stress %.4g %.4g %.4g Pa (the links' hoop %.3g %.3g), sigma1 %.4g Pa, volume %.4g m3\n",
                 s.x(), s.y(), s.z(), hx, hy, d.axial_stress(), m.enclosed_volume_m3());
@@ -534,7 +541,7 @@ LoadedRun load_with_membranes(bool links, double target) {
     if (d.series().rows() == rows_seen) continue;  // a new row (or several) since the last look
     rows_seen = d.series().rows();
     ++out.rows;
-    out.worst_escaped = std::max(out.worst_escaped, sim.membranes().escaped_grains(sim.spheres));
+    out.worst_escaped = std::max(out.worst_escaped, membranes_of(sim).escaped_grains(sim.spheres));
     const double w = sim.ledger().boundary_work - w0;
     if (w > 0) out.worst_closure = std::max(out.worst_closure, std::abs(w - (total(sim) - e0)) / w);
   }
@@ -584,11 +591,11 @@ TEST(Membranes, StateFilesDuringSeatingAndLoadingResumeBitForBit) {
   TriaxialDriver d(scene);
   d.start();
   while (d.stage() != TestStage::loading) d.advance(200);
-  ASSERT_TRUE(d.simulation().membranes().seating());
+  ASSERT_TRUE(membranes_of(d.simulation()).seating());
   const std::string dir = ::testing::TempDir();
   d.advance(1000);  // into the hand-over
   write_state_file(dir + "/seating.h5", d, "checkpoint", 0, "");
-  while (d.simulation().membranes().seating()) d.advance(200);
+  while (membranes_of(d.simulation()).seating()) d.advance(200);
   d.advance(3000);
   write_state_file(dir + "/loading.h5", d, "checkpoint", 0, "");
   while (d.advance(1000)) {
@@ -603,7 +610,7 @@ TEST(Membranes, StateFilesDuringSeatingAndLoadingResumeBitForBit) {
     for (std::size_t c = 0; c < d.series().columns().size(); ++c)
       EXPECT_EQ(r.series().columns()[c].values, d.series().columns()[c].values)
           << name << " " << d.series().columns()[c].name;
-    EXPECT_EQ(r.simulation().membranes().positions(), d.simulation().membranes().positions()) << name;
+    EXPECT_EQ(membranes_of(r.simulation()).positions(), membranes_of(d.simulation()).positions()) << name;
   }
 }
 

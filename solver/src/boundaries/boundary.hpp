@@ -7,18 +7,21 @@
 //
 // The six-wall box (wall_box.hpp) and the flexible membranes (membranes.hpp)
 // implement it. To add one (a periodic cell's faces): a class here deriving
-// from Boundary,
-// owned by Simulation and listed by Simulation::boundaries(); its state in
-// SimulationState (save/restore); its measurements for the test driver.
+// from Boundary, with its BoundaryKind (its state group's table, snapshot
+// datasets and XDMF grids) and one line in boundary_registry.cpp; whoever
+// places it hands it to Simulation::add_boundary. The wall box is the one
+// boundary every scene has: its state is part of /state itself.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "../bodies/sphere_store.hpp"
 #include "../contacts/contact_store.hpp"
+#include "../core/state_table.hpp"
 #include "../laws/contact_law.hpp"
 #include "../measurements/energy_ledger.hpp"
 
@@ -42,10 +45,51 @@ struct BoundaryStepInputs {
   std::size_t parallel_minimum;  // shorter loops run on one thread
 };
 
+class Boundary;
+class WallBox;
+
+// A boundary's datasets in each snapshot: names unique in the snapshot group,
+// `width` values a row; integers are written as int64, the others with `unit`.
+struct SnapshotDataset {
+  const char* name;
+  const char* unit;
+  int width;
+  bool integer;
+};
+// An XDMF grid of a boundary's snapshot datasets (ParaView): elements of
+// `topology` from dataset `elements`, nodes from `nodes` (XYZ), and one
+// scalar per node for each (label, integer dataset).
+struct XdmfGrid {
+  const char* name;
+  const char* topology;  // "Triangle"
+  const char* elements;
+  int nodes_per_element;
+  const char* nodes;
+  std::vector<std::array<const char*, 2>> node_scalars;
+};
+// What a kind of boundary is in the files, independent of any instance: the
+// readers find its groups by these, and Simulation::restore_state makes one.
+struct BoundaryKind {
+  const char* name;  // its state group, /state/NAME
+  StateTable state;
+  std::unique_ptr<Boundary> (*make)();
+  std::vector<SnapshotDataset> snapshot_datasets;
+  std::vector<const char*> snapshot_attributes;  // one number each
+  std::vector<XdmfGrid> xdmf_grids;
+};
+// A boundary's part of one snapshot: values in the order of its kind's lists.
+struct BoundarySnapshot {
+  const BoundaryKind* kind = nullptr;
+  std::vector<std::vector<double>> datasets;
+  std::vector<double> attributes;
+};
+
 class Boundary {
  public:
   virtual ~Boundary() = default;
   virtual const char* name() const = 0;
+  // A copy (a Simulation copies its boundaries with it).
+  virtual std::unique_ptr<Boundary> clone() const = 0;
 
   // Stage 1, neighbours. True when a contact could be missing from the
   // candidates: the spheres have moved up to max_sphere_displacement_m since
@@ -83,6 +127,18 @@ class Boundary {
   virtual double mean_normal_stress_Pa(int axis) const = 0;
   // Axis-aligned bounds of the enclosed specimen (min, max), m.
   virtual std::array<Vec3, 2> bounds_m() const = 0;
+
+  // Files. The kind (nullptr: the wall box, whose state and snapshot rows are
+  // /state's and the snapshot's own); its state as its kind's table records
+  // it, and back; its snapshot datasets.
+  virtual const BoundaryKind* kind() const { return nullptr; }
+  virtual StateRecord save_state() const { return {}; }
+  virtual void restore_state(const StateRecord& /*record*/) {}
+  virtual BoundarySnapshot snapshot() const { return {}; }
+  // A boundary that reads the wall box (the membranes read the platens) keeps
+  // a pointer to it; its owner hands it over before every use, so copies and
+  // moves of the owner never read another's box.
+  virtual void attach(const WallBox& /*box*/) const {}
 };
 
 }  // namespace triax

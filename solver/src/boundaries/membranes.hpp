@@ -91,10 +91,13 @@ struct MembraneState {
   std::vector<double> hoop_reference_m;
 };
 
+// The membranes as the files know them (membranes_state.cpp).
+const BoundaryKind& membranes_kind();
+
 class Membranes final : public Boundary {
  public:
   // The platens (z walls of the box) are read from `box`; its owner sets it
-  // before every use (Simulation::membranes()), so copies and moves of the
+  // before every use (Simulation::boundaries(), through attach), so copies and moves of the
   // owner never read another's box.
   void set_box(const WallBox* box) const { box_ = box; }
 
@@ -170,6 +173,7 @@ class Membranes final : public Boundary {
 
   // Boundary
   const char* name() const override { return "membranes"; }
+  std::unique_ptr<Boundary> clone() const override { return std::make_unique<Membranes>(*this); }
   bool needs_rebuild(double max_sphere_displacement_m, double skin_m) const override;
   void build_candidates(const SphereStore& spheres, double skin_m) override;
   void evaluate_contacts(const BoundaryStepInputs& in) override;
@@ -195,6 +199,12 @@ class Membranes final : public Boundary {
   // section.
   double mean_normal_stress_Pa(int axis) const override;
   std::array<Vec3, 2> bounds_m() const override;
+  // Files (membranes_state.cpp).
+  const BoundaryKind* kind() const override { return &membranes_kind(); }
+  StateRecord save_state() const override;
+  void restore_state(const StateRecord& record) override;
+  BoundarySnapshot snapshot() const override;
+  void attach(const WallBox& box) const override { set_box(&box); }
 
  private:
   double platen_position(int top) const;

@@ -122,6 +122,7 @@ class WallBox final : public Boundary {
 
   // Boundary
   const char* name() const override { return "walls"; }
+  std::unique_ptr<Boundary> clone() const override { return std::make_unique<WallBox>(*this); }
   bool needs_rebuild(double max_sphere_displacement_m, double skin_m) const override;
   void build_candidates(const SphereStore& spheres, double skin_m) override;
   void evaluate_contacts(const BoundaryStepInputs& in) override;

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "../boundaries/boundary_registry.hpp"
 #include "../scene/output_paths.hpp"
 #include "file_groups.hpp"
 #include "hdf5_file.hpp"
@@ -26,11 +27,18 @@ void write_snapshot(hid_t parent, const std::string& name, const Snapshot& s) {
   h5::write_vectors(g.id(), "angular_velocity", s.angular_velocity, "rad/s");
   h5::write_quaternions(g.id(), "orientation", s.orientation);
   if (!s.cluster.empty()) h5::write_matrix(g.id(), "cluster", s.cluster, 1);
-  if (!s.membrane_position.empty()) {  // figure 28 draws them (figures/sm_panels.py)
-    h5::write_vectors(g.id(), "membrane_nodes", s.membrane_position, "m");
-    h5::write_matrix(g.id(), "membrane_side", s.membrane_side, 1);
-    h5::write_matrix(g.id(), "membrane_faces", s.membrane_faces, 3);
-    h5::write_attribute(g.id(), "membrane_radius", s.membrane_radius);
+  for (const BoundarySnapshot& b : s.boundaries) {  // each boundary's own, by its kind's lists
+    const auto& sets = b.kind->snapshot_datasets;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const std::vector<double>& v = b.datasets[k];
+      const auto width = static_cast<std::size_t>(sets[k].width);
+      if (sets[k].integer)
+        h5::write_matrix(g.id(), sets[k].name, std::vector<std::int64_t>(v.begin(), v.end()), width);
+      else
+        h5::write_matrix(g.id(), sets[k].name, v, width, sets[k].unit);
+    }
+    for (std::size_t k = 0; k < b.kind->snapshot_attributes.size(); ++k)
+      h5::write_attribute(g.id(), b.kind->snapshot_attributes[k], b.attributes[k]);
   }
   h5::write_matrix(g.id(), "contact_bodies", s.contact_bodies, 2);
   h5::write_vectors(g.id(), "contact_normal_force", s.contact_normal_force, "N");
@@ -72,11 +80,19 @@ Snapshot read_snapshot(hid_t parent, const std::string& name) {
   s.angular_velocity = h5::read_vectors(g.id(), "angular_velocity");
   s.orientation = h5::read_quaternions(g.id(), "orientation");
   if (h5::exists(g.id(), "cluster")) s.cluster = h5::read_ints(g.id(), "cluster");
-  if (h5::exists(g.id(), "membrane_nodes")) {
-    s.membrane_position = h5::read_vectors(g.id(), "membrane_nodes");
-    s.membrane_side = h5::read_ints(g.id(), "membrane_side");
-    s.membrane_faces = h5::read_ints(g.id(), "membrane_faces");
-    s.membrane_radius = h5::read_double_attribute(g.id(), "membrane_radius");
+  for (const BoundaryKind* kind : boundary_kinds()) {  // a kind's datasets are there together
+    if (kind->snapshot_datasets.empty() || !h5::exists(g.id(), kind->snapshot_datasets[0].name)) continue;
+    BoundarySnapshot b{kind, {}, {}};
+    for (const SnapshotDataset& d : kind->snapshot_datasets) {
+      if (!d.integer) {
+        b.datasets.push_back(h5::read_doubles(g.id(), d.name));
+        continue;
+      }
+      const auto v = h5::read_ints(g.id(), d.name);
+      b.datasets.emplace_back(v.begin(), v.end());
+    }
+    for (const char* a : kind->snapshot_attributes) b.attributes.push_back(h5::read_double_attribute(g.id(), a));
+    s.boundaries.push_back(std::move(b));
   }
   s.contact_bodies = h5::read_ints(g.id(), "contact_bodies");
   s.contact_normal_force = h5::read_vectors(g.id(), "contact_normal_force");

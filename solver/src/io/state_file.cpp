@@ -12,6 +12,8 @@
 #include <type_traits>
 
 #include "../bodies/cluster_shape.hpp"
+#include "../boundaries/boundary_registry.hpp"
+#include "../core/state_table.hpp"
 #include "file_groups.hpp"
 #include "hdf5_file.hpp"
 #include "version.hpp"
@@ -92,110 +94,6 @@ class Checker {
  private:
   std::string path_;
 };
-
-// ---- the field tables -------------------------------------------------------
-
-// What a field's values must be beyond its shape (every real value finite).
-enum class Check { none, length, coordinate, quaternion };
-
-// One dataset of a group: `width` values a row (0: one, a 1-D dataset;
-// integers are written N x 1), `rows` one of the group's row kinds. Fields of
-// one `since` (a feature that files before it lack) are there or absent
-// together, the first of them deciding; nullptr: every state file has it.
-template <class S>
-struct Field {
-  const char* name;
-  const char* unit;  // "" for integers (no unit attribute)
-  int rows;          // index into the group's RowKind table
-  int width;
-  bool integer;
-  Check check;
-  const char* since;
-  std::function<std::vector<double>(const S&)> get;         // row-major
-  std::function<void(S&, const std::vector<double>&)> put;  // row-major, the rows checked
-};
-
-// A numeric attribute of a group: `size` values, written as a scalar when 1.
-template <class S>
-struct Attribute {
-  const char* name;
-  std::size_t size;
-  bool integer;
-  double minimum;     // the smallest value allowed (-inf: any)
-  bool above;         // true: minimum excluded
-  const char* since;  // as Field::since
-  std::function<std::vector<double>(const S&)> get;
-  std::function<void(S&, const std::vector<double>&)> put;
-};
-
-// The kinds of row of a group: what one row is, and its count: fixed, or
-// that of the first field of the kind in the table.
-struct RowKind {
-  const char* one;  // "sphere", for "one per sphere"
-  long long fixed;  // < 0: set by the group's first field of this kind
-};
-
-// Vec3, Quat, double and integer members as row-major doubles, and back.
-template <class S, class T>
-Field<S> vectors(const char* name, const char* unit, int rows, std::vector<T> S::*m, Check check = Check::none,
-                 const char* since = nullptr) {
-  constexpr int width = std::is_same_v<T, Quat> ? 4 : 3;
-  return {name,
-          unit,
-          rows,
-          width,
-          false,
-          check,
-          since,
-          [m](const S& s) {
-            std::vector<double> v;
-            v.reserve(width * (s.*m).size());
-            for (const T& x : s.*m) {
-              if constexpr (std::is_same_v<T, Quat>)
-                v.insert(v.end(), {x.w(), x.x(), x.y(), x.z()});
-              else
-                v.insert(v.end(), {x[0], x[1], x[2]});
-            }
-            return v;
-          },
-          [m](S& s, const std::vector<double>& v) {
-            (s.*m).resize(v.size() / width);
-            for (std::size_t i = 0; i < (s.*m).size(); ++i) {
-              if constexpr (std::is_same_v<T, Quat>)
-                (s.*m)[i] = Quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
-              else
-                (s.*m)[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-            }
-          }};
-}
-template <class S, class T>
-Field<S> values(const char* name, const char* unit, int rows, std::vector<T> S::*m, Check check = Check::none,
-                const char* since = nullptr) {
-  return {name,
-          unit,
-          rows,
-          0,
-          std::is_integral_v<T>,
-          check,
-          since,
-          [m](const S& s) { return std::vector<double>((s.*m).begin(), (s.*m).end()); },
-          [m](S& s, const std::vector<double>& v) {
-            (s.*m).resize(v.size());
-            for (std::size_t i = 0; i < v.size(); ++i) (s.*m)[i] = static_cast<T>(v[i]);
-          }};
-}
-template <class S, class T>
-Attribute<S> scalar(const char* name, T S::*m, double minimum = -HUGE_VAL, bool above = false,
-                    const char* since = nullptr) {
-  return {name,
-          1,
-          std::is_integral_v<T>,
-          minimum,
-          above,
-          since,
-          [m](const S& s) { return std::vector<double>{static_cast<double>(s.*m)}; },
-          [m](S& s, const std::vector<double>& v) { s.*m = static_cast<T>(v[0]); }};
-}
 
 // The contacts in the file: the touching ones only (inactive candidates carry
 // no history), every one active when read.
@@ -402,52 +300,6 @@ const std::vector<Attribute<SimulationState>>& state_attributes() {
   return table;
 }
 
-// /state/membranes (walls.lateral: membranes, once placed).
-enum MembraneRows { kMembraneSphere, kLink, kRing };
-const std::vector<RowKind> kMembraneRows = {{"membrane sphere", -1}, {"link", -1}, {"ring", -1}};
-
-const std::vector<Field<MembraneState>>& membrane_fields() {
-  using M = MembraneState;
-  static const std::vector<Field<M>> table = {
-      vectors("position", "m", kMembraneSphere, &M::position, Check::coordinate),
-      vectors("velocity", "m/s", kMembraneSphere, &M::velocity),
-      vectors("force", "N", kMembraneSphere, &M::force),
-      values("face", "", kMembraneSphere, &M::face),
-      values("part", "", kMembraneSphere, &M::part),
-      values("row", "", kMembraneSphere, &M::row),
-      values("column_end", "", kMembraneSphere, &M::column_end),
-      values("link_a", "", kLink, &M::link_a),
-      values("link_b", "", kLink, &M::link_b),
-      values("link_rest", "m", kLink, &M::link_rest_m),
-      // older files (clamped membranes) have none: from the heights (Membranes::restore)
-      values("height_fraction", "1", kMembraneSphere, &M::height_fraction, Check::none, "the membranes' seating"),
-      // written before the latex hoop law: its defaults (Membranes::restore)
-      values("hoop_reference", "m", kRing, &M::hoop_reference_m, Check::none, "the latex hoop law"),
-  };
-  return table;
-}
-
-const std::vector<Attribute<MembraneState>>& membrane_attributes() {
-  using M = MembraneState;
-  static const std::vector<Attribute<M>> table = {
-      scalar("radius_m", &M::radius_m, 0, true),
-      scalar("mass_kg", &M::mass_kg, 0, true),
-      scalar("contact_modulus_Pa", &M::contact_modulus_Pa),
-      scalar("confining_pressure_Pa", &M::confining_pressure_Pa),
-      scalar("pressure_parts", &M::pressure_parts, 1),
-      scalar("rows", &M::rows, 2),
-      // older files (clamped membranes) have neither: seated, full pressure
-      scalar("seating", &M::seating, 0, false, "the membranes' seating"),
-      scalar("pressure_fraction", &M::pressure_fraction, -HUGE_VAL, false, "the membranes' seating"),
-      scalar("contact_depth_m", &M::contact_depth_m, -HUGE_VAL, false, "the membranes' seating"),
-      scalar("latex_modulus_Pa", &M::latex_modulus_Pa, 0, true, "the latex hoop law"),
-      scalar("latex_thickness_m", &M::latex_thickness_m, 0, true, "the latex hoop law"),
-      scalar("ring_band_m", &M::ring_band_m, 0, false, "the latex hoop law"),
-      scalar("released_energy_J", &M::released_energy_J, -HUGE_VAL, false, "the latex hoop law"),
-  };
-  return table;
-}
-
 // ---- writing and reading a group by its tables -------------------------------
 
 template <class S>
@@ -625,21 +477,6 @@ void check_walls(const Checker& c, const SimulationState& st) {
   }
 }
 
-void check_membranes(const Checker& c, const MembraneState& m) {
-  const std::string G = "/state/membranes";
-  for (std::size_t i = 0; i < m.position.size(); ++i)
-    if (m.face[i] < 0 || m.face[i] > 3 || m.part[i] < 0 || m.part[i] >= m.pressure_parts || m.row[i] < 0 ||
-        m.row[i] >= m.rows)
-      c.fail(G, "sphere " + std::to_string(i) + " has a face, part or row out of range");
-  for (std::size_t l = 0; l < m.link_a.size(); ++l)
-    if (m.link_a[l] < 0 || m.link_b[l] < 0 || static_cast<std::size_t>(m.link_a[l]) >= m.position.size() ||
-        static_cast<std::size_t>(m.link_b[l]) >= m.position.size())
-      c.fail(G, "link " + std::to_string(l) + " names a sphere out of range");
-  if (!m.hoop_reference_m.empty() && m.hoop_reference_m.size() != static_cast<std::size_t>(m.rows))
-    c.fail(G, "hoop_reference has " + std::to_string(m.hoop_reference_m.size()) + " rings, not the " +
-                  std::to_string(m.rows) + " rows");
-}
-
 // ---- the other groups ------------------------------------------------------
 
 void read_driver_group(const Checker& c, hid_t f, DriverState& d, std::size_t grains) {
@@ -759,9 +596,9 @@ void write_state_file(const std::string& path, const TriaxialDriver& test, const
     {
       h5::Handle g = h5::create_group(f, "state");
       write_group(g.id(), st, state_fields(), state_attributes());
-      if (st.membranes.placed) {
-        h5::Handle m = h5::create_group(g.id(), "membranes");
-        write_group(m.id(), st.membranes, membrane_fields(), membrane_attributes());
+      for (const SimulationState::BoundaryState& b : st.boundaries) {  // /state/KIND, by its kind's table
+        h5::Handle m = h5::create_group(g.id(), b.kind->name);
+        write_group(m.id(), b.record, b.kind->state.fields, b.kind->state.attributes);
       }
     }
     h5::Handle dg = h5::create_group(f, "driver");
@@ -818,12 +655,15 @@ LoadedState read_state_file(const std::string& path) {
     check_clusters(c, st);
     check_contacts(c, st);
     check_walls(c, st);
-    if (h5::exists(g.id(), "membranes")) {
-      h5::Handle m = h5::open_group(g.id(), "membranes");
-      read_group(c, m.id(), "/state/membranes", st.membranes, membrane_fields(), membrane_attributes(), kMembraneRows,
-                 rows);
-      st.membranes.placed = true;
-      check_membranes(c, st.membranes);
+    for (const BoundaryKind* kind : boundary_kinds()) {
+      if (!h5::exists(g.id(), kind->name)) continue;
+      const std::string G = std::string("/state/") + kind->name;
+      h5::Handle m = h5::open_group(g.id(), kind->name);
+      SimulationState::BoundaryState b{kind, {}};
+      read_group(c, m.id(), G, b.record, kind->state.fields, kind->state.attributes, kind->state.rows, rows);
+      if (const std::string wrong = kind->state.check ? kind->state.check(b.record) : ""; !wrong.empty())
+        c.fail(G, wrong);
+      st.boundaries.push_back(std::move(b));
     }
   }
   std::size_t grains = st.radius.size();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "../scene/output_paths.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 //   contacts       the contact network, one line between the centres of each
 //                  touching pair, with its normal and shear force (cell data);
 //   wall_contacts  the sphere-wall contact points with their forces;
-//   membranes      the membrane grids as triangles (membrane scenes);
+//   each boundary's own grids (Boundary::kind: the membranes' triangles);
 //   walls          the box the walls enclose, one hexahedron.
 // Every array is a dataset of the result file (HyperSlabs pick the pair rows
 // and the wall rows of the snapshot's contact datasets, which hold the pairs
@@ -100,17 +101,24 @@ void write_snapshot_grids(std::ostream& o, const Snapshot& s, const std::string&
     o << "    </Grid>\n";
   }
 
-  // Flexible membranes (walls.lateral: membranes): their spheres' centres as
-  // the nodes of the grid's triangles, with the face each belongs to.
-  if (!s.membrane_position.empty()) {
-    const std::size_t nodes = s.membrane_position.size(), triangles = s.membrane_faces.size() / 3;
-    o << "    <Grid Name=\"membranes\" GridType=\"Uniform\">\n"
-      << "     <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">"
-      << w.hdf("membrane_faces", triangles, 3, true) << "</Topology>\n"
-      << "     <Geometry GeometryType=\"XYZ\">" << w.hdf("membrane_nodes", nodes, 3) << "</Geometry>\n";
-    w.attribute("side", "Scalar", "Node", w.hdf("membrane_side", nodes, 1, true));
-    o << "    </Grid>\n";
-  }
+  // Each boundary's own grids, from its snapshot datasets.
+  for (const BoundarySnapshot& b : s.boundaries)
+    for (const XdmfGrid& x : b.kind->xdmf_grids) {
+      const auto rows = [&](const char* name) {
+        const auto& d = b.kind->snapshot_datasets;
+        for (std::size_t k = 0; k < d.size(); ++k)
+          if (std::string(d[k].name) == name) return b.datasets[k].size() / static_cast<std::size_t>(d[k].width);
+        throw std::logic_error(std::string("XDMF grid ") + x.name + ": no snapshot dataset " + name);
+      };
+      const std::size_t nodes = rows(x.nodes), elements = rows(x.elements);
+      o << "    <Grid Name=\"" << x.name << "\" GridType=\"Uniform\">\n"
+        << "     <Topology TopologyType=\"" << x.topology << "\" NumberOfElements=\"" << elements << "\">"
+        << w.hdf(x.elements, elements, x.nodes_per_element, true) << "</Topology>\n"
+        << "     <Geometry GeometryType=\"XYZ\">" << w.hdf(x.nodes, nodes, 3) << "</Geometry>\n";
+      for (const auto& [label, dataset] : x.node_scalars)
+        w.attribute(label, "Scalar", "Node", w.hdf(dataset, rows(dataset), 1, true));
+      o << "    </Grid>\n";
+    }
 
   // The box: corners in VTK's hexahedron order (bottom face, then top).
   const Vec3 &lo = s.box_min, &hi = s.box_max;

@@ -163,14 +163,9 @@ void Simulation::set_friction_angle(double degrees) {
 
 void Simulation::set_wall_friction(int w, double degrees) { walls.set_friction(w, degrees); }
 
-void Simulation::place_membranes(MembraneSettings s) {
+void Simulation::add_boundary(std::unique_ptr<Boundary> b) {
   if (!initialised_) initialise();
-  if (!contact_law_info(material.contact_law).membranes)
-    throw SceneError("membranes need material.contact_law: " +
-                     contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
-                     " (their contacts are its normal part)");
-  s.grain_contact_modulus_Pa = material.contact_modulus_Pa;
-  membranes().place(s);
+  added_boundaries_.items.push_back(std::move(b));
   rebuild_neighbors();
 }
 
@@ -225,8 +220,18 @@ void Simulation::step_impl(const Law& law) {
   const BoundaryStepInputs in = boundary_inputs();
   for (Boundary* b : boundaries()) b->evaluate_contacts(in);
   clock.lap(kContacts);
-  // The number of boundaries is a compile-time count in the assembly loop.
-  boundaries().size == 1 ? assemble_forces<Energy, 1>() : assemble_forces<Energy, 2>();
+  // The number of boundaries is a compile-time count in the assembly loop
+  // for the usual ones (0: counted at run time).
+  switch (boundaries().size()) {
+    case 1:
+      assemble_forces<Energy, 1>();
+      break;
+    case 2:
+      assemble_forces<Energy, 2>();
+      break;
+    default:
+      assemble_forces<Energy, 0>();
+  }
   clock.lap(kAssemble);
   for (Boundary* b : boundaries()) b->control(in, ledger_);
   clock.lap(kWalls);
@@ -335,8 +340,11 @@ template <bool Energy, int Boundaries>
   const auto& off = neighbors_.body_pair_offset;
   const BodyLoad* load = pair_load_.data();
   // The boundaries' slots as plain arrays, read after the pair loads.
-  std::array<BoundaryLoadView, Boundaries> boundary_load{};
-  for (int k = 0; k < Boundaries; ++k) boundary_load[k] = boundaries().begin()[k]->loads();
+  std::conditional_t<(Boundaries > 0), std::array<BoundaryLoadView, Boundaries>, std::vector<BoundaryLoadView>>
+      boundary_load{};
+  if constexpr (Boundaries == 0) boundary_load.resize(boundaries().size());
+  const int count = Boundaries > 0 ? Boundaries : static_cast<int>(boundary_load.size());
+  for (int k = 0; k < count; ++k) boundary_load[k] = boundaries()[k]->loads();
   std::vector<double>& slide = body_plastic_slide_;
   std::vector<double>& roll = body_plastic_roll_;
   if constexpr (Energy) {
@@ -357,7 +365,7 @@ template <bool Energy, int Boundaries>
         dr += load[e].plastic_roll;
       }
     }
-    for (int k = 0; k < Boundaries; ++k) {
+    for (int k = 0; k < count; ++k) {
       const BoundaryLoadView& bl = boundary_load[k];
       for (std::int32_t q = bl.sphere_offset[i]; q < bl.sphere_offset[i + 1]; ++q) {
         if (!bl.active[q]) continue;
@@ -544,7 +552,7 @@ SimulationState Simulation::save_state() const {
   st.pairs = pairs_;
   st.wall_contacts = walls.contacts();
   st.walls = walls.wall;
-  st.membranes = membranes_.state();
+  for (const auto& b : added_boundaries_.items) st.boundaries.push_back({b->kind(), b->save_state()});
   st.ledger = ledger_;
   st.time = time_;
   st.time_step = dt_;
@@ -578,7 +586,13 @@ void Simulation::restore_state(const SimulationState& st) {
   spheres.force = st.force;
   spheres.torque = st.torque;
   walls.wall = st.walls;
-  membranes().restore(st.membranes);
+  added_boundaries_.items.clear();
+  for (const SimulationState::BoundaryState& b : st.boundaries) {
+    std::unique_ptr<Boundary> x = b.kind->make();
+    x->attach(walls);
+    x->restore_state(b.record);
+    added_boundaries_.items.push_back(std::move(x));
+  }
   initialise();
   dt_ = st.time_step;
   time_ = st.time;
@@ -596,13 +610,12 @@ EnergySnapshot Simulation::energy_state() const {
   const auto& off = neighbors_.body_pair_offset;
   const auto& entry = neighbors_.body_pair_entry;
   // Each boundary's contact energies, read per sphere below.
-  std::array<BoundaryLoadView, 2> boundary_load{};
-  std::array<std::vector<ContactElasticEnergy>, 2> boundary_energy;
-  int n_boundaries = 0;
-  for (const Boundary* b : boundaries()) {
-    boundary_load[n_boundaries] = b->loads();
-    b->contact_elastic_energies(spheres, law_, boundary_energy[n_boundaries]);
-    ++n_boundaries;
+  const int n_boundaries = static_cast<int>(boundaries().size());
+  std::vector<BoundaryLoadView> boundary_load(n_boundaries);
+  std::vector<std::vector<ContactElasticEnergy>> boundary_energy(n_boundaries);
+  for (int b = 0; b < n_boundaries; ++b) {
+    boundary_load[b] = boundaries()[b]->loads();
+    boundaries()[b]->contact_elastic_energies(spheres, law_, boundary_energy[b]);
   }
   // Per body: half of each of its pair contacts' energy and all of its
   // boundary contacts', in the fixed incidence order, then a deterministic

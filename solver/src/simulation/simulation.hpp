@@ -19,11 +19,12 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "../bodies/cluster_shape.hpp"
 #include "../bodies/cluster_store.hpp"
 #include "../bodies/sphere_store.hpp"
-#include "../boundaries/membranes.hpp"
 #include "../boundaries/wall_box.hpp"
 #include "../contacts/contact_store.hpp"
 #include "../contacts/neighbor_list.hpp"
@@ -69,10 +70,33 @@ struct SimulationState {
   PairContacts pairs;
   WallContacts wall_contacts;  // the wall box's contacts
   std::array<Wall, kWallCount> walls;
-  MembraneState membranes;  // placed = false: rigid lateral walls
+  // The boundaries after the wall box (the membranes once placed), in order,
+  // each as its kind's table records it (/state/KIND).
+  struct BoundaryState {
+    const BoundaryKind* kind;
+    StateRecord record;
+  };
+  std::vector<BoundaryState> boundaries;
   EnergyLedger ledger;
   double time = 0, time_step = 0, friction_angle_deg = 0, energy_supplied_floor = 0;
   std::int64_t step = 0;
+};
+
+// Boundaries a Simulation owns, copied with it (Boundary::clone).
+struct OwnedBoundaries {
+  OwnedBoundaries() = default;
+  OwnedBoundaries(const OwnedBoundaries& o) {
+    for (const auto& b : o.items) items.push_back(b->clone());
+  }
+  OwnedBoundaries& operator=(const OwnedBoundaries& o) {
+    if (this != &o) items = OwnedBoundaries(o).items_moved();
+    return *this;
+  }
+  OwnedBoundaries(OwnedBoundaries&&) = default;
+  OwnedBoundaries& operator=(OwnedBoundaries&&) = default;
+  ~OwnedBoundaries() = default;
+  std::vector<std::unique_ptr<Boundary>> items_moved() { return std::move(items); }
+  std::vector<std::unique_ptr<Boundary>> items;
 };
 
 class Simulation {
@@ -131,41 +155,67 @@ class Simulation {
   std::size_t contact_count() const;       // sphere-sphere contacts touching
   std::size_t wall_contact_count() const;  // sphere-boundary contacts touching
 
-  // The boundaries, in the order the step calls them (the wall box first,
-  // then the membranes once placed: their platen contacts read the box).
+  // The boundaries, in the order the step calls them: the wall box, then
+  // those added (the membranes once placed: their platen contacts read the
+  // box). Each is handed the box as it is listed (Boundary::attach).
   template <class B>
-  struct BoundaryList {
-    std::array<B*, 2> item{};
-    int size = 0;
-    B* const* begin() const { return item.data(); }
-    B* const* end() const { return item.data() + size; }
+  class BoundaryList {
+   public:
+    class iterator {
+     public:
+      iterator(const BoundaryList* list, std::size_t k) : list_(list), k_(k) {}
+      B* operator*() const { return (*list_)[k_]; }
+      iterator& operator++() {
+        ++k_;
+        return *this;
+      }
+      bool operator!=(const iterator& o) const { return k_ != o.k_; }
+
+     private:
+      const BoundaryList* list_;
+      std::size_t k_;
+    };
+    BoundaryList(B* box, const WallBox& walls, const std::vector<std::unique_ptr<Boundary>>& added)
+        : box_(box), walls_(walls), added_(added) {}
+    std::size_t size() const { return 1 + added_.size(); }
+    B* operator[](std::size_t k) const {
+      if (k == 0) return box_;
+      B* b = added_[k - 1].get();
+      b->attach(walls_);
+      return b;
+    }
+    iterator begin() const { return {this, 0}; }
+    iterator end() const { return {this, size()}; }
+
+   private:
+    B* box_;
+    const WallBox& walls_;
+    const std::vector<std::unique_ptr<Boundary>>& added_;
   };
-  BoundaryList<Boundary> boundaries() {
-    if (!membranes_.placed()) return {{&walls}, 1};
-    return {{&walls, &membranes()}, 2};
+  BoundaryList<Boundary> boundaries() { return {&walls, walls, added_boundaries_.items}; }
+  BoundaryList<const Boundary> boundaries() const { return {&walls, walls, added_boundaries_.items}; }
+  // The boundary whose geometry the test measures (volume, stresses,
+  // bounds): the last one listed (the membranes once placed, else the box).
+  const Boundary& specimen_boundary() const { return *boundaries()[boundaries().size() - 1]; }
+  // A boundary after the wall box (placed by its owner, at rest), from the
+  // next step on; the candidate lists are rebuilt with its own.
+  void add_boundary(std::unique_ptr<Boundary> b);
+  // The first added boundary of type B, nullptr if there is none.
+  template <class B>
+  const B* find_boundary() const {
+    for (const Boundary* b : boundaries())
+      if (const auto* x = dynamic_cast<const B*>(b)) return x;
+    return nullptr;
   }
-  BoundaryList<const Boundary> boundaries() const {
-    if (!membranes_.placed()) return {{&walls}, 1};
-    return {{&walls, &membranes()}, 2};
+  template <class B>
+  B* find_boundary() {
+    for (Boundary* b : boundaries())
+      if (auto* x = dynamic_cast<B*>(b)) return x;
+    return nullptr;
   }
-  // The boundary whose geometry the test measures (volume, stresses, bounds).
-  const Boundary& specimen_boundary() const {
-    if (membranes_.placed()) return membranes();
-    return walls;
-  }
-  // Flexible membranes in place of the four lateral walls (loading stage):
-  // the grids on the box's current lateral faces; the walls stay until
-  // retire_lateral_walls() (the driver hands the pressure over first).
-  void place_membranes(MembraneSettings s);
+  // The four lateral walls stop taking part (a boundary added in their place
+  // has taken the pressure over).
   void retire_lateral_walls();
-  const Membranes& membranes() const {
-    membranes_.set_box(&walls);
-    return membranes_;
-  }
-  Membranes& membranes() {
-    membranes_.set_box(&walls);
-    return membranes_;
-  }
   // The law the contacts follow (fixed by initialise() from the material).
   const AnyContactLaw& contact_law() const { return law_; }
 
@@ -209,7 +259,7 @@ class Simulation {
   bool initialised_ = false;
 
   AnyContactLaw law_{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
-  Membranes membranes_;
+  OwnedBoundaries added_boundaries_;  // after the wall box, in order
   NeighborList neighbors_;
   PairContacts pairs_;
   std::vector<BodyLoad> pair_load_;  // per entry of neighbors_.body_pair_entry

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "../measurements/energy_health.hpp"
@@ -138,7 +139,15 @@ void TriaxialDriver::enter_loading() {
     m.confining_pressure_Pa = scene_.confining_pressure_Pa;
     m.pressure_parts = scene_.membrane_pressure_parts;
     m.links = scene_.membrane_links;
-    sim_.place_membranes(m);
+    if (!contact_law_info(sim_.material.contact_law).membranes)
+      throw SceneError("membranes need material.contact_law: " +
+                       contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
+                       " (their contacts are its normal part)");
+    m.grain_contact_modulus_Pa = sim_.material.contact_modulus_Pa;
+    auto membranes = std::make_unique<Membranes>();
+    membranes->set_box(&sim_.walls);
+    membranes->place(m);
+    sim_.add_boundary(std::move(membranes));
     // Seating (seating_step): the walls hand sigma_c over, the membrane sinks
     // into the surface voids, the platens held at sigma_c; the reference state (eps1 = epsv = 0, e0, V0) is
     // taken when it is at rest (start_loading_reference, from loading_step).
@@ -278,7 +287,7 @@ TestStage TriaxialDriver::leave_compression() {
 void TriaxialDriver::seating_step() {
   const double elapsed = (sim_.step_count() - settle_since_step_) * sim_.time_step();
   const double crossings = elapsed / wave_crossing_s();
-  Membranes& m = sim_.membranes();
+  Membranes& m = *sim_.find_boundary<Membranes>();
   // The platens held at sigma_c over the membrane's mid-height section (the
   // servo divides by the box's section).
   for (int w : kWallsZ)
@@ -305,7 +314,7 @@ void TriaxialDriver::seating_step() {
 // Stage 2, after every step: the strain path, rows every
 // output.interval_strain of it, snapshots, the unload-reload cycle.
 void TriaxialDriver::loading_step() {
-  if (sim_.membranes().placed() && sim_.membranes().seating()) {
+  if (seating()) {
     seating_step();
     return;
   }
@@ -336,7 +345,7 @@ void TriaxialDriver::loading_step() {
 }
 
 bool TriaxialDriver::loading_done() {
-  if (sim_.membranes().placed() && sim_.membranes().seating()) return false;
+  if (seating()) return false;
   return unload_phase_ != 1 && eps1() >= scene_.target_strain && fluctuation_end_step_ < 0;
 }
 
@@ -404,8 +413,8 @@ const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns(
       {"box_z", "m", [](const R& r) { return r.d.box_length(2); }, "box length along z (the platen gap)"},
       {"membrane_hoop_stress", "Pa",
        [](const R& r) {
-         const Membranes& m = r.sim.membranes();
-         return m.placed() ? 0.5 * (m.hoop_stress_Pa(0) + m.hoop_stress_Pa(1)) : 0.0;
+         const Membranes* m = r.sim.find_boundary<Membranes>();
+         return m ? 0.5 * (m->hoop_stress_Pa(0) + m->hoop_stress_Pa(1)) : 0.0;
        },
        "membranes only: the lateral stress the membrane's ring links add on the grains, mean of x and y (Love's "
        "average of the link forces over the enclosed volume; 2T/(b L) for a square ring): the membrane correction, "
@@ -624,12 +633,8 @@ void TriaxialDriver::take_snapshot() {
   s.orientation = sp.orientation;
   s.radius = sp.radius;
   if (!sim_.clusters.empty()) s.cluster.assign(sp.owner.begin(), sp.owner.end());
-  if (sim_.membranes().placed()) {
-    s.membrane_position = sim_.membranes().positions();
-    s.membrane_side.assign(sim_.membranes().faces().begin(), sim_.membranes().faces().end());
-    s.membrane_faces = sim_.membranes().triangles();
-    s.membrane_radius = sim_.membranes().radius_m();
-  }
+  for (const Boundary* b : sim_.boundaries())
+    if (b->kind()) s.boundaries.push_back(b->snapshot());
   const PairContacts& pc = sim_.pair_contacts();
   for (std::size_t p = 0; p < pc.size(); ++p) {
     if (!pc.active[p]) continue;
@@ -748,7 +753,7 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
   snapshots_ = snapshots;
   if (stage_ == TestStage::loading) {
     set_loading_servo();
-    if (sim_.membranes().placed() && sim_.membranes().seating()) set_seating_servo();
+    if (seating()) set_seating_servo();
   }
 }
 

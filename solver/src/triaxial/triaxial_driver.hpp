@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "../boundaries/membranes.hpp"
 #include "../measurements/series_recorder.hpp"
 #include "../preparation/grid_generator.hpp"
 #include "../scene/scene.hpp"
@@ -35,11 +36,10 @@ struct Snapshot {
   std::vector<Quat> orientation;
   std::vector<double> radius;
   std::vector<std::int64_t> cluster;  // per sphere: its cluster (clusters only)
-  // Membrane spheres (membranes only): centres, their face (0 x_min, 1 x_max,
-  // 2 y_min, 3 y_max), the triangles of the grids and the common radius.
-  std::vector<Vec3> membrane_position;
-  std::vector<std::int64_t> membrane_side, membrane_faces;
-  double membrane_radius = 0;
+  // Each boundary's own datasets after the wall box's (the membranes: their
+  // spheres' centres, each one's face 0 x_min, 1 x_max, 2 y_min, 3 y_max,
+  // the triangles of the grids and the common radius).
+  std::vector<BoundarySnapshot> boundaries;
   std::vector<std::int64_t> contact_bodies;  // pairs; wall w is -1 - w
   std::vector<Vec3> contact_normal_force, contact_shear_force, contact_point;
   // Displacement over the next `fluctuation_steps` steps minus the affine
@@ -208,6 +208,10 @@ class TriaxialDriver {
   void preparation_step();
   void loading_step();
   void seating_step();  // the membranes' seating (loading stage, before the reference state)
+  bool seating() const {
+    const Membranes* m = sim_.find_boundary<Membranes>();
+    return m && m->seating();
+  }
   bool preparation_settled();
   bool loading_done();
   TestStage leave_compression();
