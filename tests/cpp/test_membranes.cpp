@@ -452,7 +452,7 @@ Isotropic isotropic_state(double side_m, int parts) {
   scene.loading_speed_m_s = 1e-7;  // the platens stay put: an isotropic state
   TriaxialDriver d(scene);
   d.start();
-  while (d.stage() != TestStage::loading || membranes_of(d.simulation()).seating()) d.advance(200);
+  while (d.stage() != TestStage::loading) d.advance(200);  // seated
   Isotropic out;
   const double p = scene.confining_pressure_Pa;
   for (int k = 0; k < 10; ++k) {
@@ -529,7 +529,7 @@ LoadedRun load_with_membranes(bool links, double target) {
   Vec3 c0 = Vec3::Zero();
   bool loading_seen = false;
   while (d.advance(100)) {
-    if (d.stage() != TestStage::loading) continue;
+    if (d.stage() != TestStage::seating && d.stage() != TestStage::loading) continue;
     const Simulation& sim = d.simulation();
     if (!loading_seen) {  // the balance over the loading stage, seating included
       loading_seen = true;
@@ -590,7 +590,7 @@ TEST(Membranes, StateFilesDuringSeatingAndLoadingResumeBitForBit) {
   const TriaxialScene scene = parse_scene(membrane_scene(default_links(), 0.01), "r.yaml");
   TriaxialDriver d(scene);
   d.start();
-  while (d.stage() != TestStage::loading) d.advance(200);
+  while (d.stage() != TestStage::seating) d.advance(200);
   ASSERT_TRUE(membranes_of(d.simulation()).seating());
   const std::string dir = ::testing::TempDir();
   d.advance(1000);  // into the hand-over

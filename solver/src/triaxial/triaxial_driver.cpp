@@ -39,6 +39,8 @@ const TriaxialDriver::StageRule& TriaxialDriver::rule(TestStage stage) {
       {TestStage::loading, "loading", &TriaxialScene::loading_damping, &D::enter_loading, &D::loading_step,
        &D::loading_done, &D::leave_loading},
       {TestStage::done, "done", &TriaxialScene::loading_damping, &D::enter_done, nullptr, nullptr, nullptr},
+      {TestStage::seating, "seating", &TriaxialScene::loading_damping, &D::enter_seating, &D::seating_step, &D::seated,
+       &D::leave_seating},
   };
   return rules[static_cast<int>(stage)];
 }
@@ -121,46 +123,54 @@ void TriaxialDriver::continue_prepared() {
   next_output_ = sim_.time();
 }
 
-// Stage 2: loading-stage numerics (one prepared specimen, several steps or
-// masses): from the preparation's masses to the loading's; platens
-// strain-controlled, lateral walls servo-controlled.
-void TriaxialDriver::enter_loading() {
-  begin_stage(TestStage::loading);
+// The membranes' seating, the loading's start (walls.lateral: membranes):
+// loading-stage numerics (one prepared specimen, several steps or masses:
+// from the preparation's masses to the loading's), the membranes placed.
+void TriaxialDriver::enter_seating() {
+  begin_stage(TestStage::seating);
   apply_loading_numerics();
   strain_control_platens();
-  if (scene_.lateral_boundary == "membranes") {
-    // The membranes take the lateral walls' place on the box as it is now.
-    const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
-    MembraneSettings m;
-    m.sphere_diameter_m = scene_.membrane_sphere_diameter_ratio * d50;
-    m.spacing_m = scene_.membrane_spacing_ratio * d50;
-    m.stiffness_ratio = scene_.membrane_stiffness_ratio;
-    m.density_kg_m3 = sim_.material.density_kg_m3;  // the grains', with the loading's mass scaling
-    m.confining_pressure_Pa = scene_.confining_pressure_Pa;
-    m.pressure_parts = scene_.membrane_pressure_parts;
-    m.links = scene_.membrane_links;
-    if (!contact_law_info(sim_.material.contact_law).membranes)
-      throw SceneError("membranes need material.contact_law: " +
-                       contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
-                       " (their contacts are its normal part)");
-    m.grain_contact_modulus_Pa = sim_.material.contact_modulus_Pa;
-    auto membranes = std::make_unique<Membranes>();
-    membranes->set_box(&sim_.walls);
-    membranes->place(m);
-    sim_.add_boundary(std::move(membranes));
-    // Seating (seating_step): the walls hand sigma_c over, the membrane sinks
-    // into the surface voids, the platens held at sigma_c; the reference state (eps1 = epsv = 0, e0, V0) is
-    // taken when it is at rest (start_loading_reference, from loading_step).
-    // height0 is set already, so a state saved meanwhile restores with the
-    // loading's masses; the rows start with the reference.
-    set_platen_speed(0);
-    for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::stress;  // at sigma_c, set in seating_step
-    set_seating_servo();
-    height0_ = axial_length();
-    volume0_ = specimen_volume();
-    loading_void_ratio_ = void_ratio();
-    settle_since_step_ = sim_.step_count();
-    return;
+  // The membranes take the lateral walls' place on the box as it is now.
+  const double d50 = 0.5 * (scene_.d_min_m + scene_.d_max_m);
+  MembraneSettings m;
+  m.sphere_diameter_m = scene_.membrane_sphere_diameter_ratio * d50;
+  m.spacing_m = scene_.membrane_spacing_ratio * d50;
+  m.stiffness_ratio = scene_.membrane_stiffness_ratio;
+  m.density_kg_m3 = sim_.material.density_kg_m3;  // the grains', with the loading's mass scaling
+  m.confining_pressure_Pa = scene_.confining_pressure_Pa;
+  m.pressure_parts = scene_.membrane_pressure_parts;
+  m.links = scene_.membrane_links;
+  if (!contact_law_info(sim_.material.contact_law).membranes)
+    throw SceneError("membranes need material.contact_law: " +
+                     contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
+                     " (their contacts are its normal part)");
+  m.grain_contact_modulus_Pa = sim_.material.contact_modulus_Pa;
+  auto membranes = std::make_unique<Membranes>();
+  membranes->set_box(&sim_.walls);
+  membranes->place(m);
+  sim_.add_boundary(std::move(membranes));
+  // Seating (seating_step): the walls hand sigma_c over, the membrane sinks
+  // into the surface voids, the platens held at sigma_c; the loading's
+  // reference state (eps1 = epsv = 0, e0, V0) is taken when it is at rest
+  // (enter_loading). height0 is set already, so a state saved meanwhile
+  // restores with the loading's masses; the rows start with the reference.
+  set_platen_speed(0);
+  for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::stress;  // at sigma_c, set in seating_step
+  set_seating_servo();
+  height0_ = axial_length();
+  volume0_ = specimen_volume();
+  loading_void_ratio_ = void_ratio();
+  settle_since_step_ = sim_.step_count();
+}
+
+// Stage 2: the reference state and its first row, after the seating or at
+// once (rigid walls: the loading's numerics and platens first).
+void TriaxialDriver::enter_loading() {
+  const bool seated = sim_.find_boundary<Membranes>() != nullptr;  // numerics and platens set by the seating
+  begin_stage(TestStage::loading);
+  if (!seated) {
+    apply_loading_numerics();
+    strain_control_platens();
   }
   start_loading_reference();
 }
@@ -278,46 +288,50 @@ TestStage TriaxialDriver::leave_compression() {
   return stop_after_preparation_ ? TestStage::done : TestStage::friction_switch;
 }
 
-// Stage 2 with membranes, before the reference state: the seating. The
+// The seating, before the loading's reference state. The
 // lateral walls hand sigma_c over to the membranes linearly (targets
 // sigma_c (1 - f), membranes f sigma_c), so the skeleton is never left
 // unconfined while the soft membrane indents; then the walls retire and the
 // membrane settles into the surface voids until at rest (E_kin below
 // settle_kinetic_ratio E_el) or for at most kSeatingMaxCrossings.
 void TriaxialDriver::seating_step() {
-  const double elapsed = (sim_.step_count() - settle_since_step_) * sim_.time_step();
-  const double crossings = elapsed / wave_crossing_s();
   Membranes& m = *sim_.find_boundary<Membranes>();
   // The platens held at sigma_c over the membrane's mid-height section (the
   // servo divides by the box's section).
   for (int w : kWallsZ)
     sim_.walls.wall[w].target_stress_Pa = scene_.confining_pressure_Pa * m.mid_height_area_m2() / sim_.walls.area(w);
+  seating_rest_check_ = false;
   if (sim_.walls.wall[0].control != WallControl::retired) {
-    const double f = std::min(1.0, crossings / kHandoverCrossings);
+    const double f = std::min(1.0, seating_crossings() / kHandoverCrossings);
     m.set_pressure_fraction(f);
     for (int w = 0; w < kWallCount; ++w)
       if (wall_axis(w) != 2) sim_.walls.wall[w].target_stress_Pa = (1 - f) * scene_.confining_pressure_Pa;
     if (f >= 1) sim_.retire_lateral_walls();
     return;
   }
-  if ((sim_.step_count() - settle_since_step_) % kSettleCheckInterval != 0) return;
+  seating_rest_check_ = (sim_.step_count() - settle_since_step_) % kSettleCheckInterval == 0;
+}
+
+// At rest once the walls have retired (checked every kSettleCheckInterval
+// steps), or the bound.
+bool TriaxialDriver::seated() {
+  if (!seating_rest_check_) return false;
+  const double crossings = seating_crossings();
   const EnergySnapshot e = sim_.energy_state();
   const bool at_rest =
       crossings > kHandoverCrossings + kSeatingMinCrossings && e.kinetic() < scene_.settle_kinetic_ratio * e.elastic();
-  if (at_rest || crossings > kSeatingMaxCrossings) {
-    m.end_seating();
-    for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
-    start_loading_reference();
-  }
+  return at_rest || crossings > kSeatingMaxCrossings;
+}
+
+TestStage TriaxialDriver::leave_seating() {
+  sim_.find_boundary<Membranes>()->end_seating();
+  for (int w : kWallsZ) sim_.walls.wall[w].control = WallControl::velocity;
+  return TestStage::loading;
 }
 
 // Stage 2, after every step: the strain path, rows every
 // output.interval_strain of it, snapshots, the unload-reload cycle.
 void TriaxialDriver::loading_step() {
-  if (seating()) {
-    seating_step();
-    return;
-  }
   const double e1 = eps1();
   strain_path_ += std::abs(e1 - last_eps1_);
   last_eps1_ = e1;
@@ -345,7 +359,6 @@ void TriaxialDriver::loading_step() {
 }
 
 bool TriaxialDriver::loading_done() {
-  if (seating()) return false;
   return unload_phase_ != 1 && eps1() >= scene_.target_strain && fluctuation_end_step_ < 0;
 }
 
@@ -369,7 +382,7 @@ const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns(
       {"time", "s", [](const R& r) { return r.sim.time(); }, "simulated time since the start of the preparation"},
       {"step", "1", [](const R& r) { return static_cast<double>(r.sim.step_count()); },
        "time steps since the start of the preparation", true},
-      {"stage", "1", [](const R& r) { return static_cast<double>(r.d.stage_); },
+      {"stage", "1", [](const R& r) { return static_cast<double>(r.d.stage_number()); },
        "test stage: 0 compression (preparation), 1 settling with the test friction, 2 loading, 3 done", true},
       {"eps1", "1", [](const R& r) { return r.d.eps1(); },
        "axial strain, compression positive: 1 - h/h0 with h the platen gap and h0 its value at the start of loading"},
@@ -684,7 +697,7 @@ void TriaxialDriver::finish_fluctuation(Snapshot& s) {
 DriverState TriaxialDriver::driver_state() const {
   DriverState out;
   DriverState::Scalars& d = out.scalars;
-  d.stage = static_cast<int>(stage_);
+  d.stage = stage_number();
   d.height0 = height0_;
   d.volume0 = volume0_;
   d.next_output = next_output_;
@@ -713,6 +726,8 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
   const DriverState::Scalars& d = state.scalars;
   sim_.restore_state(st);
   stage_ = static_cast<TestStage>(d.stage);
+  if (const Membranes* m = sim_.find_boundary<Membranes>(); stage_ == TestStage::loading && m && m->seating())
+    stage_ = TestStage::seating;
   // A state saved once loading had begun (height0 is set then; a prepared
   // specimen has none) has the loading's masses and dt (the state carries the
   // dt, and its velocities are the scaled ones already).
@@ -751,10 +766,8 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
         column.values = saved.values;
   }
   snapshots_ = snapshots;
-  if (stage_ == TestStage::loading) {
-    set_loading_servo();
-    if (seating()) set_seating_servo();
-  }
+  if (stage_ == TestStage::loading || stage_ == TestStage::seating) set_loading_servo();
+  if (stage_ == TestStage::seating) set_seating_servo();
 }
 
 void TriaxialDriver::restore_prepared(const SimulationState& st, const DriverState& d) {

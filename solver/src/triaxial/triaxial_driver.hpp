@@ -2,6 +2,8 @@
 //   stage 0  isotropic compression by six servo walls to sigma_c with the
 //            preparation friction, until settled (the prepared specimen)
 //   stage 1  friction set to the test value, settled again
+//   seating  (membranes only) the lateral walls hand sigma_c over to the
+//            membranes, which settle onto the specimen, platens held
 //   stage 2  loading: top and bottom walls strain-controlled, the four
 //            lateral walls servo-controlled to sigma_c, up to the target eps1
 // Each stage is one entry of a table (triaxial_driver.cpp, stage_rules()):
@@ -24,7 +26,11 @@
 
 namespace triax {
 
-enum class TestStage : int { compression = 0, friction_switch = 1, loading = 2, done = 3 };
+// seating: the membranes' (walls.lateral: membranes), between the friction
+// switch and the loading. Numbered after done: files and the /series column
+// `stage` record it as the loading (2) it opens, the membranes' own seating
+// flag telling the two apart (stage_number()).
+enum class TestStage : int { compression = 0, friction_switch = 1, loading = 2, done = 3, seating = 4 };
 const char* test_stage_name(TestStage s);
 
 // Bodies and contacts at one strain, for maps and pictures (figs. 5, 6, 8, 28).
@@ -202,20 +208,27 @@ class TriaxialDriver {
   // The stages' functions.
   void enter_compression();
   void enter_friction_switch();
+  void enter_seating();
   void enter_loading();
-  void start_loading_reference();  // after the membranes' seating, or at once with rigid walls
+  void start_loading_reference();
   void enter_done();
   void preparation_step();
   void loading_step();
-  void seating_step();  // the membranes' seating (loading stage, before the reference state)
-  bool seating() const {
-    const Membranes* m = sim_.find_boundary<Membranes>();
-    return m && m->seating();
+  void seating_step();
+  bool seated();
+  double seating_crossings() const {  // p-wave crossings since the seating began
+    const double elapsed = (sim_.step_count() - settle_since_step_) * sim_.time_step();
+    return elapsed / wave_crossing_s();
   }
+  // The stage as the files number it (the seating is the loading's start).
+  int stage_number() const { return static_cast<int>(stage_ == TestStage::seating ? TestStage::loading : stage_); }
   bool preparation_settled();
   bool loading_done();
   TestStage leave_compression();
-  TestStage leave_friction_switch() { return TestStage::loading; }
+  TestStage leave_friction_switch() {
+    return scene_.lateral_boundary == "membranes" ? TestStage::seating : TestStage::loading;
+  }
+  TestStage leave_seating();
   TestStage leave_loading() { return TestStage::done; }
   // A prepared specimen (search trial, --specimen) goes on with stage 1.
   void continue_prepared();
@@ -271,6 +284,7 @@ class TriaxialDriver {
   SeriesRecorder series_;
   std::vector<Snapshot> snapshots_;
   TestStage stage_ = TestStage::compression;
+  bool seating_rest_check_ = false;  // seating_step's word to seated(), this step (not state: set every step)
   bool stop_after_preparation_ = false;
   double height0_ = 0, volume0_ = 0;
   double next_output_ = 0;  // time (preparation) or strain path (loading)
