@@ -32,7 +32,7 @@ TEST(ContactLawTable, EverySchemaChoiceRunsTheLawOfItsName) {
 }
 
 TEST(ContactLawTable, ANameNotInTheTableIsRefusedNotRunAsTheLinearLaw) {
-  EXPECT_FALSE(contact_law_kind("hooke").has_value());
+  EXPECT_FALSE(choice_kind<ContactLawKind>("hooke").has_value());
   try {
     parse_scene("material: {contact_law: hooke}", "law.yaml");
     FAIL() << "an unknown law was accepted";

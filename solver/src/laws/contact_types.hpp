@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../core/core_types.hpp"
+#include "../core/named_choice.hpp"
 
 namespace triax {
 
@@ -28,6 +29,12 @@ enum class ContactLawKind { linear, hertz_mindlin };
 //  separate      bending as in off, plus a twist spring Kt with a cap of its
 //                own (YADE's CohFrict: ktw = alphaKtw Ks Ra Rb, etaTwist)
 enum class Twisting { with_rolling, off, separate };
+inline constexpr std::array<NamedChoice<Twisting>, 3> kTwistings = {{
+    {Twisting::with_rolling, "with_rolling"},
+    {Twisting::off, "off"},
+    {Twisting::separate, "separate"},
+}};
+constexpr const auto& choice_table(Twisting) { return kTwistings; }
 
 // How stiff a grain's contact with a wall is (walls.contact_stiffness):
 //  virtual_sphere  the wall acts as a sphere of the grain's own radius, as in
@@ -35,6 +42,11 @@ enum class Twisting { with_rolling, off, separate };
 //  flat            the Rb -> infinity limit of the pair law: Kn = 2 Ec R, and
 //                  Ks, Kr, Kt in proportion (twice the virtual sphere's)
 enum class WallContactStiffness { virtual_sphere, flat };
+inline constexpr std::array<NamedChoice<WallContactStiffness>, 2> kWallContactStiffnesses = {{
+    {WallContactStiffness::virtual_sphere, "virtual_sphere"},
+    {WallContactStiffness::flat, "flat"},
+}};
+constexpr const auto& choice_table(WallContactStiffness) { return kWallContactStiffnesses; }
 
 // Which radius sets the lever of the contact moment's caps
 // (material.rolling_limit_radius; the twist cap of Twisting::separate too):
@@ -52,16 +64,7 @@ inline constexpr std::array<RollingLimitRadiusInfo, 2> kRollingLimitRadii = {{
     {RollingLimitRadius::mean, "mean"},
     {RollingLimitRadius::min, "min"},
 }};
-inline std::optional<RollingLimitRadius> rolling_limit_radius_kind(std::string_view name) {
-  for (const RollingLimitRadiusInfo& r : kRollingLimitRadii)
-    if (name == r.name) return r.kind;
-  return std::nullopt;
-}
-inline std::vector<std::string> rolling_limit_radius_names_list() {
-  std::vector<std::string> out;
-  for (const RollingLimitRadiusInfo& r : kRollingLimitRadii) out.emplace_back(r.name);
-  return out;
-}
+constexpr const auto& choice_table(RollingLimitRadius) { return kRollingLimitRadii; }
 // The lever of a moment cap of coefficient eta between radii ra and rb (m):
 // the cap is lever |Fn|. `mean` is written as the contact loop always wrote
 // it, eta 0.5 (ra + rb), so that its bits stay the same.
@@ -91,16 +94,7 @@ inline constexpr std::array<MomentFormInfo, 2> kMomentForms = {{
     {MomentForm::incremental, "incremental"},
     {MomentForm::total, "total"},
 }};
-inline std::optional<MomentForm> moment_form_kind(std::string_view name) {
-  for (const MomentFormInfo& f : kMomentForms)
-    if (name == f.name) return f.kind;
-  return std::nullopt;
-}
-inline std::vector<std::string> moment_form_names_list() {
-  std::vector<std::string> out;
-  for (const MomentFormInfo& f : kMomentForms) out.emplace_back(f.name);
-  return out;
-}
+constexpr const auto& choice_table(MomentForm) { return kMomentForms; }
 
 // Material of the grains (one material per scene). The initialisers are the
 // scene schema's defaults (scene/scene.cpp, the one source; a test checks that
@@ -201,25 +195,14 @@ inline const ContactLawInfo& contact_law_info(ContactLawKind kind) {
     if (l.kind == kind) return l;
   throw SimulationError("contact law kind " + std::to_string(static_cast<int>(kind)) + " is not in kContactLaws");
 }
-// The kind of a law named in a scene; none if no law has that name.
-inline std::optional<ContactLawKind> contact_law_kind(std::string_view name) {
-  for (const ContactLawInfo& l : kContactLaws)
-    if (name == l.name) return l.kind;
-  return std::nullopt;
-}
+// The scene's names of the laws (core/named_choice.hpp: choice_kind, choice_names).
+constexpr const auto& choice_table(ContactLawKind) { return kContactLaws; }
 // The names of the laws with a capability, "a or b", for messages.
 template <class Has>
 std::string contact_law_names(Has has) {
   std::string out;
   for (const ContactLawInfo& l : kContactLaws)
     if (has(l)) out += (out.empty() ? "" : " or ") + std::string(l.name);
-  return out;
-}
-
-// Every name, in the table's order (the schema's choices).
-inline std::vector<std::string> contact_law_names_list() {
-  std::vector<std::string> out;
-  for (const ContactLawInfo& l : kContactLaws) out.emplace_back(l.name);
   return out;
 }
 

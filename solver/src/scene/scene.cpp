@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -66,11 +67,11 @@ const std::vector<KeyCondition>& key_conditions() {
        "material.contact_law: " + contact_law_names([](const ContactLawInfo& l) { return l.wall_stiffness_choice; }),
        [](const S& s) { return contact_law_info(s.material.contact_law).wall_stiffness_choice; }},
       {"membranes.", "walls.lateral", "walls.lateral: membranes",
-       [](const S& s) { return s.lateral_boundary == "membranes"; }},
+       [](const S& s) { return s.lateral_boundary == LateralBoundary::membranes; }},
       {"loading.speed_m_s", "loading.control", "loading.control: platen_speed",
-       [](const S& s) { return s.loading_control == "platen_speed"; }},
+       [](const S& s) { return s.loading_control == LoadingControl::platen_speed; }},
       {"loading.strain_rate_per_s", "loading.control", "loading.control: strain_rate",
-       [](const S& s) { return s.loading_control == "strain_rate"; }},
+       [](const S& s) { return s.loading_control == LoadingControl::strain_rate; }},
       {"preparation.friction_angle_deg", "preparation.friction_search", "preparation.friction_search: false",
        [](const S& s) { return !s.preparation_friction_search; }},
       {"preparation.search_max_friction_deg", "preparation.friction_search", "preparation.friction_search: true",
@@ -123,24 +124,19 @@ const std::vector<KeySpec>& scene_schema() {
       shaping({"material.rolling_limit_radius", KeyType::text, "", "mean", 0, 0,
                "the radius in the moment caps (rolling, and the twist cap of twisting: separate): mean (Ra+Rb)/2, the "
                "paper's eq. 7, or min min(Ra, Rb), YADE's CohFrictPhys (maxRollPl = etaRoll min(Ra, Rb))",
-               rolling_limit_radius_names_list()}),
+               choice_names<RollingLimitRadius>()}),
       shaping({"material.moment_form", KeyType::text, "", "incremental", 0, 0,
                "how the contact moment remembers: incremental (M <- M - Kr dtheta, capped and kept capped: the "
                "paper's eqs. 5 and 7, YADE's useIncrementalForm) or total (M = -Kr theta since the contact formed, "
                "capped where applied only: reversible, YADE's CohFrict default; D_plastic_roll is then the work "
                "beyond the caps, which comes back when the rotation does)",
-               moment_form_names_list()}),
-      shaping({"material.twisting",
-               KeyType::text,
-               "",
-               "with_rolling",
-               0,
-               0,
+               choice_names<MomentForm>()}),
+      shaping({"material.twisting", KeyType::text, "", "with_rolling", 0, 0,
                "the contact moment and the twist (relative rotation about the normal): with_rolling (Kr and its cap on "
                "the whole rotation, the paper's eq. 5), off (Kr and its cap on the bending part only, twist free) or "
                "separate (bending as off, twist on its own spring and cap; counted in E_el_roll and D_plastic_roll). "
                "off and separate need rolling_stiffness_coefficient > 0",
-               {"with_rolling", "off", "separate"}}),
+               choice_names<Twisting>()}),
       shaping(real("material.twisting_stiffness_coefficient", "1", "0", 0, 100,
                    "twisting: separate only: Kt = coefficient Ks Ra Rb (YADE's alphaKtw); must be > 0")),
       shaping(real("material.twisting_limit_coefficient", "1", "0", 0, 10,
@@ -149,7 +145,7 @@ const std::vector<KeySpec>& scene_schema() {
       shaping({"material.contact_law", KeyType::text, "", "linear", 0, 0,
                "contact law: linear (the paper's, eqs. 3-5) or hertz_mindlin (no contact moment; contact_modulus_Pa "
                "is then Young's modulus E of the grains' solid)",
-               contact_law_names_list()}),
+               choice_names<ContactLawKind>()}),
       shaping(real("material.poisson_ratio", "1", "0.25", 0, 0.5,
                    "Poisson's ratio of the grains' solid (hertz_mindlin only)", false)),
       real("numerics.local_damping", "1", "0.08", 0, 0.99, "alpha of Cundall's local non-viscous damping"),
@@ -216,14 +212,9 @@ const std::vector<KeySpec>& scene_schema() {
                    "upper end of the friction bracket of the search (lower end 0)", true)),
       shaping(
           real("preparation.void_ratio_tolerance", "1", "0.005", 0, 0.5, "|e0 - target| accepted by the search", true)),
-      shaping(KeySpec{"preparation.void_ratio_measure",
-                      KeyType::text,
-                      "",
-                      "interior",
-                      0,
-                      0,
+      shaping(KeySpec{"preparation.void_ratio_measure", KeyType::text, "", "interior", 0, 0,
                       "which void ratio the target means: interior (away from the walls) or box (whole specimen)",
-                      {"interior", "box"}}),
+                      choice_names<VoidRatioMeasure>()}),
       shaping(real("preparation.wall_speed_m_s", "m/s", "0.5", 1e-6, 100,
                    "largest wall speed of the servo during compression", true)),
       shaping(real("preparation.servo_gain", "1", "0.2", 0, 1,
@@ -250,16 +241,11 @@ const std::vector<KeySpec>& scene_schema() {
            "rate of shortening of the specimen height (each platen moves at half) with loading.control: "
            "platen_speed",
            true),
-      {"loading.control",
-       KeyType::text,
-       "",
-       "platen_speed",
-       0,
-       0,
+      {"loading.control", KeyType::text, "", "platen_speed", 0, 0,
        "how the platens are driven: platen_speed (the height shortens at loading.speed_m_s, the paper's constant "
        "speed) or strain_rate (at loading.strain_rate_per_s of the current height, as YADE's triaxial controller: "
        "h = h0 exp(-rate t))",
-       {"platen_speed", "strain_rate"}},
+       choice_names<LoadingControl>()},
       real("loading.strain_rate_per_s", "1/s", "0.1", 0, 1e4,
            "true (logarithmic) axial strain rate -d(ln h)/dt with loading.control: strain_rate (0.1/s: the paper's "
            "10 mm/s on a 10 cm specimen at its start)",
@@ -292,26 +278,16 @@ const std::vector<KeySpec>& scene_schema() {
       real("loading.unload_by_strain", "1", "0.001", 0, 0.8, "how far eps1 goes back in the unload-reload cycle", true),
       real("walls.top_bottom_friction_deg", "deg", "0", 0, 89, "friction angle of the loading platens (0 = smooth)"),
       real("walls.lateral_friction_deg", "deg", "0", 0, 89, "friction angle of the four lateral walls"),
-      {"walls.lateral",
-       KeyType::text,
-       "",
-       "rigid",
-       0,
-       0,
+      {"walls.lateral", KeyType::text, "", "rigid", 0, 0,
        "lateral boundary during loading: rigid (four servo walls) or membranes (spheres confined by sigma_c; "
        "membranes.*); the preparation always uses the six walls",
-       {"rigid", "membranes"}},
+       choice_names<LateralBoundary>()},
       // A stage-0 key: the preparation's walls press with the same stiffness.
-      shaping({"walls.contact_stiffness",
-               KeyType::text,
-               "",
-               "virtual_sphere",
-               0,
-               0,
+      shaping({"walls.contact_stiffness", KeyType::text, "", "virtual_sphere", 0, 0,
                "stiffness of a grain's contact with a wall (linear law): virtual_sphere (the wall as a sphere of the "
                "grain's radius, Kn = Ec R, as in YADE) or flat (the Rb -> infinity limit, Kn = 2 Ec R, Ks, Kr and Kt "
                "doubled alike); in preparation and loading",
-               {"virtual_sphere", "flat"}}),
+               choice_names<WallContactStiffness>()}),
       real("membranes.sphere_diameter_ratio", "1", "1.1", 0.2, 5, "membrane sphere diameter / d50 (the paper: 1.1)",
            true),
       real("membranes.spacing_ratio", "1", "1.0", 0.1, 5,
@@ -541,10 +517,32 @@ class Reader {
   std::map<std::string, Value> values_;
 };
 
-// The member of TriaxialScene each key sets.
+// The member of TriaxialScene (or of its material) each key sets; a closed
+// choice is its enum, read and written through the enum's name table.
 using SceneMember =
     std::variant<std::uint64_t TriaxialScene::*, int TriaxialScene::*, double TriaxialScene::*, bool TriaxialScene::*,
-                 std::string TriaxialScene::*, std::vector<double> TriaxialScene::*, double GrainMaterial::*>;
+                 std::string TriaxialScene::*, std::vector<double> TriaxialScene::*, LateralBoundary TriaxialScene::*,
+                 LoadingControl TriaxialScene::*, VoidRatioMeasure TriaxialScene::*, double GrainMaterial::*,
+                 ContactLawKind GrainMaterial::*, Twisting GrainMaterial::*, RollingLimitRadius GrainMaterial::*,
+                 MomentForm GrainMaterial::*, WallContactStiffness GrainMaterial::*>;
+
+// The field a member pointer names in a scene.
+template <class T>
+T& field(TriaxialScene& s, T TriaxialScene::*m) {
+  return s.*m;
+}
+template <class T>
+T& field(TriaxialScene& s, T GrainMaterial::*m) {
+  return s.material.*m;
+}
+template <class T>
+const T& field(const TriaxialScene& s, T TriaxialScene::*m) {
+  return s.*m;
+}
+template <class T>
+const T& field(const TriaxialScene& s, T GrainMaterial::*m) {
+  return s.material.*m;
+}
 
 const std::map<std::string, SceneMember>& scene_members() {
   using S = TriaxialScene;
@@ -557,13 +555,13 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"material.friction_angle_deg", &M::friction_angle_deg},
       {"material.rolling_stiffness_coefficient", &M::rolling_stiffness_coefficient},
       {"material.rolling_limit_coefficient", &M::rolling_limit_coefficient},
-      {"material.rolling_limit_radius", &S::rolling_limit_radius},
-      {"material.moment_form", &S::moment_form},
-      {"material.twisting", &S::twisting},
+      {"material.rolling_limit_radius", &M::rolling_limit_radius},
+      {"material.moment_form", &M::moment_form},
+      {"material.twisting", &M::twisting},
       {"material.twisting_stiffness_coefficient", &M::twisting_stiffness_coefficient},
       {"material.twisting_limit_coefficient", &M::twisting_limit_coefficient},
       {"material.density_kg_m3", &M::density_kg_m3},
-      {"material.contact_law", &S::contact_law},
+      {"material.contact_law", &M::contact_law},
       {"material.poisson_ratio", &M::poisson_ratio},
       {"numerics.local_damping", &S::local_damping},
       {"numerics.time_step_safety_factor", &S::time_step_safety_factor},
@@ -609,7 +607,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"walls.top_bottom_friction_deg", &S::top_bottom_friction_deg},
       {"walls.lateral_friction_deg", &S::lateral_friction_deg},
       {"walls.lateral", &S::lateral_boundary},
-      {"walls.contact_stiffness", &S::wall_contact_stiffness},
+      {"walls.contact_stiffness", &M::wall_contact_stiffness},
       {"membranes.sphere_diameter_ratio", &S::membrane_sphere_diameter_ratio},
       {"membranes.spacing_ratio", &S::membrane_spacing_ratio},
       {"membranes.stiffness_ratio", &S::membrane_stiffness_ratio},
@@ -778,49 +776,37 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     const std::string& p = k.path;
     std::visit(
         [&](auto member) {
-          if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>) {
-            s.material.*member = value.number(p);
+          auto& f = field(s, member);
+          using T = std::remove_reference_t<decltype(f)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            f = value.flag(p);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            f = value.text(p);
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            f = value.list(p);
+          } else if constexpr (std::is_enum_v<T>) {
+            // The reader refused a word not among the key's choices, which
+            // are this table's names; only a schema default can miss it.
+            const std::string word = value.text(p);
+            const std::optional<T> kind = choice_kind<T>(word);
+            if (!kind) throw std::logic_error("scene key '" + p + "': default '" + word + "' is not in its table");
+            f = *kind;
           } else {
-            using T = std::remove_reference_t<decltype(s.*member)>;
-            if constexpr (std::is_same_v<T, bool>)
-              s.*member = value.flag(p);
-            else if constexpr (std::is_same_v<T, std::string>)
-              s.*member = value.text(p);
-            else if constexpr (std::is_same_v<T, std::vector<double>>)
-              s.*member = value.list(p);
-            else
-              s.*member = static_cast<T>(value.number(p));
+            f = static_cast<T>(value.number(p));
           }
         },
         member_of(p));
   }
 
   // Relations between keys.
-  // The schema's choices are kContactLaws' names, so every choice has a kind;
-  // a name without one is refused, never run as another law.
-  if (const auto kind = contact_law_kind(s.contact_law))
-    s.material.contact_law = *kind;
-  else
-    r.fail("material.contact_law", "'" + clipped(s.contact_law) + "' is not a contact law of this build (" +
-                                       contact_law_names([](const ContactLawInfo&) { return true; }) + ")");
   if (const MaterialProblem p = material_problem(s.material)) r.fail(p.key, p.what);
-  if (const auto radius = rolling_limit_radius_kind(s.rolling_limit_radius))
-    s.material.rolling_limit_radius = *radius;
-  else
-    r.fail("material.rolling_limit_radius", "'" + clipped(s.rolling_limit_radius) + "' is not mean or min");
-  if (const auto form = moment_form_kind(s.moment_form))
-    s.material.moment_form = *form;
-  else
-    r.fail("material.moment_form", "'" + clipped(s.moment_form) + "' is not incremental or total");
-  s.material.twisting = s.twisting == "off"        ? Twisting::off
-                        : s.twisting == "separate" ? Twisting::separate
-                                                   : Twisting::with_rolling;
+  const std::string twisting = clipped(choice_name(s.material.twisting));
   if (s.material.twisting != Twisting::with_rolling && !s.material.has_rolling_resistance())
     r.fail("material.twisting",
-           clipped(s.twisting) + " splits the contact moment: it needs material.rolling_stiffness_coefficient > 0");
+           twisting + " splits the contact moment: it needs material.rolling_stiffness_coefficient > 0");
   for (const char* key : {"material.twisting_stiffness_coefficient", "material.twisting_limit_coefficient"})
     if (r.has(key) && s.material.twisting != Twisting::separate)
-      r.fail(key, "is read only with material.twisting: separate (the scene has " + clipped(s.twisting) + ")");
+      r.fail(key, "is read only with material.twisting: separate (the scene has " + twisting + ")");
   if (s.material.twisting == Twisting::separate && !(s.material.twisting_stiffness_coefficient > 0)) {
     if (r.has("material.twisting_stiffness_coefficient"))
       r.fail("material.twisting_stiffness_coefficient",
@@ -838,8 +824,6 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     r.fail("material.twisting",
            "'separate' needs material.twisting_limit_coefficient > 0 (|Mt| <= coefficient (Ra+Rb)/2 |Fn|)");
   }
-  s.material.wall_contact_stiffness =
-      s.wall_contact_stiffness == "flat" ? WallContactStiffness::flat : WallContactStiffness::virtual_sphere;
   if (r.has("walls.contact_stiffness") && !contact_law_info(s.material.contact_law).wall_stiffness_choice)
     r.fail("walls.contact_stiffness",
            "is read with material.contact_law: " +
@@ -859,7 +843,7 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
   if (s.d_max_m < s.d_min_m) r.fail("specimen.d_max_m", "must not be smaller than specimen.d_min_m");
   if (s.membrane_spacing_ratio >= s.membrane_sphere_diameter_ratio)
     r.fail("membranes.spacing_ratio", "must be below membranes.sphere_diameter_ratio (the spheres overlap)");
-  if (s.lateral_boundary == "membranes" && !contact_law_info(s.material.contact_law).membranes)
+  if (s.lateral_boundary == LateralBoundary::membranes && !contact_law_info(s.material.contact_law).membranes)
     r.fail("walls.lateral", "membranes need material.contact_law: " +
                                 contact_law_names([](const ContactLawInfo& l) { return l.membranes; }));
   const double spacing = s.grid_spacing_m > 0 ? s.grid_spacing_m : s.d_min_m + s.d_max_m;
@@ -889,14 +873,16 @@ std::string scene_value_text(const TriaxialScene& s, const std::string& path) {
   o.precision(17);
   std::visit(
       [&](auto member) {
-        if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>) {
-          o << s.material.*member;
-        } else if constexpr (std::is_same_v<decltype(member), std::vector<double> TriaxialScene::*>) {
+        const auto& f = field(s, member);
+        using T = std::remove_cvref_t<decltype(f)>;
+        if constexpr (std::is_same_v<T, std::vector<double>>) {
           o << "[";
-          for (std::size_t i = 0; i < (s.*member).size(); ++i) o << (i ? ", " : "") << (s.*member)[i];
+          for (std::size_t i = 0; i < f.size(); ++i) o << (i ? ", " : "") << f[i];
           o << "]";
+        } else if constexpr (std::is_enum_v<T>) {
+          o << choice_name(f);  // the word the file has
         } else {
-          o << s.*member;
+          o << f;
         }
       },
       member_of(path));
@@ -904,14 +890,7 @@ std::string scene_value_text(const TriaxialScene& s, const std::string& path) {
 }
 
 const void* scene_member_address(const TriaxialScene& s, const std::string& path) {
-  return std::visit(
-      [&](auto member) -> const void* {
-        if constexpr (std::is_same_v<decltype(member), double GrainMaterial::*>)
-          return &(s.material.*member);
-        else
-          return &(s.*member);
-      },
-      member_of(path));
+  return std::visit([&](auto member) -> const void* { return &field(s, member); }, member_of(path));
 }
 
 namespace {

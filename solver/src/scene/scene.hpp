@@ -2,10 +2,12 @@
 // generates the documentation (`triax schema`).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "../core/named_choice.hpp"
 #include "../laws/contact_types.hpp"
 
 namespace triax {
@@ -35,6 +37,31 @@ std::string scene_schema_markdown();
 // for the workflow's specimen id, python/triaxdem/specimen_key.py).
 std::string scene_schema_json();
 
+// The scene's own closed choices, each with its one name table (the
+// material's are in laws/contact_types.hpp): the parse, the schema's choices
+// and scene_value_text all read these.
+// walls.lateral: four servo walls, or membranes confined by sigma_c (boundaries/membranes.hpp)
+enum class LateralBoundary { rigid, membranes };
+inline constexpr std::array<NamedChoice<LateralBoundary>, 2> kLateralBoundaries = {{
+    {LateralBoundary::rigid, "rigid"},
+    {LateralBoundary::membranes, "membranes"},
+}};
+constexpr const auto& choice_table(LateralBoundary) { return kLateralBoundaries; }
+// loading.control: the height shortens at a constant speed, or at a constant true strain rate
+enum class LoadingControl { platen_speed, strain_rate };
+inline constexpr std::array<NamedChoice<LoadingControl>, 2> kLoadingControls = {{
+    {LoadingControl::platen_speed, "platen_speed"},
+    {LoadingControl::strain_rate, "strain_rate"},
+}};
+constexpr const auto& choice_table(LoadingControl) { return kLoadingControls; }
+// preparation.void_ratio_measure: which e the target means (away from the walls, or the whole box)
+enum class VoidRatioMeasure { interior, box };
+inline constexpr std::array<NamedChoice<VoidRatioMeasure>, 2> kVoidRatioMeasures = {{
+    {VoidRatioMeasure::interior, "interior"},
+    {VoidRatioMeasure::box, "box"},
+}};
+constexpr const auto& choice_table(VoidRatioMeasure) { return kVoidRatioMeasures; }
+
 // The triaxial test of the paper (spec section 2), every key resolved.
 // parse_scene() sets every member from the file or the schema default; the
 // members have no defaults of their own (a default-constructed scene is not
@@ -58,11 +85,9 @@ struct TriaxialScene {
   bool track_energy{};
   bool track_sphere_orientation{};  // output.sphere_orientations
   // specimen
+  // A name into the shape library (bodies/cluster_shape.hpp), an open set
+  // that grows with the library, so a string and not a closed choice.
   std::string grains{};
-  std::string contact_law{};           // material.contact_law, resolved into material.contact_law
-  std::string twisting{};              // material.twisting, resolved into material.twisting
-  std::string rolling_limit_radius{};  // material.rolling_limit_radius, resolved into material's
-  std::string moment_form{};           // material.moment_form, resolved into material's
   double side_m{};
   double d_min_m{}, d_max_m{};
   double grid_spacing_m{};  // 0: d_min + d_max
@@ -72,7 +97,7 @@ struct TriaxialScene {
   bool preparation_friction_search{};   // find it so that e0 hits the target
   double preparation_search_max_deg{};  // upper end of the search bracket
   double void_ratio_tolerance{};
-  std::string void_ratio_measure{};  // or "box": which e the target means
+  VoidRatioMeasure void_ratio_measure{};
   double preparation_wall_speed_m_s{};
   double servo_gain{};
   double settle_kinetic_ratio{};
@@ -83,8 +108,8 @@ struct TriaxialScene {
   double preparation_density_scaling{};  // mass factor during stages 0 and 1
   // test
   double confining_pressure_Pa{};
-  double loading_speed_m_s{};                // loading.control: platen_speed
-  std::string loading_control{};             // platen_speed or strain_rate
+  double loading_speed_m_s{};  // loading.control: platen_speed
+  LoadingControl loading_control{};
   double loading_strain_rate_per_s{};        // loading.control: strain_rate (true strain rate)
   double loading_time_step_safety_factor{};  // 0: keep the preparation's step
   double loading_density_scaling{};          // mass factor during loading
@@ -96,8 +121,7 @@ struct TriaxialScene {
   double unload_by_strain{};
   double top_bottom_friction_deg{};
   double lateral_friction_deg{};
-  std::string lateral_boundary{};           // walls.lateral: rigid or membranes
-  std::string wall_contact_stiffness{};     // walls.contact_stiffness, resolved into material
+  LateralBoundary lateral_boundary{};       // walls.lateral
   double membrane_sphere_diameter_ratio{};  // x d50
   double membrane_spacing_ratio{};          // x d50
   double membrane_stiffness_ratio{};

@@ -80,9 +80,9 @@ class Search {
   // The target is proven out of reach: a scene error on the key that set it.
   [[noreturn]] void report(const std::string& what) const {
     std::ostringstream m;
-    m << scene_.file << ": key 'specimen.void_ratio': " << scene_.void_ratio << " (" << scene_.void_ratio_measure
-      << " e0, preparation.void_ratio_tolerance " << scene_.void_ratio_tolerance << ") is out of reach: " << what
-      << " (trials mu_prep/e0:";
+    m << scene_.file << ": key 'specimen.void_ratio': " << scene_.void_ratio << " ("
+      << choice_name(scene_.void_ratio_measure) << " e0, preparation.void_ratio_tolerance "
+      << scene_.void_ratio_tolerance << ") is out of reach: " << what << " (trials mu_prep/e0:";
     for (std::size_t i = 0; i < log_.friction_deg.size(); ++i)
       m << " " << log_.friction_deg[i] << "/" << log_.void_ratio[i];
     m << ")";

@@ -201,7 +201,7 @@ std::int64_t TriaxialDriver::loading_step_estimate(const TriaxialScene& sc, doub
   // same amount: eps1 itself at a platen speed (n v dt / h0 after n steps),
   // -ln(1 - eps1) at a strain rate (n rate dt). The first step at or past
   // strain e is ceil(q(e) / per_step) (at least 1: the rules run after a step).
-  const bool by_rate = sc.loading_control == "strain_rate";
+  const bool by_rate = sc.loading_control == LoadingControl::strain_rate;
   const double per_step = by_rate ? sc.loading_strain_rate_per_s * dt_s : sc.loading_speed_m_s * dt_s / h0_m;
   auto q = [&](double e) { return by_rate ? -std::log1p(-e) : e; };
   auto first_step = [&](double e) {
@@ -586,7 +586,7 @@ double TriaxialDriver::void_ratio_interior() const {
 }
 
 double TriaxialDriver::targeted_void_ratio() const {
-  return scene_.void_ratio_measure == "box" ? void_ratio() : void_ratio_interior();
+  return scene_.void_ratio_measure == VoidRatioMeasure::box ? void_ratio() : void_ratio_interior();
 }
 
 double TriaxialDriver::progress() const {

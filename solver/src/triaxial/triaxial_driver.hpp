@@ -226,7 +226,7 @@ class TriaxialDriver {
   bool loading_done();
   TestStage leave_compression();
   TestStage leave_friction_switch() {
-    return scene_.lateral_boundary == "membranes" ? TestStage::seating : TestStage::loading;
+    return scene_.lateral_boundary == LateralBoundary::membranes ? TestStage::seating : TestStage::loading;
   }
   TestStage leave_seating();
   TestStage leave_loading() { return TestStage::done; }
@@ -244,7 +244,9 @@ class TriaxialDriver {
     // Declared with walls.lateral: membranes only (rigid-wall files keep their columns).
     bool membranes_only = false;
   };
-  bool has_column(const SeriesColumn& c) const { return !c.membranes_only || scene_.lateral_boundary == "membranes"; }
+  bool has_column(const SeriesColumn& c) const {
+    return !c.membranes_only || scene_.lateral_boundary == LateralBoundary::membranes;
+  }
   static const std::vector<SeriesColumn>& series_columns();
   void record_row();
 
@@ -269,7 +271,7 @@ class TriaxialDriver {
   // or (strain_rate) so that the gap shrinks by exp(-rate dt) over the step;
   // `direction` +1 loading, -1 the unloading of the unload-reload cycle.
   void drive_platens(int direction);
-  bool strain_rate_control() const { return scene_.loading_control == "strain_rate"; }
+  bool strain_rate_control() const { return scene_.loading_control == LoadingControl::strain_rate; }
   // The platens' shortening speed at the start of the loading (h0 set), m/s.
   double initial_platen_speed() const;
   void set_preparation_servo();  // servo gain and speed cap of stage 0 (and 1)
