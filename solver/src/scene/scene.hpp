@@ -85,8 +85,9 @@ struct TriaxialScene {
   bool track_energy{};
   bool track_sphere_orientation{};  // output.sphere_orientations
   // specimen
-  // A name into the shape library (bodies/cluster_shape.hpp), an open set
-  // that grows with the library, so a string and not a closed choice.
+  // A name into the shape library (bodies/cluster_shape.hpp), resolved by
+  // grain_kinds() (preparation/): an open set that grows with the library, so
+  // a string and not a closed choice (the schema lists today's names).
   std::string grains{};
   double side_m{};
   double d_min_m{}, d_max_m{};
