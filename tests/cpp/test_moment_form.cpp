@@ -182,7 +182,7 @@ TEST(MomentForm, SceneKeyDefaultsToIncrementalAndIsRefusedWithoutMoments) {
   const std::string moments = "material: {rolling_stiffness_coefficient: 0.7, rolling_limit_coefficient: 0.4";
   EXPECT_EQ(parse_scene(moments + "}", "s.yaml").material.moment_form, MomentForm::incremental);
   EXPECT_EQ(GrainMaterial{}.moment_form, MomentForm::incremental);
-  for (const MomentFormInfo& f : kMomentForms)
+  for (const NamedChoice<MomentForm>& f : kMomentForms)
     EXPECT_EQ(parse_scene(moments + ", moment_form: " + f.name + "}", "s.yaml").material.moment_form, f.kind);
   for (const std::string bad :
        {moments + ", moment_form: reversible}", std::string("material: {moment_form: total}")}) {

@@ -105,7 +105,7 @@ TEST(RollingLimitRadius, SceneKeyDefaultsToThePapersMeanAndIsRefusedWithoutMomen
     }
   }
   // Each name of the table parses to its own kind.
-  for (const RollingLimitRadiusInfo& r : kRollingLimitRadii)
+  for (const NamedChoice<RollingLimitRadius>& r : kRollingLimitRadii)
     EXPECT_EQ(parse_scene(moments + ", rolling_limit_radius: " + r.name + "}", "s.yaml").material.rolling_limit_radius,
               r.kind);
 }

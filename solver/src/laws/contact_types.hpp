@@ -56,11 +56,7 @@ constexpr const auto& choice_table(WallContactStiffness) { return kWallContactSt
 // They agree for equal radii; for a radius ratio k the min cap is 2/(1+k) of
 // the mean one (half at SM's widest pair, k = 3).
 enum class RollingLimitRadius { mean, min };
-struct RollingLimitRadiusInfo {
-  RollingLimitRadius kind;
-  const char* name;  // material.rolling_limit_radius
-};
-inline constexpr std::array<RollingLimitRadiusInfo, 2> kRollingLimitRadii = {{
+inline constexpr std::array<NamedChoice<RollingLimitRadius>, 2> kRollingLimitRadii = {{
     {RollingLimitRadius::mean, "mean"},
     {RollingLimitRadius::min, "min"},
 }};
@@ -86,11 +82,7 @@ constexpr const auto& choice_table(RollingLimitRadius) { return kRollingLimitRad
 //               incremental moment is (YADE takes it from the orientations:
 //               the same to first order in the rotation).
 enum class MomentForm { incremental, total };
-struct MomentFormInfo {
-  MomentForm kind;
-  const char* name;  // material.moment_form
-};
-inline constexpr std::array<MomentFormInfo, 2> kMomentForms = {{
+inline constexpr std::array<NamedChoice<MomentForm>, 2> kMomentForms = {{
     {MomentForm::incremental, "incremental"},
     {MomentForm::total, "total"},
 }};
