@@ -64,7 +64,7 @@ TEST(EnergyBalance, CompressedPackingClosesWithinOnePerMille) {
   const EnergyLedger& l = sim.ledger();
   ASSERT_GT(l.boundary_work, 1.2 * w_servo);
   const EnergySnapshot e = sim.energy_state();
-  const double closure = std::abs(l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping));
+  const double closure = std::abs(ledger_closure_J(e, l));
   std::printf("[ measured ] energy closure |W - E| / W = %.3g (W = %.4g J)\n", closure / l.boundary_work,
               l.boundary_work);
   EXPECT_LT(closure, 1e-3 * l.boundary_work) << "W = " << l.boundary_work;

@@ -42,7 +42,7 @@ TEST(LedgerAtT, AFastWallIntoASphereClosesAtEveryStep) {
     ++touching;
     const EnergySnapshot e = sim.energy_state();
     const EnergyLedger l = sim.ledger();
-    const double closure = l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping);
+    const double closure = ledger_closure_J(e, l);
     scale = std::max(scale, std::abs(l.boundary_work));
     worst = std::max(worst, std::abs(closure));
   }

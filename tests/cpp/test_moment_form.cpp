@@ -170,7 +170,7 @@ TEST(MomentForm, EnergyLedgerClosesInACompressedPackingWithTheTotalForm) {
   compress(sim, 0.05, 20000);
   const EnergyLedger& l = sim.ledger();
   const EnergySnapshot e = sim.energy_state();
-  const double closure = std::abs(l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping));
+  const double closure = std::abs(ledger_closure_J(e, l));
   std::printf(
       "[ measured ] total form: energy closure |W - E| / W = %.3g (W = %.4g J); D_roll %.3g J, E_el_roll %.3g J\n",
       closure / l.boundary_work, l.boundary_work, l.plastic_roll, e.elastic_roll);

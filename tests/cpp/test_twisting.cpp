@@ -259,7 +259,7 @@ TEST(Twisting, EnergyBalanceClosesWithASeparateTwistSpringAtItsCap) {
   compress(sim, 0.05, 20000);
   const EnergyLedger& l = sim.ledger();
   const EnergySnapshot e = sim.energy_state();
-  const double closure = std::abs(l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping));
+  const double closure = std::abs(ledger_closure_J(e, l));
   const auto [twisted, capped] = twisted_contacts(sim);
   double twist_energy = 0;
   std::visit(

@@ -15,7 +15,6 @@ constexpr const char* kStepKeys =
 }
 
 void check_energy_health(const EnergySnapshot& e, const EnergyLedger& l, const EnergyRow& at) {
-  const double kinetic = e.kinetic_trans + e.kinetic_rot;
   const double state = e.elastic() + std::abs(e.kinetic_trans) + std::abs(e.kinetic_rot);
   const double scale = std::max(std::abs(l.boundary_work), state + l.plastic() + l.damping);
   if (!(scale > 0)) return;  // nothing has happened yet (the grid at rest)
@@ -39,7 +38,7 @@ void check_energy_health(const EnergySnapshot& e, const EnergyLedger& l, const E
   if (e.kinetic_rot < -kNegativeKineticTolerance * scale)
     fail("rotational kinetic energy is negative", e.kinetic_rot / scale);
   if (at.ledger_closes) {
-    const double closure = l.boundary_work - (e.elastic() + kinetic + l.plastic() + l.damping);
+    const double closure = ledger_closure_J(e, l);
     if (std::abs(closure) > kLedgerClosureTolerance * scale)
       fail("the energy ledger does not close (W_boundary - E_el - E_kin - D_plastic - D_damping)", closure / scale);
   }

@@ -20,4 +20,11 @@ struct EnergySnapshot {
   double kinetic() const { return kinetic_trans + kinetic_rot; }
 };
 
+// The balance W_boundary - (E_el + E_kin + D_plastic + D_damping), J: zero
+// when every joule the walls put in is accounted for (the energy check and
+// the energy tests read it).
+inline double ledger_closure_J(const EnergySnapshot& e, const EnergyLedger& l) {
+  return l.boundary_work - (e.elastic() + e.kinetic() + l.plastic() + l.damping);
+}
+
 }  // namespace triax
