@@ -48,6 +48,30 @@ inline GrainMaterial sand_with_moments() {
   return m;
 }
 
+// Two spheres of radii ra (body 0, at the origin) and rb (body 1, above it
+// on z) that overlap by `overlap_m`, set up in `sim` with its walls far
+// away and b already turning at `spin_rad_s` about x (the energy the scene
+// starts with). The rolling tests hold them there step by step with
+// step_held_pair, so the contact loop sees a still contact frame and a
+// constant relative rotation rate.
+inline void place_held_pair(Simulation& sim, double ra, double rb, double overlap_m, double spin_rad_s) {
+  walls_far_away(sim);
+  sim.spheres.add(Vec3::Zero(), ra, sim.material.density_kg_m3);
+  sim.spheres.add(Vec3(0, 0, ra + rb - overlap_m), rb, sim.material.density_kg_m3);
+  sim.spheres.angular_velocity[1] = Vec3(spin_rad_s, 0, 0);
+}
+
+// One step of the held pair: both put back where place_held_pair put them,
+// at rest, b turning at `spin_rad_s` about x.
+inline void step_held_pair(Simulation& sim, double ra, double rb, double overlap_m, double spin_rad_s) {
+  sim.spheres.position[0] = Vec3::Zero();
+  sim.spheres.position[1] = Vec3(0, 0, ra + rb - overlap_m);
+  sim.spheres.velocity[0] = sim.spheres.velocity[1] = Vec3::Zero();
+  sim.spheres.angular_velocity[0] = Vec3::Zero();
+  sim.spheres.angular_velocity[1] = Vec3(spin_rad_s, 0, 0);
+  sim.step();
+}
+
 // About 270 grains of 2.5-7.5 mm on an 8 mm grid, walls on the grid box.
 inline Simulation grid_packing(std::uint64_t seed = 7, double damping = 0.08) {
   Simulation sim;

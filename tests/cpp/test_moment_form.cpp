@@ -124,20 +124,9 @@ Vec3 simulated_loop(MomentForm form, double spin, int steps) {
   sim.material.moment_form = form;
   sim.settings.damping = 0;
   sim.settings.time_step_s = kDt;
-  walls_far_away(sim);
-  const Vec3 xa(0, 0, 0), xb(0, 0, kRa + kRb - kOverlap);
-  sim.spheres.add(xa, kRa, sim.material.density_kg_m3);
-  sim.spheres.add(xb, kRb, sim.material.density_kg_m3);
-  sim.spheres.angular_velocity[1] = Vec3(spin, 0, 0);
+  place_held_pair(sim, kRa, kRb, kOverlap, spin);
   sim.initialise();
-  for (int i = 0; i < 2 * steps; ++i) {
-    sim.spheres.position[0] = xa;
-    sim.spheres.position[1] = xb;
-    sim.spheres.velocity[0] = sim.spheres.velocity[1] = Vec3::Zero();
-    sim.spheres.angular_velocity[0] = Vec3::Zero();
-    sim.spheres.angular_velocity[1] = Vec3(i < steps ? spin : -spin, 0, 0);
-    sim.step();
-  }
+  for (int i = 0; i < 2 * steps; ++i) step_held_pair(sim, kRa, kRb, kOverlap, i < steps ? spin : -spin);
   // The moment the pair applies now, through the law's own energy: the
   // history holds the springs' moment in the total form.
   const ContactHistory& h = sim.pair_contacts().history.at(0);
@@ -184,7 +173,7 @@ TEST(MomentForm, SceneKeyDefaultsToIncrementalAndIsRefusedWithoutMoments) {
   EXPECT_EQ(GrainMaterial{}.moment_form, MomentForm::incremental);
   for (const NamedChoice<MomentForm>& f : kMomentForms)
     EXPECT_EQ(parse_scene(moments + ", moment_form: " + f.name + "}", "s.yaml").material.moment_form, f.kind);
-  for (const std::string bad :
+  for (const std::string& bad :
        {moments + ", moment_form: reversible}", std::string("material: {moment_form: total}")}) {
     try {
       parse_scene(bad, "s.yaml");

@@ -35,20 +35,9 @@ Rolled roll(RollingLimitRadius radius, int steps) {
   sim.material.rolling_limit_radius = radius;
   sim.settings.damping = 0;
   sim.settings.time_step_s = kDt;
-  walls_far_away(sim);
-  const Vec3 xa(0, 0, 0), xb(0, 0, kRa + kRb - kOverlap);
-  sim.spheres.add(xa, kRa, sim.material.density_kg_m3);
-  sim.spheres.add(xb, kRb, sim.material.density_kg_m3);
-  sim.spheres.angular_velocity[1] = Vec3(kSpin, 0, 0);  // before initialise: the energy the scene starts with
+  place_held_pair(sim, kRa, kRb, kOverlap, kSpin);
   sim.initialise();
-  for (int i = 0; i < steps; ++i) {
-    sim.spheres.position[0] = xa;
-    sim.spheres.position[1] = xb;
-    sim.spheres.velocity[0] = sim.spheres.velocity[1] = Vec3::Zero();
-    sim.spheres.angular_velocity[0] = Vec3::Zero();
-    sim.spheres.angular_velocity[1] = Vec3(kSpin, 0, 0);
-    sim.step();
-  }
+  for (int i = 0; i < steps; ++i) step_held_pair(sim, kRa, kRb, kOverlap, kSpin);
   const PairContacts& pc = sim.pair_contacts();
   EXPECT_EQ(pc.size(), 1u);
   EXPECT_EQ(pc.active.at(0), 1);
@@ -95,7 +84,7 @@ TEST(RollingLimitRadius, SceneKeyDefaultsToThePapersMeanAndIsRefusedWithoutMomen
   EXPECT_EQ(parse_scene(moments + ", rolling_limit_radius: min}", "s.yaml").material.rolling_limit_radius,
             RollingLimitRadius::min);
   EXPECT_EQ(GrainMaterial{}.rolling_limit_radius, RollingLimitRadius::mean);
-  for (const std::string bad :
+  for (const std::string& bad :
        {moments + ", rolling_limit_radius: max}", std::string("material: {rolling_limit_radius: min}")}) {
     try {
       parse_scene(bad, "s.yaml");
