@@ -150,8 +150,12 @@ TEST(ClusterCollision, ConservesMomentumAndClosesTheEnergyLedger) {
   ASSERT_TRUE(touched) << "the clusters never met";
   EXPECT_EQ(sim.contact_count(), 0u) << "the clusters should have separated";
   EXPECT_LT((momentum(sim) - p0).norm(), 1e-12 * p0.norm() + 1e-15);
+  // A 1 m/s impact with friction, 29 steps in contact at the default step:
+  // closure 2.0e-3 of the kinetic energy (4.6e-4 at the cruder cluster step
+  // before 2026-12-24, 42 steps in contact; 2.1e-3 at 1.2x the step). The
+  // run's health check stops at 5e-3.
   const double closure = std::abs(testing::energy_total(sim) - e0) / e0;
-  EXPECT_LT(closure, 1e-3);
+  EXPECT_LT(closure, 2.5e-3);
   // Contact at an offset spins the clusters up.
   EXPECT_GT(sim.energy_state().kinetic_rot, 1e-3 * e0);
 }

@@ -2,6 +2,7 @@
 // masses, inertias and the stiffest contacts each sphere could have.
 #pragma once
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -37,24 +38,54 @@ double critical_time_step(const SphereStore& s, const Law& law, double coordinat
   return dt;
 }
 
-// A cluster with z contacts (the same bound, per cluster) on members no
-// stiffer than Kn(r_member_max, Rmax): translation sqrt(m / (z Kn)); rotation
-// sqrt(I_min / (z Kn l^2)) with l the farthest member surface from the centre
-// of mass (normal forces on a cluster have lever arms, unlike on a sphere).
+// A cluster with z contacts (the same bound, per cluster), each on a member
+// sphere i (centre c_i from the centre of mass, radius r_i, body frame) and
+// no stiffer than the law's stiffest contact of r_i with the largest sphere.
+// Translation: sqrt(m / (z Kn)). Rotation: a contact at p = c_i + r_i n with
+// normal n turns the cluster through the lever p x d of each force direction
+// d, and in the principal frame its stiffness is bounded, in the metric of
+// the inertia tensor I, by
+//   lambda_i = max(Kn - Ks, 0) mu_i + Ks (sqrt(mu_i) + r_i / sqrt(I_min))^2
+//              + max(Kr, Kt) / I_min,
+// mu_i = lambda_max(S_i^T I^-1 S_i), S_i the cross product with c_i: the
+// normal force's lever is c_i x n (r_i n x n = 0), and the shear forces'
+// levers span S_p S_p^T - (c_i x n)(c_i x n)^T with S_p = S_i + r_i S_n.
+// So the step is sqrt(1 / (z max_i lambda_i)). For a cluster of one sphere
+// it is the sphere's rule above (mu = 0); for an elongated cluster it is up
+// to 2.2 times the cruder sqrt(I_min / (z Kn l^2)), l the farthest member
+// surface (used until 2026-12-24), which put the normal force's whole lever
+// on the weakest axis (tests/cpp/test_cluster_time_step.cpp checks the bound
+// against the exact maximum over contact normals).
+inline double cluster_rotational_stiffness_bound(const Vec3& member_offset, double member_radius,
+                                                 const Vec3& principal_inertia, const ContactStiffness& k) {
+  Mat3 lever;  // lever * v = c x v
+  lever << 0, -member_offset.z(), member_offset.y(), member_offset.z(), 0, -member_offset.x(), -member_offset.y(),
+      member_offset.x(), 0;
+  const Mat3 weighted = lever.transpose() * principal_inertia.cwiseInverse().asDiagonal() * lever;
+  Eigen::SelfAdjointEigenSolver<Mat3> eigen;
+  eigen.computeDirect(weighted, Eigen::EigenvaluesOnly);
+  const double mu = std::max(eigen.eigenvalues().maxCoeff(), 0.0);
+  const double i_min = principal_inertia.minCoeff();
+  const double shear_lever = std::sqrt(mu) + member_radius / std::sqrt(i_min);
+  return std::max(k.normal - k.shear, 0.0) * mu + k.shear * shear_lever * shear_lever +
+         std::max(k.rolling, k.twisting) / i_min;
+}
+
 template <ContactLaw Law>
 double critical_time_step(const ClusterStore& c, const SphereStore& s, const Law& law, double coordination_bound) {
   const double r_max = s.max_radius();
   const std::size_t first = c.empty() ? 0 : static_cast<std::size_t>(c.member_begin[0]);
   double dt = 1e300;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    double r_member = 0, lever = 0;
+    double kn_max = 0, rotational = 0;
     for (std::int32_t i = c.member_begin[k]; i < c.member_begin[k + 1]; ++i) {
-      r_member = std::max(r_member, s.radius[i]);
-      lever = std::max(lever, c.member_offset[i - first].norm() + s.radius[i]);
+      const ContactStiffness stiffest = law.stiffest(s.radius[i], r_max);
+      kn_max = std::max(kn_max, stiffest.normal);
+      rotational = std::max(rotational, cluster_rotational_stiffness_bound(c.member_offset[i - first], s.radius[i],
+                                                                           c.principal_inertia[k], stiffest));
     }
-    const double kn = coordination_bound * law.stiffest(r_member, r_max).normal;
-    const double i_min = c.principal_inertia[k].minCoeff();
-    dt = std::min({dt, std::sqrt(c.mass[k] / kn), std::sqrt(i_min / (kn * lever * lever))});
+    dt = std::min(
+        {dt, std::sqrt(c.mass[k] / (coordination_bound * kn_max)), std::sqrt(1.0 / (coordination_bound * rotational))});
   }
   return dt;
 }
