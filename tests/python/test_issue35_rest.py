@@ -1,7 +1,7 @@
 """Issue 35, the three parts done last: targets out of reach named as such,
-the lateral servo on a small specimen, preparation at the default step, and
-the monodisperse preparation that still needs a smaller step (its stop named
-by the key to change)."""
+the lateral servo on a small specimen, preparation at the default step, the
+monodisperse grading among them (the step bounded by the stiffest binary
+collision too)."""
 
 import h5py
 import numpy as np
@@ -158,32 +158,56 @@ def test_a_loose_target_under_the_grid_is_refused_as_unreachable(tmp_path):
     assert sorted(x.name for x in tmp_path.iterdir()) == ["scene.yaml"]
 
 
-def test_a_monodisperse_grading_names_the_step_at_the_default_and_prepares_at_half(tmp_path):
-    # d_min = d_max = 2.5 mm in a 12.5 mm cube (156 spheres on a grid): at
-    # 0.8 of the critical step the ledger still does not close (step 3285,
-    # closure -5.9e-3 of the energy scale; -6.8e-3 before the ledger's
-    # half-step fix of 2026-12-24). Not bookkeeping: the grains of a grid
-    # layer meet a wall at one phase of the step, so the leapfrog's energy
-    # error as a contact opens or closes within a step (1/2 Kn U(t) U(t+dt)),
-    # random for a graded specimen, adds up coherently. The stop names the
-    # key to change, and at half the step the grading prepares.
+def _estimate(path):
+    import json
+
+    r = triax("check", path, "--estimate")
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)["time_step_preparation_s"]
+
+
+def test_a_monodisperse_grading_prepares_at_the_default_step(tmp_path):
+    # d_min = d_max = 2.5 mm in a 12.5 mm cube (157 spheres on a grid). Every
+    # collision is then one of the stiffest, and the leapfrog's error at each
+    # contact that opens or closes within a step (second order in dt) summed
+    # over the compaction's collisions past the ledger's tolerance: at 0.8 of
+    # the stability bound it stopped (step 3285, closure -5.9e-3 of the energy
+    # scale; 2.4e-3 at 0.5), with a jittered grid and with walls at 0.1 m/s
+    # too. The step now also spans the stiffest binary collision by
+    # numerics.collision_steps steps, which binds for narrow gradings only.
     prep = ", friction_search: false, friction_angle_deg: 0"
     p = scene(tmp_path, side=0.0125, d_min=0.0025, d_max=0.0025, prep=prep)
-    r = triax("prepare", p, "-o", tmp_path / "default.h5", "-q", "--threads", "1")
-    line = one_error_line(r, code=3)
-    assert "energy ledger" in line and "numerics.time_step_safety_factor" in line, line
-    assert not list(tmp_path.glob("default.h5*"))
-    half = tmp_path / "half.yaml"
-    numerics = "numerics: {local_damping: 0.08"
-    half.write_text(p.read_text().replace(numerics, numerics + ", time_step_safety_factor: 0.5"))
     out = tmp_path / "out.h5"
-    r = triax("prepare", half, "-o", out, "-q", "--threads", "1")
+    r = triax("prepare", p, "-o", out, "-q", "--threads", "1")
     assert r.returncode == 0, r.stderr
+    s = results.load_series(out)
+    w, e = np.asarray(s["W_boundary"]), analysis.energy_total(s)
+    closure = np.abs(w - e).max() / np.maximum(np.abs(w), e).max()
+    assert closure < 5e-3, closure
     with h5py.File(out) as f:
-        e = f["driver"].attrs["prepared_void_ratio"]
+        e_box = f["driver"].attrs["prepared_void_ratio"]
         e_interior = f["driver"].attrs["prepared_void_ratio_interior"]
     # Equal frictionless spheres from a grid: no denser than the densest
-    # packing (FCC, e 0.3505: Kepler), partly ordered below random close
-    # packing (e 0.56; 0.445 at half the step), not looser than about 0.7 in
-    # the interior of so small a box; the walls loosen the box.
-    assert 0.3505 < e_interior < 0.7 and e_interior < e < 1.0, (e_interior, e)
+    # packing (FCC, e 0.3505: Kepler), not looser than about 0.7 in the
+    # interior of so small a box; the walls loosen the box.
+    assert 0.3505 < e_interior < 0.7 and e_interior < e_box < 1.0, (e_interior, e_box)
+    # Without the collision bound the default step is the stability bound's
+    # and the ledger stops the compaction, naming the step's key.
+    off = tmp_path / "off.yaml"
+    numerics = "numerics: {local_damping: 0.08"
+    off.write_text(p.read_text().replace(numerics, numerics + ", collision_steps: 0"))
+    line = one_error_line(triax("prepare", off, "-o", tmp_path / "off.h5", "-q", "--threads", "1"), code=3)
+    assert "energy ledger" in line and "numerics.time_step_safety_factor" in line, line
+    assert not list(tmp_path.glob("off.h5*"))
+    assert _estimate(p) < 0.85 * _estimate(off)
+
+
+def test_the_collision_bound_leaves_the_step_of_the_studies_gradings(tmp_path):
+    # d_max/d_min = 3 (the paper's), 5/3 (grain_range/narrow) and 1.2: the
+    # bound binds for the narrowest only.
+    for d_min, d_max, binds in ((0.0025, 0.0075, False), (0.00375, 0.00625, False), (0.0025, 0.003, True)):
+        p = scene(tmp_path, side=0.03, d_min=d_min, d_max=d_max)
+        off = tmp_path / "off.yaml"
+        numerics = "numerics: {local_damping: 0.08"
+        off.write_text(p.read_text().replace(numerics, numerics + ", collision_steps: 0"))
+        assert (_estimate(p) < _estimate(off)) == binds, (d_min, d_max)

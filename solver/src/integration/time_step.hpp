@@ -24,15 +24,37 @@ namespace triax {
 // contact (Kn = Ec Ri) is never stiffer than Kn(Ri, Rmax); a flat one (2 Ec Ri)
 // is, and the linear law's stiffest() then returns it. The step is
 // min_i sqrt(m_i/k_i) over both modes.
+//
+// With collision_steps > 0 the step also resolves a binary collision of the
+// stiffest pair (sphere i against the largest sphere, the stiffest normal
+// spring Kn, the pair's reduced mass) by collision_steps steps at a safety
+// factor of 1: dt <= pi sqrt(m_red / Kn) / collision_steps. At z = 12 and
+// 12 steps (the scene's default) the stability bound above is the smaller
+// one for every grading wider than d_max/d_min of about 1.5 (1.5 binds, 1.55
+// does not: a small grain's collision with a large one is long against the
+// small grain's own bound), so such gradings keep their step. For equal
+// grains every collision is one of the stiffest: the leapfrog's error at
+// each contact that opens or closes within a step (second order in dt)
+// summed over the compaction's collisions to more than the energy ledger's
+// tolerance at the default safety 0.8 (2.5 mm spheres: closure 5.9e-3 of
+// the energy scale; 2.3e-3 and 3.8e-3 at 0.5 and 0.65; a jittered grid and
+// slower walls left it as it was). 12 steps give them 0.72 of the step.
 template <ContactLaw Law>
-double critical_time_step(const SphereStore& s, const Law& law, double coordination_bound) {
+double critical_time_step(const SphereStore& s, const Law& law, double coordination_bound, double collision_steps = 0) {
   const double r_max = s.max_radius();
+  double m_max = 0;  // of the largest sphere (the stiffest partner)
+  for (std::size_t i = 0; i < s.first_member(); ++i)
+    if (s.radius[i] == r_max) m_max = std::max(m_max, s.mass[i]);
   double dt = 1e300;
   for (std::size_t i = 0; i < s.first_member(); ++i) {
     const ContactStiffness k = law.stiffest(s.radius[i], r_max);
     const double k_trans = coordination_bound * k.normal;
     const double k_rot = coordination_bound * (k.shear * s.radius[i] * s.radius[i] + std::max(k.rolling, k.twisting));
     dt = std::min({dt, std::sqrt(s.mass[i] / k_trans), std::sqrt(s.inertia[i] / k_rot)});
+    if (collision_steps > 0 && m_max > 0) {
+      const double reduced_mass = s.mass[i] * m_max / (s.mass[i] + m_max);
+      dt = std::min(dt, kPi * std::sqrt(reduced_mass / k.normal) / collision_steps);
+    }
   }
   return dt;
 }

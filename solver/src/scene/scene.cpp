@@ -155,6 +155,15 @@ const std::vector<KeySpec>& scene_schema() {
                    "dt = factor x critical estimate (see solver/README.md)", true)),
       shaping(real("numerics.coordination_bound", "1", "12", 1, 100,
                    "bound on contacts per sphere used by the critical-step estimate")),
+      // 12: equal grains prepare at the default safety factor (their step
+      // 0.72 of the stability bound's: the ledger's closure 3.7e-3 against
+      // its tolerance 5e-3; 11 steps gave 4.5e-3), and every grading wider
+      // than d_max/d_min of about 1.5 (all the studies') keeps its step
+      // (integration/time_step.hpp).
+      shaping(real("numerics.collision_steps", "1", "12", 0, 1000,
+                   "the critical-step estimate also spans a collision of the stiffest pair of spheres by this many "
+                   "steps at safety factor 1 (it binds only for gradings narrower than d_max/d_min of about 1.5 at "
+                   "the default coordination_bound); 0 = no such bound")),
       real("numerics.max_overlap_fraction", "1", "0.5", 0, 10,
            "an overlap above this fraction of the smaller radius (of the sphere at a wall) stops the run as unstable",
            true),
@@ -566,6 +575,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"numerics.local_damping", &S::local_damping},
       {"numerics.time_step_safety_factor", &S::time_step_safety_factor},
       {"numerics.coordination_bound", &S::coordination_bound},
+      {"numerics.collision_steps", &S::collision_steps},
       {"numerics.max_overlap_fraction", &S::max_overlap_fraction},
       {"numerics.time_step_s", &S::time_step_s},
       {"numerics.skin_fraction", &S::skin_fraction},

@@ -80,6 +80,7 @@ struct TriaxialScene {
   double loading_damping{};      // stage 2 only; defaults to local_damping
   double time_step_safety_factor{};
   double coordination_bound{};
+  double collision_steps{};
   double time_step_s{};
   double skin_fraction{};
   bool track_energy{};

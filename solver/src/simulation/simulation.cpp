@@ -62,7 +62,7 @@ std::size_t Simulation::add_cluster(int shape_index, double d, const Vec3& x, co
 double Simulation::critical_step() const {
   return std::visit(
       [&](const auto& law) {
-        double dt = critical_time_step(spheres, law, settings.coordination_bound);
+        double dt = critical_time_step(spheres, law, settings.coordination_bound, settings.collision_steps);
         if (!clusters.empty())
           dt = std::min(dt, critical_time_step(clusters, spheres, law, settings.coordination_bound));
         return dt;

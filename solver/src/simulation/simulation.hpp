@@ -37,6 +37,7 @@ struct SimulationSettings {
   double time_step_s = 0;                 // 0: safety_factor x the critical estimate
   double time_step_safety_factor = 0.3;   // of a bare Simulation (the tests); scenes default to 0.8 (scene/scene.cpp)
   double coordination_bound = 12;         // z in the critical-step estimate
+  double collision_steps = 0;             // steps a stiffest binary collision spans at safety 1; 0: no such bound
   double damping = 0;                     // alpha, local non-viscous damping
   double skin_m = 0;                      // Verlet skin, m; 0: skin_fraction x the smallest sphere radius
   double skin_fraction = 0.5;             //   (for clusters the smallest member: the contacts are between members)

@@ -53,6 +53,7 @@ TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
   s.damping = scene_.local_damping;
   s.time_step_safety_factor = scene_.time_step_safety_factor;
   s.coordination_bound = scene_.coordination_bound;
+  s.collision_steps = scene_.collision_steps;
   s.max_overlap_fraction = scene_.max_overlap_fraction;
   s.time_step_s = scene_.time_step_s;
   s.track_energy = scene_.track_energy;
