@@ -335,8 +335,9 @@ class Cases:
                 continue
             text = make_scene.scene_text(study, case, scale)
             what = "prepare" if prepare_only else "run"
-            self.whole_run(f"{scale} {study}/{case}, {what}", text, make_scene.compose(study, case, scale)
-                           .get("test", {}).get("confining_pressure_Pa", 2e5), prepare_only)  # fmt: skip
+            # PyYAML reads 2.0e5 (no exponent sign) as text
+            sigma_c = float(make_scene.compose(study, case, scale).get("test", {}).get("confining_pressure_Pa", 2e5))
+            self.whole_run(f"{scale} {study}/{case}, {what}", text, sigma_c, prepare_only)
 
 
 def main():
