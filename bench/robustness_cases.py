@@ -66,9 +66,9 @@ class Cases:
         )
 
     def message(self, r) -> str:
-        """The solver's error line (the first naming an error: CLI11 adds a
-        hint after its own), else its last line on stderr."""
-        lines = [x for x in r.stderr.splitlines() if x.strip()]
+        """The solver's error line (the first naming an error), else its last
+        line on stderr but CLI11's hint after its own message."""
+        lines = [x for x in r.stderr.splitlines() if x.strip() and x != "Run with --help for more information."]
         errors = [x for x in lines if "error" in x.lower()]
         return (errors or lines or ["(no message)"])[0 if errors else -1].replace(str(self.work), "TMP")
 
