@@ -251,6 +251,10 @@ const std::vector<KeySpec>& scene_schema() {
            "10 mm/s on a 10 cm specimen at its start)",
            true),
       real("loading.target_strain", "1", "0.3", 0, 0.8, "eps1 at which the test ends", true),
+      // Off by default: the paper's platens move at a constant speed from the start.
+      real("loading.platen_ramp_strain", "1", "0", 0, 0.8,
+           "eps1 over which the platens accelerate uniformly from rest to their loading speed (with "
+           "loading.control: strain_rate, to their rate; the ramp takes twice the time full speed would); 0 = none"),
       real("loading.local_damping", "1", "numerics.local_damping", 0, 0.99,
            "alpha during the loading (stage 2) only: runs that differ only in it share one prepared specimen"),
       real("loading.lateral_max_speed_m_s", "m/s", "0", 0, 100,
@@ -596,6 +600,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"loading.control", &S::loading_control},
       {"loading.strain_rate_per_s", &S::loading_strain_rate_per_s},
       {"loading.target_strain", &S::target_strain},
+      {"loading.platen_ramp_strain", &S::platen_ramp_strain},
       {"loading.local_damping", &S::loading_damping},
       {"loading.lateral_max_speed_m_s", &S::lateral_max_speed_m_s},
       {"loading.servo_gain", &S::loading_servo_gain},
@@ -865,6 +870,10 @@ TriaxialScene parse_scene(const std::string& text, const std::string& file) {
     r.fail("loading.unload_by_strain", "must be smaller than loading.unload_at_strain");
   if (s.unload_at_strain >= s.target_strain && s.unload_at_strain > 0)
     r.fail("loading.unload_at_strain", "must be below loading.target_strain");
+  if (s.platen_ramp_strain > 0 && s.platen_ramp_strain >= s.target_strain)
+    r.fail("loading.platen_ramp_strain", "must be below loading.target_strain");
+  if (s.platen_ramp_strain > 0 && s.unload_at_strain > 0 && s.platen_ramp_strain >= s.unload_at_strain)
+    r.fail("loading.platen_ramp_strain", "must be below loading.unload_at_strain (the ramp ends before the cycle)");
   return s;
 }
 

@@ -115,6 +115,7 @@ struct TriaxialScene {
   double loading_time_step_safety_factor{};  // 0: keep the preparation's step
   double loading_density_scaling{};          // mass factor during loading
   double target_strain{};
+  double platen_ramp_strain{};     // 0: the platens start at full speed
   double lateral_max_speed_m_s{};  // 0: 2 x loading speed
   double loading_servo_gain{};
   double loading_servo_feed_forward_crossings{};  // 0: the proportional servo alone

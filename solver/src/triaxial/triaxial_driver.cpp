@@ -181,6 +181,7 @@ void TriaxialDriver::start_loading_reference() {
   height0_ = axial_length();
   volume0_ = specimen_volume();
   loading_void_ratio_ = void_ratio();
+  loading_start_step_ = sim_.step_count();
   drive_platens(1);
   set_loading_servo();
   strain_path_ = 0;
@@ -204,18 +205,28 @@ std::int64_t TriaxialDriver::loading_step_estimate(const TriaxialScene& sc, doub
   const bool by_rate = sc.loading_control == LoadingControl::strain_rate;
   const double per_step = by_rate ? sc.loading_strain_rate_per_s * dt_s : sc.loading_speed_m_s * dt_s / h0_m;
   auto q = [&](double e) { return by_rate ? -std::log1p(-e) : e; };
+  // A platen ramp (platen_ramp_factor) of N = 2 eps_r / per_step steps
+  // reaches q = per_step n^2 / (2 N) after n of them (at a strain rate q
+  // grows by rate x factor x dt a step, so it too covers q = eps_r), and
+  // eps_r + per_step (n - N) after.
+  const double ramp_q = sc.platen_ramp_strain, ramp_steps = 2 * ramp_q / per_step;
+  auto steps_to = [&](double qe) {
+    return qe < ramp_q ? std::sqrt(2 * ramp_steps * qe / per_step) : qe / per_step + 0.5 * ramp_steps;
+  };
   auto first_step = [&](double e) {
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(q(e) / per_step)));
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(steps_to(q(e)))));
   };
   // An unload-reload cycle: down from the step the unloading strain is
   // passed to unload_at - unload_by, and back up: 2 k more steps to each
-  // strain past the cycle (unloading undoes a loading step exactly, in q).
+  // strain past the cycle (unloading undoes a loading step exactly, in q;
+  // at full speed: the ramp is over).
   // Snapshots are not taken while unloading.
   std::int64_t cycle = 0, unload_step = -1;
   if (sc.unload_at_strain > 0) {
     unload_step = first_step(sc.unload_at_strain);
+    const auto full_speed_unload = static_cast<std::int64_t>(std::ceil(q(sc.unload_at_strain) / per_step));
     const auto low = static_cast<std::int64_t>(std::floor(q(sc.unload_at_strain - sc.unload_by_strain) / per_step));
-    cycle = 2 * (unload_step - low);
+    cycle = 2 * (full_speed_unload - low);
   }
   auto reached = [&](double e) {  // first step at or past e (on the way up)
     const std::int64_t n = first_step(e);
@@ -364,8 +375,8 @@ void TriaxialDriver::loading_step() {
       drive_platens(1);
     }
   }
-  // At a strain rate the speed follows the gap, every step.
-  if (strain_rate_control()) drive_platens(unload_phase_ == 1 ? -1 : 1);
+  // At a strain rate the speed follows the gap, every step; on a ramp it follows the clock.
+  if (strain_rate_control() || scene_.platen_ramp_strain > 0) drive_platens(unload_phase_ == 1 ? -1 : 1);
 }
 
 bool TriaxialDriver::loading_done() {
@@ -510,13 +521,26 @@ void TriaxialDriver::set_platen_speed(double shortening_speed) {
 // (logarithmic) strain rate -d(ln h)/dt that YADE's TriaxialStressController
 // imposes (its platen speed is 0.5 rate x the current height).
 void TriaxialDriver::drive_platens(int direction) {
+  const double ramp = platen_ramp_factor();
   if (!strain_rate_control()) {
-    set_platen_speed(direction * scene_.loading_speed_m_s);
+    set_platen_speed(direction * scene_.loading_speed_m_s * ramp);
     return;
   }
   const double dt = sim_.time_step();
   const double h = sim_.walls.length(2);
-  set_platen_speed(-std::expm1(-direction * scene_.loading_strain_rate_per_s * dt) * h / dt);
+  set_platen_speed(-std::expm1(-direction * scene_.loading_strain_rate_per_s * ramp * dt) * h / dt);
+}
+
+// A uniform acceleration from rest over T = 2 eps_r h0 / v0 (v0 the speed at
+// the start, at a strain rate rate x h0), which covers eps_r: the next step's
+// speed is the ramp's at mid-step, (n + 1/2) dt / T after n loading steps, so
+// the steps of the ramp add up to v0 T / 2 exactly. Unloading and reloading
+// are at full speed (the ramp ends before the cycle).
+double TriaxialDriver::platen_ramp_factor() const {
+  if (scene_.platen_ramp_strain <= 0 || unload_phase_ != 0) return 1.0;
+  const double ramp_time_s = 2 * scene_.platen_ramp_strain * height0_ / initial_platen_speed();
+  const double elapsed_s = (static_cast<double>(sim_.step_count() - loading_start_step_) + 0.5) * sim_.time_step();
+  return std::min(1.0, elapsed_s / ramp_time_s);
 }
 
 double TriaxialDriver::initial_platen_speed() const {
@@ -776,6 +800,7 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
         column.values = saved.values;
   }
   snapshots_ = snapshots;
+  loading_start_step_ = loading_start_step();
   if (stage_ == TestStage::loading || stage_ == TestStage::seating) set_loading_servo();
   if (stage_ == TestStage::seating) set_seating_servo();
 }

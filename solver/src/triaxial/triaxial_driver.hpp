@@ -271,6 +271,10 @@ class TriaxialDriver {
   // or (strain_rate) so that the gap shrinks by exp(-rate dt) over the step;
   // `direction` +1 loading, -1 the unloading of the unload-reload cycle.
   void drive_platens(int direction);
+  // The fraction of the loading speed (or rate) of the next step:
+  // loading.platen_ramp_strain's uniform acceleration from rest, 1 after it
+  // (and always without a ramp).
+  double platen_ramp_factor() const;
   bool strain_rate_control() const { return scene_.loading_control == LoadingControl::strain_rate; }
   // The platens' shortening speed at the start of the loading (h0 set), m/s.
   double initial_platen_speed() const;
@@ -300,6 +304,9 @@ class TriaxialDriver {
   double settle_anchor_time_ = -1, settle_anchor_void_ratio_ = 0;
   bool settle_void_ratio_steady_ = false;
   int unload_phase_ = 0;
+  // The step count when the loading began (the ramp's clock; not in state
+  // files: the series' row loading_start_row_ holds it).
+  std::int64_t loading_start_step_ = -1;
   // pending fluctuation measurement
   std::vector<Vec3> fluctuation_start_;
   Vec3 fluctuation_box_min_, fluctuation_box_max_;
