@@ -180,6 +180,27 @@ HYPOTHESES = {
         None,
         True,
     ),
+    # issue [fidelity], fifth pass: the loose specimen's start without the platens' jump to full speed
+    "ramp_0p1pct": (
+        "mass_case with the platens accelerated uniformly from rest over eps1 = 0.1 % (loading.platen_ramp_strain; "
+        "0.6 p-wave crossings at the case's masses) instead of starting at full speed",
+        {
+            "loading": {"target_strain": 0.005, "platen_ramp_strain": 0.001},
+            "output": {"interval_strain": 0.00001},
+        },
+        None,
+        False,
+    ),
+    "ramp_0p3pct": (
+        "as ramp_0p1pct over eps1 = 0.3 % (about two p-wave crossings at the case's masses: the E windows lie on "
+        "the ramp, at under 60 % of the speed)",
+        {
+            "loading": {"target_strain": 0.005, "platen_ramp_strain": 0.003},
+            "output": {"interval_strain": 0.00001},
+        },
+        None,
+        False,
+    ),
     # issue [fidelity], fourth pass: SM's dilatancy under YADE's rolling cap
     "roll_cap_min": (
         "YADE's rolling cap eta min(Ra, Rb) |Fn| (CohFrictPhys) for the paper's eta (Ra+Rb)/2 |Fn| "
