@@ -68,11 +68,12 @@ SERIES_UNITS = {
 }
 
 #: Series written with membranes only (walls.lateral: membranes): the rings'
-#: hoop stress, the membrane correction that sigma2 and sigma3 then include.
-MEMBRANE_SERIES_UNITS = {"membrane_hoop_stress": "Pa"}
+#: hoop stress, the membrane correction that sigma2 and sigma3 then include,
+#: and the count of grains out of the membrane tube.
+MEMBRANE_SERIES_UNITS = {"membrane_hoop_stress": "Pa", "membrane_escaped_grains": "1"}
 
 #: Series that are counts or indexes, written as int64 (the others float64).
-INTEGER_SERIES = {"step", "stage", "n_contacts", "n_wall_contacts"}
+INTEGER_SERIES = {"step", "stage", "n_contacts", "n_wall_contacts", "membrane_escaped_grains"}
 
 #: Snapshot datasets per body (N rows) and per contact (M rows): trailing shape.
 BODY_DATASETS = {"position": (3,), "radius": (), "velocity": (3,), "angular_velocity": (3,)}

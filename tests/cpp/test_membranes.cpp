@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include "io/result_file.hpp"
 #include "io/state_file.hpp"
@@ -198,6 +199,76 @@ TEST(Membranes, LinksAreRingsAroundTheRowsResistingBothWays) {
   EXPECT_EQ(BoxWithMembranes(4, false).membranes.link_count(), 0u);
 }
 
+// With membranes.link_contacts a grain meets the bonded membrane's ring
+// links' capsules, not only the spheres: in a ring stretched so that two
+// neighbours are a small grain's diameter and more apart (a quarter's
+// widening of the paper-size specimen opened its rows so), the grain in the
+// gap is pushed back by k (rg + r - D), D its centre's distance from the
+// link, k the sphere law's stiffness, the force shared by the two spheres by
+// its place along the link; the spheres alone (the default, or unbonded)
+// let it through untouched. The force is the gradient of the contact's
+// energy (the ledger sees what the force does).
+TEST(Membranes, AGrainInAStretchedRingsGapMeetsTheLink) {
+  for (const auto [links, link_contacts] : {std::pair{true, true}, {true, false}, {false, true}}) {
+    BoxWithMembranes b(4, links);
+    b.membranes.set_link_contacts(link_contacts);
+    MembraneState st = b.membranes.state();
+    st.confining_pressure_Pa = 0;
+    // Face y_min (2), row 0: spheres 2 and 3 (not row ends); sphere 3 and
+    // the rest of the row moved along +x so 2-3 are 2r + 2 mm apart.
+    int i = -1;
+    for (std::size_t k = 0; k < st.position.size(); ++k)
+      if (st.face[k] == 2 && st.row[k] == 0 && st.column_end[k] == 0) {
+        i = static_cast<int>(k) + 1;
+        break;
+      }
+    ASSERT_GE(i, 0);
+    const double r = b.membranes.radius_m(), spacing = 2 * r + 2e-3;
+    const double shift = spacing - (st.position[i + 1].x() - st.position[i].x());
+    for (std::size_t k = i + 1; k < st.position.size() && st.face[k] == 2 && st.row[k] == 0; ++k)
+      st.position[k].x() += shift;
+    b.membranes.restore(st);
+    // The grain's centre 0.3 mm inside the link's line, 0.4 of the way from
+    // sphere i: beyond the reach of either sphere and of the next row.
+    const double rg = 0.4e-3, t = 0.4, D = 0.3e-3;
+    SphereStore grains;
+    grains.add(Vec3(st.position[i].x() + t * spacing, st.position[i].y() + D, st.position[i].z()), rg, 2600);
+    const AnyContactLaw law{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
+    b.membranes.build_candidates(grains, 1e-4);
+    const BoundaryStepInputs in{grains, law, 1e-6, 0.7, true, 1000};
+    b.membranes.evaluate_contacts(in);
+    Vec3 force = Vec3::Zero();
+    for (const auto& c : b.membranes.grain_contacts(grains)) force += c.force_on_grain;
+    const double k = 0.01 * 3e8 * 2 * rg * r / (rg + r);
+    if (!links || !link_contacts) {
+      EXPECT_EQ(force.norm(), 0.0);  // through the gap untouched
+      continue;
+    }
+    EXPECT_NEAR(force.y(), k * (rg + r - D), 1e-9 * k * r);
+    EXPECT_NEAR(force.x(), 0.0, 1e-9 * k * r);
+    // The energy's gradient: -dE/dy by central differences.
+    auto energy = [&](double dy) {
+      SphereStore g = grains;
+      g.position[0].y() += dy;
+      b.membranes.evaluate_contacts(BoundaryStepInputs{g, law, 1e-6, 0.7, true, 1000});
+      std::vector<ContactElasticEnergy> e;
+      b.membranes.contact_elastic_energies(g, law, e);
+      double sum = 0;
+      for (const auto& x : e) sum += x.normal;
+      return sum;
+    };
+    const double h = 1e-7;
+    EXPECT_NEAR(-(energy(h) - energy(-h)) / (2 * h), force.y(), 1e-6 * force.y());
+    // Shared 3:2 by the two spheres: their velocities after one step from rest.
+    b.membranes.evaluate_contacts(in);
+    EnergyLedger ledger;
+    b.membranes.control(in, ledger);
+    const MembraneState after = b.membranes.state();
+    EXPECT_NEAR(after.velocity[i].y() / after.velocity[i + 1].y(), (1 - t) / t, 1e-9);
+    EXPECT_LT(after.velocity[i].y(), 0.0);  // pushed out
+  }
+}
+
 // The membranes alone (no grains), stepped as in a run: damping 0.7.
 void step_alone(BoxWithMembranes& b, EnergyLedger& ledger, int steps, double dt = 1e-5) {
   static const SphereStore grains;
@@ -347,15 +418,19 @@ TEST(Membranes, LoadCycleLeavesNoHoopStressAndTheLedgerCloses) {
 
 // The hoop stress column: declared with membranes, absent with rigid walls
 // (their files keep the columns and bits they had), in Pa.
+// So is the count of escaped grains (Membranes::escaped_grains, every row).
 TEST(Membranes, HoopStressColumnOnlyWithMembranes) {
-  auto has = [](const std::string& text) {
+  auto has = [](const std::string& text, const char* name, const char* unit) {
     const TriaxialDriver d(parse_scene(text, "c.yaml"));
     for (const auto& c : d.series().columns())
-      if (c.name == std::string("membrane_hoop_stress")) return c.unit == std::string("Pa");
+      if (c.name == std::string(name)) return c.unit == std::string(unit);
     return false;
   };
-  EXPECT_TRUE(has(testing::tiny_scene_head() + "walls: {lateral: membranes}\nmembranes: {pressure_parts: 4}\n"));
-  EXPECT_FALSE(has(testing::tiny_scene_head()));
+  const std::string with = testing::tiny_scene_head() + "walls: {lateral: membranes}\nmembranes: {pressure_parts: 4}\n";
+  EXPECT_TRUE(has(with, "membrane_hoop_stress", "Pa"));
+  EXPECT_FALSE(has(testing::tiny_scene_head(), "membrane_hoop_stress", "Pa"));
+  EXPECT_TRUE(has(with, "membrane_escaped_grains", "1"));
+  EXPECT_FALSE(has(testing::tiny_scene_head(), "membrane_escaped_grains", "1"));
 }
 
 TEST(Membranes, MorePressurePartsThanRowsIsRefusedNamingTheKey) {
@@ -410,18 +485,9 @@ Vec3 stress_in_grains(const Simulation& sim) {
     const Vec3 n = wc.history[q].normal;  // from the grain toward the wall
     boundary += wc.load[q].force_on_sphere.cwiseProduct(Vec3(sp.radius[wc.sphere[q]] * n));
   }
-  // Membrane contacts, recomputed by their law (Membranes::evaluate_contacts).
+  // Membrane contacts (spheres, or the ring links' capsules), as the step evaluated them.
   const Membranes& m = membranes_of(sim);
-  const MembraneState st = m.state();
-  for (std::size_t g = 0; g < sp.size(); ++g)
-    for (const Vec3& xm : m.positions()) {
-      const Vec3 d = xm - sp.position[g];
-      const double rg = sp.radius[g], overlap = rg + m.radius_m() - d.norm();
-      if (overlap <= 0) continue;
-      const double fn = st.contact_modulus_Pa * 2 * rg * m.radius_m() / (rg + m.radius_m()) * overlap;
-      const Vec3 u = d.normalized();
-      boundary += (-fn * u).cwiseProduct(Vec3((rg - 0.5 * overlap) * u));
-    }
+  for (const Membranes::GrainContact& c : m.grain_contacts(sp)) boundary += c.force_on_grain.cwiseProduct(c.branch_m);
   return (sum - boundary) / m.enclosed_volume_m3();
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "../measurements/deterministic_sum.hpp"
 
@@ -45,6 +47,7 @@ void Membranes::place(const MembraneSettings& s) {
   contact_modulus_ = s.stiffness_ratio * s.grain_contact_modulus_Pa;
   pressure_ = s.confining_pressure_Pa;
   parts_ = s.pressure_parts;
+  link_contacts_ = s.link_contacts;
   latex_modulus_ = s.latex_modulus_Pa;
   latex_thickness_ = s.latex_thickness_m;
   released_energy_ = 0;
@@ -214,6 +217,7 @@ void Membranes::restore(const MembraneState& st) {
   load_.clear();
   normal_force_.clear();
   depth_.clear();
+  along_.clear();
   sphere_offset_.clear();
   built_ = false;
 }
@@ -448,15 +452,24 @@ void Membranes::build_candidates(const SphereStore& spheres, double skin_m) {
   const std::size_t n = spheres.size();
   double r_max = 0;
   for (std::size_t i = 0; i < n; ++i) r_max = std::max(r_max, spheres.radius[i]);
-  // Membrane spheres binned on a cubic cell grid; a grain looks at the 27
-  // cells around its own.
-  const double cell = radius_ + r_max + skin_m;
+  // The membrane's surface elements: the spheres (unbonded) or the ring
+  // links' capsules (bonded), binned by their centre on a cubic cell grid;
+  // a grain looks at the 27 cells around its own.
+  const bool capsules = this->capsules();
+  const std::size_t elements = capsules ? link_a_.size() : position_.size();
+  double half_length = 0;  // of the longest link now
+  for (std::size_t l = 0; capsules && l < elements; ++l)
+    half_length = std::max(half_length, 0.5 * (position_[link_b_[l]] - position_[link_a_[l]]).norm());
+  auto centre = [&](std::size_t e) {
+    return capsules ? Vec3(0.5 * (position_[link_a_[e]] + position_[link_b_[e]])) : position_[e];
+  };
+  const double cell = radius_ + r_max + skin_m + half_length;
   auto key = [&](const Vec3& x) {
     const auto c = [&](int k) { return static_cast<std::int64_t>(std::floor(x[k] / cell)) + (1 << 20); };
     return (c(0) << 42) | (c(1) << 21) | c(2);
   };
   std::unordered_map<std::int64_t, std::vector<std::int32_t>> bins;
-  for (std::size_t m = 0; m < position_.size(); ++m) bins[key(position_[m])].push_back(static_cast<std::int32_t>(m));
+  for (std::size_t e = 0; e < elements; ++e) bins[key(centre(e))].push_back(static_cast<std::int32_t>(e));
   grain_.clear();
   sphere_.clear();
   sphere_offset_.assign(n + 1, 0);
@@ -470,13 +483,15 @@ void Membranes::build_candidates(const SphereStore& spheres, double skin_m) {
         for (int dz = -1; dz <= 1; ++dz) {
           const auto it = bins.find(key(x + cell * Vec3(dx, dy, dz)));
           if (it == bins.end()) continue;
-          for (std::int32_t m : it->second)
-            if ((position_[m] - x).squaredNorm() < reach * reach) near.push_back(m);
+          for (std::int32_t e : it->second) {
+            const Vec3 d = capsules ? closest_on_link(e, x).second - x : Vec3(position_[e] - x);
+            if (d.squaredNorm() < reach * reach) near.push_back(e);
+          }
         }
     std::sort(near.begin(), near.end());
-    for (std::int32_t m : near) {
+    for (std::int32_t e : near) {
       grain_.push_back(static_cast<std::int32_t>(i));
-      sphere_.push_back(m);
+      sphere_.push_back(e);
     }
     sphere_offset_[i + 1] = static_cast<std::int32_t>(grain_.size());
   }
@@ -485,16 +500,43 @@ void Membranes::build_candidates(const SphereStore& spheres, double skin_m) {
   load_.assign(grain_.size(), BoundaryLoad{});
   normal_force_.assign(grain_.size(), 0.0);
   depth_.assign(grain_.size(), 0.0);
+  along_.assign(grain_.size(), 0.0);
 }
+
+// The point of link l's segment nearest to x, and its parameter t along it
+// (0 at link_a, 1 at link_b).
+std::pair<double, Vec3> Membranes::closest_on_link(std::size_t l, const Vec3& x) const {
+  const Vec3& a = position_[link_a_[l]];
+  const Vec3 e = position_[link_b_[l]] - a;
+  const double t = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  return {t, a + t * e};
+}
+
+// Contact stiffness of a grain of radius rg on one membrane element, a
+// sphere or a ring link's capsule: the linear law's normal part, Kn =
+// Ec_membrane 2 Ra Rb / (Ra + Rb). On the capsules a grain between two
+// spheres meets one element at Kn (the sphere grid gave it two oblique
+// sphere contacts, about 1.5 Kn at the paper's spacing) and one at a sphere
+// the two capsules that end there (2 Kn; the grid about Kn).
+double Membranes::contact_stiffness(double rg) const { return contact_modulus_ * 2 * rg * radius_ / (rg + radius_); }
 
 void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
   const SphereStore& spheres = in.spheres;
   const std::size_t nc = grain_.size();
-  const double r = radius_, modulus = contact_modulus_;
+  const double r = radius_;
+  const bool capsules = this->capsules();
 #pragma omp parallel for schedule(static) if (nc >= in.parallel_minimum)
   for (std::size_t q = 0; q < nc; ++q) {
     const std::int32_t g = grain_[q];
-    const Vec3 d = position_[sphere_[q]] - spheres.position[g];
+    // Unbonded: the membrane sphere. Bonded: the ring link's capsule (its
+    // segment swept by the spheres' radius), so a ring stretched beyond the
+    // spheres' overlap opens no gap a grain can pass through; the force on
+    // the capsule is shared by its two spheres by the contact's place along
+    // it (the gradient of the contact's energy).
+    double t = 0;
+    Vec3 centre = position_[sphere_[q]];
+    if (capsules) std::tie(t, centre) = closest_on_link(sphere_[q], spheres.position[g]);
+    const Vec3 d = centre - spheres.position[g];
     const double rg = spheres.radius[g];
     const double dist = d.norm();
     const double overlap = rg + r - dist;
@@ -504,19 +546,32 @@ void Membranes::evaluate_contacts(const BoundaryStepInputs& in) {
       depth_[q] = 0;
       continue;
     }
-    // The linear law's normal part: Kn = Ec_membrane 2 Ra Rb / (Ra + Rb).
-    const double fn = modulus * 2 * rg * r / (rg + r) * overlap;
+    const double fn = contact_stiffness(rg) * overlap;
     active_[q] = 1;
     normal_force_[q] = fn;
+    along_[q] = t;
     // The contact point (mid-overlap, R - U/2 from the membrane centre
-    // toward the grain) beyond the sphere's inner tip, along the outward normal.
-    const int f = face_[sphere_[q]];
+    // toward the grain) beyond the sphere's inner tip, along the outward
+    // normal (a corner link's: of the face of its nearer end).
+    const int f = face_[capsules ? (t < 0.5 ? link_a_[sphere_[q]] : link_b_[sphere_[q]]) : sphere_[q]];
     depth_[q] = r - (r - 0.5 * overlap) * (-inward(f) * d[normal_axis(f)] / dist);
     BoundaryLoad& out = load_[q];
     out.force_on_sphere = -fn / dist * d;  // pushes the grain away from the membrane
     out.torque_on_sphere.setZero();
     out.dissipation_slide = 0;
   }
+}
+
+std::vector<Membranes::GrainContact> Membranes::grain_contacts(const SphereStore& spheres) const {
+  std::vector<GrainContact> out;
+  for (std::size_t q = 0; q < grain_.size(); ++q) {
+    if (!active_[q]) continue;
+    const double rg = spheres.radius[grain_[q]];
+    const Vec3 f = load_[q].force_on_sphere;
+    const double overlap = normal_force_[q] / contact_stiffness(rg);
+    out.push_back({grain_[q], f, Vec3(-(rg - 0.5 * overlap) / f.norm() * f)});
+  }
+  return out;
 }
 
 // ---- pressure, links, motion --------------------------------------------
@@ -544,8 +599,17 @@ void Membranes::control(const BoundaryStepInputs& in, EnergyLedger& ledger) {
   const double dt = in.dt, alpha = std::max(in.damping, kMembraneDamping);
   contact_force_.assign(n, Vec3::Zero());
   // Grains on membrane spheres, in candidate order (fixed: by grain, then sphere).
-  for (std::size_t q = 0; q < grain_.size(); ++q)
-    if (active_[q]) contact_force_[sphere_[q]] -= load_[q].force_on_sphere;
+  if (!capsules()) {
+    for (std::size_t q = 0; q < grain_.size(); ++q)
+      if (active_[q]) contact_force_[sphere_[q]] -= load_[q].force_on_sphere;
+  } else {
+    for (std::size_t q = 0; q < grain_.size(); ++q) {
+      if (!active_[q]) continue;
+      const std::int32_t l = sphere_[q];
+      contact_force_[link_a_[l]] -= (1 - along_[q]) * load_[q].force_on_sphere;
+      contact_force_[link_b_[l]] -= along_[q] * load_[q].force_on_sphere;
+    }
+  }
   // Links: the ring law (ring_tensions: latex hoop tension plus the
   // spacing spring), along each link.
   const double k_link = contact_modulus_ * radius_;
@@ -656,9 +720,7 @@ void Membranes::contact_elastic_energies(const SphereStore& spheres, const AnyCo
   out.assign(grain_.size(), ContactElasticEnergy{0, 0, 0, 0});
   for (std::size_t q = 0; q < grain_.size(); ++q) {
     if (!active_[q]) continue;
-    const double rg = spheres.radius[grain_[q]];
-    const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
-    out[q].normal = 0.5 * normal_force_[q] * normal_force_[q] / k;
+    out[q].normal = 0.5 * normal_force_[q] * normal_force_[q] / contact_stiffness(spheres.radius[grain_[q]]);
   }
 }
 
@@ -782,15 +844,18 @@ std::string Membranes::overlap_violation(const SphereStore& spheres, const AnyCo
                                          double max_overlap_fraction) const {
   for (std::size_t q = 0; q < grain_.size(); ++q) {
     if (!active_[q]) continue;
-    const double rg = spheres.radius[grain_[q]];
-    const double k = contact_modulus_ * 2 * rg * radius_ / (rg + radius_);
+    const double k = contact_stiffness(spheres.radius[grain_[q]]);
     // Of the membrane sphere's radius, twice the grains' fraction: at 0.01 of
     // their stiffness one membrane sphere's share of sigma_c alone overlaps a
     // smallest grain by half to two thirds of the grain's radius (the paper's
     // SM grains: 0.84 mm of 1.25 mm), more where two spheres press one grain.
-    if (normal_force_[q] / k > 2 * max_overlap_fraction * radius_)
-      return "body " + std::to_string(grain_[q]) + " penetrates membrane sphere " + std::to_string(sphere_[q]) +
-             " beyond the overlap limit";
+    if (normal_force_[q] / k <= 2 * max_overlap_fraction * radius_) continue;
+    const std::int32_t e = sphere_[q];
+    return "body " + std::to_string(grain_[q]) + " penetrates " +
+           (!capsules()
+                ? "membrane sphere " + std::to_string(e)
+                : "the membrane between spheres " + std::to_string(link_a_[e]) + " and " + std::to_string(link_b_[e])) +
+           " beyond the overlap limit";
   }
   return "";
 }

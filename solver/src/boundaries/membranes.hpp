@@ -44,6 +44,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../core/core_types.hpp"
@@ -60,8 +61,9 @@ struct MembraneSettings {
   double grain_contact_modulus_Pa = 0;
   double density_kg_m3 = 0;  // of the membrane spheres (the grains', with the loading's mass scaling)
   double confining_pressure_Pa = 0;
-  int pressure_parts = 8;  // bands along the height
-  bool links = false;      // ring links around each row (bonded variant)
+  int pressure_parts = 8;      // bands along the height
+  bool links = false;          // ring links around each row (bonded variant)
+  bool link_contacts = false;  // bonded: grains touch the links' capsules, not only the spheres
   // The latex membrane whose hoop stiffness the rings carry: E_m 1.4 MPa, the
   // value ASTM D4767 and D7181 give for latex in their membrane correction,
   // and t_m 0.3 mm, a usual latex membrane for a 100 mm sand specimen (the
@@ -105,6 +107,12 @@ class Membranes final : public Boundary {
   // planes, at rest; the box's lateral walls are then retired by the caller.
   void place(const MembraneSettings& s);
   bool placed() const { return placed_; }
+  // Bonded only: the grains touch the ring links' capsules instead of the
+  // spheres (scene key membranes.link_contacts; see evaluate_contacts).
+  void set_link_contacts(bool on) {
+    link_contacts_ = on;
+    built_ = false;
+  }
 
   MembraneState state() const;
   void restore(const MembraneState& st);
@@ -174,6 +182,13 @@ class Membranes final : public Boundary {
   // Grains that have left the membrane tube: centre outside the polygon of
   // the membrane's inner surface at its height (the test counts them).
   std::size_t escaped_grains(const SphereStore& spheres) const;
+  // The active grain-membrane contacts: the grain, the force on it and the
+  // vector from its centre to the contact point (for the grains' stress).
+  struct GrainContact {
+    std::int32_t grain;
+    Vec3 force_on_grain, branch_m;
+  };
+  std::vector<GrainContact> grain_contacts(const SphereStore& spheres) const;
   // Elastic energy of the stretched links, kinetic energy (product form of
   // the half-step velocities, as the grains'), J.
   double own_elastic_energy() const;
@@ -226,9 +241,13 @@ class Membranes final : public Boundary {
   void index_parts();  // part_count_, part_spheres_ from face_ and part_
   void index_rings();  // link_ring_, ring_rest_sum_, ring_links_ from the links; shear_a_, shear_b_ from the grid
   double platen_next_position(int top, double dt) const;
+  std::pair<double, Vec3> closest_on_link(std::size_t l, const Vec3& x) const;
+  bool capsules() const { return link_contacts_ && !link_a_.empty(); }
+  double contact_stiffness(double grain_radius_m) const;
 
   mutable const WallBox* box_ = nullptr;
   bool placed_ = false;
+  bool link_contacts_ = false;
   double radius_ = 0, mass_ = 0, contact_modulus_ = 0, pressure_ = 0;
   int parts_ = 8, rows_ = 0;
   // Per membrane sphere.
@@ -256,8 +275,10 @@ class Membranes final : public Boundary {
   // its force, and their indices (for its geometry).
   std::vector<std::int32_t> part_count_;
   std::vector<std::vector<std::int32_t>> part_spheres_;
-  // Grain-membrane candidates, sorted by grain then membrane sphere.
+  // Grain-membrane candidates, sorted by grain then element: a membrane
+  // sphere (unbonded) or a ring link (bonded: its capsule).
   std::vector<std::int32_t> grain_, sphere_;
+  std::vector<double> along_;  // bonded: the contact's place t along its link (0 at link_a, 1 at link_b)
   std::vector<std::uint8_t> active_;
   std::vector<BoundaryLoad> load_;
   std::vector<double> normal_force_;  // N, for the energies and the overlap guard

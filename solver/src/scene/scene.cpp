@@ -314,6 +314,15 @@ const std::vector<KeySpec>& scene_schema() {
        "from the ring's mean strain; neighbours along a row and in adjacent rows resist an offset normal to the face; "
        "no axial load; false: free spheres",
        {}},
+      {"membranes.link_contacts",
+       KeyType::boolean,
+       "1",
+       "false",
+       0,
+       0,
+       "bonded membranes only: the grains touch the ring links' capsules (each link's segment swept by the spheres' "
+       "radius), so a stretched ring opens no gap; false: the membrane spheres only, as the paper",
+       {}},
       real("output.interval_strain", "1", "0.001", 0, 0.1, "eps1 between rows of /series during loading", true),
       real("output.preparation_interval_s", "s", "0.002", 0, 10,
            "simulated time between rows of /series during preparation", true),
@@ -613,6 +622,7 @@ const std::map<std::string, SceneMember>& scene_members() {
       {"membranes.stiffness_ratio", &S::membrane_stiffness_ratio},
       {"membranes.pressure_parts", &S::membrane_pressure_parts},
       {"membranes.links", &S::membrane_links},
+      {"membranes.link_contacts", &S::membrane_link_contacts},
       {"output.interval_strain", &S::output_interval_strain},
       {"output.preparation_interval_s", &S::output_interval_preparation_s},
       {"output.snapshot_strains", &S::snapshot_strains},

@@ -128,6 +128,7 @@ struct TriaxialScene {
   double membrane_stiffness_ratio{};
   int membrane_pressure_parts{};
   bool membrane_links{};
+  bool membrane_link_contacts{};  // grains touch the ring links' capsules (Membranes::set_link_contacts)
   // output
   double output_interval_strain{};
   double output_interval_preparation_s{};

@@ -140,6 +140,7 @@ void TriaxialDriver::enter_seating() {
   m.confining_pressure_Pa = scene_.confining_pressure_Pa;
   m.pressure_parts = scene_.membrane_pressure_parts;
   m.links = scene_.membrane_links;
+  m.link_contacts = scene_.membrane_link_contacts;
   if (!contact_law_info(sim_.material.contact_law).membranes)
     throw SceneError("membranes need material.contact_law: " +
                      contact_law_names([](const ContactLawInfo& l) { return l.membranes; }) +
@@ -443,6 +444,14 @@ const std::vector<TriaxialDriver::SeriesColumn>& TriaxialDriver::series_columns(
        "average of the link forces over the enclosed volume; 2T/(b L) for a square ring): the membrane correction, "
        "sigma3 = cell pressure + it",
        false, true},
+      {"membrane_escaped_grains", "1",
+       [](const R& r) {
+         const Membranes* m = r.sim.find_boundary<Membranes>();
+         return m ? static_cast<double>(m->escaped_grains(r.sim.spheres)) : 0.0;
+       },
+       "membranes only: grains whose centre is beyond the outermost membrane sphere centre of a face (or a platen): "
+       "out of the specimen",
+       true, true},
       {"interparticle_friction_angle", "deg", [](const R& r) { return r.sim.material.friction_angle_deg; },
        "inter-particle (contact) friction angle in force at this row: the preparation's, then the test's; not the "
        "mobilised angle of the specimen"},
@@ -735,6 +744,8 @@ void TriaxialDriver::restore(const SimulationState& st, const DriverState& state
                              const std::vector<Snapshot>& snapshots) {
   const DriverState::Scalars& d = state.scalars;
   sim_.restore_state(st);
+  // A scene choice, not in the state files (a resume reads the same scene).
+  if (Membranes* m = sim_.find_boundary<Membranes>()) m->set_link_contacts(scene_.membrane_link_contacts);
   stage_ = static_cast<TestStage>(d.stage);
   if (const Membranes* m = sim_.find_boundary<Membranes>(); stage_ == TestStage::loading && m && m->seating())
     stage_ = TestStage::seating;
