@@ -230,6 +230,12 @@ def _short_series(f):
     _replace(f, "series/time", f["series/time"][:-1])
 
 
+def _repeated_order(f):
+    v = f["state/sphere_order"][:]
+    v[1] = v[0]
+    _replace(f, "state/sphere_order", v)
+
+
 def _snapshot_box(f):
     if "0" in f["snapshots"]:
         f["snapshots/0"].attrs["box_min"] = [0.0]
@@ -248,6 +254,7 @@ def _snapshot_box(f):
         (_wall_seven, "/state/wall_contact_bodies", "wall index outside 0..5"),
         (_nan_velocity, "/state/velocity", "non-finite value"),
         (_nan_feed_forward, "/state/wall_servo_feed_forward", "non-finite value"),
+        (_repeated_order, "/state/sphere_order", "out of range or repeated"),
         (_short_series, "/series/", "rows, expected"),
         (_snapshot_box, "", "values, expected"),
     ],
@@ -259,6 +266,30 @@ def test_altered_specimens_are_refused_naming_file_and_dataset(tmp_path, specime
         alter(f)
     msg = one_error_line(triax("run", TINY_SCENE, "-o", tmp_path / "r.h5", "--specimen", bad, "-q"))
     assert f"{bad}: {dataset}" in msg and words in msg, msg
+
+
+def test_files_number_the_bodies_as_built_whatever_the_solver_order(tmp_path, specimen):
+    """The solver steps the bodies in their spatial order (sphere_order, a
+    permutation that is not the identity), but the specimen and the result
+    list them as the generator built them: the snapshot's radii are the
+    specimen's row for row, most grains barely moved from their row's place,
+    and the contacts are listed by their ends in that numbering."""
+    with h5py.File(specimen) as f:
+        order = f["state/sphere_order"][:, 0]
+        radius, position = f["state/radius"][:], f["state/position"][:]
+    assert sorted(order) == list(range(len(order))) and (order != np.arange(len(order))).any()
+    out = tmp_path / "r.h5"
+    r = triax("run", TINY_SCENE, "-o", out, "--specimen", specimen, "-q")
+    assert r.returncode == 0, r.stderr
+    with h5py.File(out) as f:
+        s = f["snapshots/0"]
+        np.testing.assert_array_equal(s["radius"][:], radius)
+        moved = np.linalg.norm(s["position"][:] - position, axis=1)
+        assert np.median(moved) < 0.01 * radius.min()
+        ab = s["contact_bodies"][:]
+    pairs = ab[ab[:, 1] >= 0]
+    assert len(pairs) > 100 and (pairs[:, 0] < pairs[:, 1]).all()
+    assert (np.diff(pairs[:, 0] * len(radius) + pairs[:, 1]) > 0).all()
 
 
 def test_a_result_file_is_not_a_specimen(tmp_path, specimen):

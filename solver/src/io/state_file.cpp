@@ -161,6 +161,12 @@ std::size_t wall_field(const char* name) {
   throw SimulationError(std::string("no wall field ") + name);
 }
 
+std::vector<double> order_or_identity(const std::vector<std::int32_t>& order, std::size_t n) {
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = order.size() == n ? order[i] : static_cast<double>(i);
+  return v;
+}
+
 // /state: the bodies, their contacts, the walls, clocks and ledger.
 enum StateRows { kSphere, kCluster, kPair, kWallContact, kWallRow };
 const std::vector<RowKind> kStateRows = {
@@ -189,6 +195,15 @@ const std::vector<Field<SimulationState>>& state_fields() {
       vectors("cluster_force", "N", kCluster, &S::cluster_force, Check::none, "clusters"),
       vectors("cluster_torque", "N m", kCluster, &S::cluster_torque, Check::none, "clusters"),
       vectors("cluster_orientation", "1", kCluster, &S::cluster_orientation, Check::quaternion, "clusters"),
+      // the solver's body order (Simulation::sphere_order): each body's index
+      // there, per body in this file's order; written whole (the identity
+      // where the two orders are the same)
+      {"sphere_order", "", kSphere, 0, true, Check::none, "the body order",
+       [](const S& s) { return order_or_identity(s.sphere_order, s.radius.size()); },
+       [](S& s, const std::vector<double>& v) { s.sphere_order.assign(v.begin(), v.end()); }},
+      {"cluster_order", "", kCluster, 0, true, Check::none, "the body order",
+       [](const S& s) { return order_or_identity(s.cluster_order, s.cluster_shape.size()); },
+       [](S& s, const std::vector<double>& v) { s.cluster_order.assign(v.begin(), v.end()); }},
       // sphere-sphere contacts
       {"pair_normal_force", "N", kPair, 0, false, Check::none, nullptr,
        [](const S& s) {
@@ -441,6 +456,48 @@ void check_clusters(const Checker& c, const SimulationState& st) {
                              " after the last cluster's members (free spheres come first, -1)");
 }
 
+// The body order: a permutation of the spheres that keeps free spheres
+// first and moves each cluster's members as a block, in the shape's order,
+// to its cluster's place in the permutation of the clusters.
+void check_body_order(const Checker& c, const SimulationState& st) {
+  const std::string G = "/state";
+  const auto check_permutation = [&](const std::vector<std::int32_t>& order, const char* name) {
+    std::vector<std::uint8_t> seen(order.size(), 0);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const std::int64_t k = order[i];
+      if (k < 0 || k >= static_cast<std::int64_t>(order.size()) || seen[static_cast<std::size_t>(k)]++)
+        c.fail(G + "/" + name, "row " + std::to_string(i) + ": " + std::to_string(k) +
+                                   " is out of range or repeated (a permutation of the rows is needed)");
+    }
+  };
+  if (st.sphere_order.empty()) return;  // a file from before the body order
+  check_permutation(st.sphere_order, "sphere_order");
+  check_permutation(st.cluster_order, "cluster_order");
+  if (st.owner.empty()) return;
+  const std::size_t n = st.sphere_order.size(), n_clusters = st.cluster_order.size();
+  std::size_t n_free = 0;
+  while (n_free < n && st.owner[n_free] < 0) ++n_free;
+  std::vector<std::size_t> members(n_clusters, 0), begin(n_clusters + 1, n_free), solver_begin(n_clusters + 1, n_free);
+  for (std::size_t i = n_free; i < n; ++i) ++members[static_cast<std::size_t>(st.owner[i])];
+  for (std::size_t k = 0; k < n_clusters; ++k) begin[k + 1] = begin[k] + members[k];
+  std::vector<std::size_t> solver_members(n_clusters, 0);
+  for (std::size_t k = 0; k < n_clusters; ++k)
+    solver_members[static_cast<std::size_t>(st.cluster_order[k])] = members[k];
+  for (std::size_t j = 0; j < n_clusters; ++j) solver_begin[j + 1] = solver_begin[j] + solver_members[j];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t expected = static_cast<std::size_t>(st.sphere_order[i]);
+    if (i >= n_free) {
+      const std::size_t k = static_cast<std::size_t>(st.owner[i]);
+      expected = solver_begin[static_cast<std::size_t>(st.cluster_order[k])] + (i - begin[k]);
+    }
+    if (i < n_free ? static_cast<std::size_t>(st.sphere_order[i]) >= n_free
+                   : static_cast<std::size_t>(st.sphere_order[i]) != expected)
+      c.fail(G + "/sphere_order", "row " + std::to_string(i) +
+                                      ": does not keep free spheres first and each cluster's members together "
+                                      "after their cluster's place in cluster_order");
+  }
+}
+
 void check_contacts(const Checker& c, const SimulationState& st) {
   const auto n = static_cast<std::int64_t>(st.radius.size());
   const PairContacts& pc = st.pairs;
@@ -653,6 +710,7 @@ LoadedState read_state_file(const std::string& path) {
     std::vector<long long> rows;
     read_group(c, g.id(), "/state", st, state_fields(), state_attributes(), kStateRows, rows);
     check_clusters(c, st);
+    check_body_order(c, st);
     check_contacts(c, st);
     check_walls(c, st);
     for (const BoundaryKind* kind : boundary_kinds()) {

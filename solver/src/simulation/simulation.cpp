@@ -7,6 +7,7 @@
 #include "../integration/local_damping.hpp"
 #include "../integration/time_step.hpp"
 #include "../measurements/deterministic_sum.hpp"
+#include "body_order.hpp"
 
 namespace triax {
 
@@ -564,7 +565,7 @@ void Simulation::place_members(std::size_t k, const Mat3& R_pose, const Mat3& R_
   }
 }
 
-SimulationState Simulation::save_state() const {
+SimulationState Simulation::save_solver_order_state() const {
   SimulationState st;
   st.position = spheres.position;
   st.velocity = spheres.velocity;
@@ -595,7 +596,7 @@ SimulationState Simulation::save_state() const {
   return st;
 }
 
-void Simulation::restore_state(const SimulationState& st) {
+void Simulation::restore_solver_order_state(const SimulationState& st) {
   spheres = SphereStore{};
   clusters = ClusterStore{};
   const std::size_t n_free =
@@ -636,6 +637,41 @@ void Simulation::restore_state(const SimulationState& st) {
   pairs_ = st.pairs;
   walls.set_contacts(st.wall_contacts);
   rebuild_neighbors();
+}
+
+SimulationState Simulation::save_state() const {
+  SimulationState st = save_solver_order_state();
+  if (sphere_order_.empty()) return st;
+  st = permuted(st, inverse(BodyPermutation{sphere_order_, cluster_order_}));
+  st.sphere_order = sphere_order_;
+  st.cluster_order = cluster_order_;
+  return st;
+}
+
+void Simulation::restore_state(const SimulationState& st) {
+  BodyPermutation order{st.sphere_order, st.cluster_order};
+  if (order.sphere.empty() && settings.spatial_body_order) order = spatial_order(st);
+  if (order.sphere.empty()) {
+    sphere_order_.clear();
+    cluster_order_.clear();
+    restore_solver_order_state(st);
+    return;
+  }
+  SimulationState solver_order = permuted(st, order);
+  solver_order.sphere_order.clear();
+  solver_order.cluster_order.clear();
+  restore_solver_order_state(solver_order);
+  sphere_order_ = std::move(order.sphere);
+  cluster_order_ = std::move(order.cluster);
+}
+
+void Simulation::order_bodies_spatially() {
+  if (!initialised_) initialise();
+  SimulationState st = save_state();  // the bodies as the files number them
+  const BodyPermutation order = spatial_order(st);
+  st.sphere_order = order.sphere;
+  st.cluster_order = order.cluster;
+  restore_state(st);
 }
 
 EnergySnapshot Simulation::energy_state() const {

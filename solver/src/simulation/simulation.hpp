@@ -44,6 +44,11 @@ struct SimulationSettings {
   bool track_sphere_orientation = false;  // free spheres' quaternions (no physics needs them)
   double max_overlap_fraction = 0.5;      // of the smaller radius, else unstable
   int stability_check_interval = 200;     // steps between instability checks
+  // Bodies renumbered in their spatial order when a state is restored
+  // without an order of its own (simulation/body_order.hpp; the driver also
+  // orders a generated specimen): contact partners then sit close in
+  // memory. Files keep the order the bodies were built in. Scenes: on.
+  bool spatial_body_order = false;
   // Loops over fewer items run on one thread: for a few hundred bodies the
   // fork and barrier cost more than the work. Results do not depend on it.
   std::size_t parallel_minimum = 512;
@@ -78,6 +83,9 @@ struct SimulationState {
   };
   std::vector<BoundaryState> boundaries;
   EnergyLedger ledger;
+  // Each body's index in the solver's arrays, per body as the state numbers
+  // it (the order the scene built them in); empty: the same order.
+  std::vector<std::int32_t> sphere_order, cluster_order;
   double time = 0, time_step = 0, friction_angle_deg = 0, energy_supplied_floor = 0;
   std::int64_t step = 0;
 };
@@ -233,10 +241,23 @@ class Simulation {
   const NeighborList& neighbor_list() const { return neighbors_; }
   const std::array<double, kStageCount>& stage_seconds() const { return stage_seconds_; }
 
+  // The state with the bodies as the files number them (the order they
+  // were built in) and the solver's order beside them (sphere_order), so a
+  // restore continues bit for bit.
   SimulationState save_state() const;
   // Restore onto a Simulation with the same material and settings; the
-  // neighbour lists are rebuilt (which never changes results).
+  // neighbour lists are rebuilt (which never changes results). A state
+  // without an order of its own is put in the spatial order if
+  // settings.spatial_body_order.
   void restore_state(const SimulationState& state);
+  // From now on the bodies in their spatial order (simulation/body_order.hpp);
+  // files keep the order they were built in. Call before any density scaling
+  // (it rebuilds the bodies from the material).
+  void order_bodies_spatially();
+  // Per sphere (cluster) as the files number it: its index in `spheres`
+  // (`clusters`); empty while the two orders are the same.
+  const std::vector<std::int32_t>& sphere_order() const { return sphere_order_; }
+  const std::vector<std::int32_t>& cluster_order() const { return cluster_order_; }
 
   // Throws SimulationError naming the step and body if the state is unusable.
   void check_stability() const;
@@ -258,6 +279,8 @@ class Simulation {
   std::array<double, 2> cluster_kinetic_energy_of(std::size_t c) const;
   void place_members(std::size_t c, const Quat& q_for_velocity);
   void rebuild_neighbors();
+  SimulationState save_solver_order_state() const;
+  void restore_solver_order_state(const SimulationState& state);
   void place_members(std::size_t c, const Mat3& R_pose, const Mat3& R_velocity, const Vec3& w);
 
   double dt_ = 0;
@@ -266,6 +289,7 @@ class Simulation {
   double tan_friction_ = 0;
   double energy_supplied_floor_ = 0;  // initial elastic + kinetic energy
   bool initialised_ = false;
+  std::vector<std::int32_t> sphere_order_, cluster_order_;  // see sphere_order()
 
   AnyContactLaw law_{LinearContactLaw<false>(GrainMaterial{}, 0.5)};
   OwnedBoundaries added_boundaries_;  // after the wall box, in order

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "../measurements/energy_health.hpp"
 #include "../measurements/solid_volume.hpp"
+#include "../simulation/body_order.hpp"
 
 namespace triax {
 
@@ -57,6 +60,7 @@ TriaxialDriver::TriaxialDriver(const TriaxialScene& scene) : scene_(scene) {
   s.time_step_s = scene_.time_step_s;
   s.track_energy = scene_.track_energy;
   s.track_sphere_orientation = scene_.track_sphere_orientation;
+  s.spatial_body_order = true;
   // Of the smallest sphere (a cluster's smallest member, not the cluster):
   // the candidates are sphere pairs, so that is the scale the skin is for.
   s.skin_m = 0;
@@ -104,6 +108,7 @@ void TriaxialDriver::enter_compression() {
   sim_.material.friction_angle_deg = preparation_friction_deg_;
   servo_all_walls(scene_.confining_pressure_Pa);
   sim_.initialise();
+  sim_.order_bodies_spatially();  // before the density scaling: it rebuilds the bodies
   sim_.scale_density(scene_.preparation_density_scaling);
   begin_stage(TestStage::compression);
   next_output_ = 0;
@@ -681,11 +686,71 @@ void TriaxialDriver::take_snapshot() {
     const double r = sp.radius[wc.sphere[q]];
     s.contact_point.push_back(sp.position[wc.sphere[q]] + r * h.normal);
   }
+  in_file_order(s);
   snapshots_.push_back(std::move(s));
   fluctuation_start_ = sp.position;
   fluctuation_box_min_ = snapshots_.back().box_min;
   fluctuation_box_max_ = snapshots_.back().box_max;
   fluctuation_end_step_ = sim_.step_count() + kFluctuationSteps;
+}
+
+// A snapshot taken in the solver's body order, as the files number the
+// bodies: per-sphere arrays moved, clusters and contact ends renamed, and the
+// contacts listed as the lists in that order would list them (sphere pairs
+// by their two ends, then wall contacts by sphere and wall); a pair whose
+// ends swap has its forces seen from the other end.
+void TriaxialDriver::in_file_order(Snapshot& s) const {
+  const std::vector<std::int32_t>& order = sim_.sphere_order();
+  if (order.empty()) return;
+  s.position = triax::in_file_order(s.position, order);
+  s.velocity = triax::in_file_order(s.velocity, order);
+  s.angular_velocity = triax::in_file_order(s.angular_velocity, order);
+  s.orientation = triax::in_file_order(s.orientation, order);
+  s.radius = triax::in_file_order(s.radius, order);
+  s.cluster = triax::in_file_order(s.cluster, order);
+  std::vector<std::int64_t> file_cluster(sim_.cluster_order().size());
+  for (std::size_t c = 0; c < file_cluster.size(); ++c)
+    file_cluster[static_cast<std::size_t>(sim_.cluster_order()[c])] = static_cast<std::int64_t>(c);
+  for (std::int64_t& c : s.cluster)
+    if (c >= 0) c = file_cluster[static_cast<std::size_t>(c)];
+  std::vector<std::int64_t> file_id(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    file_id[static_cast<std::size_t>(order[i])] = static_cast<std::int64_t>(i);
+  const std::size_t n = s.contact_normal_force.size();
+  std::vector<std::int64_t> bodies(2 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::int64_t a = file_id[static_cast<std::size_t>(s.contact_bodies[2 * k])], b = s.contact_bodies[2 * k + 1];
+    if (b >= 0) {
+      b = file_id[static_cast<std::size_t>(b)];
+      if (a > b) {
+        std::swap(a, b);
+        s.contact_normal_force[k] = -s.contact_normal_force[k];
+        s.contact_shear_force[k] = -s.contact_shear_force[k];
+      }
+    }
+    bodies[2 * k] = a;
+    bodies[2 * k + 1] = b;
+  }
+  // Sphere pairs (second end >= 0) first, by ends; then wall contacts by sphere, then wall.
+  std::vector<std::size_t> rank(n);
+  std::iota(rank.begin(), rank.end(), 0);
+  const auto key = [&](std::size_t k) {
+    const std::int64_t b = bodies[2 * k + 1];
+    return std::make_tuple(b < 0, bodies[2 * k], b >= 0 ? b : -1 - b);
+  };
+  std::sort(rank.begin(), rank.end(), [&](std::size_t i, std::size_t j) { return key(i) < key(j); });
+  Snapshot sorted_contacts;
+  for (std::size_t k : rank) {
+    sorted_contacts.contact_bodies.push_back(bodies[2 * k]);
+    sorted_contacts.contact_bodies.push_back(bodies[2 * k + 1]);
+    sorted_contacts.contact_normal_force.push_back(s.contact_normal_force[k]);
+    sorted_contacts.contact_shear_force.push_back(s.contact_shear_force[k]);
+    sorted_contacts.contact_point.push_back(s.contact_point[k]);
+  }
+  s.contact_bodies = std::move(sorted_contacts.contact_bodies);
+  s.contact_normal_force = std::move(sorted_contacts.contact_normal_force);
+  s.contact_shear_force = std::move(sorted_contacts.contact_shear_force);
+  s.contact_point = std::move(sorted_contacts.contact_point);
 }
 
 void TriaxialDriver::finish_fluctuation(Snapshot& s) {
@@ -698,6 +763,7 @@ void TriaxialDriver::finish_fluctuation(Snapshot& s) {
     const Vec3 affine = c1 + (x0 - c0).cwiseProduct(stretch);
     s.displacement_fluctuation[i] = sim_.spheres.position[i] - affine;
   }
+  s.displacement_fluctuation = triax::in_file_order(s.displacement_fluctuation, sim_.sphere_order());
   s.fluctuation_steps = kFluctuationSteps;
   fluctuation_end_step_ = -1;
 }

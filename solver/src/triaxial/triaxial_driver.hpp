@@ -253,6 +253,7 @@ class TriaxialDriver {
   bool settled();
   void take_snapshot();
   void finish_fluctuation(Snapshot& s);
+  void in_file_order(Snapshot& s) const;
   double lateral_speed_cap() const;
   double servo_feed_forward_time_s() const;  // of the lateral servo during loading
 
