@@ -19,6 +19,7 @@
 
 #include "io/result_file.hpp"
 #include "io/state_file.hpp"
+#include "simulation/body_order.hpp"
 
 using namespace triax;
 
@@ -106,6 +107,11 @@ void time_steps(benchmark::State& state, Simulation& sim) {
   state.counters["spheres"] = static_cast<double>(sim.spheres.size());
   state.counters["contacts"] = static_cast<double>(sim.contact_count());
   state.counters["candidate_pairs"] = static_cast<double>(sim.pair_contacts().size());
+  // How far apart in memory a pair's two bodies are (mean |a - b|): each far
+  // partner costs a cache miss per per-body array the pair loop reads.
+  const IdGap gap = mean_id_gap(sim.pair_contacts());
+  state.counters["mean_id_gap_candidates"] = gap.candidates;
+  state.counters["mean_id_gap_contacts"] = gap.contacts;
   omp_set_num_threads(2);
 }
 
@@ -120,6 +126,30 @@ void DenseStep(benchmark::State& state) {
 void DenseStepC6(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   Simulation sim = packing(static_cast<int>(state.range(0)), "C6").simulation();
+  time_steps(state, sim);
+}
+
+// The same packings with the bodies in the order they were built in (the
+// generator's grid rows), not renumbered in their spatial order as runs now
+// are (simulation/body_order.hpp): what the order gains.
+// Args: grains (clusters for C6), threads.
+void in_built_order(Simulation& sim) {
+  SimulationState st = sim.save_state();  // the bodies as the files number them
+  st.sphere_order.clear();
+  st.cluster_order.clear();
+  sim.settings.spatial_body_order = false;
+  sim.restore_state(st);
+}
+void DenseStepBuiltOrder(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(static_cast<int>(state.range(0))).simulation();
+  in_built_order(sim);
+  time_steps(state, sim);
+}
+void DenseStepC6BuiltOrder(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation sim = packing(static_cast<int>(state.range(0)), "C6").simulation();
+  in_built_order(sim);
   time_steps(state, sim);
 }
 
@@ -176,6 +206,22 @@ BENCHMARK(DenseStepC6)
 // of minutes), so filter them out for a quick run.
 BENCHMARK(DenseStep)->Args({8000, 1})->Args({8000, 2})->Unit(benchmark::kMicrosecond)->UseRealTime()->Apply(run_length);
 BENCHMARK(DenseStepC6)
+    ->Args({11000, 1})
+    ->Args({11000, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(run_length);
+BENCHMARK(DenseStepBuiltOrder)
+    ->Args({5000, 1})
+    ->Args({5000, 2})
+    ->Args({8000, 1})
+    ->Args({8000, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(run_length);
+BENCHMARK(DenseStepC6BuiltOrder)
+    ->Args({1000, 1})
+    ->Args({1000, 2})
     ->Args({11000, 1})
     ->Args({11000, 2})
     ->Unit(benchmark::kMicrosecond)
