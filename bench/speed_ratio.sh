@@ -13,7 +13,9 @@
 # changes without the spatial order). Printed: each round's
 # microseconds per step and OLD / NEW (above 1: NEW is faster), then the
 # median over the rounds, and NEW's two threads against its one.
-# With TRIAX_SPEED_PAPER_C6=1 the paper-size clusters (DenseStepC6/11000) too.
+# With TRIAX_SPEED_PAPER_C6=1 the paper-size clusters (DenseStepC6/11000) too;
+# TRIAX_SPEED_SM_SIZES='5000' leaves the 8,000 out (a check of the script:
+# with TRIAX_BENCH_STEPS=20 too it takes seconds).
 #
 # The packings (bench_packing_*.h5) are read from WORKDIR (default
 # bench_run); a missing one is prepared by NEW first, untimed (the 8000 one
@@ -25,7 +27,7 @@ old=$(realpath "$1/triax_bench")
 new=$(realpath "$2/triax_bench")
 workdir=${3:-bench_run}
 rounds=${4:-3}
-sizes='5000|8000'
+sizes=${TRIAX_SPEED_SM_SIZES:-5000|8000}
 c6='1000'
 [[ ${TRIAX_SPEED_PAPER_C6:-0} == 1 ]] && c6='1000|11000'
 filter_old="^DenseStep(/($sizes)|C6/($c6))/[12]/"
@@ -34,10 +36,13 @@ python=${PYTHON:-python3}
 mkdir -p "$workdir"
 cd "$workdir"
 out=$(mktemp -d)
-for f in bench_packing_spheres_5000.h5 bench_packing_spheres_8000.h5 bench_packing_C6_1000.h5; do
+packings=()
+for n in ${sizes//|/ }; do packings+=("bench_packing_spheres_$n.h5"); done
+for n in ${c6//|/ }; do packings+=("bench_packing_C6_$n.h5"); done
+for f in "${packings[@]}"; do
   if [[ ! -e $f ]]; then
     echo "preparing the packings (untimed, once): $f is missing" >&2
-    TRIAX_BENCH_STEPS=1 "$new" --benchmark_filter="^DenseStep(/($sizes)|C6/($c6))/1/" >/dev/null
+    TRIAX_BENCH_STEPS=1 "$new" --benchmark_filter="^DenseStep(/($sizes)|C6/($c6))/1/" >/dev/null 2>&1
     break
   fi
 done
