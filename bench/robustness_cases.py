@@ -3,7 +3,7 @@ solver binary in a temporary folder, one line per case: the exit status and
 the message (the solver's error line, else the last line it wrote to stderr)
 and what was measured.
 
-    PYTHONPATH=python .venv/bin/python bench/robustness_cases.py BIN [--quick | --long-only | --servo-only]
+    .venv/bin/python bench/robustness_cases.py BIN [--quick | --long-only | --servo-only]
 
 --quick leaves out the servo and stability cases (whole runs and
 preparations, minutes on a loaded machine), --long-only runs just those,
@@ -22,13 +22,15 @@ import signal
 import socket
 import stat
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import h5py
 import numpy as np
+
+from triaxdem import analysis, results, strict_yaml, summary
+from triaxdem import scene as make_scene
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = (REPO / "tests" / "data" / "tiny.yaml").read_text()
@@ -274,9 +276,6 @@ class Cases:
                   f"resumed: exit {r.returncode}, {same}")  # fmt: skip
 
     def yaml_merge(self):
-        sys.path.insert(0, str(REPO / "python"))
-        from triaxdem import strict_yaml
-
         d = self.folder()
         text = "seed: 1\nmaterial:\n  <<: {friction_angle_deg: 10}\n"
         p = self.scene(d, text)
@@ -289,9 +288,6 @@ class Cases:
     # --- servo and stability ---------------------------------------------------------------------
 
     def whole_run(self, name: str, text: str, sigma_c: float, prepare_only=False):
-        sys.path.insert(0, str(REPO / "python"))
-        from triaxdem import analysis, results, summary
-
         d = self.folder()
         out = d / "r.h5"
         r = self.triax("prepare" if prepare_only else "run", self.scene(d, text), "-o", out, "-q", "--threads", "1",
@@ -316,9 +312,6 @@ class Cases:
         self.line(name, r.returncode, self.message(r), note)
 
     def servo_and_stability(self, servo_only=False):
-        sys.path.insert(0, str(REPO / "python"))
-        from triaxdem import scene as make_scene
-
         if not servo_only:
             self.whole_run("monodisperse 2.5 mm in a 12.5 mm cube, prepare at the default step",
                            SMALL.format(side=0.0125, d_min=0.0025, d_max=0.0025), 2e5, prepare_only=True)  # fmt: skip

@@ -50,6 +50,15 @@ TEST(SceneParser, RefusesDuplicateKeysNamingFileLineAndKey) {
   EXPECT_NE(m.find("s.yaml:4: key 'material': duplicate key (first given at line 1)"), std::string::npos) << m;
 }
 
+TEST(SceneParser, NamesAYamlMergeKeyAsSuch) {
+  // The workflow's reader merges `<<`; the solver reads scenes without
+  // merges, and says so rather than "unknown key".
+  const std::string m = scene_error("seed: 1\nmaterial:\n  <<: {friction_angle_deg: 10}\n");
+  EXPECT_NE(m.find("s.yaml:3: key 'material.<<': a YAML merge key: scene files are read without merges"),
+            std::string::npos)
+      << m;
+}
+
 TEST(SceneParser, RefusesEmptyScenesAndSecondDocuments) {
   EXPECT_NE(scene_error("").find("s.yaml: the scene is empty"), std::string::npos);
   EXPECT_NE(scene_error("# only a comment\n\n").find("the scene is empty"), std::string::npos);

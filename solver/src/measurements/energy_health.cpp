@@ -11,7 +11,8 @@ namespace triax {
 namespace {
 constexpr const char* kStepKeys =
     "the time step is too large for the stiffness: lower numerics.time_step_safety_factor (and "
-    "loading.time_step_safety_factor), raise numerics.coordination_bound, or set a smaller numerics.time_step_s";
+    "loading.time_step_safety_factor), raise numerics.coordination_bound or numerics.collision_steps, or set a smaller "
+    "numerics.time_step_s";
 }
 
 void check_energy_health(const EnergySnapshot& e, const EnergyLedger& l, const EnergyRow& at) {

@@ -529,6 +529,12 @@ class Reader {
         values_[path] = out;
       } else if (is_section(path)) {
         walk(v, path);
+      } else if (key == "<<") {
+        // yaml-cpp reads a merge key as an ordinary key; the workflow's
+        // reader (triaxdem.strict_yaml) merges it. Say which, not "unknown".
+        fail_at(key_node, path,
+                "a YAML merge key: scene files are read without merges (write the keys out; the workflow's "
+                "config files may merge, and the scenes it composes have none)");
       } else {
         fail_at(key_node, path, "unknown key (see `triax schema` or solver/README.md)");
       }
