@@ -32,7 +32,7 @@ c6='1000'
 [[ ${TRIAX_SPEED_PAPER_C6:-0} == 1 ]] && c6='1000|11000'
 filter_old="^DenseStep(/($sizes)|C6/($c6))/[12]/"
 filter_new="^DenseStep(BuiltOrder)?(/($sizes)|C6(BuiltOrder)?/($c6))/[12]/"
-python=${PYTHON:-python3}
+python=$(command -v "${PYTHON:-python3}")  # absolute: the script changes directory
 mkdir -p "$workdir"
 cd "$workdir"
 out=$(mktemp -d)
