@@ -8,19 +8,13 @@
 
 #include "scene/scene.hpp"
 #include "scenes.hpp"
+#include "tiny_specimen.hpp"
 #include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
-using triax::testing::tiny_scene_head;
+using triax::testing::tiny_scene_masses_x100;
 
 namespace {
-
-// tests/data/tiny.yaml's specimen (about 200 spheres with moments), masses x 100.
-std::string scene_text(const std::string& loading) {
-  return tiny_scene_head() + "loading: {density_scaling: 100, " + loading +
-         "}\n"
-         "output: {interval_strain: 0.0005, snapshot_strains: []}\n";
-}
 
 // Steps the driver to the start of the loading (the reference state taken).
 void to_loading(TriaxialDriver& d) {
@@ -34,8 +28,8 @@ void to_loading(TriaxialDriver& d) {
 // each step multiplies the gap by exp(-rate dt).
 TEST(LoadingControl, AtAStrainRateTheHeightFollowsTheExponential) {
   const double rate = 12.0;  // 1/s: about tiny.yaml's 0.2 m/s on its 1.56 cm
-  const TriaxialScene scene =
-      parse_scene(scene_text("control: strain_rate, strain_rate_per_s: 12, target_strain: 0.03"), "rate.yaml");
+  const TriaxialScene scene = parse_scene(
+      tiny_scene_masses_x100("control: strain_rate, strain_rate_per_s: 12, target_strain: 0.03"), "rate.yaml");
   TriaxialDriver d(scene);
   to_loading(d);
   const double h0 = d.platen_gap(), t0 = d.simulation().time();
@@ -58,8 +52,8 @@ TEST(LoadingControl, AtAStrainRateTheHeightFollowsTheExponential) {
 // the estimate of the loading's steps holds.
 TEST(LoadingControl, AtAStrainRateTheUnloadReloadCycleRuns) {
   const TriaxialScene scene =
-      parse_scene(scene_text("control: strain_rate, strain_rate_per_s: 12, target_strain: 0.02, "
-                             "unload_at_strain: 0.01, unload_by_strain: 0.004"),
+      parse_scene(tiny_scene_masses_x100("control: strain_rate, strain_rate_per_s: 12, target_strain: 0.02, "
+                                         "unload_at_strain: 0.01, unload_by_strain: 0.004"),
                   "cycle.yaml");
   TriaxialDriver d(scene);
   to_loading(d);
@@ -93,7 +87,8 @@ TEST(LoadingControl, AtAStrainRateTheUnloadReloadCycleRuns) {
 TEST(LoadingControl, InertialNumberFromTheHeightAtTheStartOfLoading) {
   const double d50 = 0.5 * (0.00125 + 0.00375), rho_scaled = 2600 * 100.0, p = 2e5;
   {
-    const TriaxialScene scene = parse_scene(scene_text("speed_m_s: 0.2, target_strain: 0.001"), "speed.yaml");
+    const TriaxialScene scene =
+        parse_scene(tiny_scene_masses_x100("speed_m_s: 0.2, target_strain: 0.001"), "speed.yaml");
     TriaxialDriver d(scene);
     to_loading(d);
     const double h0 = d.platen_gap();
@@ -103,8 +98,8 @@ TEST(LoadingControl, InertialNumberFromTheHeightAtTheStartOfLoading) {
     EXPECT_NEAR(d.inertial_number(), 0.2 / h0 * d50 * std::sqrt(rho_scaled / p), 1e-12 * d.inertial_number());
   }
   {
-    const TriaxialScene scene =
-        parse_scene(scene_text("control: strain_rate, strain_rate_per_s: 7.5, target_strain: 0.001"), "rate.yaml");
+    const TriaxialScene scene = parse_scene(
+        tiny_scene_masses_x100("control: strain_rate, strain_rate_per_s: 7.5, target_strain: 0.001"), "rate.yaml");
     TriaxialDriver d(scene);
     to_loading(d);
     while (d.advance(1000)) {

@@ -12,40 +12,17 @@
 #include "io/state_file.hpp"
 #include "scene/scene.hpp"
 #include "scenes.hpp"
+#include "tiny_specimen.hpp"
 #include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
-using triax::testing::tiny_scene_head;
+using namespace triax::testing;
 
 namespace {
 
-// tests/data/tiny.yaml's specimen (about 200 spheres with moments), masses x 100.
-std::string scene_text(const std::string& loading) {
-  return tiny_scene_head() + "loading: {density_scaling: 100, " + loading +
-         "}\n"
-         "output: {interval_strain: 0.0005, snapshot_strains: []}\n";
-}
-
-// One prepared specimen for every test here (the loading keys do not shape it).
-struct Prepared {
-  SimulationState sim;
-  DriverState driver;
-};
-const Prepared& prepared() {
-  static const Prepared p = [] {
-    TriaxialDriver d(parse_scene(tiny_scene_head(), "tiny.yaml"));
-    d.stop_after_preparation();
-    d.start();
-    while (d.advance(1000)) {
-    }
-    return Prepared{d.simulation().save_state(), d.driver_state()};
-  }();
-  return p;
-}
-
 // From the prepared specimen to the start of the loading (the reference state taken).
 void to_loading(TriaxialDriver& d) {
-  d.restore_prepared(prepared().sim, prepared().driver);
+  d.restore_prepared(prepared_tiny().sim, prepared_tiny().driver);
   while (d.stage() != TestStage::loading) d.advance(1);
 }
 
@@ -62,8 +39,8 @@ double shortening_speed(const TriaxialDriver& d) {
 // would in its time), and the step estimate counts the ramp's extra T / 2.
 TEST(PlatenRamp, TheSpeedRisesUniformlyFromRestOverTheRampStrain) {
   const double v0 = 0.2, ramp = 0.004;
-  const TriaxialScene scene =
-      parse_scene(scene_text("speed_m_s: 0.2, platen_ramp_strain: 0.004, target_strain: 0.01"), "ramp.yaml");
+  const TriaxialScene scene = parse_scene(
+      tiny_scene_masses_x100("speed_m_s: 0.2, platen_ramp_strain: 0.004, target_strain: 0.01"), "ramp.yaml");
   TriaxialDriver d(scene);
   to_loading(d);
   const double h0 = d.platen_gap(), dt = d.simulation().time_step();
@@ -87,7 +64,7 @@ TEST(PlatenRamp, TheSpeedRisesUniformlyFromRestOverTheRampStrain) {
   const std::int64_t taken = d.simulation().step_count() - start;
   EXPECT_NEAR(static_cast<double>(TriaxialDriver::loading_step_estimate(scene, h0, dt)), static_cast<double>(taken),
               2.0);
-  const TriaxialScene flat = parse_scene(scene_text("speed_m_s: 0.2, target_strain: 0.01"), "flat.yaml");
+  const TriaxialScene flat = parse_scene(tiny_scene_masses_x100("speed_m_s: 0.2, target_strain: 0.01"), "flat.yaml");
   EXPECT_NEAR(static_cast<double>(taken - TriaxialDriver::loading_step_estimate(flat, h0, dt)), 0.5 * ramp_time / dt,
               2.0);
 }
@@ -96,9 +73,10 @@ TEST(PlatenRamp, TheSpeedRisesUniformlyFromRestOverTheRampStrain) {
 // exp(-rate f dt) with f the ramp's fraction at mid-step.
 TEST(PlatenRamp, AtAStrainRateTheRateRisesUniformly) {
   const double rate = 12.0, ramp = 0.003;
-  const TriaxialScene scene = parse_scene(
-      scene_text("control: strain_rate, strain_rate_per_s: 12, platen_ramp_strain: 0.003, target_strain: 0.006"),
-      "rate.yaml");
+  const TriaxialScene scene =
+      parse_scene(tiny_scene_masses_x100(
+                      "control: strain_rate, strain_rate_per_s: 12, platen_ramp_strain: 0.003, target_strain: 0.006"),
+                  "rate.yaml");
   TriaxialDriver d(scene);
   to_loading(d);
   const double dt = d.simulation().time_step(), ramp_time = 2 * ramp / rate;
@@ -116,8 +94,8 @@ TEST(PlatenRamp, AtAStrainRateTheRateRisesUniformly) {
 // its series: a loading stopped half way up the ramp and resumed gives the
 // uninterrupted run's rows bit for bit.
 TEST(PlatenRamp, AResumedRampGivesTheUninterruptedRows) {
-  const TriaxialScene scene =
-      parse_scene(scene_text("speed_m_s: 0.2, platen_ramp_strain: 0.004, target_strain: 0.006"), "ramp.yaml");
+  const TriaxialScene scene = parse_scene(
+      tiny_scene_masses_x100("speed_m_s: 0.2, platen_ramp_strain: 0.004, target_strain: 0.006"), "ramp.yaml");
   TriaxialDriver whole(scene);
   to_loading(whole);
   TriaxialDriver first(scene);

@@ -14,32 +14,16 @@
 #include "io/state_file.hpp"
 #include "scene/scene.hpp"
 #include "scenes.hpp"
+#include "tiny_specimen.hpp"
 #include "triaxial/triaxial_driver.hpp"
 
 using namespace triax;
+using triax::testing::prepared_tiny;
 using triax::testing::tiny_scene_head;
 
 namespace {
 
 constexpr double kSigmaC = 2e5;
-
-// tests/data/tiny.yaml's specimen (about 200 spheres with moments), prepared
-// once for every test here (as `triax prepare` would).
-struct Prepared {
-  SimulationState sim;
-  DriverState driver;
-};
-const Prepared& prepared() {
-  static const Prepared p = [] {
-    TriaxialDriver d(parse_scene(tiny_scene_head(), "tiny.yaml"));
-    d.stop_after_preparation();
-    d.start();
-    while (d.advance(1000)) {
-    }
-    return Prepared{d.simulation().save_state(), d.driver_state()};
-  }();
-  return p;
-}
 
 std::string scene_text(const std::string& loading) {
   return tiny_scene_head() + "loading: {" + loading + "}\noutput: {interval_strain: 0.0005, snapshot_strains: []}\n";
@@ -64,7 +48,7 @@ double lateral_stray(const TriaxialDriver& d) {
 
 double load_and_measure(const std::string& loading) {
   TriaxialDriver d(parse_scene(scene_text(loading), "servo.yaml"));
-  d.restore_prepared(prepared().sim, prepared().driver);
+  d.restore_prepared(prepared_tiny().sim, prepared_tiny().driver);
   while (d.advance(1000)) {
   }
   EXPECT_GE(d.eps1(), 0.02);
@@ -102,7 +86,7 @@ TEST(Servo, AStepOfTheTargetDiesOutAtTheMostAggressiveSettings) {
                                "servo_feed_forward_crossings: 1e-9, " +
                                numerics),
                     "step.yaml"));
-    d.restore_prepared(prepared().sim, prepared().driver);
+    d.restore_prepared(prepared_tiny().sim, prepared_tiny().driver);
     while (d.stage() != TestStage::loading) d.advance(1);
     d.advance(2000);  // settled under sigma_c with the loading's numerics
     WallBox& walls = d.simulation().walls;
@@ -133,11 +117,11 @@ TEST(Servo, AStepOfTheTargetDiesOutAtTheMostAggressiveSettings) {
 TEST(Servo, TheFeedForwardIsKeptInStateFiles) {
   const TriaxialScene scene = parse_scene(scene_text("speed_m_s: 0.2, target_strain: 0.01"), "servo.yaml");
   TriaxialDriver whole(scene);
-  whole.restore_prepared(prepared().sim, prepared().driver);
+  whole.restore_prepared(prepared_tiny().sim, prepared_tiny().driver);
   while (whole.advance(1000)) {
   }
   TriaxialDriver first(scene);
-  first.restore_prepared(prepared().sim, prepared().driver);
+  first.restore_prepared(prepared_tiny().sim, prepared_tiny().driver);
   while (first.eps1() < 0.005) first.advance(1);
   double moving = 0;
   for (int w = 0; w < 4; ++w)
