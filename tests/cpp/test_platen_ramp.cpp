@@ -112,10 +112,7 @@ TEST(PlatenRamp, AResumedRampGivesTheUninterruptedRows) {
   resumed.restore(st.simulation, st.driver, st.series, st.snapshots);
   while (resumed.advance(1000)) {
   }
-  ASSERT_EQ(resumed.series().rows(), whole.series().rows());
-  for (std::size_t c = 0; c < whole.series().columns().size(); ++c)
-    EXPECT_EQ(resumed.series().columns()[c].values, whole.series().columns()[c].values)
-        << whole.series().columns()[c].name;
+  expect_same_series(resumed, whole);
 }
 
 TEST(PlatenRamp, OffByDefaultAndRefusedPastTheTargetOrTheCycle) {

@@ -136,10 +136,7 @@ TEST(Servo, TheFeedForwardIsKeptInStateFiles) {
   resumed.restore(st.simulation, st.driver, st.series, st.snapshots);
   while (resumed.advance(1000)) {
   }
-  ASSERT_EQ(resumed.series().rows(), whole.series().rows());
-  for (std::size_t c = 0; c < whole.series().columns().size(); ++c)
-    EXPECT_EQ(resumed.series().columns()[c].values, whole.series().columns()[c].values)
-        << whole.series().columns()[c].name;
+  triax::testing::expect_same_series(resumed, whole);
   {
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     const hid_t g = H5Gopen2(f, "state", H5P_DEFAULT);

@@ -2,6 +2,8 @@
 // test process (as `triax prepare` would), and its scene with a loading.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "scene/scene.hpp"
@@ -34,6 +36,15 @@ inline std::string tiny_scene_masses_x100(const std::string& loading) {
   return tiny_scene_head() + "loading: {density_scaling: 100, " + loading +
          "}\n"
          "output: {interval_strain: 0.0005, snapshot_strains: []}\n";
+}
+
+// A driver resumed from a state file ran to the end: its series must be
+// the uninterrupted run's, row for row and bit for bit.
+inline void expect_same_series(const TriaxialDriver& resumed, const TriaxialDriver& whole) {
+  ASSERT_EQ(resumed.series().rows(), whole.series().rows());
+  for (std::size_t c = 0; c < whole.series().columns().size(); ++c)
+    EXPECT_EQ(resumed.series().columns()[c].values, whole.series().columns()[c].values)
+        << whole.series().columns()[c].name;
 }
 
 }  // namespace triax::testing
