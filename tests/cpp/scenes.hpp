@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bodies/cluster_shape.hpp"
 #include "preparation/grid_generator.hpp"
 #include "simulation/simulation.hpp"
 
@@ -16,6 +17,16 @@ namespace triax::testing {
 // runs at once (ctest -j, or a second checkout's) never share a file.
 inline std::filesystem::path scratch_path(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("triax_test_" + std::to_string(getpid()) + "_" + name);
+}
+
+// The index of a shape of the library by its name ("C6", "a".."i"), for
+// Simulation::add_cluster; throws SceneError on an unknown name.
+inline int shape_index(const std::string& name) {
+  const auto& shapes = ShapeLibrary::instance().shapes();
+  const ClusterShape& s = ShapeLibrary::instance().shape(name);
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    if (&shapes[k] == &s) return static_cast<int>(k);
+  return -1;
 }
 
 inline void walls_far_away(Simulation& sim) {

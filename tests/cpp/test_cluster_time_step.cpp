@@ -55,10 +55,7 @@ Compared compare(const std::string& shape, const GrainMaterial& material) {
   Simulation sim;
   sim.material = material;
   walls_far_away(sim);
-  const std::vector<ClusterShape>& shapes = ShapeLibrary::instance().shapes();
-  int index = 0;
-  while (shapes.at(static_cast<std::size_t>(index)).name != shape) ++index;
-  sim.add_cluster(index, 6e-3, Vec3::Zero(), Quat::Identity());
+  sim.add_cluster(shape_index(shape), 6e-3, Vec3::Zero(), Quat::Identity());
   const LinearContactLaw<true> law(material, 0.5);
   const ClusterStore& cl = sim.clusters;
   const double r_max = sim.spheres.max_radius();
@@ -106,10 +103,7 @@ TEST(ClusterTimeStep, AOneSphereClusterHasTheSpheresStep) {
   Simulation sim;
   sim.material = m;
   walls_far_away(sim);
-  const std::vector<ClusterShape>& shapes = ShapeLibrary::instance().shapes();
-  int index = 0;
-  while (shapes.at(static_cast<std::size_t>(index)).name != "a") ++index;
-  sim.add_cluster(index, 4e-3, Vec3::Zero(), Quat::Identity());
+  sim.add_cluster(shape_index("a"), 4e-3, Vec3::Zero(), Quat::Identity());
   ASSERT_EQ(sim.spheres.size(), 1u);
   const LinearContactLaw<true> law(m, 0.5);
   // The sphere rule skips cluster members, so compare with a free sphere of

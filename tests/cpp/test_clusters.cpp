@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "scenes.hpp"
 #include "simulation/simulation.hpp"
@@ -21,13 +22,7 @@ int asymmetric_shape() {
   return -1;
 }
 
-int shape_index(const std::string& name) {
-  const auto& shapes = ShapeLibrary::instance().shapes();
-  const ClusterShape& s = ShapeLibrary::instance().shape(name);
-  for (std::size_t k = 0; k < shapes.size(); ++k)
-    if (&shapes[k] == &s) return static_cast<int>(k);
-  return -1;
-}
+using testing::shape_index;
 
 Simulation empty_scene(double damping = 0.0) {
   Simulation sim;
@@ -142,12 +137,12 @@ TEST(ClusterCollision, ConservesMomentumAndClosesTheEnergyLedger) {
   Simulation sim = colliding_pair(18.0);
   const Vec3 p0 = momentum(sim);
   const double e0 = testing::energy_total(sim);
-  bool touched = false;
+  int steps_in_contact = 0;
   for (int n = 0; n < 40000; ++n) {
     sim.step();
-    touched = touched || sim.contact_count() > 0;
+    steps_in_contact += sim.contact_count() > 0;
   }
-  ASSERT_TRUE(touched) << "the clusters never met";
+  ASSERT_GT(steps_in_contact, 0) << "the clusters never met";
   EXPECT_EQ(sim.contact_count(), 0u) << "the clusters should have separated";
   EXPECT_LT((momentum(sim) - p0).norm(), 1e-12 * p0.norm() + 1e-15);
   // A 1 m/s impact with friction, 29 steps in contact at the default step:
@@ -155,6 +150,8 @@ TEST(ClusterCollision, ConservesMomentumAndClosesTheEnergyLedger) {
   // before 2026-12-24, 42 steps in contact; 2.1e-3 at 1.2x the step). The
   // run's health check stops at 5e-3.
   const double closure = std::abs(testing::energy_total(sim) - e0) / e0;
+  std::printf("[ measured ] impact: %d steps in contact, energy closure %.3g of the kinetic energy\n", steps_in_contact,
+              closure);
   EXPECT_LT(closure, 2.5e-3);
   // Contact at an offset spins the clusters up.
   EXPECT_GT(sim.energy_state().kinetic_rot, 1e-3 * e0);

@@ -742,20 +742,16 @@ void TriaxialDriver::in_file_order(Snapshot& s) const {
   s.orientation = triax::in_file_order(s.orientation, order);
   s.radius = triax::in_file_order(s.radius, order);
   s.cluster = triax::in_file_order(s.cluster, order);
-  std::vector<std::int64_t> file_cluster(sim_.cluster_order().size());
-  for (std::size_t c = 0; c < file_cluster.size(); ++c)
-    file_cluster[static_cast<std::size_t>(sim_.cluster_order()[c])] = static_cast<std::int64_t>(c);
+  // The files' id of each solver body and cluster.
+  const BodyPermutation file_id = inverse(BodyPermutation{order, sim_.cluster_order()});
   for (std::int64_t& c : s.cluster)
-    if (c >= 0) c = file_cluster[static_cast<std::size_t>(c)];
-  std::vector<std::int64_t> file_id(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    file_id[static_cast<std::size_t>(order[i])] = static_cast<std::int64_t>(i);
+    if (c >= 0) c = file_id.cluster[static_cast<std::size_t>(c)];
   const std::size_t n = s.contact_normal_force.size();
   std::vector<std::int64_t> bodies(2 * n);
   for (std::size_t k = 0; k < n; ++k) {
-    std::int64_t a = file_id[static_cast<std::size_t>(s.contact_bodies[2 * k])], b = s.contact_bodies[2 * k + 1];
+    std::int64_t a = file_id.sphere[static_cast<std::size_t>(s.contact_bodies[2 * k])], b = s.contact_bodies[2 * k + 1];
     if (b >= 0) {
-      b = file_id[static_cast<std::size_t>(b)];
+      b = file_id.sphere[static_cast<std::size_t>(b)];
       if (a > b) {
         std::swap(a, b);
         s.contact_normal_force[k] = -s.contact_normal_force[k];
